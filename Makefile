@@ -1,0 +1,44 @@
+# Quick start: `make demo` runs the main job, `make test` runs the test suite.
+# Each sets up what it needs (Debian's gfortran, ./.venv, an editable build)
+# and does nothing more once that is in place. Editable installs rebuild the
+# Fortran kernel on import when a source changes.
+
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(CURDIR)/$(VENV)/bin
+STAMP  := $(VENV)/.granf-installed
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+# meson and ninja live in the venv; the editable rebuild looks for them on PATH.
+export PATH := $(BIN):$(PATH)
+
+.PHONY: demo test bench derive check-generated clean setup
+
+demo: $(STAMP)
+	$(BIN)/granf compare
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q -p no:cacheprovider
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_theory.py
+	$(BIN)/python benchmarks/bench_dsmc.py
+
+derive: $(STAMP)
+	$(BIN)/granf derive
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml meson.build fortran/meson.build granf/meson.build
+	@command -v gfortran >/dev/null 2>&1 || { \
+	  echo "granf: installing Debian's gfortran"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq gfortran >/dev/null; }
+	@$(PYTHON) -c 'import venv, ensurepip' 2>/dev/null || { \
+	  echo "granf: installing Debian's python3-venv"; \
+	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-venv >/dev/null; }
+	@[ -x $(BIN)/python ] || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --disable-pip-version-check "meson-python>=0.15" "meson>=1.1" ninja "numpy>=2.0"
+	$(BIN)/python -m pip install -q --disable-pip-version-check --no-build-isolation -e '.[test]'
+	@touch $@
+
+clean:
+	rm -rf build $(VENV)

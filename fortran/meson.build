@@ -1,0 +1,15 @@
+# The kernel: one module per file, the f2py boundary in granf_api.f90.
+kernel_fortran = files(
+  'granf_kinds.f90',
+  'granf_rng.f90',
+  'granf_maxwell.f90',
+  'granf_api.f90',
+)
+
+# f2py reads only the boundary module and writes exactly these two files.
+kernel_wrappers = custom_target('_kernelmodule',
+  input: ['granf_api.f90', '.f2py_f2cmap'],
+  output: ['_kernelmodule.c', '_kernel-f2pywrappers2.f90'],
+  command: [py, '-m', 'numpy.f2py', '@INPUT0@', '-m', '_kernel', '--lower',
+            '--build-dir', '@OUTDIR@', '--f2cmap', '@INPUT1@'],
+)

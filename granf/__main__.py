@@ -1,0 +1,3 @@
+from granf.cli import main
+
+raise SystemExit(main())

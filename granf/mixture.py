@@ -1,0 +1,85 @@
+"""A binary mixture of inelastic smooth hard spheres at low density.
+
+Parameters are the paper's (Sec. V): mass ratio mu = m1/m2, concentration
+ratio delta = n1/n2, size ratio w = sigma11/sigma22 and the three restitution
+coefficients alpha_11, alpha_22, alpha_12.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+from .errors import positive_finite, restitution
+
+__all__ = ["Mixture"]
+
+
+@dataclass(frozen=True)
+class Mixture:
+    mass_ratio: float = 1.0
+    concentration_ratio: float = 1.0
+    size_ratio: float = 1.0
+    alpha_11: float = 1.0
+    alpha_22: float = 1.0
+    alpha_12: float = 1.0
+
+    def __post_init__(self):
+        for name in ("mass_ratio", "concentration_ratio", "size_ratio"):
+            object.__setattr__(self, name, positive_finite(name, getattr(self, name)))
+        for name in ("alpha_11", "alpha_22", "alpha_12"):
+            object.__setattr__(self, name, restitution(name, getattr(self, name)))
+
+    @classmethod
+    def common_alpha(cls, mass_ratio=1.0, concentration_ratio=1.0, size_ratio=1.0, alpha=1.0) -> "Mixture":
+        """All three coefficients equal to `alpha` (the paper's Sec. V choice)."""
+        a = restitution("alpha", alpha)
+        return cls(mass_ratio, concentration_ratio, size_ratio, a, a, a)
+
+    @property
+    def alphas(self) -> tuple[float, float, float]:
+        return (self.alpha_11, self.alpha_22, self.alpha_12)
+
+    @property
+    def elastic(self) -> bool:
+        return self.alphas == (1.0, 1.0, 1.0)
+
+    # Derived quantities, in the paper's notation.
+    @property
+    def x1(self) -> float:
+        """Molar fraction of species 1."""
+        return self.concentration_ratio / (1.0 + self.concentration_ratio)
+
+    @property
+    def x2(self) -> float:
+        return 1.0 / (1.0 + self.concentration_ratio)
+
+    @property
+    def mu12(self) -> float:
+        """mu_12 = m1 / (m1 + m2)."""
+        return self.mass_ratio / (1.0 + self.mass_ratio)
+
+    @property
+    def mu21(self) -> float:
+        return 1.0 / (1.0 + self.mass_ratio)
+
+    @property
+    def sigma11_over_sigma12(self) -> float:
+        return 2.0 * self.size_ratio / (1.0 + self.size_ratio)
+
+    @property
+    def sigma22_over_sigma12(self) -> float:
+        return 2.0 / (1.0 + self.size_ratio)
+
+    def swapped(self) -> "Mixture":
+        """The same mixture with species 1 and 2 relabelled."""
+        return replace(self, mass_ratio=1.0 / self.mass_ratio,
+                       concentration_ratio=1.0 / self.concentration_ratio,
+                       size_ratio=1.0 / self.size_ratio,
+                       alpha_11=self.alpha_22, alpha_22=self.alpha_11)
+
+    def as_dict(self) -> dict:
+        return {"mass_ratio": self.mass_ratio, "concentration_ratio": self.concentration_ratio,
+                "size_ratio": self.size_ratio, "alpha_11": self.alpha_11,
+                "alpha_22": self.alpha_22, "alpha_12": self.alpha_12}
+
+
