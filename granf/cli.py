@@ -4,12 +4,24 @@
 from __future__ import annotations
 
 import argparse
+import json
+import math
+import re
 import sys
 
 from . import __version__
 from .errors import InputError
 
-__all__ = ["main"]
+__all__ = ["main", "build_parser"]
+
+# Library parameter names -> the flags a CLI user typed.
+_FLAG_NAMES = {
+    "mass_ratio": "--mass-ratio", "concentration_ratio": "--concentration-ratio",
+    "size_ratio": "--size-ratio", "alpha_11": "--alpha-11", "alpha_22": "--alpha-22",
+    "alpha_12": "--alpha-12", "alpha": "--alpha", "a_star": "--a-star", "particles": "--particles",
+    "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
+}
+_FLAG_RE = re.compile(r"\b(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -19,10 +31,64 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("mixture (defaults: the paper's Discussion example)")
+    g.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 (default 10)")
+    g.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA", help="n1/n2 (default 1)")
+    g.add_argument("--size-ratio", type=float, default=1.0, metavar="W", help="sigma11/sigma22 (default 1)")
+    g.add_argument("--alpha", type=float, default=0.75, metavar="A",
+                   help="restitution coefficient of every pair (default 0.75)")
+    for pair in ("11", "22", "12"):
+        g.add_argument(f"--alpha-{pair}", type=float, default=None, metavar=f"A{pair}",
+                       help=f"restitution coefficient alpha_{pair} (overrides --alpha)")
+
+
+def _mixture(args):
+    from .mixture import Mixture
+    from .errors import restitution
+    a = restitution("alpha", args.alpha)
+    return Mixture(args.mass_ratio, args.concentration_ratio, args.size_ratio,
+                   a if args.alpha_11 is None else args.alpha_11,
+                   a if args.alpha_22 is None else args.alpha_22,
+                   a if args.alpha_12 is None else args.alpha_12)
+
+
+def _json_default(x):
+    if isinstance(x, float) and not math.isfinite(x):
+        return str(x)
+    raise TypeError(type(x))
+
+
+def emit_json(obj) -> None:
+    print(json.dumps(obj, indent=2, default=_json_default, allow_nan=False))
+
+
+# --- granf theory -------------------------------------------------------------------
+
+def _cmd_theory(args) -> int:
+    from . import theory
+    state = theory.solve(_mixture(args), approximation=args.approximation, a_star=args.a_star)
+    if args.json:
+        emit_json(state.as_dict())
+        return 0
+    from .report import theory_table
+    print(theory_table(state))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="granf", description="Kinetic theory and DSMC of low-density granular mixtures.")
     parser.add_argument("--version", action="version", version=f"granf {__version__}")
-    parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+
+    p = sub.add_parser("theory", help="first-Sonine steady shear state (Sec. III)",
+                       description="Steady simple shear flow of the mixture in the first-Sonine approximation.")
+    _add_mixture_arguments(p)
+    p.add_argument("--approximation", choices=("two-temperature", "single-temperature"), default="two-temperature")
+    p.add_argument("--a-star", type=float, default=None, metavar="X",
+                   help="evaluate the pressure tensor at this reduced shear rate a* = a/nu")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_theory)
     return parser
 
 
@@ -35,5 +101,6 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.run(args)
     except InputError as exc:
-        print(f"granf {args.command}: error: {exc}", file=sys.stderr)
+        message = _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))
+        print(f"granf {args.command}: error: {message}", file=sys.stderr)
         return 2

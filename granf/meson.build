@@ -15,5 +15,22 @@ py.install_sources(
   'dsmc.py',
   'errors.py',
   'mixture.py',
+  'report.py',
+  'theory.py',
   subdir: 'granf',
+)
+
+py.install_sources(
+  '_sonine.py',
+  subdir: 'granf',
+)
+
+# The SymPy derivations (theory/) ship as granf.derivation, for `granf derive`
+# and the exact series; granf itself never imports them.
+py.install_sources(
+  '../theory/__init__.py',
+  '../theory/codegen.py',
+  '../theory/printed.py',
+  '../theory/sonine.py',
+  subdir: 'granf/derivation',
 )

@@ -33,3 +33,56 @@ def test_import_granf_loads_neither_sympy_nor_matplotlib():
     code = "import granf, granf.dsmc, sys; print(any(m.split('.')[0] in ('sympy', 'matplotlib') for m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.stdout.strip() == "False", out.stderr
+
+
+def test_theory_json_has_the_stable_keys_and_values():
+    import json
+    out = run("theory", "--mass-ratio", "10", "--concentration-ratio", "1", "--size-ratio", "1",
+              "--alpha", "0.75", "--json")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    for k in ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_1", "zeta_2", "species"):
+        assert k in d, k
+    assert round(-d["P_xy"], 3) == 0.498 and round(d["P_yy"], 3) == 0.743
+    assert len(d["species"]) == 2 and {"P_xx", "P_yy", "P_xy", "T_over_T"} <= set(d["species"][0])
+    x1 = 0.5
+    assert x1 * d["species"][0]["P_xy"] + (1 - x1) * d["species"][1]["P_xy"] == d["P_xy"] or \
+        abs(x1 * d["species"][0]["P_xy"] + (1 - x1) * d["species"][1]["P_xy"] - d["P_xy"]) < 1e-14
+
+
+def test_theory_per_pair_flags_override_alpha():
+    import json
+    a = json.loads(run("theory", "--alpha", "0.75", "--alpha-12", "0.9", "--json").stdout)
+    b = json.loads(run("theory", "--alpha-11", "0.75", "--alpha-22", "0.75", "--alpha-12", "0.9",
+                       "--alpha", "0.3", "--json").stdout)
+    assert a["mixture"]["alpha_12"] == 0.9 and a["gamma"] == b["gamma"]
+
+
+def test_theory_single_temperature_at_prescribed_a_star():
+    import json
+    d = json.loads(run("theory", "--approximation", "single-temperature", "--a-star", "0.4798063643821987",
+                       "--json").stdout)
+    assert round(-d["P_xy"], 3) == 0.456 and round(d["P_yy"], 3) == 0.815
+
+
+import pytest  # noqa: E402
+
+
+@pytest.mark.parametrize("args,flag", [
+    (("--alpha", "1.5"), "--alpha"), (("--alpha-12", "0"), "--alpha-12"),
+    (("--mass-ratio", "-1"), "--mass-ratio"), (("--size-ratio", "nan"), "--size-ratio"),
+    (("--concentration-ratio", "inf"), "--concentration-ratio"), (("--a-star", "-0.1"), "--a-star"),
+    (("--alpha", "1"), "--alpha"), (("--approximation", "bogus"), "approximation"),
+    (("--frobnicate",), "--frobnicate"),
+])
+def test_theory_bad_input_is_one_line_exit_2(args, flag):
+    out = run("theory", *args)
+    assert out.returncode == 2
+    assert out.stdout == ""
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and flag in lines[0] and "Traceback" not in out.stderr, out.stderr
+
+
+def test_elastic_mixture_says_there_is_no_steady_state():
+    out = run("theory", "--alpha", "1")
+    assert out.returncode == 2 and "no steady shear state" in out.stderr

@@ -1,0 +1,147 @@
+"""The steady-state solver against exact results of Sec. III and the paper's Discussion."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from granf import InputError, Mixture, theory
+
+
+@pytest.mark.parametrize("alpha", [0.2, 0.5, 0.75, 0.9, 0.99])
+def test_mechanically_equivalent_particles_closed_forms(alpha):
+    """Eqs. (2.30)-(2.33), for any concentration."""
+    s = theory.solve(Mixture.common_alpha(1.0, 0.37, 1.0, alpha))
+    assert s.temperature_ratio == pytest.approx(1.0, abs=1e-12)
+    Pyy = 2 / 3 * (2 + alpha) / (3 - alpha)
+    a2 = 3 / 5 * (1 + alpha) * (3 - alpha) ** 2 / (2 + alpha) * (1 - alpha**2)
+    Pxy = -5 / 3 * (2 + alpha) / ((1 + alpha) * (3 - alpha) ** 2) * math.sqrt(a2)
+    assert s.P_yy == pytest.approx(Pyy, rel=1e-12)
+    assert s.P_zz == pytest.approx(Pyy, rel=1e-12)
+    assert s.P_xx == pytest.approx(3 - 2 * Pyy, rel=1e-12)
+    assert 1 / s.reduced_temperature == pytest.approx(a2, rel=1e-12)
+    assert s.P_xy == pytest.approx(Pxy, rel=1e-12)
+    for sp_ in s.species:
+        assert sp_.P_yy == pytest.approx(Pyy, rel=1e-12) and sp_.P_xy == pytest.approx(Pxy, rel=1e-12)
+
+
+def test_paper_discussion_numbers():
+    """mu = 10, delta = 1, w = 1, alpha = 0.75: two-temperature -P_xy = 0.498,
+    P_yy = 0.743; single temperature at the same a*: 0.456, 0.815."""
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    two = theory.solve(m)
+    assert round(-two.P_xy, 3) == 0.498 and round(two.P_yy, 3) == 0.743
+    one = theory.solve(m, "single-temperature", a_star=two.shear_rate)
+    assert round(-one.P_xy, 3) == 0.456 and round(one.P_yy, 3) == 0.815
+    assert one.temperature_ratio == 1.0 and two.temperature_ratio > 2.5
+
+
+def _balances(s):
+    """Residuals of every equation the steady state must satisfy."""
+    m = s.mixture
+    c = theory.coefficients(m, s.temperature_ratio)
+    a = s.shear_rate
+    s1, s2 = s.species
+    out = []
+    for i, (si, sj) in enumerate(((s1, s2), (s2, s1))):
+        n, o = str(i + 1), str(2 - i)
+        G = c[f"G_{n}{n}"] + c[f"G_{n}{o}"]
+        H, F = c[f"H_{n}{o}"], c[f"F_{n}{n}"] + c[f"F_{n}{o}"]
+        out += [a * si.P_xy + 1.5 * si.temperature_ratio * si.cooling_rate,   # (2.19)
+                a * si.P_yy - (G * si.P_xy + H * sj.P_xy),                     # (2.20)
+                F + G * si.P_yy + H * sj.P_yy,                                 # (2.21)
+                2 * a * si.P_xy - (F + G * si.P_xx + H * sj.P_xx)]             # xx row of (2.17)
+    out.append(a * s.P_xy + 1.5 * s.cooling_rate)                              # (2.14)
+    return np.array(out)
+
+
+@given(mu=st.floats(0.05, 50), delta=st.floats(0.05, 20), w=st.floats(0.3, 3),
+       a11=st.floats(0.1, 1.0), a22=st.floats(0.1, 1.0), a12=st.floats(0.1, 0.999))
+@settings(max_examples=60, deadline=None)
+def test_solution_satisfies_every_moment_equation(mu, delta, w, a11, a22, a12):
+    s = theory.solve(Mixture(mu, delta, w, a11, a22, a12))
+    assert s.temperature_ratio > 0 and s.shear_rate > 0
+    assert np.max(np.abs(_balances(s))) < 1e-9 * max(1.0, abs(s.P_xx))
+
+
+@given(mu=st.floats(0.05, 50), delta=st.floats(0.05, 20), w=st.floats(0.3, 3),
+       a11=st.floats(0.1, 1.0), a22=st.floats(0.1, 1.0), a12=st.floats(0.1, 0.999))
+@settings(max_examples=40, deadline=None)
+def test_relabelling_species_is_a_symmetry(mu, delta, w, a11, a22, a12):
+    m = Mixture(mu, delta, w, a11, a22, a12)
+    s, t = theory.solve(m), theory.solve(m.swapped())
+    assert t.temperature_ratio == pytest.approx(1 / s.temperature_ratio, rel=1e-9)
+    for k in ("shear_rate", "P_xx", "P_yy", "P_xy"):
+        assert getattr(t, k) == pytest.approx(getattr(s, k), rel=1e-9, abs=1e-13), k
+    assert t.species[0].P_xy == pytest.approx(s.species[1].P_xy, rel=1e-9)
+
+
+def test_elastic_limit():
+    """As alpha -> 1: gamma -> 1, a* -> 0 as sqrt(1 - alpha), P* -> identity."""
+    m = Mixture.common_alpha(3.0, 0.5, 1.5, 1.0)
+    prev = None
+    for eps in (1e-2, 1e-4, 1e-6):
+        s = theory.solve(Mixture.common_alpha(3.0, 0.5, 1.5, 1 - eps))
+        assert abs(s.temperature_ratio - 1) < 50 * eps
+        assert abs(s.P_yy - 1) < 50 * eps and abs(s.P_xx - 1) < 50 * eps
+        if prev is not None:  # a*^2 proportional to 1 - alpha
+            assert (s.shear_rate / prev) ** 2 == pytest.approx(1e-2, rel=1e-2)
+        prev = s.shear_rate
+    e = theory.solve(m, a_star=0.3)  # elastic, prescribed shear rate (molecular gas)
+    assert e.temperature_ratio == 1.0
+    assert e.P_yy == pytest.approx(1.0, abs=1e-12)
+    with pytest.raises(InputError, match="no steady shear state"):
+        theory.solve(m)
+
+
+def test_vectorised_curve_matches_scalar_solver():
+    m = Mixture.common_alpha(4.0, 1 / 3, 1.0, 0.5)
+    alphas = np.linspace(0.2, 0.995, 25)
+    curve = theory.solve_curve(m, alphas)
+    for k, a in enumerate(alphas):
+        s = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, a))
+        assert curve.temperature_ratio[k] == pytest.approx(s.temperature_ratio, rel=1e-12)
+        assert curve.P_xy[k] == pytest.approx(s.P_xy, rel=1e-11)
+        assert curve.P_yy[k] == pytest.approx(s.P_yy, rel=1e-11)
+    single = theory.solve_curve(m, alphas, approximation="single-temperature")
+    s = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, alphas[3]), "single-temperature")
+    assert single.P_xy[3] == pytest.approx(s.P_xy, rel=1e-12)
+
+
+def test_per_pair_arrays_broadcast():
+    m = Mixture(2.0, 1.0, 1.0, 0.9, 0.8, 0.7)
+    c = theory.solve_curve(m, alpha_12=np.array([0.6, 0.7]))
+    s = theory.solve(Mixture(2.0, 1.0, 1.0, 0.9, 0.8, 0.7))
+    assert c.temperature_ratio[1] == pytest.approx(s.temperature_ratio, rel=1e-12)
+    assert c.temperature_ratio[0] != pytest.approx(s.temperature_ratio, rel=1e-3)
+
+
+def test_homogeneous_cooling_equal_cooling_rates():
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    hcs = theory.cooling(m)
+    c = theory.coefficients(m, hcs.temperature_ratio)
+    assert c["zeta_1"] == pytest.approx(c["zeta_2"], rel=1e-12)
+    assert hcs.temperature_ratio > 1  # the heavy species is hotter
+    one = theory.cooling(Mixture.common_alpha(1, 1, 1, 0.8))
+    # one component in these units: zeta* = (2/3)(1 - alpha^2)
+    assert one.temperature_ratio == pytest.approx(1.0, rel=1e-12)
+    assert one.cooling_rate == pytest.approx(2 / 3 * (1 - 0.8**2), rel=1e-12)
+
+
+@pytest.mark.parametrize("kwargs,match", [
+    (dict(mass_ratio=0), "mass_ratio"), (dict(concentration_ratio=-1), "concentration_ratio"),
+    (dict(size_ratio=float("inf")), "size_ratio"), (dict(alpha_11=1.2), "alpha_11"),
+    (dict(alpha_12=0.0), "alpha_12"), (dict(alpha_22=float("nan")), "alpha_22"),
+])
+def test_invalid_mixtures_raise_naming_the_parameter(kwargs, match):
+    with pytest.raises(InputError, match=match):
+        Mixture(**kwargs)
+
+
+def test_bad_approximation_and_a_star():
+    m = Mixture.common_alpha(2, 1, 1, 0.8)
+    with pytest.raises(InputError, match="approximation"):
+        theory.solve(m, "three-temperature")
+    with pytest.raises(InputError, match="a_star"):
+        theory.solve(m, a_star=-1)
