@@ -2,7 +2,7 @@ project('granf', 'c', 'fortran',
   version: '0.1.0',
   license: 'BSD-3-Clause',
   meson_version: '>=1.1.0',
-  default_options: ['buildtype=release', 'b_ndebug=if-release', 'warning_level=1'],
+  default_options: ['buildtype=release', 'b_ndebug=if-release', 'warning_level=1', 'b_lto=true'],
 )
 
 py = import('python').find_installation(pure: false)

@@ -7,9 +7,12 @@ module granf_api
   use granf_kinds, only: dp, i4, i8
   use granf_rng, only: rng_seed, rng_uniform, rng_unit_vector
   use granf_maxwell, only: maxwellian_velocities
+  use granf_collide, only: scatter_impulse
+  use granf_dsmc, only: advance_replica, flow_free, flow_cooling
   implicit none
   private
-  public :: seed_streams, uniform_draws, unit_vector_draws, maxwellian_init
+  public :: seed_streams, uniform_draws, unit_vector_draws, maxwellian_init, scatter_draws, &
+            dsmc_advance, max_threads
 
 contains
 
@@ -64,5 +67,69 @@ contains
     end if
     call maxwellian_velocities(state, mass, temperature, v)
   end subroutine maxwellian_init
+
+  !> n impulses (g.s) s of accepted collisions for one relative velocity g,
+  !> as the collision stage draws them.
+  subroutine scatter_draws(state, g, n, h)
+    integer(i8), intent(inout) :: state(4)
+    real(dp), intent(in) :: g(3)
+    integer(i4), intent(in) :: n
+    real(dp), intent(out) :: h(3, n)
+    integer :: k
+    do k = 1, n
+      call scatter_impulse(state, g, h(:, k))
+    end do
+  end subroutine scatter_draws
+
+  !> Threads OpenMP would use (1 when built without OpenMP).
+  subroutine max_threads(n)
+    integer(i4), intent(out) :: n
+    n = 1
+    !$ block
+    !$   use omp_lib, only: omp_get_max_threads
+    !$   n = omp_get_max_threads()
+    !$ end block
+  end subroutine max_threads
+
+  !> Advance every replica by nsteps steps (see granf_dsmc). Replicas run in
+  !> parallel on `threads` threads; each owns its stream and its slices of the
+  !> arrays, so results do not depend on the thread count.
+  subroutine dsmc_advance(n1, n2, ntot, nrep, v, state, g_max, carry, mass, restitution, rate, &
+                          shear_rate, dt, nsteps, sample_every, flow, nsamples, threads, &
+                          moments, energy_change, counters, ierr)
+    integer(i4), intent(in) :: n1, n2, ntot, nrep, nsteps, sample_every, flow, nsamples, threads
+    real(dp), intent(inout) :: v(3, ntot, nrep)
+    integer(i8), intent(inout) :: state(4, nrep)
+    real(dp), intent(inout) :: g_max(3, nrep), carry(3, nrep)
+    real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
+    real(dp), intent(out) :: moments(6, 2, nsamples, nrep)
+    real(dp), intent(out) :: energy_change(2, nsamples, nrep)
+    integer(i8), intent(out) :: counters(3, 3, nrep)
+    integer(i4), intent(out) :: ierr
+    integer :: r
+
+    ierr = 0
+    moments = 0.0_dp
+    energy_change = 0.0_dp
+    counters = 0_i8
+    if (n1 < 2 .or. n2 < 2 .or. ntot /= n1 + n2 .or. nrep < 1) then
+      ierr = 1
+    else if (any(.not. (mass > 0.0_dp))) then
+      ierr = 2
+    else if (.not. (dt > 0.0_dp) .or. nsteps < 0 .or. sample_every < 1 .or. &
+             nsamples /= nsteps / sample_every .or. flow < flow_free .or. flow > flow_cooling .or. &
+             any(.not. (restitution > 0.0_dp .and. restitution <= 1.0_dp)) .or. any(rate < 0.0_dp)) then
+      ierr = 4
+    end if
+    if (ierr /= 0) return
+
+    !$omp parallel do schedule(static, 1) num_threads(max(threads, 1)) default(shared) private(r)
+    do r = 1, nrep
+      call advance_replica(state(:, r), v(:, :, r), n1, n2, mass, restitution, rate, shear_rate, dt, &
+                           nsteps, sample_every, flow, g_max(:, r), carry(:, r), moments(:, :, :, r), &
+                           energy_change(:, :, r), counters(:, :, r))
+    end do
+    !$omp end parallel do
+  end subroutine dsmc_advance
 
 end module granf_api

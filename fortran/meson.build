@@ -3,6 +3,10 @@ kernel_fortran = files(
   'granf_kinds.f90',
   'granf_rng.f90',
   'granf_maxwell.f90',
+  'granf_collide.f90',
+  'granf_stream.f90',
+  'granf_measure.f90',
+  'granf_dsmc.f90',
   'granf_api.f90',
 )
 

@@ -13,6 +13,8 @@ py.install_sources(
   '__main__.py',
   'cli.py',
   'dsmc.py',
+  'dsmc_numpy.py',
+  '_stats.py',
   'errors.py',
   'mixture.py',
   'report.py',

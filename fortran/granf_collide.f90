@@ -1,0 +1,101 @@
+!> The collision stage of Sec. IV for one species pair.
+!>
+!> Candidates are accepted with probability |g|/g_max (g_max: the pair's own
+!> bound on the relative speed), and the impulse of an accepted pair uses
+!>     (g.s) s = (g - |g| n) / 2,   n uniform on the sphere,
+!> which is (g.s) s for s drawn from the (g_hat.s)-weighted hemisphere: the
+!> same kernel as the paper's "s uniform, accept with Theta(g.s)(g.s)/max"
+!> rule (tested in tests/test_dsmc_kernel.py), with four times fewer rejections.
+module granf_collide
+  use granf_kinds, only: dp, i8
+  use granf_rng, only: rng_next, rng_uniform, rng_unit_vector
+  implicit none
+  private
+  public :: collide_pair, scatter_impulse
+
+contains
+
+  !> (g.s) s for one accepted collision with relative velocity g.
+  pure subroutine scatter_impulse(s, g, h)
+    integer(i8), intent(inout) :: s(4)
+    real(dp), intent(in) :: g(3)
+    real(dp), intent(out) :: h(3)
+    real(dp) :: e(3)
+    call rng_unit_vector(s, e)
+    h = 0.5_dp * (g - norm2(g) * e)
+  end subroutine scatter_impulse
+
+  !> Collisions between the particles v(:, first_i : first_i + n_i - 1) of
+  !> species i and v(:, first_j : first_j + n_j - 1) of species j during dt.
+  !> A like pair (same_species) draws 0.5 n_i rate g_max dt candidates, an
+  !> unlike pair n_i rate g_max dt (the paper's (i,j) and (j,i) stages merged,
+  !> since N_i n_j = N_j n_i); `carry` keeps the fractional part between steps.
+  !> rate = pi sigma_ij^2 n_j. Post-collision rules (4.3)-(4.4).
+  pure subroutine collide_pair(s, v, first_i, n_i, first_j, n_j, same_species, mass_i, mass_j, &
+                               restitution, rate, dt, g_max, carry, candidates, collisions, &
+                               exceeded, de_i, de_j)
+    integer(i8), intent(inout) :: s(4)
+    real(dp), intent(inout) :: v(:, :)
+    integer, intent(in) :: first_i, n_i, first_j, n_j
+    logical, intent(in) :: same_species
+    real(dp), intent(in) :: mass_i, mass_j, restitution, rate, dt
+    real(dp), intent(inout) :: g_max, carry
+    integer(i8), intent(inout) :: candidates, collisions, exceeded
+    real(dp), intent(inout) :: de_i, de_j    ! energy gained by species i, j
+    real(dp) :: expected, u, g(3), g2, h(3), dv(3), w_i, w_j, vk(3), vl(3)
+    integer(i8) :: c, count, bits, hi, lo
+    integer(i8), parameter :: mask31 = 2147483647_i8
+    integer :: k, l
+
+    if (same_species) then
+      if (n_i < 2) return
+      expected = 0.5_dp * n_i * rate * g_max * dt + carry
+    else
+      if (n_i < 1 .or. n_j < 1) return
+      expected = real(n_i, dp) * rate * g_max * dt + carry
+    end if
+    count = int(expected, i8)
+    carry = expected - real(count, dp)
+    candidates = candidates + count
+    w_i = mass_j / (mass_i + mass_j) * (1.0_dp + restitution)   ! mu_ji (1 + alpha)
+    w_j = mass_i / (mass_i + mass_j) * (1.0_dp + restitution)   ! mu_ij (1 + alpha)
+
+    do c = 1, count
+      ! One 64-bit draw picks both particles: two 31-bit fractions scaled by
+      ! multiply-shift (Lemire), bias below n / 2**31.
+      call rng_next(s, bits)
+      hi = shiftr(bits, 33)
+      lo = iand(shiftr(bits, 2), mask31)
+      k = first_i + int(shiftr(hi * int(n_i, i8), 31))
+      if (same_species) then
+        l = first_i + int(shiftr(lo * int(n_i - 1, i8), 31))
+        if (l >= k) l = l + 1
+      else
+        l = first_j + int(shiftr(lo * int(n_j, i8), 31))
+      end if
+      g = v(:, k) - v(:, l)
+      g2 = g(1) * g(1) + g(2) * g(2) + g(3) * g(3)
+      call rng_uniform(s, u)
+      if (g2 > g_max * g_max) then
+        exceeded = exceeded + 1
+        g_max = sqrt(g2)      ! accepted with probability 1, bound raised
+      else if (u * u * (g_max * g_max) >= g2) then
+        cycle                 ! rejected: probability 1 - |g|/g_max, no square root taken
+      end if
+      collisions = collisions + 1
+      call scatter_impulse(s, g, h)
+      dv = h
+      vk = v(:, k)
+      vl = v(:, l)
+      v(:, k) = vk - w_i * dv
+      v(:, l) = vl + w_j * dv
+      de_i = de_i + 0.5_dp * mass_i * (sum(v(:, k)**2) - sum(vk**2))
+      if (same_species) then
+        de_i = de_i + 0.5_dp * mass_i * (sum(v(:, l)**2) - sum(vl**2))
+      else
+        de_j = de_j + 0.5_dp * mass_j * (sum(v(:, l)**2) - sum(vl**2))
+      end if
+    end do
+  end subroutine collide_pair
+
+end module granf_collide

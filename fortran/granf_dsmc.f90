@@ -1,0 +1,84 @@
+!> One replica of the DSMC of Sec. IV, advanced by a number of time steps.
+!>
+!> Species 1 occupies v(:, 1:n1), species 2 v(:, n1+1:n1+n2). Pairs are
+!> numbered 1 = (1,1), 2 = (2,2), 3 = (1,2). Flows: 0 free cooling,
+!> 1 simple shear, 2 homogeneous cooling rescaled to constant temperature.
+!>
+!> Streaming and collisions are Strang-split (stream dt/2, collide, stream
+!> dt/2), so samples taken at whole steps are second order in dt; the
+!> half-streams of consecutive steps are merged into one pass unless a
+!> sample falls between them.
+module granf_dsmc
+  use granf_kinds, only: dp, i8
+  use granf_collide, only: collide_pair
+  use granf_stream, only: shear_stream, rescale_velocities
+  use granf_measure, only: second_moments, kinetic_energy
+  implicit none
+  private
+  public :: advance_replica, flow_free, flow_shear, flow_cooling
+
+  integer, parameter :: flow_free = 0, flow_shear = 1, flow_cooling = 2
+
+contains
+
+  !> Advance `nsteps` steps of length dt; every `sample_every` steps store the
+  !> species' second moments and the energy each species gained in collisions
+  !> since the previous sample (per particle).
+  pure subroutine advance_replica(s, v, n1, n2, mass, restitution, rate, shear_rate, dt, &
+                                  nsteps, sample_every, flow, g_max, carry, moments, &
+                                  energy_change, counters)
+    integer(i8), intent(inout) :: s(4)
+    real(dp), intent(inout) :: v(:, :)
+    integer, intent(in) :: n1, n2, nsteps, sample_every, flow
+    real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
+    real(dp), intent(inout) :: g_max(3), carry(3)
+    real(dp), intent(out) :: moments(:, :, :)        ! (6, 2, nsamples)
+    real(dp), intent(out) :: energy_change(:, :)     ! (2, nsamples)
+    integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
+    integer :: step, sample, f1, f2
+    real(dp) :: de(2), de_step(2), energy_target, energy_now
+    logical :: at_whole_step
+
+    f1 = 1
+    f2 = n1 + 1
+    de = 0.0_dp
+    sample = 0
+    if (flow == flow_cooling) then
+      energy_target = kinetic_energy(v(:, 1:n1), mass(1)) + kinetic_energy(v(:, f2:n1 + n2), mass(2))
+    end if
+    at_whole_step = .true.
+    do step = 1, nsteps
+      if (flow == flow_shear) then
+        if (at_whole_step) then
+          call shear_stream(v, 0.5_dp * shear_rate * dt)
+        else
+          call shear_stream(v, shear_rate * dt)   ! previous trailing half + this leading half
+        end if
+      end if
+      de_step = 0.0_dp
+      call collide_pair(s, v, f1, n1, f1, n1, .true., mass(1), mass(1), restitution(1), rate(1), dt, &
+                        g_max(1), carry(1), counters(1, 1), counters(2, 1), counters(3, 1), de_step(1), de_step(1))
+      call collide_pair(s, v, f2, n2, f2, n2, .true., mass(2), mass(2), restitution(2), rate(2), dt, &
+                        g_max(2), carry(2), counters(1, 2), counters(2, 2), counters(3, 2), de_step(2), de_step(2))
+      call collide_pair(s, v, f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3), dt, &
+                        g_max(3), carry(3), counters(1, 3), counters(2, 3), counters(3, 3), de_step(1), de_step(2))
+      de = de + de_step
+      if (flow == flow_cooling) then
+        ! Energy is known exactly from the collisions; rescale back to the target.
+        energy_now = energy_target + sum(de_step)
+        if (energy_now > 0.0_dp) call rescale_velocities(v, sqrt(energy_target / energy_now))
+      end if
+      at_whole_step = mod(step, sample_every) == 0 .or. step == nsteps
+      if (at_whole_step .and. flow == flow_shear) call shear_stream(v, 0.5_dp * shear_rate * dt)
+      if (mod(step, sample_every) == 0) then
+        sample = sample + 1
+        call second_moments(v(:, 1:n1), mass(1), moments(:, 1, sample))
+        call second_moments(v(:, f2:n1 + n2), mass(2), moments(:, 2, sample))
+        energy_change(1, sample) = de(1) / real(n1, dp)
+        energy_change(2, sample) = de(2) / real(n2, dp)
+        de = 0.0_dp
+      end if
+    end do
+  end subroutine advance_replica
+
+end module granf_dsmc
