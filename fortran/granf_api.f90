@@ -7,11 +7,11 @@ module granf_api
   use granf_kinds, only: dp, i4, i8
   use granf_rng, only: rng_seed, rng_uniform, rng_unit_vector
   use granf_maxwell, only: maxwellian_velocities
-  use granf_collide, only: scatter_impulse
+  use granf_collide, only: scatter_impulse, binary_collision
   use granf_dsmc, only: advance_replica, flow_free, flow_cooling
   implicit none
   private
-  public :: seed_streams, uniform_draws, unit_vector_draws, maxwellian_init, scatter_draws, &
+  public :: seed_streams, uniform_draws, unit_vector_draws, maxwellian_init, scatter_draws, collide_pairs, &
             dsmc_advance, max_threads
 
 contains
@@ -80,6 +80,19 @@ contains
       call scatter_impulse(state, g, h(:, k))
     end do
   end subroutine scatter_draws
+
+  !> Collide n pairs (vk(:, c), vl(:, c)) once each with the kernel's rule.
+  subroutine collide_pairs(state, n, vk, vl, mass_k, mass_l, restitution, de_k, de_l)
+    integer(i8), intent(inout) :: state(4)
+    integer(i4), intent(in) :: n
+    real(dp), intent(inout) :: vk(3, n), vl(3, n)
+    real(dp), intent(in) :: mass_k, mass_l, restitution
+    real(dp), intent(out) :: de_k(n), de_l(n)
+    integer :: c
+    do c = 1, n
+      call binary_collision(state, vk(:, c), vl(:, c), mass_k, mass_l, restitution, de_k(c), de_l(c))
+    end do
+  end subroutine collide_pairs
 
   !> Threads OpenMP would use (1 when built without OpenMP).
   subroutine max_threads(n)

@@ -11,7 +11,7 @@ module granf_collide
   use granf_rng, only: rng_next, rng_uniform, rng_unit_vector
   implicit none
   private
-  public :: collide_pair, scatter_impulse
+  public :: collide_pair, scatter_impulse, binary_collision
 
 contains
 
@@ -24,6 +24,25 @@ contains
     call rng_unit_vector(s, e)
     h = 0.5_dp * (g - norm2(g) * e)
   end subroutine scatter_impulse
+
+  !> The inelastic collision of an accepted pair, Eqs. (4.3)-(4.4):
+  !> V_k -> V_k - mu_ji (1 + alpha)(g.s) s,  V_l -> V_l + mu_ij (1 + alpha)(g.s) s,
+  !> with the energies each particle gained.
+  pure subroutine binary_collision(s, vk, vl, mass_k, mass_l, restitution, de_k, de_l)
+    integer(i8), intent(inout) :: s(4)
+    real(dp), intent(inout) :: vk(3), vl(3)
+    real(dp), intent(in) :: mass_k, mass_l, restitution
+    real(dp), intent(out) :: de_k, de_l
+    real(dp) :: h(3), old_k(3), old_l(3), w
+    old_k = vk
+    old_l = vl
+    call scatter_impulse(s, vk - vl, h)
+    w = (1.0_dp + restitution) / (mass_k + mass_l)
+    vk = old_k - (w * mass_l) * h
+    vl = old_l + (w * mass_k) * h
+    de_k = 0.5_dp * mass_k * (sum(vk**2) - sum(old_k**2))
+    de_l = 0.5_dp * mass_l * (sum(vl**2) - sum(old_l**2))
+  end subroutine binary_collision
 
   !> Collisions between the particles v(:, first_i : first_i + n_i - 1) of
   !> species i and v(:, first_j : first_j + n_j - 1) of species j during dt.
@@ -42,7 +61,7 @@ contains
     real(dp), intent(inout) :: g_max, carry
     integer(i8), intent(inout) :: candidates, collisions, exceeded
     real(dp), intent(inout) :: de_i, de_j    ! energy gained by species i, j
-    real(dp) :: expected, u, g(3), g2, h(3), dv(3), w_i, w_j, vk(3), vl(3)
+    real(dp) :: expected, u, g(3), g2, vk(3), vl(3), dek, del
     integer(i8) :: c, count, bits, hi, lo
     integer(i8), parameter :: mask31 = 2147483647_i8
     integer :: k, l
@@ -57,8 +76,6 @@ contains
     count = int(expected, i8)
     carry = expected - real(count, dp)
     candidates = candidates + count
-    w_i = mass_j / (mass_i + mass_j) * (1.0_dp + restitution)   ! mu_ji (1 + alpha)
-    w_j = mass_i / (mass_i + mass_j) * (1.0_dp + restitution)   ! mu_ij (1 + alpha)
 
     do c = 1, count
       ! One 64-bit draw picks both particles: two 31-bit fractions scaled by
@@ -83,17 +100,16 @@ contains
         cycle                 ! rejected: probability 1 - |g|/g_max, no square root taken
       end if
       collisions = collisions + 1
-      call scatter_impulse(s, g, h)
-      dv = h
       vk = v(:, k)
       vl = v(:, l)
-      v(:, k) = vk - w_i * dv
-      v(:, l) = vl + w_j * dv
-      de_i = de_i + 0.5_dp * mass_i * (sum(v(:, k)**2) - sum(vk**2))
+      call binary_collision(s, vk, vl, mass_i, mass_j, restitution, dek, del)
+      v(:, k) = vk
+      v(:, l) = vl
+      de_i = de_i + dek
       if (same_species) then
-        de_i = de_i + 0.5_dp * mass_i * (sum(v(:, l)**2) - sum(vl**2))
+        de_i = de_i + del
       else
-        de_j = de_j + 0.5_dp * mass_j * (sum(v(:, l)**2) - sum(vl**2))
+        de_j = de_j + del
       end if
     end do
   end subroutine collide_pair

@@ -11,7 +11,7 @@
 module granf_dsmc
   use granf_kinds, only: dp, i8
   use granf_collide, only: collide_pair
-  use granf_stream, only: shear_stream, rescale_velocities
+  use granf_stream, only: shear_stream, rescale_peculiar
   use granf_measure, only: second_moments, kinetic_energy
   implicit none
   private
@@ -36,7 +36,7 @@ contains
     real(dp), intent(out) :: energy_change(:, :)     ! (2, nsamples)
     integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
     integer :: step, sample, f1, f2
-    real(dp) :: de(2), de_step(2), energy_target, energy_now
+    real(dp) :: de(2), de_step(2), energy_target
     logical :: at_whole_step
 
     f1 = 1
@@ -63,11 +63,7 @@ contains
       call collide_pair(s, v, f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3), dt, &
                         g_max(3), carry(3), counters(1, 3), counters(2, 3), counters(3, 3), de_step(1), de_step(2))
       de = de + de_step
-      if (flow == flow_cooling) then
-        ! Energy is known exactly from the collisions; rescale back to the target.
-        energy_now = energy_target + sum(de_step)
-        if (energy_now > 0.0_dp) call rescale_velocities(v, sqrt(energy_target / energy_now))
-      end if
+      if (flow == flow_cooling) call rescale_peculiar(v, n1, mass, energy_target)
       at_whole_step = mod(step, sample_every) == 0 .or. step == nsteps
       if (at_whole_step .and. flow == flow_shear) call shear_stream(v, 0.5_dp * shear_rate * dt)
       if (mod(step, sample_every) == 0) then

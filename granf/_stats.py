@@ -8,25 +8,33 @@ import numpy as np
 __all__ = ["mser_truncation", "batch_means"]
 
 
-def mser_truncation(series: np.ndarray, batch: int = 5) -> int | None:
-    """Marginal Standard Error Rule (White 1997, MSER-5): the truncation point
-    d minimising the squared standard error of the mean of series[d:].
-    Returns None while the minimum falls in the second half (the run is still
-    drifting, or too short to tell)."""
+def mser_truncation(series: np.ndarray, batch: int = 5, drift_sigmas: float = 4.0) -> int | None:
+    """End of the initial transient of `series`, or None while it still drifts.
+
+    MSER-5 (White 1997): the truncation d minimising the squared standard
+    error of the mean of series[d:], searched in the first half. Then a drift
+    guard: the means of the two halves of series[d:] must agree within
+    `drift_sigmas` standard errors (each from ten batch means), so a run that
+    is still relaxing, or too short to tell, is not called steady.
+    """
     x = np.asarray(series, dtype=float)
     nb = len(x) // batch
-    if nb < 10:
+    if nb < 40:
         return None
     y = x[: nb * batch].reshape(nb, batch).mean(axis=1)
     # suffix sums give sum((y[d:] - mean)^2) for every d in O(n)
     s1 = np.cumsum(y[::-1])[::-1]
     s2 = np.cumsum((y**2)[::-1])[::-1]
     k = np.arange(nb, 0, -1, dtype=float)
-    sse = s2 - s1**2 / k
-    stat = sse / k**2
-    stop = nb - 5  # at least five batches after truncation
-    d = int(np.argmin(stat[:stop]))
-    return d * batch if d <= nb // 2 else None
+    stat = (s2 - s1**2 / k) / k**2
+    d = int(np.argmin(stat[: nb // 2 + 1]))
+    post = y[d:]
+    half = len(post) // 2
+    a, b = batch_means(post[:half], 10), batch_means(post[half:2 * half], 10)
+    se = np.sqrt(a.var(ddof=1) / 10 + b.var(ddof=1) / 10)
+    if abs(b.mean() - a.mean()) > drift_sigmas * se:
+        return None
+    return d * batch
 
 
 def batch_means(values: np.ndarray, batches: int) -> np.ndarray:

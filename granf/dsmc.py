@@ -74,6 +74,19 @@ class RandomStreams:
             raise InputError("g must be a finite 3-vector")
         return np.ascontiguousarray(_api.scatter_draws(self._column(replica), g, positive_int("n", n)).T)
 
+    def collide(self, vk, vl, mass_k: float, mass_l: float, restitution: float, replica: int = 0):
+        """Apply the kernel's post-collision rule (4.3)-(4.4) once to each pair of
+        rows of vk, vl (n, 3). Returns the new velocities and the energies gained."""
+        vk = np.asfortranarray(np.asarray(vk, dtype=float).T.copy())
+        vl = np.asfortranarray(np.asarray(vl, dtype=float).T.copy())
+        if vk.shape != vl.shape or vk.shape[0] != 3:
+            raise InputError("vk and vl must both have shape (n, 3)")
+        from .errors import restitution as _restitution
+        de_k, de_l = _api.collide_pairs(state=self._column(replica), vk=vk, vl=vl,
+                                        mass_k=positive_finite("mass", mass_k), mass_l=positive_finite("mass", mass_l),
+                                        restitution=_restitution("restitution", restitution))
+        return vk.T.copy(), vl.T.copy(), de_k, de_l
+
     def maxwellian(self, n: int, mass: float, temperature: float, replica: int = 0) -> np.ndarray:
         """Velocities (n, 3) of one species from the Maxwellian (Eq. 4.2),
         with the species' total momentum subtracted."""
@@ -262,16 +275,21 @@ class DSMCResult:
         return out
 
 
-def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarray) -> dict[str, np.ndarray]:
+def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarray,
+             rate_temperatures: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """Reduced quantities from (..., 2, 6) averaged moments and (..., 2)
-    collisional energy change per particle per unit time."""
+    collisional energy change per particle per unit time. rate_temperatures:
+    the partial temperatures the energy was lost at (default: the sampled ones)."""
     x = np.array(units.densities)
     m1, m2 = units.masses
     Ti = moments[..., :3].sum(axis=-1) / 3                      # (..., 2)
     T = (x * Ti).sum(axis=-1)
     P = (x[:, None] * moments).sum(axis=-2) / T[..., None]      # (..., 6): P/p
+    Tr = Ti if rate_temperatures is None else rate_temperatures
+    Tr_mix = (x * Tr).sum(axis=-1)
+    nu_r = math.sqrt(math.pi) * np.sqrt(2 * Tr_mix / (m1 * m2))
     nu = math.sqrt(math.pi) * np.sqrt(2 * T / (m1 * m2))
-    zeta_i = -(2.0 / 3.0) * energy_rate / Ti / nu[..., None]    # (2.8.1), reduced
+    zeta_i = -(2.0 / 3.0) * energy_rate / Tr / nu_r[..., None]  # (2.8.1), reduced
     gam_i = Ti / T[..., None]
     out = {f"P_{c}": P[..., k] for k, c in enumerate(_COMPONENTS)}
     out["gamma"] = Ti[..., 0] / Ti[..., 1]
@@ -286,7 +304,23 @@ def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarra
         out[f"zeta_{i + 1}"] = zeta_i[..., i]
         for k, c in enumerate(_COMPONENTS):
             out[f"P{i + 1}_{c}"] = moments[..., i, k] / T          # P_i* = P_i/(x_i p)
+        if units.shear_rate > 0:  # partial balance (2.19): a* P_i,xy* + (3/2) gamma_i zeta_i* = 0
+            out[f"energy_balance_{i + 1}"] = out["a_star"] * out[f"P{i + 1}_xy"] + 1.5 * gam_i[..., i] * zeta_i[..., i]
     return out
+
+
+def _rate_temperatures(flow: str, moments: np.ndarray, energy: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """Partial temperatures at which the sampled collisional energy was lost,
+    to second order in dt (midpoint rule; Delta T_i = (2/3) Delta e_i).
+    cooling: every step starts at the sampled (rescaled) T_i and loses
+    energy/steps; free: T_i falls through the whole interval to the sample;
+    shear: heating and cooling balance within the Strang-split step."""
+    Ti = moments[..., :3].sum(axis=-1) / 3          # (R, S, 2)
+    if flow == "cooling":
+        return Ti + energy / steps[None, :, None] / 3
+    if flow == "free":
+        return Ti - energy / 3
+    return Ti
 
 
 def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
@@ -331,7 +365,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
     paper_time_unit = lam11 / math.sqrt(2 * t0_temps[0] / units.masses[0])   # lambda_11 / V_01(0)
 
-    moments, energy, intervals, reduced_t, times = [], [], [], [], []
+    moments, energy, intervals, reduced_t, times, per_sample_steps = [], [], [], [], [], []
     reduced_time = 0.0
     transient = None
     t_ref = float(t0_temps.max())
@@ -353,6 +387,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         energy.append(e)
         S = m.shape[1]
         intervals.append(np.full(S, every * dt))
+        per_sample_steps.append(np.full(S, every))
         for s_ in range(S):
             times.append(sim.time - (S - 1 - s_) * every * dt)
         reduced_time += nsteps * dt * nu
@@ -362,7 +397,8 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         all_m = np.concatenate(moments, axis=1)
         all_e = np.concatenate(energy, axis=1)
         all_dt = np.concatenate(intervals)
-        series = _reduced(units, all_m.mean(axis=0), (all_e / all_dt[None, :, None]).mean(axis=0))
+        all_tr = _rate_temperatures(flow, all_m, all_e, np.concatenate(per_sample_steps))
+        series = _reduced(units, all_m.mean(axis=0), (all_e / all_dt[None, :, None]).mean(axis=0), all_tr.mean(axis=0))
         watch = [series["T_star"]] if flow == "shear" else [series["gamma"], series["zeta_star"]]
         cuts = [mser_truncation(w) for w in watch]
         if all(c is not None for c in cuts):
@@ -381,8 +417,11 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     bm = batch_means(np.moveaxis(post_m, 1, -1), batches)                 # (R, 2, 6, B)
     be = batch_means(np.moveaxis(post_e, 1, -1), batches)                 # (R, 2, B) mean energy per sample
     bdt = batch_means(post_dt, batches)                                   # (B,) mean interval
-    block = _reduced(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1))   # (R, B)
-    whole = _reduced(units, post_m.mean(axis=(0, 1)), (post_e / post_dt[None, :, None]).mean(axis=(0, 1)))
+    post_tr = all_tr[:, transient:]
+    btr = batch_means(np.moveaxis(post_tr, 1, -1), batches)                # (R, 2, B)
+    block = _reduced(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1), np.moveaxis(btr, -1, 1))
+    whole = _reduced(units, post_m.mean(axis=(0, 1)), (post_e / post_dt[None, :, None]).mean(axis=(0, 1)),
+                     post_tr.mean(axis=(0, 1)))
     nblocks = block["gamma"].size
     values, errors = {}, {}
     for k, arr in block.items():
@@ -402,6 +441,9 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     top_errors = {k: errors[k] for k in public}
     for i in (1, 2):
         top_values[f"zeta_{i}"], top_errors[f"zeta_{i}"] = values[f"zeta_{i}"], errors[f"zeta_{i}"]
+        if flow == "shear":
+            k = f"energy_balance_{i}"
+            top_values[k], top_errors[k] = values[k], errors[k]
     c = sim.counters
     counters = {"steps": int(sim.steps), "candidates": {p: int(c[0, k]) for k, p in enumerate(PAIRS)},
                 "collisions": {p: int(c[1, k]) for k, p in enumerate(PAIRS)},

@@ -80,8 +80,10 @@ class NumpyEngine:
                     de_step[si] += dk
                     de_step[sj] += dl
                 de += de_step
-                if flow == 2:
-                    v *= np.sqrt(e_target / (e_target + de_step.sum()))
+                if flow == 2:  # thermostat about the mean velocity, as the kernel
+                    mass = np.where(np.arange(len(v)) < n1, m1, m2)[:, None]
+                    v -= (mass * v).sum(axis=0) / mass.sum()
+                    v *= np.sqrt(e_target / (0.5 * (mass * v**2).sum()))
                 whole = step % sample_every == 0 or step == nsteps
                 if whole and flow == 1:
                     v[:, 0] -= 0.5 * shear_rate * dt * v[:, 1]

@@ -1,0 +1,112 @@
+"""The collision kernel, one collision at a time, and the driver's contracts."""
+
+import numpy as np
+import pytest
+from scipy import stats
+
+from granf import InputError, Mixture, dsmc
+from granf.dsmc import RandomStreams
+
+
+def test_fast_scattering_samples_the_papers_collision_kernel(rng):
+    """Kernel: (g.s) s with s uniform on the sphere accepted with probability
+    Theta(g.s)(g_hat.s) (Sec. IV, steps 1-2) against the kernel's
+    (g - |g| n)/2, n uniform. Same distribution of (g.s) and of the direction."""
+    g = np.array([0.3, -1.2, 0.7])
+    gn = np.linalg.norm(g)
+    n = 200_000
+    fast = RandomStreams(11).scatter_impulses(g, n)
+    s = rng.normal(size=(4 * n + 100_000, 3))
+    s /= np.linalg.norm(s, axis=1, keepdims=True)
+    c = s @ (g / gn)
+    keep = rng.random(len(c)) < np.clip(c, 0, None)
+    paper = (gn * c[keep])[:, None] * s[keep]
+    # The paper's rule accepts 1/4 of uniform directions on average: same rate as |g|/g_max with g_max/4.
+    assert abs(keep.mean() - 0.25) < 5 * np.sqrt(0.25 * 0.75 / len(c))
+    ghat = g / gn
+    e1 = np.cross(ghat, [1.0, 0, 0])
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(ghat, e1)
+    for f in (lambda h: h @ ghat, lambda h: np.arctan2(h @ e2, h @ e1), lambda h: np.linalg.norm(h, axis=1)):
+        assert stats.ks_2samp(f(fast), f(paper)).pvalue > 1e-3
+    # Geometry: h = (g.s) s, so g.h = |h|^2 for every draw.
+    assert np.allclose(fast @ g, (fast**2).sum(axis=1), rtol=1e-12, atol=1e-12)
+
+
+@pytest.mark.parametrize("mk,ml,alpha", [(1.0, 1.0, 0.8), (10.0, 1.0, 0.5), (0.3, 7.0, 1.0), (2.0, 2.0, 0.05)])
+def test_each_collision_conserves_momentum_and_loses_the_hard_sphere_energy(rng, mk, ml, alpha):
+    n = 5000
+    vk, vl = rng.normal(size=(n, 3)), rng.normal(size=(n, 3)) * 2
+    nk, nl, de_k, de_l = RandomStreams(3).collide(vk, vl, mk, ml, alpha)
+    p_before, p_after = mk * vk + ml * vl, mk * nk + ml * nl
+    assert np.allclose(p_after, p_before, rtol=0, atol=1e-13 * np.abs(p_before).max())
+    g, g_new = vk - vl, nk - nl
+    h = (vk - nk) / (ml / (mk + ml) * (1 + alpha))          # (g.s) s from Eq. (4.3)
+    gs2 = (h**2).sum(axis=1)                                  # (g.s)^2
+    assert np.allclose((g * h).sum(1), gs2, rtol=1e-10, atol=1e-12)            # h along s, s.g > 0
+    assert np.allclose((g_new * h).sum(1), -alpha * gs2, rtol=1e-9, atol=1e-12)  # normal part reversed, times alpha
+    m_red = mk * ml / (mk + ml)
+    loss = -(1 - alpha**2) / 2 * m_red * gs2                  # energy lost per collision
+    assert np.allclose(de_k + de_l, loss, rtol=1e-9, atol=1e-12)
+    e_before = 0.5 * (mk * (vk**2).sum(1) + ml * (vl**2).sum(1))
+    e_after = 0.5 * (mk * (nk**2).sum(1) + ml * (nl**2).sum(1))
+    assert np.allclose(e_after - e_before, loss, rtol=1e-9, atol=1e-12)
+
+
+def _short(threads, seed=5, replicas=3):
+    sim = dsmc.Simulation(Mixture.common_alpha(4, 0.5, 1.3, 0.7), "shear", 3000, replicas, seed,
+                          initial_temperature=0.1, threads=threads)
+    m, e = sim.advance(300, sim.time_step(0.05, 0.02), 10)
+    return sim, m, e
+
+
+def test_same_seed_same_numbers_whatever_the_thread_count():
+    a, ma, ea = _short(threads=1)
+    b, mb, eb = _short(threads=2)
+    assert np.array_equal(ma, mb) and np.array_equal(ea, eb)
+    assert np.array_equal(a.velocities, b.velocities) and np.array_equal(a.counters, b.counters)
+    c, mc, _ = _short(threads=2, seed=6)
+    assert not np.array_equal(ma, mc)
+    # Replica r's stream and initial state do not depend on how many replicas
+    # run (the time step does: it follows the replica-averaged temperature).
+    one = dsmc.Simulation(Mixture.common_alpha(4, 0.5, 1.3, 0.7), "shear", 3000, 1, 5, initial_temperature=0.1)
+    three = dsmc.Simulation(Mixture.common_alpha(4, 0.5, 1.3, 0.7), "shear", 3000, 3, 5, initial_temperature=0.1)
+    assert np.array_equal(one.velocities[:, :, 0], three.velocities[:, :, 0])
+    assert np.array_equal(one.state[:, 0], three.state[:, 0])
+
+
+def test_momentum_is_conserved_to_round_off_in_inelastic_runs():
+    for flow in ("shear", "cooling", "free"):
+        sim = dsmc.Simulation(Mixture(3, 2, 0.7, 0.6, 0.8, 0.7), flow, 4000, 2, 9, initial_temperature=0.2)
+        scale = np.sqrt(0.2) * 4000
+        assert np.abs(sim.momentum().sum(axis=1)).max() < 1e-12 * scale
+        sim.advance(400, sim.time_step(0.05, 0.02), 50)
+        total = sim.momentum().sum(axis=1)  # over species: collisions exchange momentum between them
+        assert np.abs(total).max() < 1e-11 * scale, flow
+
+
+def test_counters_are_consistent():
+    sim, _, _ = _short(threads=2)
+    cand, coll, exceeded = sim.counters
+    assert np.all(coll > 0) and np.all(coll <= cand) and np.all(exceeded <= coll)
+    assert sim.steps == 300 and sim.kernel_seconds > 0
+
+
+@pytest.mark.parametrize("kwargs,match", [
+    (dict(particles=3), "particles"), (dict(particles=-10), "particles"), (dict(replicas=0), "replicas"),
+    (dict(seed=-4), "seed"), (dict(flow="sideways"), "flow"), (dict(engine="gpu"), "engine"),
+    (dict(threads=0), "threads"), (dict(initial_temperature=float("nan")), "initial_temperature"),
+])
+def test_bad_simulation_arguments_raise_value_error(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        dsmc.Simulation(Mixture.common_alpha(2, 1, 1, 0.8), **kwargs)
+
+
+def test_bad_run_arguments_and_elastic_shear():
+    m = Mixture.common_alpha(2, 1, 1, 0.8)
+    with pytest.raises(InputError, match="collision_step"):
+        dsmc.run(m, collision_step=1.5)
+    with pytest.raises(InputError, match="no steady shear state"):
+        dsmc.run(Mixture.common_alpha(2, 1, 1, 1.0))
+    with pytest.raises(InputError, match="dt"):
+        dsmc.Simulation(m).advance(1, -1.0)
