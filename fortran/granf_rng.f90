@@ -85,18 +85,25 @@ contains
     z2 = r * sin(2.0_dp * pi * u2)
   end subroutine rng_normal_pair
 
-  !> Unit vector uniform on the sphere (Archimedes: z uniform in [-1, 1]).
+  !> Unit vector uniform on the sphere (Marsaglia 1972): (a, b) uniform in the
+  !> unit disc by rejection (acceptance pi/4), then
+  !> (2a sqrt(1-q), 2b sqrt(1-q), 1-2q) with q = a^2 + b^2; no trigonometry.
   pure subroutine rng_unit_vector(s, e)
     integer(i8), intent(inout) :: s(4)
     real(dp), intent(out) :: e(3)
-    real(dp) :: u1, u2, z, rho
-    call rng_uniform(s, u1)
-    call rng_uniform(s, u2)
-    z = 2.0_dp * u1 - 1.0_dp
-    rho = sqrt(max(0.0_dp, 1.0_dp - z * z))
-    e(1) = rho * cos(2.0_dp * pi * u2)
-    e(2) = rho * sin(2.0_dp * pi * u2)
-    e(3) = z
+    real(dp) :: a, b, q, root
+    do
+      call rng_uniform(s, a)
+      call rng_uniform(s, b)
+      a = 2.0_dp * a - 1.0_dp
+      b = 2.0_dp * b - 1.0_dp
+      q = a * a + b * b
+      if (q < 1.0_dp .and. q > 0.0_dp) exit
+    end do
+    root = 2.0_dp * sqrt(1.0_dp - q)
+    e(1) = a * root
+    e(2) = b * root
+    e(3) = 1.0_dp - 2.0_dp * q
   end subroutine rng_unit_vector
 
   !> Advance the state by 2**128 draws.

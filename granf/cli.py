@@ -76,6 +76,54 @@ def _cmd_theory(args) -> int:
     return 0
 
 
+# --- granf dsmc ---------------------------------------------------------------------
+
+def _dsmc_run(args):
+    from . import dsmc
+    return dsmc.run(_mixture(args), flow=args.flow, particles=args.particles, replicas=args.replicas,
+                    seed=args.seed, measure_time=args.measure_time, threads=args.threads,
+                    time_series=getattr(args, "time_series", False))
+
+
+def _cmd_dsmc(args) -> int:
+    result = _dsmc_run(args)
+    if args.json:
+        emit_json(result.as_dict())
+        return 0
+    from .report import dsmc_table
+    print(dsmc_table(result))
+    return 0
+
+
+def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> None:
+    g = p.add_argument_group("simulation")
+    if flow:
+        g.add_argument("--flow", choices=("shear", "cooling"), default="shear")
+    g.add_argument("--particles", type=int, default=10_000, metavar="N", help="N1 + N2 (default 10000)")
+    g.add_argument("--replicas", type=int, default=4, metavar="R", help="independent replicas (default 4)")
+    g.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
+    g.add_argument("--measure-time", type=float, default=100.0, metavar="T",
+                   help="reduced time nu t averaged after the transient (default 100)")
+    g.add_argument("--threads", type=int, default=None, metavar="K", help="OpenMP threads (default: all cores)")
+
+
+# --- granf compare (the main job) ---------------------------------------------------
+
+def _cmd_compare(args) -> int:
+    from . import theory
+    mixture = _mixture(args)
+    args.flow = "shear"
+    result = _dsmc_run(args)
+    two = theory.solve(mixture)
+    one = theory.solve(mixture, "single-temperature", a_star=two.shear_rate)
+    if args.json:
+        emit_json({"dsmc": result.as_dict(), "two_temperature": two.as_dict(), "single_temperature": one.as_dict()})
+        return 0
+    from .report import compare_table
+    print(compare_table(result, two, one))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="granf", description="Kinetic theory and DSMC of low-density granular mixtures.")
     parser.add_argument("--version", action="version", version=f"granf {__version__}")
@@ -89,6 +137,23 @@ def build_parser() -> argparse.ArgumentParser:
                    help="evaluate the pressure tensor at this reduced shear rate a* = a/nu")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_theory)
+
+    p = sub.add_parser("dsmc", help="Direct Simulation Monte Carlo (Sec. IV)",
+                       description="DSMC of the mixture in simple shear flow or homogeneous cooling, "
+                                   "with standard errors.")
+    _add_mixture_arguments(p)
+    _add_dsmc_arguments(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--time-series", action="store_true", help="include T*(t), gamma(t), P*(t) in --json")
+    p.set_defaults(run=_cmd_dsmc)
+
+    p = sub.add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
+                       description="The paper's Discussion comparison: DSMC with error bars beside the "
+                                   "two-temperature and single-temperature (same a*) first-Sonine theories.")
+    _add_mixture_arguments(p)
+    _add_dsmc_arguments(p, flow=False)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_compare)
     return parser
 
 

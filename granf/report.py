@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["theory_table", "format_table"]
+__all__ = ["theory_table", "dsmc_table", "compare_table", "format_table", "with_error"]
 
 
 def format_table(header: list[str], rows: list[list[str]]) -> str:
@@ -32,3 +32,61 @@ def theory_table(state) -> str:
             ["P_xy*", f(state.P_xy), f(s1.P_xy), f(s2.P_xy)]]
     return "\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows) + \
         "\n(partial P_i* = P_i/(x_i p), total P* = P/p)"
+
+
+def with_error(value: float, error: float) -> str:
+    """value(error) with the error's two significant digits, e.g. 0.4951(5)."""
+    import math
+    if not (error > 0 and math.isfinite(error)):
+        return f"{value:.6f}"
+    digits = max(0, 1 - int(math.floor(math.log10(error))))
+    scaled = round(error * 10**digits)
+    return f"{value:.{digits}f}({scaled})"
+
+
+def _counters_line(c) -> str:
+    col = sum(c["collisions"].values())
+    return (f"{col:,} collisions in {c['kernel_seconds']:.2f} s of kernel time on {c['threads']} thread(s) "
+            f"({col / max(c['kernel_seconds'], 1e-12):.3g} per second); steady after nu t = "
+            f"{c['transient_reduced_time']:.1f}, averaged over {c['measured_reduced_time']:.1f}")
+
+
+def dsmc_table(result) -> str:
+    v, e, st = result.values, result.errors, result.settings
+    head = [f"DSMC, {result.flow} flow: {st['particles']} particles (N1 = {st['N1']}, N2 = {st['N2']}), "
+            f"{st['replicas']} replicas, seed {st['seed']}", _mixture_line(result.mixture), ""]
+    keys = ["gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_zz", "P_xy", "energy_balance"] \
+        if result.flow == "shear" else ["gamma", "zeta_star", "zeta_1", "zeta_2", "P_xx", "P_yy", "P_zz", "P_xy"]
+    rows = [[k, with_error(v[k], e[k])] for k in keys if k in v]
+    s1, s2 = result.species
+    srows = [[k, with_error(s1[k], s1[k + "_err"]), with_error(s2[k], s2[k + "_err"])]
+             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy")]
+    return ("\n".join(head) + format_table(["quantity", "value(error)"], rows) + "\n\n"
+            + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(result.counters))
+
+
+def compare_table(result, two, one) -> str:
+    v, e, st = result.values, result.errors, result.settings
+    head = ["Steady simple shear flow: DSMC against the first-Sonine theories (the paper's Sec. VI)",
+            _mixture_line(result.mixture),
+            f"DSMC: {st['particles']} particles, {st['replicas']} replicas, seed {st['seed']}; "
+            f"single-temperature theory at the two-temperature a* = {two.shear_rate:.4f}", ""]
+    rows = []
+    for label, k in (("gamma = T1/T2", "gamma"), ("a*", "a_star"), ("T*", "T_star"), ("-P_xy*", "P_xy"),
+                     ("P_xx*", "P_xx"), ("P_yy*", "P_yy"), ("P_zz*", "P_zz")):
+        sign = -1 if k == "P_xy" else 1
+        t2 = {"gamma": two.temperature_ratio, "a_star": two.shear_rate, "T_star": two.reduced_temperature}.get(k)
+        t1 = {"gamma": one.temperature_ratio, "a_star": one.shear_rate, "T_star": one.reduced_temperature}.get(k)
+        t2 = sign * getattr(two, k) if t2 is None else t2
+        t1 = sign * getattr(one, k) if t1 is None else t1
+        rows.append([label, with_error(sign * v[k], e[k]), f"{t2:.4f}", f"{t1:.4f}"])
+    return ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature"], rows)
+            + "\n" + _counters_line(result.counters)
+            + "\npaper (Sec. VI): DSMC -P_xy* = 0.498, P_yy* = 0.723; two-T 0.498, 0.743; single-T 0.456, 0.815"
+            if _is_discussion(result.mixture) else
+            "\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature"], rows)
+            + "\n" + _counters_line(result.counters))
+
+
+def _is_discussion(m) -> bool:
+    return (m.mass_ratio, m.concentration_ratio, m.size_ratio, m.alphas) == (10.0, 1.0, 1.0, (0.75,) * 3)

@@ -86,3 +86,45 @@ def test_theory_bad_input_is_one_line_exit_2(args, flag):
 def test_elastic_mixture_says_there_is_no_steady_state():
     out = run("theory", "--alpha", "1")
     assert out.returncode == 2 and "no steady shear state" in out.stderr
+
+
+def test_dsmc_json_pairs_every_value_with_its_error():
+    import json
+    out = run("dsmc", "--particles", "2000", "--replicas", "2", "--measure-time", "20", "--json", "--time-series")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    for k in ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy"):
+        assert k in d and k + "_err" in d and d[k + "_err"] > 0, k
+    assert len(d["species"]) == 2 and "P_xy_err" in d["species"][0]
+    c = d["counters"]
+    assert c["candidates"]["12"] >= c["collisions"]["12"] > 0 and c["kernel_seconds"] > 0
+    assert len(d["time_series"]["T_star"]) == len(d["time_series"]["reduced_time"]) > 10
+
+
+def test_dsmc_cooling_json_has_zeta_star():
+    import json
+    d = json.loads(run("dsmc", "--flow", "cooling", "--alpha", "0.8", "--particles", "2000", "--replicas", "2",
+                       "--measure-time", "20", "--json").stdout)
+    assert d["zeta_star"] > 0 and d["zeta_star_err"] > 0 and "a_star" not in d
+
+
+@pytest.mark.parametrize("args,flag", [
+    (("--particles", "3"), "--particles"), (("--replicas", "0"), "--replicas"), (("--seed", "-2"), "--seed"),
+    (("--alpha", "0"), "--alpha"), (("--flow", "sideways"), "--flow"), (("--threads", "0"), "--threads"),
+    (("--particles", "ten"), "--particles"), (("--alpha", "1"), "--alpha"),
+])
+def test_dsmc_bad_input_is_one_line_exit_2(args, flag):
+    out = run("dsmc", *args)
+    assert out.returncode == 2 and out.stdout == ""
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and flag in lines[0], out.stderr
+
+
+def test_compare_table_shows_all_three_columns():
+    out = run("compare", "--particles", "2000", "--replicas", "2", "--measure-time", "20")
+    assert out.returncode == 0, out.stderr
+    assert "two-temperature" in out.stdout and "single-temperature" in out.stdout and "DSMC" in out.stdout
+    row = next(line for line in out.stdout.splitlines() if line.startswith("-P_xy*"))
+    dsmc_value = float(row.split()[1].split("(")[0])
+    assert abs(dsmc_value - 0.498) < 0.03  # a small run, still near the paper's simulation
+    assert row.split()[2] == "0.4984" and row.split()[3] == "0.4564"
