@@ -33,6 +33,7 @@ py.install_sources(
   '../theory/__init__.py',
   '../theory/codegen.py',
   '../theory/printed.py',
+  '../theory/series.py',
   '../theory/sonine.py',
   subdir: 'granf/derivation',
 )

@@ -27,17 +27,46 @@ __all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "main
 BANNER = "# generated from {source} by theory/codegen.py (SymPy {version}) — do not edit\n"
 
 
+class GenericPrinter(PythonCodePrinter):
+    """Prints arithmetic that any number type can run: rationals as
+    rat(p, q), square roots as sqrt(x), half-integer powers as
+    halfpow(x, p) (= x**(p/2)), taken from an `ops` argument. The series
+    code runs the generated formulas on exact truncated power series."""
+
+    def _print_Rational(self, expr):
+        return f"rat({expr.p}, {expr.q})"
+
+    def _print_Half(self, expr):
+        return "rat(1, 2)"
+
+    def _print_Pow(self, expr, rational=False):
+        base, exp = expr.base, expr.exp
+        if exp == sp.Rational(1, 2):
+            return f"sqrt({self._print(base)})"
+        if exp.is_Rational and not exp.is_Integer:
+            if exp.q != 2:
+                raise ValueError(f"exponent {exp} has no generic form")
+            return f"halfpow({self._print(base)}, {exp.p})"
+        if exp == -1:
+            return f"(1/{self.parenthesize(base, 50)})"
+        return f"{self.parenthesize(base, 60)}**{self._print(exp)}"
+
+
 def function_source(name: str, args: Sequence[sp.Symbol], outputs: dict[str, sp.Expr],
                     doc: str, *, flavour: str) -> str:
     """One Python function returning `outputs` (in order) as a tuple, with
-    common subexpressions eliminated. flavour: 'numpy' (broadcasting) or
-    'math' (Python floats, for scalar hot paths)."""
-    printer = (NumPyPrinter if flavour == "numpy" else PythonCodePrinter)(
-        {"fully_qualified_modules": True, "inline": True, "standard": "python3"})
+    common subexpressions eliminated. flavour: 'numpy' (broadcasting), 'math'
+    (Python floats, for scalar hot paths) or 'generic' (exact types, through
+    an extra `ops` argument; see GenericPrinter)."""
+    settings = {"fully_qualified_modules": True, "inline": True, "standard": "python3"}
+    printer = {"numpy": NumPyPrinter, "math": PythonCodePrinter, "generic": GenericPrinter}[flavour](settings)
     names = list(outputs)
     replacements, reduced = sp.cse([outputs[k] for k in names], symbols=sp.numbered_symbols("t"),
                                    optimizations="basic", order="canonical")
-    lines = [f"def {name}({', '.join(str(a) for a in args)}):", f'    """{doc}"""']
+    arglist = [str(a) for a in args] + (["ops"] if flavour == "generic" else [])
+    lines = [f"def {name}({', '.join(arglist)}):", f'    """{doc}"""']
+    if flavour == "generic":
+        lines.append("    sqrt, rat, halfpow = ops.sqrt, ops.rat, ops.halfpow")
     for sym, expr in replacements:
         lines.append(f"    {sym} = {printer.doprint(expr)}")
     for k, expr in zip(names, reduced):
@@ -63,11 +92,15 @@ def render_sonine() -> str:
                   "First-Sonine coefficients of the binary mixture (Appendices A-B),\n"
                   "derived in theory/sonine.py from the collision integrals.",
                   "import math\n\nimport numpy\n\n__all__ = [\"COEFFICIENT_NAMES\", \"collision_coefficients\", "
-                  "\"collision_coefficients_scalar\", \"cooling_rates\", \"cooling_rates_scalar\"]\n")
+                  "\"collision_coefficients_scalar\",\n           \"collision_coefficients_generic\", \"cooling_rates\", \"cooling_rates_scalar\"]\n")
     out += f"\nCOEFFICIENT_NAMES = {tuple(coeffs)!r}\n\n\n"
     out += function_source("collision_coefficients", args, coeffs, doc + "(NumPy, broadcasting)", flavour="numpy")
     out += "\n\n" + function_source("collision_coefficients_scalar", args, coeffs,
                                      doc + "(Python floats)", flavour="math")
+    # The same formulas for exact arithmetic (the low-dissipation series).
+    out += "\n\n" + function_source("collision_coefficients_generic", args, coeffs,
+                                     doc + "(any number type; ops supplies sqrt, rat, halfpow)",
+                                     flavour="generic")
     # The bracket search of the solver needs only the cooling rates (a7).
     zetas = {k: coeffs[k] for k in ("zeta_1", "zeta_2")}
     zdoc = "Reduced cooling rates zeta_1*, zeta_2* (Eq. a7) alone.\n    "
