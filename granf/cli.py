@@ -124,6 +124,41 @@ def _cmd_compare(args) -> int:
     return 0
 
 
+# --- granf series / granf derive ---------------------------------------------------------
+
+def _cmd_series(args) -> int:
+    from . import series
+    from .errors import positive_finite
+    for name in ("mass_ratio", "concentration_ratio", "size_ratio"):
+        positive_finite(name, getattr(args, name))
+    s = series.expand(args.mass_ratio, args.concentration_ratio, args.size_ratio, args.order, exact=args.exact)
+    if args.json:
+        emit_json(s.as_dict(exact=args.exact))
+        return 0
+    from .report import series_table
+    print(series_table(s, exact=args.exact))
+    return 0
+
+
+def _cmd_derive(args) -> int:
+    from pathlib import Path
+    from .derivation import codegen
+    try:
+        root = codegen.source_root()
+    except FileNotFoundError as exc:
+        raise InputError(str(exc)) from None
+    if args.check:
+        problems = codegen.check(root)
+        for p in problems:
+            print(p, file=sys.stderr)
+        print("generated files up to date" if not problems else f"{len(problems)} generated file(s) out of date")
+        return 1 if problems else 0
+    out = Path(args.out) if args.out else root
+    for p in codegen.generate(out):
+        print(f"wrote {p}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="granf", description="Kinetic theory and DSMC of low-density granular mixtures.")
     parser.add_argument("--version", action="version", version=f"granf {__version__}")
@@ -154,6 +189,25 @@ def build_parser() -> argparse.ArgumentParser:
     _add_dsmc_arguments(p, flow=False)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_compare)
+
+    p = sub.add_parser("series", help="low-dissipation series to any order (Appendix C)",
+                       description="Coefficients of the steady shear state in powers of a* = a/nu near the "
+                                   "elastic limit, common alpha, computed exactly (decimal inputs are read as "
+                                   "the rationals they spell).")
+    p.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 (default 10)")
+    p.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA", help="n1/n2 (default 1)")
+    p.add_argument("--size-ratio", type=float, default=1.0, metavar="W", help="sigma11/sigma22 (default 1)")
+    p.add_argument("--order", type=int, default=4, metavar="K", help="orders k = 0..K (default 4, at most 12)")
+    p.add_argument("--exact", action="store_true", help="also print the exact coefficients")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_series)
+
+    p = sub.add_parser("derive", help="regenerate everything SymPy produces (code, appendix formulas)",
+                       description="Rerun the derivations in theory/ and rewrite the generated code and "
+                                   "docs/formulas/; --check only reports stale files.")
+    p.add_argument("--check", action="store_true", help="exit 1 when a committed generated file is out of date")
+    p.add_argument("--out", metavar="DIR", help="write under DIR instead of the source tree")
+    p.set_defaults(run=_cmd_derive)
     return parser
 
 

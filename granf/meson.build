@@ -18,11 +18,13 @@ py.install_sources(
   'errors.py',
   'mixture.py',
   'report.py',
+  'series.py',
   'theory.py',
   subdir: 'granf',
 )
 
 py.install_sources(
+  '_series.py',
   '_sonine.py',
   subdir: 'granf',
 )

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-__all__ = ["theory_table", "dsmc_table", "compare_table", "format_table", "with_error"]
+__all__ = ["theory_table", "dsmc_table", "compare_table", "series_table", "format_table", "with_error"]
 
 
 def format_table(header: list[str], rows: list[list[str]]) -> str:
@@ -90,3 +90,21 @@ def compare_table(result, two, one) -> str:
 
 def _is_discussion(m) -> bool:
     return (m.mass_ratio, m.concentration_ratio, m.size_ratio, m.alphas) == (10.0, 1.0, 1.0, (0.75,) * 3)
+
+
+def series_table(s, exact: bool = False) -> str:
+    head = [f"Low-dissipation series, common alpha: mu = {s.mass_ratio:g}, delta = {s.concentration_ratio:g}, "
+            f"w = {s.size_ratio:g}",
+            "alpha = 1 + sum_k alpha_k a*^(2k+2),  gamma = 1 + sum_k gamma_k a*^(2k+2),",
+            "P_i,yy = 1 + sum_k P_yy a*^(2k+2),  P_i,xy = sum_k P_xy a*^(2k+1)",
+            f"a0 = 1/sqrt(-2 alpha_0) = {s.a0:.10g}", ""]
+    g = lambda x: f"{x:.8g}"  # noqa: E731
+    rows = [[str(k), g(s.alpha[k]), g(s.gamma[k]), g(s.P_xy[0, k]), g(s.P_xy[1, k]), g(s.P_yy[0, k]),
+             g(s.P_yy[1, k]), g(s.P_xx[0, k]), g(s.P_xx[1, k])] for k in range(s.order + 1)]
+    out = "\n".join(head) + format_table(["k", "alpha_k", "gamma_k", "P1_xy", "P2_xy", "P1_yy", "P2_yy",
+                                           "P1_xx", "P2_xx"], rows)
+    if exact and s.exact is not None:
+        out += "\n\nexact:"
+        for k in range(s.order + 1):
+            out += f"\n  alpha_{k} = {s.exact['alpha'][k]}\n  gamma_{k} = {s.exact['gamma'][k]}"
+    return out

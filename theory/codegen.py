@@ -20,7 +20,7 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from . import sonine
+from . import series, sonine
 
 __all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "main"]
 
@@ -109,9 +109,86 @@ def render_sonine() -> str:
     return out
 
 
+def render_series() -> str:
+    """granf/_series.py: general closed forms of the order-0 series coefficients."""
+    forms = series.leading_closed_forms()
+    args = [series.mass_ratio_sym, sonine.MIXTURE_SYMBOLS["x_1"], sonine.MIXTURE_SYMBOLS["s_11"],
+            sonine.MIXTURE_SYMBOLS["s_22"]]
+    outputs = {k: forms[k] for k in series.LEADING_NAMES}
+    doc = ("alpha_0, gamma_0, a_0 (Eq. c6), P^(1)_i,xy, P^(2)_i,yy, P^(2)_i,xx for mass ratio mu = m1/m2,\n"
+           "    x_1 = n1/n, s_ii = sigma_ii/sigma_12 (Appendix C, derived). Returns (" + ", ".join(outputs) + ").\n    ")
+    out = _header("theory/series.py",
+                  "General closed forms of the leading low-dissipation coefficients (Appendix C),\n"
+                  "derived in theory/series.py from the derived steady-state equations.",
+                  "import numpy\n\n__all__ = [\"LEADING_NAMES\", \"leading_coefficients\"]\n")
+    out += f"\nLEADING_NAMES = {tuple(outputs)!r}\n\n\n"
+    out += function_source("leading_coefficients", args, outputs, doc, flavour="numpy")
+    return out
+
+
+def _latex_sections():
+    """(title, [(label, latex)]) for Appendices A, B and C."""
+    like, unlike = sonine.species_coefficients(True), sonine.species_coefficients(False)
+    tex = sp.latex
+    a = [("pair (i,i), contribution to \\zeta_i^*", tex(like.zeta)),
+         ("pair (i,j), contribution to \\zeta_i^*", tex(unlike.zeta))]
+    b = [(f"pair (i,i), {n}_{{ii}}", tex(getattr(like, n))) for n in ("F", "G")]
+    b += [(f"pair (i,j), {n}_{{ij}}", tex(getattr(unlike, n))) for n in ("F", "G", "H")]
+    forms = series.leading_closed_forms()
+    c = [(k, tex(forms[k])) for k in forms if k[:2] in ("F0", "G0", "H0", "F2", "G2", "H2") or k[:2] in ("A_", "B_")]
+    c += [("structure", r"\alpha_0=\frac{2}{3}\frac{B_1P^{(1)}_{2,xy}-B_2P^{(1)}_{1,xy}}{A_1B_2-A_2B_1},\quad "
+                        r"\gamma_0=\frac{2}{3}\frac{A_2P^{(1)}_{1,xy}-A_1P^{(1)}_{2,xy}}{A_1B_2-A_2B_1},\quad "
+                        r"P^{(1)}=-K_0^{-2}F_0,\quad P^{(2)}_{yy}=-K_0^{-1}(\delta K\,P^{(0)}_{yy}+\delta F)")]
+    sol = series.exact_series(10, 1, 1, 1)
+    ex = sol.as_sympy()
+    per = []
+    for k in range(2):
+        per.append((f"k = {k}: alpha_{k}", tex(ex["alpha"][k])))
+        per.append((f"k = {k}: gamma_{k}", tex(ex["gamma"][k])))
+        for i in range(2):
+            per.append((f"k = {k}: P_{{{i + 1},xy}}", tex(ex["P_xy"][i][k])))
+    notes = {"A": "Eq. (a7), per collision pair; zeta_i^* is the sum over partners j. theta_i = 1/(gamma_i mu_ji), "
+                  "M_ji the mixture mass fraction m_j/(m_1+m_2), mu_ji the collision-rule one, x_j the partner's "
+                  "molar fraction, s_ij = sigma_ij/sigma_12.",
+             "B": "Eqs. (b6)-(b11): A_kl^ij = F delta_kl + G P_i,kl* + H P_j,kl*, with C_i = P_i*/gamma_i - I.",
+             "C": "Order-0 building blocks at alpha = 1 + alpha_0 a*^2, gamma = 1 + gamma_0 a*^2 (derived "
+                  "counterparts of Eqs. c7-c13; mu = m1/m2), and how they combine.",
+             "C per order": "Exact coefficients for mu = 10, delta = 1, w = 1 (the paper's Sec. VI mixture), "
+                            "orders k = 0, 1: alpha = 1 + alpha_0 a*^2 + alpha_1 a*^4 + ..."}
+    return [("Appendix A: cooling rates", notes["A"], a), ("Appendix B: collisional moments", notes["B"], b),
+            ("Appendix C: low-dissipation series, general", notes["C"], c),
+            ("Appendix C: low-dissipation series, per order", notes["C per order"], per)]
+
+
+def render_formulas_tex() -> str:
+    lines = [BANNER.format(source="theory/sonine.py and theory/series.py", version=sp.__version__).replace("#", "%", 1),
+             "% The paper's appendix formulas, regenerated from the derivation (granf derive).",
+             r"\documentclass{article}", r"\usepackage{amsmath}", r"\allowdisplaybreaks", r"\begin{document}"]
+    for title, note, rows in _latex_sections():
+        lines += [f"\\section*{{{title}}}", note.replace("_", r"\_").replace("^", r"\^{}"), ""]
+        for label, body in rows:
+            lines += [f"% {label}", r"\begin{equation*}", body, r"\end{equation*}"]
+    lines.append(r"\end{document}")
+    return "\n".join(lines) + "\n"
+
+
+def render_formulas_md() -> str:
+    lines = ["<!-- " + BANNER.format(source="theory/sonine.py and theory/series.py", version=sp.__version__)
+             .strip().lstrip("# ") + " -->", "", "# Appendix formulas, regenerated from the derivation", "",
+             "The same formulas as `formulas.tex`, written by `granf derive`.", ""]
+    for title, note, rows in _latex_sections():
+        lines += [f"## {title}", "", note, ""]
+        for label, body in rows:
+            lines += [f"**{label}**", "", "$$", body, "$$", ""]
+    return "\n".join(lines)
+
+
 # Generated file (relative to the repository root) -> renderer.
 GENERATORS: dict[str, Callable[[], str]] = {
     "granf/_sonine.py": render_sonine,
+    "granf/_series.py": render_series,
+    "docs/formulas/formulas.tex": render_formulas_tex,
+    "docs/formulas/formulas.md": render_formulas_md,
 }
 
 
@@ -131,13 +208,21 @@ def generate(root: Path, only: Sequence[str] | None = None) -> list[Path]:
     return written
 
 
+GENERATED_PLACES = (("granf", "*.py"), ("docs/formulas", "*"))
+
+
 def generated_files(root: Path) -> set[str]:
-    """Files under root/granf that carry the generated-file banner."""
+    """Files in the generated places that carry the generated-file banner."""
     found = set()
-    for p in (root / "granf").rglob("*.py"):
-        with p.open(encoding="utf-8") as fh:
-            if fh.readline().startswith("# generated from theory/"):
-                found.add(p.relative_to(root).as_posix())
+    for folder, pattern in GENERATED_PLACES:
+        base = root / folder
+        if not base.is_dir():
+            continue
+        for p in base.rglob(pattern):
+            if p.is_file():
+                with p.open(encoding="utf-8") as fh:
+                    if "generated from theory/" in fh.readline():
+                        found.add(p.relative_to(root).as_posix())
     return found
 
 

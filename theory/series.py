@@ -67,7 +67,7 @@ class ExactDomain:
         return self.convert(sp.sqrt(self.to_sympy(x)))
 
     def to_sympy(self, x) -> sp.Expr:
-        return sp.nsimplify(sp.expand(self.field.to_sympy(x))) if self.field is not sp.QQ else self.field.to_sympy(x)
+        return sp.expand(self.field.to_sympy(x)) if self.field is not sp.QQ else self.field.to_sympy(x)
 
     @staticmethod
     def simplify(x):
@@ -439,6 +439,7 @@ def leading_closed_forms() -> dict[str, sp.Expr]:
     Keys: the building blocks (F0_11 ... H2_21, A_1, B_1, A_2, B_2) and the
     results alpha_0, gamma_0, a_0, P1_xy_i, P2_yy_i, P2_xx_i (i = 1, 2)."""
     ex = coefficient_expansions()
+    x1 = M["x_1"]
     out = {}
     for k, (c0, c1) in ex.items():
         out[k.replace("_", "0_", 1)] = _in_mass_ratio(c0)
@@ -452,16 +453,21 @@ def leading_closed_forms() -> dict[str, sp.Expr]:
     K0 = sp.Matrix([[out["G0_11"] + out["G0_12"], out["H0_12"]], [out["H0_21"], out["G0_22"] + out["G0_21"]]])
     dF = sp.Matrix([out["F2_11"] + out["F2_12"], out["F2_22"] + out["F2_21"]])
     dK = sp.Matrix([[out["G2_11"] + out["G2_12"], out["H2_12"]], [out["H2_21"], out["G2_22"] + out["G2_21"]]])
-    K0inv = sp.simplify(K0.inv())
-    Pyy0 = sp.simplify(-K0inv * F0)
-    P1 = sp.simplify(K0inv * Pyy0)
+    # Composites stay unsimplified (simplify takes minutes and CSE makes the
+    # generated code compact anyway); the elastic P_yy^(0) = 1 is checked.
+    det0 = K0[0, 0] * K0[1, 1] - K0[0, 1] * K0[1, 0]
+    K0inv = sp.Matrix([[K0[1, 1], -K0[0, 1]], [-K0[1, 0], K0[0, 0]]]) / det0
+    Pyy0 = -K0inv * F0
+    point = {mass_ratio_sym: sp.Rational(7, 3), x1: sp.Rational(2, 7), M["s_11"]: sp.Rational(6, 5),
+             M["s_22"]: sp.Rational(4, 5)}
+    assert all(abs(sp.N(e.subs(point), 30) - 1) < 1e-25 for e in Pyy0), "elastic P_yy must be 1"
+    P1 = K0inv * Pyy0
     A, B = (out["A_1"], out["A_2"]), (out["B_1"], out["B_2"])
     D = A[0] * B[1] - A[1] * B[0]
-    alpha_0 = sp.simplify(sp.Rational(2, 3) * (B[0] * P1[1] - B[1] * P1[0]) / D)      # (c15)
-    gamma_0 = sp.simplify(sp.Rational(2, 3) * (A[1] * P1[0] - A[0] * P1[1]) / D)      # (c16)
+    alpha_0 = sp.Rational(2, 3) * (B[0] * P1[1] - B[1] * P1[0]) / D      # (c15)
+    gamma_0 = sp.Rational(2, 3) * (A[1] * P1[0] - A[0] * P1[1]) / D      # (c16)
     sub = {alpha_0_sym: alpha_0, gamma_0_sym: gamma_0}
     P2yy = -K0inv * (dK * Pyy0 + dF)
-    x1 = M["x_1"]
     dgamma = (1 - x1, -x1)
     out.update({"alpha_0": alpha_0, "gamma_0": gamma_0, "a_0": 1 / sp.sqrt(-2 * alpha_0)})
     for i in range(2):

@@ -1,0 +1,183 @@
+"""The low-dissipation series of steady shear flow (Appendix C) at run time.
+
+Two routes:
+
+* :func:`leading` evaluates the general closed forms of the order-0
+  coefficients (alpha_0, gamma_0, a_0, P^(1), P^(2)), generated from
+  theory/series.py into granf/_series.py: NumPy only, any mixture.
+* :func:`expand` computes orders 0..K exactly for rational ratios, with the
+  series engine of theory/series.py (installed as granf.derivation.series)
+  running the generated coefficient formulas on exact truncated power
+  series. It needs SymPy, and imports it only when called.
+
+Order k holds the coefficients of a*^(2k+2) in alpha, gamma, P_i,yy*, P_i,xx*
+and of a*^(2k+1) in P_i,xy* (alpha = 1 + alpha_0 a*^2 + alpha_1 a*^4 + ...).
+:func:`pade` resums a series in a*^2; :func:`accuracy_map` measures truncated
+and resummed series against the numeric solver.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import _sonine
+from .errors import InputError, positive_finite, positive_int
+from .mixture import Mixture
+
+__all__ = ["LeadingCoefficients", "SeriesExpansion", "leading", "expand", "evaluate", "pade", "accuracy_map"]
+
+MAX_ORDER = 12
+
+
+@dataclass(frozen=True)
+class LeadingCoefficients:
+    alpha_0: float
+    gamma_0: float
+    a_0: float
+    P1_xy: tuple[float, float]
+    P2_yy: tuple[float, float]
+    P2_xx: tuple[float, float]
+
+
+def leading(mass_ratio: float, concentration_ratio: float, size_ratio: float) -> LeadingCoefficients:
+    """The general closed forms (generated code), for any positive ratios."""
+    from . import _series
+    mu = positive_finite("mass_ratio", mass_ratio)
+    delta = positive_finite("concentration_ratio", concentration_ratio)
+    w = positive_finite("size_ratio", size_ratio)
+    v = _series.leading_coefficients(mu, delta / (1 + delta), 2 * w / (1 + w), 2 / (1 + w))
+    a0, g0, a_0, p1, p2, y1, y2, x1, x2 = (float(x) for x in v)
+    return LeadingCoefficients(a0, g0, a_0, (p1, p2), (y1, y2), (x1, x2))
+
+
+@dataclass
+class SeriesExpansion:
+    """Coefficients per order k = 0..order (floats), exact ones as SymPy
+    expressions in `exact` when requested."""
+
+    mass_ratio: float
+    concentration_ratio: float
+    size_ratio: float
+    order: int
+    alpha: np.ndarray                 # (K+1,)
+    gamma: np.ndarray
+    P_xy: np.ndarray                  # (2, K+1)
+    P_yy: np.ndarray
+    P_xx: np.ndarray
+    dissipation: dict = field(default_factory=dict, repr=False)   # re-expansion in 1 - alpha^2
+    exact: dict | None = field(default=None, repr=False)
+
+    @property
+    def a0(self) -> float:
+        return 1.0 / math.sqrt(-2.0 * self.alpha[0])
+
+    def as_dict(self, exact: bool = False) -> dict:
+        out = {"mixture": {"mass_ratio": self.mass_ratio, "concentration_ratio": self.concentration_ratio,
+                           "size_ratio": self.size_ratio},
+               "order": self.order, "a0": self.a0, "alpha0": float(self.alpha[0]), "gamma0": float(self.gamma[0]),
+               "orders": []}
+        for k in range(self.order + 1):
+            entry = {"k": k, "alpha": float(self.alpha[k]), "gamma": float(self.gamma[k]),
+                     "species": [{"P_xy": float(self.P_xy[i, k]), "P_yy": float(self.P_yy[i, k]),
+                                  "P_xx": float(self.P_xx[i, k])} for i in range(2)]}
+            if exact and self.exact is not None:
+                ex = self.exact
+                entry["exact"] = {"alpha": str(ex["alpha"][k]), "gamma": str(ex["gamma"][k]),
+                                  "species": [{q: str(ex[q][i][k]) for q in ("P_xy", "P_yy", "P_xx")}
+                                              for i in range(2)]}
+            out["orders"].append(entry)
+        if self.dissipation:
+            out["in_dissipation"] = {k: np.asarray(v).tolist() for k, v in self.dissipation.items()}
+        return out
+
+
+def _generated_coefficients(series_module):
+    """The generated generic formulas, run on exact series."""
+    S = series_module
+
+    def coefficients(th1, th2, alpha, params, n, dom):
+        ops = S.SeriesOps(dom, n)
+        const = [S.Series.constant(p, n, dom) for p in params]
+        values = _sonine.collision_coefficients_generic(th1, th2, *const, alpha, alpha, alpha, ops)
+        return dict(zip(_sonine.COEFFICIENT_NAMES, values))
+
+    return coefficients
+
+
+def expand(mass_ratio, concentration_ratio, size_ratio, order: int = 4, exact: bool = False) -> SeriesExpansion:
+    """Orders 0..order, computed exactly (decimal inputs are read as the
+    rationals they spell: 0.1 is 1/10)."""
+    mu = positive_finite("mass_ratio", mass_ratio)
+    delta = positive_finite("concentration_ratio", concentration_ratio)
+    w = positive_finite("size_ratio", size_ratio)
+    order = positive_int("order", order, minimum=0, maximum=MAX_ORDER)
+    from .derivation import series as S   # SymPy: only here
+    sol = S.exact_series(mass_ratio, concentration_ratio, size_ratio, order, _generated_coefficients(S))
+    to_f = lambda x: float(sol.dom.to_sympy(x))  # noqa: E731
+    diss = sol.in_dissipation()
+    dissipation = {"a_star_squared": [to_f(x) for x in diss["a_star_squared"]],
+                   "gamma": [to_f(x) for x in diss["gamma"]],
+                   "P_yy": [[to_f(x) for x in s] for s in diss["P_yy"]],
+                   "P_xx": [[to_f(x) for x in s] for s in diss["P_xx"]],
+                   "P_xy_over_a0": [[to_f(x) for x in s] for s in diss["P_xy"]]}
+    return SeriesExpansion(
+        mu, delta, w, order,
+        alpha=np.array([to_f(x) for x in sol.alpha]), gamma=np.array([to_f(x) for x in sol.gamma]),
+        P_xy=np.array([[to_f(x) for x in s] for s in sol.P_xy]),
+        P_yy=np.array([[to_f(x) for x in s] for s in sol.P_yy]),
+        P_xx=np.array([[to_f(x) for x in s] for s in sol.P_xx]),
+        dissipation=dissipation, exact=sol.as_sympy() if exact else None)
+
+
+def evaluate(s: SeriesExpansion, a_star, terms: int | None = None) -> dict[str, np.ndarray]:
+    """The truncated series at reduced shear rates a_star, keeping orders
+    0..terms-1 (all by default)."""
+    a = np.asarray(a_star, dtype=float)
+    K = s.order + 1 if terms is None else terms
+    eps = a**2
+    powers = np.stack([eps ** (k + 1) for k in range(K)])          # (K, ...)
+    odd = np.stack([a ** (2 * k + 1) for k in range(K)])
+
+    def dot(c, p):
+        return np.tensordot(c[:K], p, axes=(0, 0))
+
+    return {"alpha": 1 + dot(s.alpha, powers), "gamma": 1 + dot(s.gamma, powers),
+            "P_xy": np.stack([dot(s.P_xy[i], odd) for i in range(2)]),
+            "P_yy": np.stack([1 + dot(s.P_yy[i], powers) for i in range(2)]),
+            "P_xx": np.stack([1 + dot(s.P_xx[i], powers) for i in range(2)])}
+
+
+def pade(coefficients, numerator: int, denominator: int):
+    """Pade approximant [numerator/denominator] in eps = a*^2 of
+    1 + sum_k c_k eps^(k+1); returns a callable of eps."""
+    from scipy.interpolate import pade as _pade
+    c = np.concatenate([[1.0], np.asarray(coefficients, dtype=float)])
+    if numerator + denominator + 1 > len(c):
+        raise InputError(f"Pade [{numerator}/{denominator}] needs {numerator + denominator} orders, "
+                         f"the series has {len(c) - 1}")
+    p, q = _pade(c, denominator, numerator)
+    return lambda eps: p(eps) / q(eps)
+
+
+def accuracy_map(mass_ratio, concentration_ratio, size_ratio, alphas, order: int = 4,
+                 pade_orders: tuple[int, int] = (2, 2)) -> dict:
+    """Relative errors of gamma from the truncated series (1..order+1 terms)
+    and from a Pade approximant, against the numeric two-temperature solver,
+    over common restitution coefficients `alphas`: how far from the elastic
+    limit each is useful."""
+    from . import theory
+    s = expand(mass_ratio, concentration_ratio, size_ratio, order)
+    m = Mixture.common_alpha(mass_ratio, concentration_ratio, size_ratio, 0.5)
+    curve = theory.solve_curve(m, np.asarray(alphas, dtype=float))
+    a = curve.shear_rate
+    exact_gamma = curve.temperature_ratio
+    out = {"alpha": np.asarray(alphas, dtype=float), "a_star": a, "gamma": exact_gamma, "truncated": {}}
+    for terms in range(1, order + 2):
+        out["truncated"][terms] = np.abs(evaluate(s, a, terms)["gamma"] / exact_gamma - 1)
+    L, Mq = pade_orders
+    out["pade"] = np.abs(pade(s.gamma, L, Mq)(a**2) / exact_gamma - 1)
+    out["pade_orders"] = pade_orders
+    return out

@@ -1,0 +1,206 @@
+"""The low-dissipation series (Appendix C) against numeric root-finding, the
+closed forms of mechanically equivalent particles, and the print."""
+
+import math
+import random
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from granf import Mixture, series, theory
+
+MIXTURES = [  # mass ratios 0.1-100, concentration ratios 0.1-10, size ratios 0.5-2
+    (0.1, 1.0, 1.0), (100.0, 0.5, 1.0), (4.0, 0.1, 2.0), (0.5, 10.0, 0.5), (10.0, 1.0, 1.0), (2.0, 3.0, 1.5),
+]
+
+
+def _numeric(mu, delta, w, alphas):
+    c = theory.solve_curve(Mixture.common_alpha(mu, delta, w, 0.5), np.asarray(alphas))
+    return c
+
+
+def _extrapolate(eps, f, degree):
+    """Value at eps = 0 of the least-squares polynomial of `degree` in eps."""
+    return np.polyval(np.polyfit(eps, f, degree), 0.0)
+
+
+@pytest.fixture(scope="module")
+def expansions():
+    return {m: series.expand(*m, order=2) for m in MIXTURES}
+
+
+@pytest.mark.parametrize("mix", MIXTURES)
+def test_coefficients_are_the_limits_of_the_numeric_solution(mix, expansions):
+    """(gamma - 1)/a*^2 -> gamma_0 and so on, extrapolated to a* -> 0 from the
+    solver; the tolerance is the spread of two extrapolation degrees."""
+    s = expansions[mix]
+    alphas = 1 - np.geomspace(2e-4, 2e-2, 12)
+    c = _numeric(*mix, alphas)
+    eps, a = c.shear_rate**2, c.shear_rate
+    quantities = {
+        "alpha_0": ((alphas - 1) / eps, s.alpha[0]), "gamma_0": ((c.temperature_ratio - 1) / eps, s.gamma[0]),
+        "alpha_1": (((alphas - 1) / eps - s.alpha[0]) / eps, s.alpha[1]),
+        "gamma_1": (((c.temperature_ratio - 1) / eps - s.gamma[0]) / eps, s.gamma[1]),
+    }
+    for i in range(2):
+        quantities[f"P{i + 1}_xy"] = (c.species_P_xy[i] / a, s.P_xy[i, 0])
+        quantities[f"P{i + 1}_yy"] = ((c.species_P_yy[i] - 1) / eps, s.P_yy[i, 0])
+        quantities[f"P{i + 1}_xx"] = ((c.species_P_xx[i] - 1) / eps, s.P_xx[i, 0])
+    for name, (f, want) in quantities.items():
+        e3, e4 = _extrapolate(eps, f, 3), _extrapolate(eps, f, 4)
+        tol = 20 * abs(e3 - e4) + 1e-7 * max(1.0, abs(want))
+        assert abs(e4 - want) < tol, (mix, name, e4, want, tol)
+
+
+def test_generated_closed_forms_equal_the_exact_series(expansions):
+    for mix, s in expansions.items():
+        L = series.leading(*mix)
+        assert L.alpha_0 == pytest.approx(s.alpha[0], rel=1e-11)
+        assert L.gamma_0 == pytest.approx(s.gamma[0], rel=1e-11, abs=1e-13)
+        assert L.a_0 == pytest.approx(s.a0, rel=1e-11)
+        for i in range(2):
+            assert L.P1_xy[i] == pytest.approx(s.P_xy[i, 0], rel=1e-11)
+            assert L.P2_yy[i] == pytest.approx(s.P_yy[i, 0], rel=1e-10, abs=1e-12)
+            assert L.P2_xx[i] == pytest.approx(s.P_xx[i, 0], rel=1e-10, abs=1e-12)
+
+
+def test_truncation_error_falls_as_the_next_power():
+    """Keeping K orders (k = 0..K-1), |gamma_series - gamma| ~ a*^(2K+2):
+    the log-log slope, for K = 1..4."""
+    s = series.expand(2.0, 1.0, 1.0, order=4)
+    for K, (lo, hi) in zip(range(1, 5), ((0.01, 0.05), (0.02, 0.08), (0.04, 0.12), (0.06, 0.16))):
+        target = np.geomspace(lo, hi, 8)
+        # alphas with these shear rates, from the series itself, then solved exactly
+        alphas = series.evaluate(s, target)["alpha"]
+        c = _numeric(2.0, 1.0, 1.0, alphas)
+        err = np.abs(series.evaluate(s, c.shear_rate, terms=K)["gamma"] - c.temperature_ratio)
+        slope = np.polyfit(np.log(c.shear_rate), np.log(err), 1)[0]
+        assert abs(slope - (2 * K + 2)) < 0.3, (K, slope)
+
+
+def _closed_form_series(order):
+    """Eqs. (2.30)-(2.33) expanded in eps = a*^2 with SymPy alone."""
+    eps = sp.Symbol("eps")
+    cs = sp.symbols(f"c0:{order + 1}")
+    alpha = 1 + sum(c * eps ** (k + 1) for k, c in enumerate(cs))
+    a2 = sp.Rational(3, 5) * (1 + alpha) * (3 - alpha) ** 2 / (2 + alpha) * (1 - alpha**2)   # (2.33)
+    eq = sp.series(a2 - eps, eps, 0, order + 2).removeO()
+    sol = {}
+    for k in range(order + 1):
+        coeff = sp.expand(eq.coeff(eps, k + 1).subs(sol))
+        sol[cs[k]] = sp.solve(coeff, cs[k])[0]
+    alpha = alpha.subs(sol)
+    Pyy = sp.series(sp.Rational(2, 3) * (2 + alpha) / (3 - alpha), eps, 0, order + 2).removeO()       # (2.30)
+    Uxy = sp.series(-sp.Rational(5, 3) * (2 + alpha) / ((1 + alpha) * (3 - alpha) ** 2), eps, 0, order + 1).removeO()
+    return ([sol[c] for c in cs], [Pyy.coeff(eps, k + 1) for k in range(order + 1)],
+            [Uxy.coeff(eps, k) for k in range(order + 1)])
+
+
+def test_mechanically_equivalent_particles_reproduce_the_closed_forms_exactly():
+    order = 4
+    alpha_k, Pyy_k, Pxy_k = _closed_form_series(order)
+    for delta in (sp.Rational(37, 100), 3):
+        s = series.expand(1, float(delta), 1, order=order, exact=True).exact
+        assert s["alpha"] == alpha_k
+        assert s["gamma"] == [0] * (order + 1)
+        for i in range(2):
+            assert s["P_yy"][i] == Pyy_k and s["P_xy"][i] == Pxy_k
+            assert s["P_xx"][i] == [-2 * p for p in Pyy_k]                # (2.32)
+    assert all(isinstance(x, sp.Rational) for x in alpha_k)
+
+
+def test_re_expansion_in_the_dissipation_matches_eqs_2_34_to_2_38():
+    s = series.expand(4.0, 1 / 3, 1.0, order=3)
+    d = s.dissipation
+    a0sq = s.a0**2
+    assert d["a_star_squared"][0] == pytest.approx(a0sq, rel=1e-12)              # (2.34)
+    assert d["gamma"][0] == pytest.approx(s.gamma[0] * a0sq, rel=1e-12)          # (2.35)
+    for i in range(2):
+        assert d["P_yy"][i][0] == pytest.approx(s.P_yy[i, 0] * a0sq, rel=1e-12)   # (2.36)
+        assert d["P_xy_over_a0"][i][0] == pytest.approx(s.P_xy[i, 0], rel=1e-12)  # (2.38)
+    # and the e-series converges to the solver's gamma close to the elastic limit
+    alpha = 0.995
+    e = 1 - alpha**2
+    g_series = 1 + sum(c * e ** (k + 1) for k, c in enumerate(d["gamma"]))
+    g = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, alpha)).temperature_ratio
+    assert abs(g_series - g) < 1e-7
+
+
+def test_pade_resummation_extends_the_series_away_from_the_elastic_limit():
+    """mu = 2: [3/3] in a*^2 (six orders) is ten times more accurate than the
+    seven-term truncation for alpha <= 0.8. (Not for every mixture: at mu = 10
+    the series' singularity is near and the approximant is worse; README.)"""
+    amap = series.accuracy_map(2, 1, 1, [0.95, 0.8, 0.6, 0.5], order=6, pade_orders=(3, 3))
+    truncated = amap["truncated"][7]
+    assert np.all(amap["pade"][1:] < 0.3 * truncated[1:]), (amap["pade"], truncated)
+    assert amap["pade"][0] < 1e-8
+
+
+def test_exact_series_through_generated_code_equals_the_derivation_tree():
+    from granf.derivation import series as S
+    via_tree = S.exact_series(3, sp.Rational(1, 2), sp.Rational(3, 2), 2).as_sympy()
+    via_code = series.expand(3, 0.5, 1.5, order=2, exact=True).exact
+    assert via_tree == via_code
+
+
+def test_appendix_c_as_printed_against_the_derivation():
+    """Eqs. (c7)-(c13): which printed expansions agree with the derived ones,
+    at random rational points (theory/ERRATA.md lists the others)."""
+    from granf.derivation import printed, series as S
+    a0, g0 = S.alpha_0_sym, S.gamma_0_sym
+    derived = S.coefficient_expansions()
+    pr = printed.printed_appendix_c(a0, g0)
+    M = S.M
+    rng = random.Random(7)
+    agree = set()
+    for name in pr:
+        ok = [True, True]
+        for _ in range(3):
+            point = {M["mu_12"]: sp.Rational(rng.randint(1, 98), 99), M["x_1"]: sp.Rational(rng.randint(1, 98), 99),
+                     M["s_11"]: sp.Rational(rng.randint(50, 150), 100), M["s_22"]: sp.Rational(rng.randint(50, 150), 100),
+                     a0: sp.Rational(-rng.randint(1, 99), 50), g0: sp.Rational(rng.randint(-99, 99), 50)}
+            for o in range(2):
+                d, p = (sp.N(x.subs(point), 40) for x in (derived[name][o], pr[name][o]))
+                ok[o] &= abs(d - p) < 1e-30 * max(1, abs(d))
+        if all(ok):
+            agree.add(name)
+    assert agree == {"F_12", "G_12", "F_21", "G_21", "G_11", "G_22", "zeta_1", "zeta_2"}
+    # (c7): the gamma_0 term of F_11 has the opposite sign in the derivation
+    f11 = derived["F_11"]
+    point = {M["mu_12"]: sp.Rational(1, 3), M["x_1"]: sp.Rational(1, 4), M["s_11"]: 1, a0: 0, g0: 1}
+    ratio = (f11[1] / f11[0]).subs(point)
+    assert sp.nsimplify(ratio) == sp.Rational(3, 2) * (1 - sp.Rational(1, 4))
+    # (c11): H_12 at the elastic point is (32/15) x_2 mu_12 mu_21, not (16/15) x_2 mu_12
+    h = derived["H_12"][0].subs({M["mu_12"]: sp.Rational(1, 3), M["x_1"]: sp.Rational(1, 4)})
+    assert sp.nsimplify(h) == sp.Rational(32, 15) * sp.Rational(3, 4) * sp.Rational(1, 3) * sp.Rational(2, 3)
+
+
+def test_c17_is_the_derived_shear_stress_coefficient():
+    from granf.derivation import printed, series as S
+    L = S.leading_closed_forms()
+    F = {k: L["F0" + k[1:]] for k in ("F_11", "F_12", "F_22", "F_21")}
+    G = {k: L["G0" + k[1:]] for k in ("G_11", "G_12", "G_22", "G_21")}
+    H = {k: L["H0" + k[1:]] for k in ("H_12", "H_21")}
+    p1, p2 = printed.printed_p1_xy(F, G, H)
+    point = {S.mass_ratio_sym: sp.Rational(7, 2), S.M["x_1"]: sp.Rational(2, 9), S.M["s_11"]: sp.Rational(5, 4),
+             S.M["s_22"]: sp.Rational(3, 4)}
+    for printed_p, derived_p in ((p1, L["P1_xy_1"]), (p2, L["P1_xy_2"])):
+        assert abs(sp.N((printed_p - derived_p).subs(point), 30)) < 1e-25
+
+
+def test_series_cli_json(tmp_path):
+    import json
+    import subprocess
+    import sys
+    out = subprocess.run([sys.executable, "-m", "granf", "series", "--mass-ratio", "1", "--concentration-ratio", "2",
+                          "--size-ratio", "1", "--order", "2", "--exact", "--json"], capture_output=True, text=True,
+                         timeout=600)
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    assert d["alpha0"] == -5 / 16 and d["gamma0"] == 0 and d["a0"] == pytest.approx(math.sqrt(8 / 5))
+    assert len(d["orders"]) == 3 and d["orders"][1]["exact"]["alpha"] == "25/768"
+    assert set(d["orders"][0]["species"][0]) == {"P_xy", "P_yy", "P_xx"}
+    bad = subprocess.run([sys.executable, "-m", "granf", "series", "--size-ratio", "-1"], capture_output=True,
+                         text=True, timeout=300)
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--size-ratio" in bad.stderr
