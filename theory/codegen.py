@@ -14,6 +14,7 @@ import difflib
 import sys
 import tempfile
 from collections.abc import Callable, Sequence
+from functools import lru_cache
 from pathlib import Path
 
 import sympy as sp
@@ -75,10 +76,24 @@ def function_source(name: str, args: Sequence[sp.Symbol], outputs: dict[str, sp.
     return "\n".join(lines) + "\n"
 
 
+def steps_source(name: str, args: Sequence[sp.Symbol], steps: Sequence[tuple[sp.Symbol, sp.Expr]],
+                 outputs: Sequence[str], doc: str, *, flavour: str) -> str:
+    """A function computing named steps in order (each in terms of the
+    arguments and earlier steps) and returning the `outputs` among them."""
+    settings = {"fully_qualified_modules": True, "inline": True, "standard": "python3"}
+    printer = {"numpy": NumPyPrinter, "math": PythonCodePrinter, "generic": GenericPrinter}[flavour](settings)
+    lines = [f"def {name}({', '.join(str(a) for a in args)}):", f'    """{doc}"""']
+    for sym, expr in steps:
+        lines.append(f"    {sym} = {printer.doprint(expr)}")
+    lines.append(f"    return ({', '.join(outputs)},)")
+    return "\n".join(lines) + "\n"
+
+
 def _header(source: str, doc: str, imports: str) -> str:
     return BANNER.format(source=source, version=sp.__version__) + f'"""{doc}"""\n\n{imports}\n'
 
 
+@lru_cache(maxsize=None)
 def render_sonine() -> str:
     """granf/_sonine.py: zeta_i*, F_ij, G_ij, H_ij of Appendices A-B."""
     coeffs = sonine.mixture_coefficients()
@@ -109,23 +124,25 @@ def render_sonine() -> str:
     return out
 
 
+@lru_cache(maxsize=None)
 def render_series() -> str:
     """granf/_series.py: general closed forms of the order-0 series coefficients."""
-    forms = series.leading_closed_forms()
     args = [series.mass_ratio_sym, sonine.MIXTURE_SYMBOLS["x_1"], sonine.MIXTURE_SYMBOLS["s_11"],
             sonine.MIXTURE_SYMBOLS["s_22"]]
-    outputs = {k: forms[k] for k in series.LEADING_NAMES}
+    outputs = series.LEADING_NAMES
     doc = ("alpha_0, gamma_0, a_0 (Eq. c6), P^(1)_i,xy, P^(2)_i,yy, P^(2)_i,xx for mass ratio mu = m1/m2,\n"
-           "    x_1 = n1/n, s_ii = sigma_ii/sigma_12 (Appendix C, derived). Returns (" + ", ".join(outputs) + ").\n    ")
+           "    x_1 = n1/n, s_ii = sigma_ii/sigma_12 (Appendix C, derived), built step by step as\n"
+           "    theory/series.py:leading_steps builds them. Returns (" + ", ".join(outputs) + ").\n    ")
     out = _header("theory/series.py",
                   "General closed forms of the leading low-dissipation coefficients (Appendix C),\n"
                   "derived in theory/series.py from the derived steady-state equations.",
                   "import numpy\n\n__all__ = [\"LEADING_NAMES\", \"leading_coefficients\"]\n")
     out += f"\nLEADING_NAMES = {tuple(outputs)!r}\n\n\n"
-    out += function_source("leading_coefficients", args, outputs, doc, flavour="numpy")
+    out += steps_source("leading_coefficients", args, series.leading_steps(), outputs, doc, flavour="numpy")
     return out
 
 
+@lru_cache(maxsize=None)
 def _latex_sections():
     """(title, [(label, latex)]) for Appendices A, B and C."""
     like, unlike = sonine.species_coefficients(True), sonine.species_coefficients(False)
@@ -135,7 +152,7 @@ def _latex_sections():
     b = [(f"pair (i,i), {n}_{{ii}}", tex(getattr(like, n))) for n in ("F", "G")]
     b += [(f"pair (i,j), {n}_{{ij}}", tex(getattr(unlike, n))) for n in ("F", "G", "H")]
     forms = series.leading_closed_forms()
-    c = [(k, tex(forms[k])) for k in forms if k[:2] in ("F0", "G0", "H0", "F2", "G2", "H2") or k[:2] in ("A_", "B_")]
+    c = [(k, tex(forms[k])) for k in forms if k[:2] in ("F0", "G0", "H0", "A_", "B_") or k[:3] in ("dF2", "dG2", "dH2")]
     c += [("structure", r"\alpha_0=\frac{2}{3}\frac{B_1P^{(1)}_{2,xy}-B_2P^{(1)}_{1,xy}}{A_1B_2-A_2B_1},\quad "
                         r"\gamma_0=\frac{2}{3}\frac{A_2P^{(1)}_{1,xy}-A_1P^{(1)}_{2,xy}}{A_1B_2-A_2B_1},\quad "
                         r"P^{(1)}=-K_0^{-2}F_0,\quad P^{(2)}_{yy}=-K_0^{-1}(\delta K\,P^{(0)}_{yy}+\delta F)")]
@@ -160,6 +177,7 @@ def _latex_sections():
             ("Appendix C: low-dissipation series, per order", notes["C per order"], per)]
 
 
+@lru_cache(maxsize=None)
 def render_formulas_tex() -> str:
     lines = [BANNER.format(source="theory/sonine.py and theory/series.py", version=sp.__version__).replace("#", "%", 1),
              "% The paper's appendix formulas, regenerated from the derivation (granf derive).",
@@ -172,6 +190,7 @@ def render_formulas_tex() -> str:
     return "\n".join(lines) + "\n"
 
 
+@lru_cache(maxsize=None)
 def render_formulas_md() -> str:
     lines = ["<!-- " + BANNER.format(source="theory/sonine.py and theory/series.py", version=sp.__version__)
              .strip().lstrip("# ") + " -->", "", "# Appendix formulas, regenerated from the derivation", "",

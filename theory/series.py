@@ -36,7 +36,7 @@ import sympy as sp
 from . import sonine
 
 __all__ = ["Series", "SeriesOps", "ExactDomain", "SymbolicDomain", "SeriesSolution", "solve_series",
-           "exact_series", "leading_closed_forms", "coefficient_expansions", "tree_coefficients",
+           "exact_series", "leading_steps", "leading_closed_forms", "coefficient_expansions", "tree_coefficients",
            "LEADING_NAMES", "MIXTURE_PARAMETERS"]
 
 M = sonine.MIXTURE_SYMBOLS
@@ -430,51 +430,79 @@ def _in_mass_ratio(e: sp.Expr) -> sp.Expr:
 
 
 @lru_cache(maxsize=None)
-def leading_closed_forms() -> dict[str, sp.Expr]:
-    """General closed forms of the order-0 series coefficients in the mass
-    ratio mu, x_1, s_11, s_22, built as Appendix C builds them: the elastic
-    values and first-order terms of F, G, H, zeta_i (Eqs. c7-c13 derived),
-    P^(1) = -(K0^-2 F0) (c17), alpha_0 and gamma_0 from (c14), and
-    P^(2)_yy = -K0^-1 (dK P_yy^(0) + dF), P^(2)_xx = 3 d gamma_i - 2 P^(2)_yy.
-    Keys: the building blocks (F0_11 ... H2_21, A_1, B_1, A_2, B_2) and the
-    results alpha_0, gamma_0, a_0, P1_xy_i, P2_yy_i, P2_xx_i (i = 1, 2)."""
+def leading_steps() -> list[tuple[sp.Symbol, sp.Expr]]:
+    """The order-0 coefficients as Appendix C builds them, one named step at a
+    time, each in terms of the mixture symbols (mu = m1/m2, x_1, s_11, s_22)
+    and of earlier steps:
+
+    * building blocks: the elastic values and first-order terms of F, G, H and
+      zeta_i at alpha = 1 + alpha_0 a*^2, gamma = 1 + gamma_0 a*^2 (Eqs. c7-c13
+      derived; the first-order terms are linear in alpha_0, gamma_0), and
+      A_i, B_i of zeta_i* = (A_i alpha_0 + B_i gamma_0) a*^2 (c12-c13);
+    * P_yy^(0) = -K0^-1 F0 (= 1), P^(1) = K0^-1 P_yy^(0) (c17);
+    * alpha_0, gamma_0 from (3/2)(A_i alpha_0 + B_i gamma_0) = -P^(1)_i (c14-c16), a_0 (c6);
+    * P^(2)_yy = -K0^-1 (dK P_yy^(0) + dF), P^(2)_xx = 3 d gamma_i - 2 P^(2)_yy.
+    """
     ex = coefficient_expansions()
     x1 = M["x_1"]
-    out = {}
+    steps: list[tuple[sp.Symbol, sp.Expr]] = []
+    sym = {}
+
+    def define(name, expr):
+        sym[name] = sp.Symbol(name, real=True)
+        steps.append((sym[name], expr))
+        return sym[name]
+
     for k, (c0, c1) in ex.items():
-        out[k.replace("_", "0_", 1)] = _in_mass_ratio(c0)
-        if not k.startswith("zeta"):
-            out[k.replace("_", "2_", 1)] = _in_mass_ratio(c1)
-    for i in (1, 2):
-        c1 = sp.expand(_in_mass_ratio(ex[f"zeta_{i}"][1]))
-        out[f"A_{i}"] = sp.simplify(c1.coeff(alpha_0_sym))
-        out[f"B_{i}"] = sp.simplify(c1.coeff(gamma_0_sym))
-    F0 = sp.Matrix([out["F0_11"] + out["F0_12"], out["F0_22"] + out["F0_21"]])
-    K0 = sp.Matrix([[out["G0_11"] + out["G0_12"], out["H0_12"]], [out["H0_21"], out["G0_22"] + out["G0_21"]]])
-    dF = sp.Matrix([out["F2_11"] + out["F2_12"], out["F2_22"] + out["F2_21"]])
-    dK = sp.Matrix([[out["G2_11"] + out["G2_12"], out["H2_12"]], [out["H2_21"], out["G2_22"] + out["G2_21"]]])
-    # Composites stay unsimplified (simplify takes minutes and CSE makes the
-    # generated code compact anyway); the elastic P_yy^(0) = 1 is checked.
-    det0 = K0[0, 0] * K0[1, 1] - K0[0, 1] * K0[1, 0]
+        if k.startswith("zeta"):
+            c1 = sp.expand(_in_mass_ratio(c1))
+            i = k[-1]
+            define(f"A_{i}", sp.simplify(c1.coeff(alpha_0_sym)))
+            define(f"B_{i}", sp.simplify(c1.coeff(gamma_0_sym)))
+        else:
+            define(k.replace("_", "0_", 1), _in_mass_ratio(c0))
+    F0 = sp.Matrix([sym["F0_11"] + sym["F0_12"], sym["F0_22"] + sym["F0_21"]])
+    K0 = sp.Matrix([[sym["G0_11"] + sym["G0_12"], sym["H0_12"]], [sym["H0_21"], sym["G0_22"] + sym["G0_21"]]])
+    det0 = define("det_0", K0[0, 0] * K0[1, 1] - K0[0, 1] * K0[1, 0])
     K0inv = sp.Matrix([[K0[1, 1], -K0[0, 1]], [-K0[1, 0], K0[0, 0]]]) / det0
-    Pyy0 = -K0inv * F0
-    point = {mass_ratio_sym: sp.Rational(7, 3), x1: sp.Rational(2, 7), M["s_11"]: sp.Rational(6, 5),
-             M["s_22"]: sp.Rational(4, 5)}
-    assert all(abs(sp.N(e.subs(point), 30) - 1) < 1e-25 for e in Pyy0), "elastic P_yy must be 1"
-    P1 = K0inv * Pyy0
-    A, B = (out["A_1"], out["A_2"]), (out["B_1"], out["B_2"])
-    D = A[0] * B[1] - A[1] * B[0]
-    alpha_0 = sp.Rational(2, 3) * (B[0] * P1[1] - B[1] * P1[0]) / D      # (c15)
-    gamma_0 = sp.Rational(2, 3) * (A[1] * P1[0] - A[0] * P1[1]) / D      # (c16)
-    sub = {alpha_0_sym: alpha_0, gamma_0_sym: gamma_0}
-    P2yy = -K0inv * (dK * Pyy0 + dF)
+    Pyy0 = [define(f"P0_yy_{i + 1}", e) for i, e in enumerate(-K0inv * F0)]
+    P1 = [define(f"P1_xy_{i + 1}", e) for i, e in enumerate(K0inv * sp.Matrix(Pyy0))]
+    A, B = (sym["A_1"], sym["A_2"]), (sym["B_1"], sym["B_2"])
+    D = define("D_AB", A[0] * B[1] - A[1] * B[0])
+    a0 = define("alpha_0", sp.Rational(2, 3) * (B[0] * P1[1] - B[1] * P1[0]) / D)      # (c15)
+    g0 = define("gamma_0", sp.Rational(2, 3) * (A[1] * P1[0] - A[0] * P1[1]) / D)      # (c16)
+    define("a_0", 1 / sp.sqrt(-2 * a0))                                                # (c6)
+    first = {alpha_0_sym: a0, gamma_0_sym: g0}
+    for k, (c0, c1) in ex.items():
+        if not k.startswith("zeta"):
+            define(k.replace("_", "2_", 1), _in_mass_ratio(c1).subs(first))
+    dF = sp.Matrix([sym["F2_11"] + sym["F2_12"], sym["F2_22"] + sym["F2_21"]])
+    dK = sp.Matrix([[sym["G2_11"] + sym["G2_12"], sym["H2_12"]], [sym["H2_21"], sym["G2_22"] + sym["G2_21"]]])
+    P2yy = -K0inv * (dK * sp.Matrix(Pyy0) + dF)
     dgamma = (1 - x1, -x1)
-    out.update({"alpha_0": alpha_0, "gamma_0": gamma_0, "a_0": 1 / sp.sqrt(-2 * alpha_0)})
     for i in range(2):
-        out[f"P0_yy_{i + 1}"] = Pyy0[i]
-        out[f"P1_xy_{i + 1}"] = P1[i]
-        out[f"P2_yy_{i + 1}"] = P2yy[i].subs(sub)
-        out[f"P2_xx_{i + 1}"] = 3 * dgamma[i] * gamma_0 - 2 * P2yy[i].subs(sub)
+        p2 = define(f"P2_yy_{i + 1}", P2yy[i])
+        define(f"P2_xx_{i + 1}", 3 * dgamma[i] * g0 - 2 * p2)
+    return steps
+
+
+@lru_cache(maxsize=None)
+def leading_closed_forms() -> dict[str, sp.Expr]:
+    """Every step of :func:`leading_steps` written out in the mixture symbols
+    alone (unsimplified: simplifying the composites takes minutes). The
+    building blocks F0_ij, F2_ij (first-order terms with alpha_0, gamma_0 kept
+    as symbols), A_i, B_i are small; alpha_0, gamma_0, P1_xy_i, ... are large."""
+    out, env = {}, {}
+    for s, e in leading_steps():
+        out[s.name] = e.xreplace(env)
+        env[s] = out[s.name]
+    ex = coefficient_expansions()
+    for k, (_, c1) in ex.items():  # first-order terms with symbolic alpha_0, gamma_0, for display
+        if not k.startswith("zeta"):
+            out["d" + k.replace("_", "2_", 1)] = _in_mass_ratio(c1)
+    point = {mass_ratio_sym: sp.Rational(7, 3), M["x_1"]: sp.Rational(2, 7), M["s_11"]: sp.Rational(6, 5),
+             M["s_22"]: sp.Rational(4, 5)}
+    assert all(abs(sp.N(out[f"P0_yy_{i}"].subs(point), 30) - 1) < 1e-25 for i in (1, 2)), "elastic P_yy must be 1"
     return out
 
 
