@@ -22,6 +22,7 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_theory.py
 	$(BIN)/python benchmarks/bench_dsmc.py
+	$(BIN)/python benchmarks/bench_series.py
 
 derive: $(STAMP)
 	$(BIN)/granf derive
