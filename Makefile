@@ -37,7 +37,7 @@ $(STAMP): pyproject.toml meson.build fortran/meson.build granf/meson.build
 	  echo "granf: installing Debian's python3-venv"; \
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-venv >/dev/null; }
 	@[ -x $(BIN)/python ] || $(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install -q --disable-pip-version-check "meson-python>=0.15" "meson>=1.1" ninja "numpy>=2.0"
+	$(BIN)/python -m pip install -q --disable-pip-version-check "meson-python>=0.22" "meson>=1.12" ninja "numpy>=2.4"
 	$(BIN)/python -m pip install -q --disable-pip-version-check --no-build-isolation -e '.[test]'
 	@touch $@
 

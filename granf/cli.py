@@ -20,6 +20,7 @@ _FLAG_NAMES = {
     "size_ratio": "--size-ratio", "alpha_11": "--alpha-11", "alpha_22": "--alpha-22",
     "alpha_12": "--alpha-12", "alpha": "--alpha", "a_star": "--a-star", "particles": "--particles",
     "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
+    "figure": "NAME", "output": "--out",
 }
 _FLAG_RE = re.compile(r"\b(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
 
@@ -159,6 +160,16 @@ def _cmd_derive(args) -> int:
     return 0
 
 
+def _cmd_figure(args) -> int:
+    import os
+    from . import figures
+    folder = os.path.dirname(os.path.abspath(args.out))
+    if not os.path.isdir(folder):
+        raise InputError(f"--out folder does not exist: {folder}")
+    print(figures.draw(args.name, args.out, dsmc=args.dsmc, particles=args.particles, seed=args.seed))
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="granf", description="Kinetic theory and DSMC of low-density granular mixtures.")
     parser.add_argument("--version", action="version", version=f"granf {__version__}")
@@ -208,6 +219,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--check", action="store_true", help="exit 1 when a committed generated file is out of date")
     p.add_argument("--out", metavar="DIR", help="write under DIR instead of the source tree")
     p.set_defaults(run=_cmd_derive)
+
+    p = sub.add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7)",
+                       description="The paper's Figs. 1-7: first-Sonine curves, DSMC symbols with --dsmc "
+                                   "(fig1 is DSMC only).")
+    p.add_argument("name", choices=("fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"))
+    p.add_argument("--out", required=True, metavar="FILE", help="output file (.png, .pdf or .svg)")
+    p.add_argument("--dsmc", action="store_true", help="add DSMC points at alpha = 0.5, 0.7, 0.9")
+    p.add_argument("--particles", type=int, default=4000, metavar="N", help="particles per DSMC run (default 4000)")
+    p.add_argument("--seed", type=int, default=1, metavar="S")
+    p.set_defaults(run=_cmd_figure)
     return parser
 
 

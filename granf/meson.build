@@ -16,6 +16,7 @@ py.install_sources(
   'dsmc_numpy.py',
   '_stats.py',
   'errors.py',
+  'figures.py',
   'mixture.py',
   'report.py',
   'series.py',

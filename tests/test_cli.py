@@ -128,3 +128,21 @@ def test_compare_table_shows_all_three_columns():
     dsmc_value = float(row.split()[1].split("(")[0])
     assert abs(dsmc_value - 0.498) < 0.03  # a small run, still near the paper's simulation
     assert row.split()[2] == "0.4984" and row.split()[3] == "0.4564"
+
+
+def test_figure_is_written_atomically_as_a_png(tmp_path):
+    out = tmp_path / "fig3.png"
+    r = run("figure", "fig3", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    data = out.read_bytes()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
+    assert [p.name for p in tmp_path.iterdir()] == ["fig3.png"]  # no temporary left behind
+
+
+@pytest.mark.parametrize("args,needle", [
+    (("fig9", "--out", "x.png"), "fig9"), (("fig3", "--out", "x.jpg"), ".png"),
+    (("fig3", "--out", "/nonexistent/dir/x.png"), "--out"),
+])
+def test_figure_bad_input_is_one_line_exit_2(args, needle):
+    r = run("figure", *args)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1 and needle in r.stderr, r.stderr

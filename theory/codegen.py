@@ -53,14 +53,18 @@ class GenericPrinter(PythonCodePrinter):
         return f"{self.parenthesize(base, 60)}**{self._print(exp)}"
 
 
+def _printer(flavour: str):
+    settings = {"fully_qualified_modules": True, "inline": True, "standard": "python3"}
+    return {"numpy": NumPyPrinter, "math": PythonCodePrinter, "generic": GenericPrinter}[flavour](settings)
+
+
 def function_source(name: str, args: Sequence[sp.Symbol], outputs: dict[str, sp.Expr],
                     doc: str, *, flavour: str) -> str:
     """One Python function returning `outputs` (in order) as a tuple, with
     common subexpressions eliminated. flavour: 'numpy' (broadcasting), 'math'
     (Python floats, for scalar hot paths) or 'generic' (exact types, through
     an extra `ops` argument; see GenericPrinter)."""
-    settings = {"fully_qualified_modules": True, "inline": True, "standard": "python3"}
-    printer = {"numpy": NumPyPrinter, "math": PythonCodePrinter, "generic": GenericPrinter}[flavour](settings)
+    printer = _printer(flavour)
     names = list(outputs)
     replacements, reduced = sp.cse([outputs[k] for k in names], symbols=sp.numbered_symbols("t"),
                                    optimizations="basic", order="canonical")
@@ -80,8 +84,7 @@ def steps_source(name: str, args: Sequence[sp.Symbol], steps: Sequence[tuple[sp.
                  outputs: Sequence[str], doc: str, *, flavour: str) -> str:
     """A function computing named steps in order (each in terms of the
     arguments and earlier steps) and returning the `outputs` among them."""
-    settings = {"fully_qualified_modules": True, "inline": True, "standard": "python3"}
-    printer = {"numpy": NumPyPrinter, "math": PythonCodePrinter, "generic": GenericPrinter}[flavour](settings)
+    printer = _printer(flavour)
     lines = [f"def {name}({', '.join(str(a) for a in args)}):", f'    """{doc}"""']
     for sym, expr in steps:
         lines.append(f"    {sym} = {printer.doprint(expr)}")
