@@ -80,12 +80,11 @@ def compare_table(result, two, one) -> str:
         t2 = sign * getattr(two, k) if t2 is None else t2
         t1 = sign * getattr(one, k) if t1 is None else t1
         rows.append([label, with_error(sign * v[k], e[k]), f"{t2:.4f}", f"{t1:.4f}"])
-    return ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature"], rows)
-            + "\n" + _counters_line(result.counters)
-            + "\npaper (Sec. VI): DSMC -P_xy* = 0.498, P_yy* = 0.723; two-T 0.498, 0.743; single-T 0.456, 0.815"
-            if _is_discussion(result.mixture) else
-            "\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature"], rows)
+    text = ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature"], rows)
             + "\n" + _counters_line(result.counters))
+    if _is_discussion(result.mixture):
+        text += "\npaper (Sec. VI): DSMC -P_xy* = 0.498, P_yy* = 0.723; two-T 0.498, 0.743; single-T 0.456, 0.815"
+    return text
 
 
 def _is_discussion(m) -> bool:
