@@ -22,7 +22,7 @@ import numpy as np
 
 from . import _kernel
 from ._stats import batch_means, mser_truncation
-from .errors import InputError, fraction, positive_finite, positive_int, seed64
+from .errors import InputError, fraction, positive_finite, positive_int, restitution as _restitution, seed64
 from .mixture import Mixture
 
 __all__ = ["RandomStreams", "Simulation", "DSMCResult", "run", "FLOWS", "ENGINES"]
@@ -81,7 +81,6 @@ class RandomStreams:
         vl = np.asfortranarray(np.asarray(vl, dtype=float).T.copy())
         if vk.shape != vl.shape or vk.shape[0] != 3:
             raise InputError("vk and vl must both have shape (n, 3)")
-        from .errors import restitution as _restitution
         de_k, de_l = _api.collide_pairs(state=self._column(replica), vk=vk, vl=vl,
                                         mass_k=positive_finite("mass", mass_k), mass_l=positive_finite("mass", mass_l),
                                         restitution=_restitution("restitution", restitution))
@@ -96,6 +95,13 @@ class RandomStreams:
         v, ierr = _api.maxwellian_init(self._column(replica), n, mass, temperature)
         _check_ierr(ierr, "maxwellian")
         return np.ascontiguousarray(v.T)
+
+
+def _collision_frequency(T, masses):
+    """nu = sqrt(pi) n sigma_12^2 v0, v0 = sqrt(2T(m1+m2)/(m1 m2)), in simulation
+    units (n = sigma_12 = 1); T may be an array."""
+    m1, m2 = masses
+    return math.sqrt(math.pi) * np.sqrt(2 * T * (m1 + m2) / (m1 * m2))
 
 
 def max_threads() -> int:
@@ -123,8 +129,7 @@ class SimulationUnits:
     def collision_frequency(self, temperatures) -> float:
         """nu = sqrt(pi) n sigma_12^2 v0 at the mixture temperature."""
         T = self.densities[0] * temperatures[0] + self.densities[1] * temperatures[1]
-        m1, m2 = self.masses
-        return math.sqrt(math.pi) * math.sqrt(2 * T * (m1 + m2) / (m1 * m2))
+        return float(_collision_frequency(T, self.masses))
 
     def pair_frequencies(self, temperatures) -> np.ndarray:
         """Mean collision frequency of one particle of i with species j,
@@ -281,14 +286,13 @@ def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarra
     collisional energy change per particle per unit time. rate_temperatures:
     the partial temperatures the energy was lost at (default: the sampled ones)."""
     x = np.array(units.densities)
-    m1, m2 = units.masses
     Ti = moments[..., :3].sum(axis=-1) / 3                      # (..., 2)
     T = (x * Ti).sum(axis=-1)
     P = (x[:, None] * moments).sum(axis=-2) / T[..., None]      # (..., 6): P/p
     Tr = Ti if rate_temperatures is None else rate_temperatures
     Tr_mix = (x * Tr).sum(axis=-1)
-    nu_r = math.sqrt(math.pi) * np.sqrt(2 * Tr_mix / (m1 * m2))
-    nu = math.sqrt(math.pi) * np.sqrt(2 * T / (m1 * m2))
+    nu_r = _collision_frequency(Tr_mix, units.masses)
+    nu = _collision_frequency(T, units.masses)
     zeta_i = -(2.0 / 3.0) * energy_rate / Tr / nu_r[..., None]  # (2.8.1), reduced
     gam_i = Ti / T[..., None]
     out = {f"P_{c}": P[..., k] for k, c in enumerate(_COMPONENTS)}

@@ -248,10 +248,7 @@ def species_coefficients(same_species: bool) -> SpeciesCoefficients:
     g_j = sp.Integer(0) if same_species else sp.simplify(sp.diff(A[0, 1], _CJ[2]))
     # The isotropy of the collision operator forces A = a I + g_i C_i + g_j C_j;
     # check every component instead of assuming it.
-    c_j = C_I if same_species else C_J
-    residual = A - a_iso * sp.eye(3) - (g_i * C_I if same_species else g_i * C_I + g_j * c_j)
-    if same_species:
-        residual = A - a_iso * sp.eye(3) - g_i * C_I
+    residual = A - a_iso * sp.eye(3) - g_i * C_I - g_j * C_J  # g_j = 0 for a like pair
     assert all(sp.simplify(e) == 0 for e in residual), "collisional moment is not isotropic"
     # C_i = P_i*/gamma_i - I (Eq. 2.24 in reduced units), gamma_i = 1/(theta_i mu_ji).
     gamma_i = 1 / (theta_i * mix_mu_ji)
