@@ -9,7 +9,8 @@ from __future__ import annotations
 import math
 import numbers
 
-__all__ = ["InputError", "positive_finite", "positive_int", "restitution", "seed64", "fraction"]
+__all__ = ["InputError", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
+           "fraction"]
 
 
 class InputError(ValueError):
@@ -29,6 +30,16 @@ def positive_finite(name: str, value) -> float:
     x = _real(name, value)
     if not x > 0.0:
         raise InputError(f"{name} must be positive, got {value!r}")
+    return x
+
+
+def bounded_positive(name: str, value, bounds: tuple[float, float]) -> float:
+    """A positive number within [lo, hi]: the range where double precision
+    keeps the computation meaningful (documented with each use)."""
+    x = positive_finite(name, value)
+    lo, hi = bounds
+    if not lo <= x <= hi:
+        raise InputError(f"{name} must lie in [{lo:g}, {hi:g}], got {value!r}")
     return x
 
 

@@ -18,6 +18,7 @@ py.install_sources(
   'errors.py',
   'figures.py',
   'mixture.py',
+  'reference.py',
   'report.py',
   'series.py',
   'theory.py',

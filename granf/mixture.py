@@ -9,9 +9,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from .errors import positive_finite, restitution
+from .errors import bounded_positive, restitution
 
-__all__ = ["Mixture"]
+__all__ = ["Mixture", "RATIO_RANGE"]
+
+# Mass, concentration and size ratios: beyond this range the reduced
+# quantities (theta_i, x_i, sigma_ii/sigma_12) leave the digits that double
+# precision can resolve; within it the theory is checked against 50-digit
+# arithmetic (tests/test_stability.py).
+RATIO_RANGE = (1e-12, 1e12)
 
 
 @dataclass(frozen=True)
@@ -25,7 +31,7 @@ class Mixture:
 
     def __post_init__(self):
         for name in ("mass_ratio", "concentration_ratio", "size_ratio"):
-            object.__setattr__(self, name, positive_finite(name, getattr(self, name)))
+            object.__setattr__(self, name, bounded_positive(name, getattr(self, name), RATIO_RANGE))
         for name in ("alpha_11", "alpha_22", "alpha_12"):
             object.__setattr__(self, name, restitution(name, getattr(self, name)))
 

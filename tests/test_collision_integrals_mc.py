@@ -50,7 +50,8 @@ def test_monte_carlo_collision_integrals_agree_with_derived_coefficients(rng, mu
     s = (2 * w / (1 + w), 2 / (1 + w))
     a11, a22, a12 = alphas
     coeff = dict(zip(_sonine.COEFFICIENT_NAMES,
-                     _sonine.collision_coefficients_scalar(th[0], th[1], mu12, x1, s[0], s[1], a11, a22, a12)))
+                     _sonine.collision_coefficients_scalar(th[0], th[1], mu12, M[1], x1, x[1], s[0], s[1],
+                                                                         a11, a22, a12)))
     C = (_sym_traceless(rng, 0.3), _sym_traceless(rng, 0.3))
     P = [gam[i] * (C[i] + np.eye(3)) for i in range(2)]  # C_i = P_i*/gamma_i - I
     for i, j in ((0, 1), (1, 0)):

@@ -110,20 +110,37 @@ def render_sonine() -> str:
                   "First-Sonine coefficients of the binary mixture (Appendices A-B),\n"
                   "derived in theory/sonine.py from the collision integrals.",
                   "import math\n\nimport numpy\n\n__all__ = [\"COEFFICIENT_NAMES\", \"collision_coefficients\", "
-                  "\"collision_coefficients_scalar\",\n           \"collision_coefficients_generic\", \"cooling_rates\", \"cooling_rates_scalar\"]\n")
+                  "\"collision_coefficients_scalar\",\n           \"collision_coefficients_generic\", \"cooling_rates_small\", "
+                  "\"cooling_rates_small_scalar\"]\n")
     out += f"\nCOEFFICIENT_NAMES = {tuple(coeffs)!r}\n\n\n"
-    out += function_source("collision_coefficients", args, coeffs, doc + "(NumPy, broadcasting)", flavour="numpy")
-    out += "\n\n" + function_source("collision_coefficients_scalar", args, coeffs,
-                                     doc + "(Python floats)", flavour="math")
+    # Floating-point flavours take mu_21 and x_2 as arguments (split form):
+    # 1 - mu_12 and 1 - x_1 would cancel for a heavy or abundant species 1.
+    s = sonine.SMALL_SYMBOLS
+    split = sonine.mixture_coefficients(split=True)
+    fargs = [m["theta_1"], m["theta_2"], m["mu_12"], s["mu_21"], m["x_1"], s["x_2"], m["s_11"], m["s_22"],
+             m["alpha_11"], m["alpha_22"], m["alpha_12"]]
+    fdoc = ("Reduced cooling rates and collisional-moment coefficients.\n\n"
+            "    theta_i = 1/(gamma_i mu_ji), mu_12 = m1/(m1+m2), mu_21 = m2/(m1+m2), x_i = n_i/n,\n"
+            "    s_ii = sigma_ii/sigma_12. Returns (" + ", ".join(coeffs) + ").\n    ")
+    out += function_source("collision_coefficients", fargs, split, fdoc + "(NumPy, broadcasting)", flavour="numpy")
+    out += "\n\n" + function_source("collision_coefficients_scalar", fargs, split,
+                                     fdoc + "(Python floats)", flavour="math")
     # The same formulas for exact arithmetic (the low-dissipation series).
     out += "\n\n" + function_source("collision_coefficients_generic", args, coeffs,
                                      doc + "(any number type; ops supplies sqrt, rat, halfpow)",
                                      flavour="generic")
-    # The bracket search of the solver needs only the cooling rates (a7).
-    zetas = {k: coeffs[k] for k in ("zeta_1", "zeta_2")}
-    zdoc = "Reduced cooling rates zeta_1*, zeta_2* (Eq. a7) alone.\n    "
-    out += "\n\n" + function_source("cooling_rates", args, zetas, zdoc + "(NumPy)", flavour="numpy")
-    out += "\n\n" + function_source("cooling_rates_scalar", args, zetas, zdoc + "(Python floats)", flavour="math")
+    # The same cooling rates in their small quantities, for the solver near
+    # alpha = 1 and near equipartition (sonine.cooling_rates_small).
+    small = sonine.cooling_rates_small()
+    sargs = [m["theta_1"], m["theta_2"], m["mu_12"], s["mu_21"], m["x_1"], s["x_2"], m["s_11"], m["s_22"],
+             s["e_11"], s["e_22"], s["e_12"], s["d_1"], s["d_2"]]
+    sdoc = ("zeta_1*, zeta_2* and the total zeta* = sum_i x_i gamma_i zeta_i* (Eq. a7) in the\n"
+            "    quantities that vanish at the elastic, equipartitioned state: e_ij = 1 - alpha_ij,\n"
+            "    d_1 = 1 - 1/gamma, d_2 = 1 - gamma; mu_21 and x_2 are given, not formed as 1 - mu_12,\n"
+            "    1 - x_1. No cancellation: full relative accuracy as alpha -> 1.\n    ")
+    out += "\n\n" + function_source("cooling_rates_small", sargs, small, sdoc + "(NumPy)", flavour="numpy")
+    out += "\n\n" + function_source("cooling_rates_small_scalar", sargs, small, sdoc + "(Python floats)",
+                                     flavour="math")
     return out
 
 
@@ -168,7 +185,8 @@ def _latex_sections():
         for i in range(2):
             per.append((f"k = {k}: P_{{{i + 1},xy}}", tex(ex["P_xy"][i][k])))
     notes = {"A": "Eq. (a7), per collision pair; zeta_i^* is the sum over partners j. theta_i = 1/(gamma_i mu_ji), "
-                  "M_ji the mixture mass fraction m_j/(m_1+m_2), mu_ji the collision-rule one, x_j the partner's "
+                  "M_ji the mixture mass fraction m_j/(m_1+m_2) (M_ij = 1 - M_ji), mu_ji the collision-rule one, "
+                  "x_j the partner's "
                   "molar fraction, s_ij = sigma_ij/sigma_12.",
              "B": "Eqs. (b6)-(b11): A_kl^ij = F delta_kl + G P_i,kl* + H P_j,kl*, with C_i = P_i*/gamma_i - I.",
              "C": "Order-0 building blocks at alpha = 1 + alpha_0 a*^2, gamma = 1 + gamma_0 a*^2 (derived "

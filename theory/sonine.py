@@ -227,6 +227,7 @@ class SpeciesCoefficients:
 # (enters through m_i v0^2/T = 2/mu_ji and theta_i), molar fraction x_j of the
 # partner, and sigma_ij/sigma_12.
 mix_mu_ji = sp.Symbol("M_ji", positive=True)
+mix_mu_ij = sp.Symbol("M_ij", positive=True)  # = 1 - M_ji, kept apart (see mixture_coefficients)
 x_j = sp.Symbol("x_j", positive=True)
 s_ij = sp.Symbol("s_ij", positive=True)
 
@@ -252,7 +253,7 @@ def species_coefficients(same_species: bool) -> SpeciesCoefficients:
     assert all(sp.simplify(e) == 0 for e in residual), "collisional moment is not isotropic"
     # C_i = P_i*/gamma_i - I (Eq. 2.24 in reduced units), gamma_i = 1/(theta_i mu_ji).
     gamma_i = 1 / (theta_i * mix_mu_ji)
-    gamma_j = 1 / (theta_j * (1 - mix_mu_ji))
+    gamma_j = 1 / (theta_j * mix_mu_ij)
     F = sp.simplify(a_iso - g_i - g_j)
     G = sp.simplify(g_i / gamma_i)
     H = sp.simplify(g_j / gamma_j)
@@ -275,19 +276,28 @@ MIXTURE_SYMBOLS = dict(
 
 
 @lru_cache(maxsize=None)
-def mixture_coefficients() -> dict[str, sp.Expr]:
+def mixture_coefficients(split: bool = False) -> dict[str, sp.Expr]:
     """zeta_1*, zeta_2* and every F, G, H of the binary mixture, as functions
     of MIXTURE_SYMBOLS. Keys: zeta_1, zeta_2, F_11, G_11, F_12, G_12, H_12,
-    F_22, G_22, F_21, G_21, H_21."""
+    F_22, G_22, F_21, G_21, H_21.
+
+    split: write mu_21 and x_2 as symbols of their own (SMALL_SYMBOLS) instead
+    of 1 - mu_12 and 1 - x_1. The same functions on mu_12 + mu_21 = 1,
+    x_1 + x_2 = 1; evaluated in floating point, they never form a small
+    mu_21 or x_2 by cancellation (a heavy or abundant species 1)."""
     m = MIXTURE_SYMBOLS
     th1, th2, mu12, x1 = m["theta_1"], m["theta_2"], m["mu_12"], m["x_1"]
-    mu21, x2 = 1 - mu12, 1 - x1
+    if split:
+        mu21, x2 = SMALL_SYMBOLS["mu_21"], SMALL_SYMBOLS["x_2"]
+    else:
+        mu21, x2 = 1 - mu12, 1 - x1
     like, unlike = species_coefficients(True), species_coefficients(False)
 
     def pair(c, i_is_1, same):
         thi, thj = (th1, th2) if i_is_1 else (th2, th1)
         sub = {theta_i: thi, theta_j: thj,
                mix_mu_ji: mu21 if i_is_1 else mu12,
+               mix_mu_ij: mu12 if i_is_1 else mu21,
                x_j: (x1 if i_is_1 else x2) if same else (x2 if i_is_1 else x1),
                s_ij: (m["s_11"] if i_is_1 else m["s_22"]) if same else 1,
                alpha: (m["alpha_11"] if i_is_1 else m["alpha_22"]) if same else m["alpha_12"],
@@ -301,3 +311,61 @@ def mixture_coefficients() -> dict[str, sp.Expr]:
     return {"zeta_1": sp.simplify(z11 + z12), "zeta_2": sp.simplify(z22 + z21),
             "F_11": F11, "G_11": G11, "F_12": F12, "G_12": G12, "H_12": H12,
             "F_22": F22, "G_22": G22, "F_21": F21, "G_21": G21, "H_21": H21}
+
+
+# --- Step 5: the cooling rates in their small quantities ----------------------
+
+SMALL_SYMBOLS = dict(
+    mu_21=sp.Symbol("mu_21", positive=True),    # m2/(m1+m2), given, not 1 - mu_12
+    x_2=sp.Symbol("x_2", positive=True),        # n2/n, given, not 1 - x_1
+    e_11=sp.Symbol("e_11", nonnegative=True),   # 1 - alpha_11
+    e_22=sp.Symbol("e_22", nonnegative=True),
+    e_12=sp.Symbol("e_12", nonnegative=True),
+    d_1=sp.Symbol("d_1", real=True),            # 1 - T2/T1 = 1 - 1/gamma
+    d_2=sp.Symbol("d_2", real=True),            # 1 - T1/T2 = 1 - gamma
+)
+
+
+@lru_cache(maxsize=None)
+def cooling_rates_small() -> dict[str, sp.Expr]:
+    """zeta_1*, zeta_2* and the total zeta* = x_1 gamma_1 zeta_1* + x_2 gamma_2 zeta_2*
+    written in the quantities that vanish at the elastic, equipartitioned
+    state: e_ij = 1 - alpha_ij and d_1 = 1 - 1/gamma, d_2 = 1 - gamma.
+
+    Near alpha = 1 every zeta_i is a difference of O(1) terms in the form
+    the derivation gives; here (the structure of Eq. a7) the bracket
+    2 - mu_ji (1 + alpha_12)(theta_i + theta_j)/theta_j becomes
+    e_12 + (2 - e_12) mu_ij d_i, and in the total the energy exchanged between
+    the species cancels exactly, leaving a sum of positive terms. Evaluated
+    from e_ij and d_i (computed without cancellation: 1 - alpha is exact in
+    floating point for alpha >= 1/2, d_i from expm1), the cooling rates keep
+    their relative accuracy however close to elastic the mixture is.
+
+    Checked here, symbolically, against the derived cooling rates.
+    """
+    m, s = MIXTURE_SYMBOLS, SMALL_SYMBOLS
+    th1, th2, mu12, x1, s11, s22 = (m[k] for k in ("theta_1", "theta_2", "mu_12", "x_1", "s_11", "s_22"))
+    mu21, x2, e11, e22, e12, d1, d2 = (s[k] for k in ("mu_21", "x_2", "e_11", "e_22", "e_12", "d_1", "d_2"))
+    root = sp.sqrt((th1 + th2) / (th1 * th2))
+
+    def like(x_i, s_ii, th_i, e_ii):   # pair (i,i): (2/3) sqrt2 s_ii^2 x_i theta_i^(-1/2) (1 - alpha_ii^2)
+        return sp.Rational(2, 3) * sp.sqrt(2) * s_ii**2 * x_i * e_ii * (2 - e_ii) / sp.sqrt(th_i)
+
+    def unlike(x_j, mu_ji, mu_ij, d_i):  # pair (i,j) of (a7), bracket in e_12 and d_i
+        return sp.Rational(4, 3) * x_j * mu_ji * root * (2 - e12) * (e12 + (2 - e12) * mu_ij * d_i)
+
+    z1 = like(x1, s11, th1, e11) + unlike(x2, mu21, mu12, d1)
+    z2 = like(x2, s22, th2, e22) + unlike(x1, mu12, mu21, d2)
+    g1, g2 = 1 / (th1 * mu21), 1 / (th2 * mu12)    # gamma_i = 1/(theta_i mu_ji)
+    # x1 g1 z1 + x2 g2 z2: the d-terms carry g1 d1 + g2 d2 = g1 - g2 + g2 - g1 = 0.
+    total = (x1 * g1 * like(x1, s11, th1, e11) + x2 * g2 * like(x2, s22, th2, e22)
+             + sp.Rational(4, 3) * x1 * x2 * root * (2 - e12) * e12 * (mu21 * g1 + mu12 * g2))
+    back = {mu21: 1 - mu12, x2: 1 - x1, e11: 1 - m["alpha_11"], e22: 1 - m["alpha_22"],
+            e12: 1 - m["alpha_12"], d1: 1 - th1 * (1 - mu12) / (th2 * mu12),
+            d2: 1 - th2 * mu12 / (th1 * (1 - mu12))}
+    derived = mixture_coefficients()
+    g1_d, g2_d = 1 / (th1 * (1 - mu12)), 1 / (th2 * mu12)
+    for mine, theirs in ((z1, derived["zeta_1"]), (z2, derived["zeta_2"]),
+                         (total, x1 * g1_d * derived["zeta_1"] + (1 - x1) * g2_d * derived["zeta_2"])):
+        assert sp.simplify(mine.subs(back, simultaneous=True) - theirs) == 0, "small-quantity form differs"
+    return {"zeta_1": z1, "zeta_2": z2, "zeta": total}

@@ -1,0 +1,222 @@
+"""A high-precision reference for the first-Sonine steady states (mpmath).
+
+The same derived equations as :mod:`granf.theory`, evaluated at `digits`
+significant digits (50 by default, with 20 guard digits) and solved
+independently of the double-precision solver:
+
+* the coefficients are the generated *generic* flavour of the derivation
+  (granf/_sonine.py), the cooling rates in the form the derivation gives
+  them (not the small-quantity form the fast solver uses);
+* no relabelling of the species, mu_21 = 1 - mu_12 and x_2 = 1 - x_1 formed
+  in working precision;
+* its own roots of zeta_1, zeta_2 and its own scan of R(gamma) for every
+  steady state, refined by a bracketing solver to the working precision;
+* a*^2 from the partial balance (2.19) of species 1, where the fast solver
+  uses the total balance (2.28): at the root the two agree, and at 70 digits
+  the cancellation of the partial one costs nothing.
+
+The inputs are the mixture's double-precision numbers, taken exactly. Used
+by the stability tests and by ``granf theory --check-precision``. mpmath is
+imported only here (it comes with SymPy but is a separate, light package).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import mpmath
+
+from . import _sonine
+from .errors import InputError
+from .mixture import Mixture
+
+__all__ = ["ReferenceState", "steady_states", "solve", "cooling_gamma", "relative_errors", "DIGITS"]
+
+DIGITS = 50
+_GUARD = 20
+_SCAN = 160          # points of the scan of R over the physical range
+_LOG_GAMMA_LIMIT = 80
+
+
+class _Ops:
+    """The `ops` of the generated generic formulas, in mpmath."""
+
+    sqrt = staticmethod(mpmath.sqrt)
+
+    @staticmethod
+    def rat(p, q):
+        return mpmath.mpf(p) / q
+
+    @staticmethod
+    def halfpow(x, p):
+        return mpmath.sqrt(x) ** p
+
+
+@dataclass(frozen=True)
+class ReferenceState:
+    """One steady state at high precision (mpmath numbers)."""
+
+    gamma: mpmath.mpf
+    a_star: mpmath.mpf
+    T_star: mpmath.mpf
+    zeta_star: mpmath.mpf
+    P_xx: mpmath.mpf
+    P_yy: mpmath.mpf
+    P_xy: mpmath.mpf
+    species: tuple[dict, dict]   # T_over_T, zeta, P_xx, P_yy, P_xy
+    stable: bool
+    selected: bool
+
+    def as_floats(self) -> dict:
+        out = {k: float(getattr(self, k)) for k in ("gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_xy")}
+        out["species"] = [{k: float(v) for k, v in s.items()} for s in self.species]
+        return out
+
+
+class _Problem:
+    def __init__(self, m: Mixture):
+        f = mpmath.mpf
+        mu, delta, w = f(m.mass_ratio), f(m.concentration_ratio), f(m.size_ratio)
+        self.mu12, self.x1 = mu / (1 + mu), delta / (1 + delta)
+        self.mu21, self.x2 = 1 - self.mu12, 1 - self.x1
+        self.args = (self.mu12, self.x1, 2 * w / (1 + w), 2 / (1 + w), f(m.alpha_11), f(m.alpha_22), f(m.alpha_12))
+
+    def terms(self, lg):
+        gamma = mpmath.exp(lg)
+        g2 = 1 / (1 + self.x1 * (gamma - 1))
+        g1 = gamma * g2
+        th1, th2 = 1 / (g1 * self.mu21), 1 / (g2 * self.mu12)
+        c = _sonine.collision_coefficients_generic(th1, th2, *self.args, _Ops)
+        z1, z2, F11, G11, F12, G12, H12, F22, G22, F21, G21, H21 = c
+        G1, G2, H1, H2, F1, F2 = G11 + G12, G22 + G21, H12, H21, F11 + F12, F22 + F21
+        det = G1 * G2 - H1 * H2
+        Pyy1 = -(G2 * F1 - H1 * F2) / det
+        Pyy2 = -(G1 * F2 - H2 * F1) / det
+        U1 = (G2 * Pyy1 - H1 * Pyy2) / det
+        U2 = (G1 * Pyy2 - H2 * Pyy1) / det
+        return g1, g2, z1, z2, Pyy1, Pyy2, U1, U2
+
+    def zeta(self, lg, which):
+        return self.terms(lg)[2 + which]
+
+    def residual(self, lg):
+        g1, g2, z1, z2, _, _, U1, U2 = self.terms(lg)
+        return g1 * z1 * U2 - g2 * z2 * U1
+
+
+def _root(f, a, b):
+    """A root of f in [a, b] (f(a), f(b) of opposite signs) to working precision."""
+    fa, fb = f(a), f(b)
+    if fa == 0:
+        return a
+    if fb == 0:
+        return b
+    eps = mpmath.mpf(10) ** (-mpmath.mp.dps + 5)
+    for _ in range(4 * mpmath.mp.prec):   # Illinois regula falsi, guarded by bisection
+        m = b - fb * (b - a) / (fb - fa)
+        if not (min(a, b) < m < max(a, b)):
+            m = (a + b) / 2
+        fm = f(m)
+        if fm == 0 or abs(b - a) < eps * max(1, abs(m)):
+            return m
+        if (fm > 0) == (fb > 0):
+            b, fb = m, fm
+            fa /= 2
+        else:
+            a, fa = b, fb
+            b, fb = m, fm
+    return (a + b) / 2
+
+
+def _zeta_root(p: _Problem, which: int):
+    sign = 1 if which == 0 else -1
+    L = mpmath.mpf(1)
+    while sign * p.zeta(-L, which) >= 0 or sign * p.zeta(L, which) <= 0:
+        L *= 2
+        if L > _LOG_GAMMA_LIMIT:
+            raise InputError(f"reference: no temperature ratio balances the energy of species {which + 1}")
+    return _root(lambda x: p.zeta(x, which), -L, L)
+
+
+def _state(p: _Problem, m: Mixture, lg, stable: bool, selected: bool) -> ReferenceState:
+    g1, g2, z1, z2, Pyy1, Pyy2, U1, U2 = p.terms(lg)
+    a2 = -mpmath.mpf(3) / 2 * g1 * z1 / U1                       # (2.19), species 1
+    a = mpmath.sqrt(a2)
+    species = []
+    for g, z, Pyy, U in ((g1, z1, Pyy1, U1), (g2, z2, Pyy2, U2)):
+        species.append({"T_over_T": g, "zeta": z, "P_xx": 3 * g - 2 * Pyy, "P_yy": Pyy, "P_xy": a * U})
+    x = (p.x1, p.x2)
+    tot = {k: x[0] * species[0][k] + x[1] * species[1][k] for k in ("P_xx", "P_yy", "P_xy")}
+    return ReferenceState(gamma=mpmath.exp(lg), a_star=a, T_star=1 / a2, zeta_star=x[0] * g1 * z1 + x[1] * g2 * z2,
+                          species=(species[0], species[1]), stable=stable, selected=selected, **tot)
+
+
+def steady_states(mixture: Mixture, digits: int = DIGITS) -> list[ReferenceState]:
+    """Every steady state in the physical range (both zeta_i >= 0), sorted by
+    gamma; the one reached from equipartition is marked `selected` (the rule
+    of granf.theory.solve)."""
+    if mixture.elastic:
+        raise InputError("alpha = 1 for every pair: no steady shear state")
+    with mpmath.workdps(digits + _GUARD):
+        p = _Problem(mixture)
+        lo, hi = _zeta_root(p, 0), _zeta_root(p, 1)
+        if not lo < hi:
+            raise InputError("reference: no temperature ratio keeps both cooling rates positive")
+        grid = [lo + (hi - lo) * k / (_SCAN - 1) for k in range(_SCAN)]
+        r = [mpmath.mpf(1)] + [p.residual(x) for x in grid[1:-1]] + [mpmath.mpf(-1)]
+        roots = []
+        for k in range(_SCAN - 1):
+            if (r[k] > 0) != (r[k + 1] > 0):
+                a, b = grid[k], grid[k + 1]
+                roots.append((_root(p.residual, a, b), bool(r[k] > 0)))
+        # The state reached from gamma = 1: first sign change in the direction of sign R.
+        lg0 = min(max(mpmath.mpf(0), lo), hi)
+        r0 = mpmath.mpf(1) if lg0 == lo else mpmath.mpf(-1) if lg0 == hi else p.residual(lg0)
+        tol = mpmath.mpf(10) ** (-digits)   # a root at gamma = 1 itself (equivalent species)
+        if r0 == 0:
+            chosen = min((x for x, _ in roots), key=lambda x: abs(x - lg0), default=None)
+        elif r0 > 0:
+            chosen = min((x for x, st in roots if st and x >= lg0 - tol), default=None)
+        else:
+            chosen = max((x for x, st in roots if st and x <= lg0 + tol), default=None)
+        return [_state(p, mixture, x, st, x == chosen) for x, st in sorted(roots)]
+
+
+def solve(mixture: Mixture, digits: int = DIGITS) -> ReferenceState:
+    """The selected steady state at high precision."""
+    for s in steady_states(mixture, digits):
+        if s.selected:
+            return s
+    raise InputError("reference: no steady state is reached from equipartition")
+
+
+def cooling_gamma(mixture: Mixture, digits: int = DIGITS) -> mpmath.mpf:
+    """gamma of the homogeneous cooling state (zeta_1 = zeta_2)."""
+    with mpmath.workdps(digits + _GUARD):
+        p = _Problem(mixture)
+        lg = _root(lambda x: p.zeta(x, 0) - p.zeta(x, 1), _zeta_root(p, 0), _zeta_root(p, 1))
+        return +mpmath.exp(lg)
+
+
+def relative_errors(state, digits: int = DIGITS) -> dict[str, float]:
+    """|double / reference - 1| for every reported quantity of a
+    granf.theory.SteadyShear (two-temperature, steady a*)."""
+    ref = solve(state.mixture, digits)
+    mine = {"gamma": state.temperature_ratio, "a_star": state.shear_rate, "T_star": state.reduced_temperature,
+            "zeta_star": state.cooling_rate, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_xy": state.P_xy}
+    out = {}
+    with mpmath.workdps(digits + _GUARD):
+        for k, v in mine.items():
+            out[k] = float(abs(mpmath.mpf(v) / getattr(ref, k) - 1))
+        for i, s in enumerate(state.species):
+            for k, v in (("T_over_T", s.temperature_ratio), ("zeta", s.cooling_rate), ("P_xx", s.P_xx),
+                         ("P_yy", s.P_yy), ("P_xy", s.P_xy)):
+                r = ref.species[i][k]
+                out[f"species_{i + 1}.{k}"] = float(abs(mpmath.mpf(v) / r - 1)) if r != 0 else float(abs(v))
+    return out
+
+
+def digits_of(error: float) -> float:
+    """Correct significant digits of a relative error."""
+    return math.inf if error == 0 else -math.log10(error)
