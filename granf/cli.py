@@ -20,6 +20,7 @@ _FLAG_NAMES = {
     "size_ratio": "--size-ratio", "alpha_11": "--alpha-11", "alpha_22": "--alpha-22",
     "alpha_12": "--alpha-12", "alpha": "--alpha", "a_star": "--a-star", "particles": "--particles",
     "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
+    "digits": "--digits", "arithmetic": "--arithmetic",
     "figure": "NAME", "output": "--out",
 }
 _FLAG_RE = re.compile(r"\b(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
@@ -69,11 +70,24 @@ def emit_json(obj) -> None:
 def _cmd_theory(args) -> int:
     from . import theory
     state = theory.solve(_mixture(args), approximation=args.approximation, a_star=args.a_star)
+    precision = None
+    if args.check_precision:
+        if state.approximation != "two-temperature" or state.prescribed_shear_rate:
+            raise InputError("--check-precision checks the two-temperature steady state (no --a-star, "
+                             "no --approximation single-temperature)")
+        from . import reference
+        precision = reference.relative_errors(state)
     if args.json:
-        emit_json(state.as_dict())
+        out = state.as_dict()
+        if precision is not None:
+            out["relative_error"] = precision
+            out["reference_digits"] = 50
+        emit_json(out)
         return 0
-    from .report import theory_table
+    from .report import theory_table, precision_table
     print(theory_table(state))
+    if precision is not None:
+        print(precision_table(precision))
     return 0
 
 
@@ -129,10 +143,8 @@ def _cmd_compare(args) -> int:
 
 def _cmd_series(args) -> int:
     from . import series
-    from .errors import positive_finite
-    for name in ("mass_ratio", "concentration_ratio", "size_ratio"):
-        positive_finite(name, getattr(args, name))
-    s = series.expand(args.mass_ratio, args.concentration_ratio, args.size_ratio, args.order, exact=args.exact)
+    s = series.expand(args.mass_ratio, args.concentration_ratio, args.size_ratio, args.order, exact=args.exact,
+                      arithmetic=args.arithmetic, digits=args.digits)
     if args.json:
         emit_json(s.as_dict(exact=args.exact))
         return 0
@@ -181,6 +193,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--approximation", choices=("two-temperature", "single-temperature"), default="two-temperature")
     p.add_argument("--a-star", type=float, default=None, metavar="X",
                    help="evaluate the pressure tensor at this reduced shear rate a* = a/nu")
+    p.add_argument("--check-precision", action="store_true",
+                   help="also solve at 50 digits (mpmath) and report the relative error of every quantity")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_theory)
 
@@ -209,7 +223,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA", help="n1/n2 (default 1)")
     p.add_argument("--size-ratio", type=float, default=1.0, metavar="W", help="sigma11/sigma22 (default 1)")
     p.add_argument("--order", type=int, default=4, metavar="K", help="orders k = 0..K (default 4, at most 12)")
-    p.add_argument("--exact", action="store_true", help="also print the exact coefficients")
+    p.add_argument("--arithmetic", choices=("auto", "exact", "float"), default="auto",
+                   help="exact (number field), float (--digits digits, correct digits measured) or auto: "
+                        "exact while cheap (order <= 4, short ratios), float otherwise (default)")
+    p.add_argument("--digits", type=int, default=50, metavar="D", help="digits of the float arithmetic (default 50)")
+    p.add_argument("--exact", action="store_true", help="also print the exact coefficients (exact arithmetic)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_cmd_series)
 

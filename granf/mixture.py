@@ -13,11 +13,12 @@ from .errors import bounded_positive, restitution
 
 __all__ = ["Mixture", "RATIO_RANGE"]
 
-# Mass, concentration and size ratios: beyond this range the reduced
-# quantities (theta_i, x_i, sigma_ii/sigma_12) leave the digits that double
-# precision can resolve; within it the theory is checked against 50-digit
-# arithmetic (tests/test_stability.py).
-RATIO_RANGE = (1e-12, 1e12)
+# Mass, concentration and size ratios: the range over which the theory is
+# checked against 50-digit arithmetic (tests/test_stability.py: every reported
+# quantity to 1e-13 relative, corners included). Beyond it the temperature
+# ratio of a light, abundant species leaves |log gamma| < 60 and the reduced
+# quantities the digits double precision resolves.
+RATIO_RANGE = (1e-6, 1e6)
 
 
 @dataclass(frozen=True)

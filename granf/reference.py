@@ -35,7 +35,7 @@ __all__ = ["ReferenceState", "steady_states", "solve", "cooling_gamma", "relativ
 
 DIGITS = 50
 _GUARD = 20
-_SCAN = 160          # points of the scan of R over the physical range
+_SCAN = 96           # points of the scan of R over the physical range
 _LOG_GAMMA_LIMIT = 80
 
 
@@ -106,27 +106,33 @@ class _Problem:
 
 
 def _root(f, a, b):
-    """A root of f in [a, b] (f(a), f(b) of opposite signs) to working precision."""
+    """A root of f in [a, b] (f(a), f(b) of opposite signs) to working
+    precision: the Illinois variant of regula falsi (superlinear, never leaves
+    the bracket), stopped when successive estimates agree to working precision."""
     fa, fb = f(a), f(b)
     if fa == 0:
         return a
     if fb == 0:
         return b
-    eps = mpmath.mpf(10) ** (-mpmath.mp.dps + 5)
-    for _ in range(4 * mpmath.mp.prec):   # Illinois regula falsi, guarded by bisection
-        m = b - fb * (b - a) / (fb - fa)
-        if not (min(a, b) < m < max(a, b)):
-            m = (a + b) / 2
-        fm = f(m)
-        if fm == 0 or abs(b - a) < eps * max(1, abs(m)):
-            return m
-        if (fm > 0) == (fb > 0):
-            b, fb = m, fm
-            fa /= 2
+    eps = mpmath.mpf(10) ** (-mpmath.mp.dps + 3)
+    side, c_old = 0, None
+    for _ in range(8 * mpmath.mp.prec):
+        c = (a * fb - b * fa) / (fb - fa)
+        fc = f(c)
+        if fc == 0 or (c_old is not None and abs(c - c_old) <= eps * max(1, abs(c))):
+            return c
+        c_old = c
+        if (fc > 0) == (fb > 0):
+            b, fb = c, fc
+            if side == -1:
+                fa /= 2
+            side = -1
         else:
-            a, fa = b, fb
-            b, fb = m, fm
-    return (a + b) / 2
+            a, fa = c, fc
+            if side == 1:
+                fb /= 2
+            side = 1
+    raise ArithmeticError("reference root did not converge")
 
 
 def _zeta_root(p: _Problem, which: int):

@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
-__all__ = ["theory_table", "dsmc_table", "compare_table", "series_table", "format_table", "with_error"]
+import math
+
+__all__ = ["theory_table", "precision_table", "dsmc_table", "compare_table", "series_table", "format_table",
+           "with_error"]
 
 
 def format_table(header: list[str], rows: list[list[str]]) -> str:
@@ -30,8 +33,23 @@ def theory_table(state) -> str:
             ["P_yy*", f(state.P_yy), f(s1.P_yy), f(s2.P_yy)],
             ["P_zz*", f(state.P_zz), f(s1.P_zz), f(s2.P_zz)],
             ["P_xy*", f(state.P_xy), f(s1.P_xy), f(s2.P_xy)]]
-    return "\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows) + \
+    text = "\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows) + \
         "\n(partial P_i* = P_i/(x_i p), total P* = P/p)"
+    if len(state.steady_states) > 1:
+        text += (f"\n\n{len(state.steady_states)} steady states; shown: the one reached from equipartition "
+                 "T1 = T2 (marked *)\n")
+        srows = [[("* " if b.selected else "  ") + f"{b.gamma:.6g}", f"{b.a_star:.6g}", f"{b.T_star:.6g}",
+                  f"{b.P_xy:.6g}", f"{b.P_yy:.6g}", f"{b.P_xx:.6g}", "stable" if b.stable else "unstable"]
+                 for b in state.steady_states]
+        text += format_table(["gamma", "a*", "T*", "P_xy*", "P_yy*", "P_xx*", "relaxation"], srows)
+    return text
+
+
+def precision_table(errors: dict) -> str:
+    """Relative errors against the 50-digit reference, in correct digits."""
+    rows = [[k, f"{v:.1e}", "all" if v == 0 else f"{-math.log10(v):.1f}"] for k, v in errors.items()]
+    return ("\nagainst 50-digit arithmetic (granf.reference):\n"
+            + format_table(["quantity", "relative error", "correct digits"], rows))
 
 
 def with_error(value: float, error: float) -> str:
@@ -92,8 +110,10 @@ def _is_discussion(m) -> bool:
 
 
 def series_table(s, exact: bool = False) -> str:
+    arith = ("exact arithmetic" if s.arithmetic == "exact"
+             else f"floating point, {s.correct_digits:.0f} correct digits (measured)")
     head = [f"Low-dissipation series, common alpha: mu = {s.mass_ratio:g}, delta = {s.concentration_ratio:g}, "
-            f"w = {s.size_ratio:g}",
+            f"w = {s.size_ratio:g}; {arith}",
             "alpha = 1 + sum_k alpha_k a*^(2k+2),  gamma = 1 + sum_k gamma_k a*^(2k+2),",
             "P_i,yy = 1 + sum_k P_yy a*^(2k+2),  P_i,xy = sum_k P_xy a*^(2k+1)",
             f"a0 = 1/sqrt(-2 alpha_0) = {s.a0:.10g}", ""]

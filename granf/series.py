@@ -24,12 +24,19 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import _sonine
-from .errors import InputError, positive_finite, positive_int
-from .mixture import Mixture
+from .errors import InputError, bounded_positive, positive_finite, positive_int
+from .mixture import RATIO_RANGE, Mixture
 
 __all__ = ["LeadingCoefficients", "SeriesExpansion", "leading", "expand", "evaluate", "pade", "accuracy_map"]
 
 MAX_ORDER = 12
+ARITHMETICS = ("auto", "exact", "float")
+# auto: exact arithmetic while it stays small (low orders, ratios with few
+# digits), otherwise floating point at `digits` digits with a measured number
+# of correct digits. Exact orders 0..4 of mu = 10 take ~2.5 s here, 0..8
+# ~17 s; the rationals grow with the order and with the digits of the inputs.
+_EXACT_MAX_ORDER = 4
+_EXACT_MAX_BITS = 40
 
 
 @dataclass(frozen=True)
@@ -56,7 +63,9 @@ def leading(mass_ratio: float, concentration_ratio: float, size_ratio: float) ->
 @dataclass
 class SeriesExpansion:
     """Coefficients per order k = 0..order (floats), exact ones as SymPy
-    expressions in `exact` when requested."""
+    expressions in `exact` when requested. arithmetic: "exact" or "float";
+    correct_digits: significant digits every coefficient is known to (inf
+    for exact arithmetic)."""
 
     mass_ratio: float
     concentration_ratio: float
@@ -69,6 +78,8 @@ class SeriesExpansion:
     P_xx: np.ndarray
     dissipation: dict = field(default_factory=dict, repr=False)   # re-expansion in 1 - alpha^2
     exact: dict | None = field(default=None, repr=False)
+    arithmetic: str = "exact"
+    correct_digits: float = math.inf
 
     @property
     def a0(self) -> float:
@@ -77,7 +88,9 @@ class SeriesExpansion:
     def as_dict(self, exact: bool = False) -> dict:
         out = {"mixture": {"mass_ratio": self.mass_ratio, "concentration_ratio": self.concentration_ratio,
                            "size_ratio": self.size_ratio},
-               "order": self.order, "a0": self.a0, "alpha0": float(self.alpha[0]), "gamma0": float(self.gamma[0]),
+               "order": self.order, "arithmetic": self.arithmetic,
+               "correct_digits": None if math.isinf(self.correct_digits) else round(self.correct_digits, 1),
+               "a0": self.a0, "alpha0": float(self.alpha[0]), "gamma0": float(self.gamma[0]),
                "orders": []}
         for k in range(self.order + 1):
             entry = {"k": k, "alpha": float(self.alpha[k]), "gamma": float(self.gamma[k]),
@@ -107,29 +120,62 @@ def _generated_coefficients(series_module):
     return coefficients
 
 
-def expand(mass_ratio, concentration_ratio, size_ratio, order: int = 4, exact: bool = False) -> SeriesExpansion:
-    """Orders 0..order, computed exactly (decimal inputs are read as the
-    rationals they spell: 0.1 is 1/10)."""
-    mu = positive_finite("mass_ratio", mass_ratio)
-    delta = positive_finite("concentration_ratio", concentration_ratio)
-    w = positive_finite("size_ratio", size_ratio)
+def _bits(x) -> int:
+    from fractions import Fraction
+    f = Fraction(str(x))
+    return f.numerator.bit_length() + f.denominator.bit_length()
+
+
+def expand(mass_ratio, concentration_ratio, size_ratio, order: int = 4, exact: bool = False,
+           arithmetic: str = "auto", digits: int = 50) -> SeriesExpansion:
+    """Orders 0..order. Decimal inputs are read as the rationals they spell
+    (0.1 is 1/10). arithmetic: "exact" (the number field, exact coefficients),
+    "float" (`digits` significant digits, the correct ones measured), or
+    "auto": exact while it stays cheap (order <= 4 and ratios of at most 40
+    bits in all), floating point otherwise, so any order up to 12 takes
+    about a second. exact=True also returns the exact expressions (and
+    needs exact arithmetic)."""
+    mu = bounded_positive("mass_ratio", mass_ratio, RATIO_RANGE)
+    delta = bounded_positive("concentration_ratio", concentration_ratio, RATIO_RANGE)
+    w = bounded_positive("size_ratio", size_ratio, RATIO_RANGE)
     order = positive_int("order", order, minimum=0, maximum=MAX_ORDER)
+    digits = positive_int("digits", digits, minimum=20, maximum=1000)
+    if arithmetic not in ARITHMETICS:
+        raise InputError(f"arithmetic must be one of {', '.join(ARITHMETICS)}, got {arithmetic!r}")
+    if exact and arithmetic == "float":
+        raise InputError("arithmetic must be 'exact' or 'auto' for exact coefficients, got 'float'")
+    if arithmetic == "auto":
+        small = order <= _EXACT_MAX_ORDER and sum(_bits(v) for v in (mass_ratio, concentration_ratio, size_ratio)) \
+            <= _EXACT_MAX_BITS
+        arithmetic = "exact" if (small or exact) else "float"
     from .derivation import series as S   # SymPy: only here
-    sol = S.exact_series(mass_ratio, concentration_ratio, size_ratio, order, _generated_coefficients(S))
-    to_f = lambda x: float(sol.dom.to_sympy(x))  # noqa: E731
+    coefficients = _generated_coefficients(S)
+    if arithmetic == "exact":
+        sol = S.exact_series(mass_ratio, concentration_ratio, size_ratio, order, coefficients)
+        correct = math.inf
+        to_f = lambda x: float(sol.dom.to_sympy(x))  # noqa: E731
+    else:
+        sol, correct = S.float_series(mass_ratio, concentration_ratio, size_ratio, order, coefficients, digits)
+        to_f = float
     diss = sol.in_dissipation()
     dissipation = {"a_star_squared": [to_f(x) for x in diss["a_star_squared"]],
                    "gamma": [to_f(x) for x in diss["gamma"]],
                    "P_yy": [[to_f(x) for x in s] for s in diss["P_yy"]],
                    "P_xx": [[to_f(x) for x in s] for s in diss["P_xx"]],
                    "P_xy_over_a0": [[to_f(x) for x in s] for s in diss["P_xy"]]}
-    return SeriesExpansion(
+    out = SeriesExpansion(
         mu, delta, w, order,
         alpha=np.array([to_f(x) for x in sol.alpha]), gamma=np.array([to_f(x) for x in sol.gamma]),
         P_xy=np.array([[to_f(x) for x in s] for s in sol.P_xy]),
         P_yy=np.array([[to_f(x) for x in s] for s in sol.P_yy]),
         P_xx=np.array([[to_f(x) for x in s] for s in sol.P_xx]),
-        dissipation=dissipation, exact=sol.as_sympy() if exact else None)
+        dissipation=dissipation, exact=sol.as_sympy() if exact else None, arithmetic=arithmetic,
+        correct_digits=correct)
+    values = np.concatenate([out.alpha, out.gamma, out.P_xy.ravel(), out.P_yy.ravel(), out.P_xx.ravel()])
+    if not np.all(np.isfinite(values)):
+        raise InputError("the series coefficients of this mixture overflow double precision at this order; "
+                         "lower --order")
+    return out
 
 
 def evaluate(s: SeriesExpansion, a_star, terms: int | None = None) -> dict[str, np.ndarray]:

@@ -348,15 +348,24 @@ def _all_roots(lane: _Lane) -> tuple[list[tuple[float, bool]], float]:
     lo, hi = _physical_range(lane)
     grid, r = _scan(lane, lo, hi)
     s_lo, s_hi = _selected_bracket(lane, grid, r)
-    f = lambda lg: _residual(lane, lg, True)  # noqa: E731
-    selected = float(s_lo) if s_lo == s_hi else _brentq(f, float(s_lo), float(s_hi))
-    roots = [(_brentq(f, float(grid[k]), float(grid[k + 1])), bool(r[k] > 0))
+    selected = float(s_lo) if s_lo == s_hi else _refine(lane, float(s_lo), float(s_hi))
+    roots = [(_refine(lane, float(grid[k]), float(grid[k + 1])), bool(r[k] > 0))
              for k in range(len(grid) - 1) if (r[k] > 0) != (r[k + 1] > 0)]
     # The selected root is the same root as one of these, found from a
     # sub-bracket; keep one copy (two roots inside one cell are both kept).
     roots = [(lg, st) for lg, st in roots if abs(lg - selected) > 1e-9 * max(1.0, abs(selected))]
     roots.append((selected, True))
     return sorted(roots), selected
+
+
+def _refine(lane: _Lane, a: float, b: float) -> float:
+    """The root of R in a bracket of the scan: Brent on the scalar residual; where
+    its rounding differs in sign from the scan's at an end (R within a few ulps
+    of zero), bisection on the scan's own (NumPy) residual."""
+    try:
+        return _brentq(lambda lg: _residual(lane, lg, True), a, b)
+    except ValueError:
+        return float(_bisect(lambda lg: _residual(lane, lg, False), np.float64(a), np.float64(b)))
 
 
 def _branch(lane: _Lane, lg: float, stable: bool, selected: bool) -> SteadyStateBranch:

@@ -204,3 +204,72 @@ def test_series_cli_json(tmp_path):
     bad = subprocess.run([sys.executable, "-m", "granf", "series", "--size-ratio", "-1"], capture_output=True,
                          text=True, timeout=300)
     assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--size-ratio" in bad.stderr
+
+
+# --- floating-point arithmetic and every order of the re-expansion --------------------------
+
+def _digits_agreement(a, b):
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    return np.abs(a - b) <= 1e-14 * np.abs(b)
+
+
+@pytest.mark.parametrize("mix,order", [((10.0, 1.0, 1.0), 4), ((2.0, 0.5, 1.5), 3)])
+def test_float_arithmetic_agrees_with_the_exact_path_to_its_stated_digits(mix, order):
+    from granf.derivation import series as S
+    ex = S.exact_series(*mix, order, series._generated_coefficients(S))
+    fl, digits = S.float_series(*mix, order, series._generated_coefficients(S), digits=50)
+    assert digits > 40
+    for name in ("alpha", "gamma"):
+        for e, f in zip(getattr(ex, name), getattr(fl, name)):
+            e_num = sp.N(ex.dom.to_sympy(e), 60)
+            assert abs(sp.Float(str(f), 60) / e_num - 1) < 10 ** (-digits + 1), (name, e_num, f)
+    s = series.expand(*mix, order=order, arithmetic="float")
+    t = series.expand(*mix, order=order, arithmetic="exact")
+    assert s.arithmetic == "float" and t.arithmetic == "exact" and math.isinf(t.correct_digits)
+    assert np.all(_digits_agreement(s.gamma, t.gamma)) and np.all(_digits_agreement(s.P_xy, t.P_xy))
+
+
+def test_auto_arithmetic_takes_floats_for_high_orders_and_extreme_mixtures():
+    s = series.expand(1e-3, 1e-6, 0.1, order=12)       # exact: had not finished after 25 minutes
+    assert s.arithmetic == "float" and s.correct_digits > 30
+    assert np.all(np.isfinite(s.gamma)) and s.order == 12
+    assert series.expand(10, 1, 1, order=2).arithmetic == "exact"
+
+
+REEXPANSION_MIXTURES = [(10.0, 1.0, 1.0), (0.5, 4.0, 0.75), (2.0, 0.25, 2.0)]  # exact in binary and decimal
+
+
+@pytest.mark.parametrize("mix", REEXPANSION_MIXTURES)
+def test_every_order_of_the_reexpansion_matches_50_digit_root_finding(mix):
+    """Each coefficient c_k of gamma, P_i,yy, P_i,xx = 1 + sum_k c_k e^(k+1) and of
+    P_i,xy = a0 sum_k c_k e^(k+1/2), e = 1 - alpha^2, k = 0..4, against the
+    50-digit reference solution at e ~ 1e-4: the remainder after orders < k,
+    divided by e^(k+1), is c_k + c_(k+1) e + ..., so the tolerance is
+    3 |c_(k+1)| e (the truncation), asserted smaller than |c_k| itself."""
+    import mpmath
+    from granf import reference
+    from granf.derivation import series as S
+    K = 4
+    sol, _ = S.float_series(*mix, K + 1, series._generated_coefficients(S), digits=60)
+    diss = sol.in_dissipation()
+    with mpmath.workdps(60):
+        mp = lambda x: mpmath.mpf(str(x))  # noqa: E731
+        a0 = 1 / mpmath.sqrt(-2 * mp(sol.alpha[0]))
+        alpha = float(mpmath.sqrt(1 - mpmath.mpf("1e-4")))
+        e = 1 - mpmath.mpf(alpha) ** 2          # exactly the e of the double alpha
+        ref = reference.solve(Mixture.common_alpha(*mix, alpha), digits=50)
+        cases = [("gamma", diss["gamma"], ref.gamma - 1, 1)]
+        for i in range(2):
+            sp_ = ref.species[i]
+            cases += [(f"P{i + 1}_yy", diss["P_yy"][i], sp_["P_yy"] - 1, 1),
+                      (f"P{i + 1}_xx", diss["P_xx"][i], sp_["P_xx"] - 1, 1),
+                      (f"P{i + 1}_xy", diss["P_xy"][i], sp_["P_xy"] / (a0 * mpmath.sqrt(e)), 0)]
+        for name, coeffs, value, shift in cases:
+            c = [mp(x) for x in coeffs]
+            remainder = value
+            for k in range(K + 1):
+                r_k = remainder / e ** (k + shift)
+                tol = 3 * abs(c[k + 1]) * e + mpmath.mpf(10) ** -30
+                assert tol < abs(c[k]), (name, k, "tolerance would exceed the coefficient")
+                assert abs(r_k - c[k]) < tol, (name, k, float(r_k), float(c[k]))
+                remainder -= c[k] * e ** (k + shift)

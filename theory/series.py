@@ -35,7 +35,7 @@ import sympy as sp
 
 from . import sonine
 
-__all__ = ["Series", "SeriesOps", "ExactDomain", "SymbolicDomain", "SeriesSolution", "solve_series",
+__all__ = ["Series", "SeriesOps", "ExactDomain", "FloatDomain", "SymbolicDomain", "float_series", "SeriesSolution", "solve_series",
            "exact_series", "leading_steps", "leading_closed_forms", "coefficient_expansions", "tree_coefficients",
            "LEADING_NAMES", "MIXTURE_PARAMETERS"]
 
@@ -73,7 +73,7 @@ class ExactDomain:
     def simplify(x):
         return x
 
-    def is_zero(self, x) -> bool:
+    def is_zero(self, x, scale=None) -> bool:
         return x == self.zero
 
 
@@ -99,11 +99,49 @@ class SymbolicDomain:
         return x  # simplified once, at the end: per operation it is ruinously slow
 
     @staticmethod
-    def is_zero(x) -> bool:
+    def is_zero(x, scale=None) -> bool:
         """Numerically, at an arbitrary rational point of the mixture parameters."""
         point = {M["mu_12"]: sp.Rational(7, 19), M["x_1"]: sp.Rational(3, 11),
                  M["s_11"]: sp.Rational(13, 10), M["s_22"]: sp.Rational(7, 10)}
         return abs(sp.N(x.subs(point), 30)) < 1e-20
+
+
+class FloatDomain:
+    """Floating point at `digits` significant digits (an mpmath context of its
+    own), for orders and mixtures whose exact coefficients grow too large:
+    the rationals of Q(sqrt 2, sqrt(1 + mu), sqrt mu) grow without bound with
+    the order when mu, delta, w have many digits. The number of correct
+    digits is measured by running twice, at two precisions (float_series)."""
+
+    def __init__(self, digits: int):
+        import mpmath
+        self.digits = digits
+        self.ctx = mpmath.MPContext()
+        self.ctx.dps = digits
+        self.zero, self.one = self.ctx.mpf(0), self.ctx.mpf(1)
+        self._tolerance = self.ctx.mpf(10) ** (-(digits // 2))
+
+    def convert(self, x):
+        x = sp.sympify(x)
+        if x.is_Rational:
+            return self.ctx.mpf(int(x.p)) / int(x.q)
+        return self.ctx.mpf(str(sp.N(x, self.digits + 10)))
+
+    def sqrt(self, x):
+        return self.ctx.sqrt(x)
+
+    def to_sympy(self, x) -> sp.Expr:
+        return sp.Float(self.ctx.nstr(x, self.digits), self.digits)
+
+    @staticmethod
+    def simplify(x):
+        return x
+
+    def is_zero(self, x, scale=1) -> bool:
+        """Zero to about half the working digits, relative to `scale` (the
+        residual check of the order-by-order solve; the accuracy itself is
+        measured separately)."""
+        return abs(x) <= self._tolerance * max(self.one, abs(scale))
 
 
 # --- truncated power series ------------------------------------------------------------
@@ -401,8 +439,9 @@ def solve_series(params, order: int, dom, coefficients=None) -> SeriesSolution:
         g_coeffs.append(g_k)
     zeta, Pyy, U, gi = funcs(a_coeffs, g_coeffs, n)
     for i in range(2):  # the balance holds at every order
-        res = (U[i].shift() + gi[i] * zeta[i] * three_halves).c
-        assert all(dom.is_zero(x) for x in res), "series solution failed"
+        heating = U[i].shift()
+        res = (heating + gi[i] * zeta[i] * three_halves).c
+        assert all(dom.is_zero(x, scale) for x, scale in zip(res, heating.c)), "series solution failed"
     two, three = dom.convert(2), dom.convert(3)
     return SeriesSolution(order=order, dom=dom, alpha=a_coeffs, gamma=g_coeffs,
                           P_yy=[p.c[1:] for p in Pyy],
@@ -420,6 +459,26 @@ def exact_series(mass_ratio, concentration_ratio, size_ratio, order: int, coeffi
     mu, delta, w = (_rational(v) for v in (mass_ratio, concentration_ratio, size_ratio))
     params = (mu / (1 + mu), delta / (1 + delta), 2 * w / (1 + w), 2 / (1 + w))
     return solve_series(params, order, ExactDomain(mu), coefficients)
+
+
+def float_series(mass_ratio, concentration_ratio, size_ratio, order: int, coefficients=None,
+                 digits: int = 50) -> tuple[SeriesSolution, float]:
+    """The same series in floating point at `digits` digits, and the number of
+    correct significant digits of its coefficients: the smallest agreement
+    between this run and one with 20 more digits."""
+    mu, delta, w = (_rational(v) for v in (mass_ratio, concentration_ratio, size_ratio))
+    params = (mu / (1 + mu), delta / (1 + delta), 2 * w / (1 + w), 2 / (1 + w))
+    sol = solve_series(params, order, FloatDomain(digits), coefficients)
+    check = solve_series(params, order, FloatDomain(digits + 20), coefficients)
+    worst = 0.0
+    for a_list, b_list in ((sol.alpha, check.alpha), (sol.gamma, check.gamma),
+                           *((x, y) for key in ("P_xy", "P_yy", "P_xx")
+                             for x, y in zip(getattr(sol, key), getattr(check, key)))):
+        for a, b in zip(a_list, b_list):
+            if b != 0:
+                worst = max(worst, float(abs(a - b) / abs(b)))
+    correct = float(digits) if worst == 0 else min(float(digits), -__import__("math").log10(worst))
+    return sol, correct
 
 
 mass_ratio_sym = sp.Symbol("mu", positive=True)   # m1/m2: every square root then has a positive argument

@@ -1,0 +1,215 @@
+"""Hard cases stay numerically stable: the first-Sonine solver over the whole
+parameter space, against the 50-digit reference (granf.reference).
+
+The stated accuracy (README, "Numerical range"): every reported quantity to
+1e-13 relative over mass, concentration and size ratios in [1e-6, 1e6] and
+alpha in [1e-6, 1 - 1e-12], one or two pairs elastic included. Measured worst
+case on this grid: 6e-15.
+"""
+
+import itertools
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from granf import InputError, Mixture, reference, theory
+
+TOL = 1e-13
+ALPHAS = [1e-6, 0.01, 0.1, 0.5, 0.9, 0.99, 1 - 1e-6, 1 - 1e-10, 1 - 1e-12]
+MUS = [1e-3, 0.01, 0.1, 1, 10, 100, 1e3]
+DELTAS = [1e-6, 1e-3, 1, 1e3, 1e6]
+WS = [0.1, 1, 10]
+# Unequal alpha_ij with one or two pairs elastic.
+PATTERNS = [lambda a: (a, 1, 1), lambda a: (1, a, 1), lambda a: (1, 1, a),
+            lambda a: (a, a, 1), lambda a: (a, 1, a), lambda a: (1, a, a), lambda a: (a, 0.5, 1)]
+
+
+def assert_matches_reference(m: Mixture):
+    s = theory.solve(m)
+    errors = reference.relative_errors(s)
+    bad = {k: v for k, v in errors.items() if not v <= TOL}
+    assert not bad, (m, bad)
+    return s
+
+
+def assert_invariants(s):
+    """Finite, positive where physics says so, and the traces to round-off."""
+    m = s.mixture
+    values = [s.temperature_ratio, s.shear_rate, s.reduced_temperature, s.P_xx, s.P_yy, s.P_zz, s.P_xy]
+    values += [getattr(sp, k) for sp in s.species for k in ("temperature_ratio", "P_xx", "P_yy", "P_xy")]
+    assert all(math.isfinite(v) for v in values), s
+    assert s.temperature_ratio > 0 and s.shear_rate > 0 and s.P_xy < 0
+    assert min(s.P_xx, s.P_yy, s.P_zz) > 0 and all(min(sp.P_xx, sp.P_yy) > 0 for sp in s.species)
+    assert abs(s.P_xx + s.P_yy + s.P_zz - 3) < 1e-13
+    for sp in s.species:
+        assert abs(sp.P_xx + sp.P_yy + sp.P_zz - 3 * sp.temperature_ratio) < 1e-13 * max(1, sp.temperature_ratio)
+    assert abs(m.x1 * s.species[0].temperature_ratio + m.x2 * s.species[1].temperature_ratio - 1) < 1e-14
+
+
+def assert_relabelling_invariant(s):
+    """Species 1 <-> 2 gives the same physics (the solver does not relabel)."""
+    t = theory.solve(s.mixture.swapped())
+    assert t.temperature_ratio * s.temperature_ratio == pytest.approx(1, rel=1e-13)
+    for k in ("shear_rate", "P_xx", "P_yy", "P_xy"):
+        assert getattr(t, k) == pytest.approx(getattr(s, k), rel=1e-13), k
+    for k in ("P_xx", "P_yy", "P_xy", "temperature_ratio"):
+        assert getattr(t.species[0], k) == pytest.approx(getattr(s.species[1], k), rel=1e-12), k
+
+
+@pytest.mark.parametrize("alpha", ALPHAS)
+def test_common_alpha_grid_matches_50_digits(alpha):
+    for mu, delta, w in itertools.product(MUS, DELTAS, WS):
+        s = assert_matches_reference(Mixture.common_alpha(mu, delta, w, alpha))
+        assert_invariants(s)
+        assert_relabelling_invariant(s)
+
+
+@pytest.mark.parametrize("pattern", range(len(PATTERNS)))
+def test_unequal_alphas_with_elastic_pairs_match_50_digits(pattern):
+    for a, mu, delta, w in itertools.product((0.1, 0.9, 1 - 1e-12), (1e-3, 1, 1e3), (1e-6, 1, 1e6), (0.1, 10)):
+        s = assert_matches_reference(Mixture(mu, delta, w, *PATTERNS[pattern](a)))
+        assert_invariants(s)
+
+
+def test_corners_of_the_documented_range_match_50_digits():
+    for mu, delta, w, a in itertools.product((1e-6, 1e6), (1e-6, 1e6), (1e-6, 1e6), (1e-6, 0.5, 1 - 1e-12)):
+        assert_invariants(assert_matches_reference(Mixture.common_alpha(mu, delta, w, a)))
+
+
+log_ratio = st.floats(min_value=-6, max_value=6)
+restitution = st.one_of(st.floats(min_value=1e-6, max_value=1.0),
+                        st.floats(min_value=-12, max_value=-1).map(lambda e: 1 - 10**e))
+
+
+@settings(max_examples=40, deadline=None, derandomize=True)
+@given(log_ratio, log_ratio, log_ratio, restitution, restitution, restitution)
+def test_random_mixtures_match_50_digits(lmu, ldelta, lw, a11, a22, a12):
+    if a11 == a22 == a12 == 1.0:
+        return
+    assert_invariants(assert_matches_reference(Mixture(10**lmu, 10**ldelta, 10**lw, a11, a22, a12)))
+
+
+@pytest.mark.parametrize("mu,delta,w", [(mu, d, w) for mu in (1e-3, 1, 1e3) for d in (1e-6, 1, 1e6) for w in WS])
+def test_solve_curve_agrees_with_solve_at_every_point(mu, delta, w):
+    m = Mixture.common_alpha(mu, delta, w, 0.5)
+    c = theory.solve_curve(m, np.array(ALPHAS))
+    for k, a in enumerate(ALPHAS):
+        s = theory.solve(Mixture.common_alpha(mu, delta, w, a))
+        for field, value in (("temperature_ratio", s.temperature_ratio), ("shear_rate", s.shear_rate),
+                             ("P_xy", s.P_xy), ("P_yy", s.P_yy), ("P_xx", s.P_xx)):
+            assert getattr(c, field)[k] == pytest.approx(value, rel=1e-12), (a, field)
+
+
+def test_solve_curve_raises_instead_of_returning_nan():
+    m = Mixture.common_alpha(10, 1, 1, 0.5)
+    with pytest.raises(InputError, match="alpha_11"):
+        theory.solve_curve(m, np.array([0.5, np.nan, 0.7]))
+
+
+# --- several steady states ---------------------------------------------------------------
+
+THREE_ROOTS = Mixture(1e3, 1e-6, 1, 0.1, 0.9999, 0.5)
+
+
+def test_three_steady_states_are_all_found_and_match_50_digits():
+    s = theory.solve(THREE_ROOTS)
+    ref = reference.steady_states(THREE_ROOTS)
+    assert [round(float(r.gamma), 1) for r in ref] == [23.0, 384.6, 1498.9]
+    assert len(s.steady_states) == 3
+    for b, r in zip(s.steady_states, ref):
+        assert b.gamma == pytest.approx(float(r.gamma), rel=1e-12)
+        assert b.a_star == pytest.approx(float(r.a_star), rel=1e-12)
+        assert b.P_xy == pytest.approx(float(r.P_xy), rel=1e-12)
+        assert b.stable == r.stable and b.selected == r.selected
+    # The state reached from equipartition: the smallest gamma here, stable.
+    assert [b.stable for b in s.steady_states] == [True, False, True]
+    assert s.steady_states[0].selected and s.temperature_ratio == s.steady_states[0].gamma
+
+
+def test_relabelled_three_root_mixture_selects_the_mirror_state():
+    t = theory.solve(THREE_ROOTS.swapped())   # mu = 1e-3, delta = 1e6: the same three states, gamma -> 1/gamma
+    assert len(t.steady_states) == 3
+    assert t.temperature_ratio == pytest.approx(1 / theory.solve(THREE_ROOTS).temperature_ratio, rel=1e-12)
+
+
+def test_an_ordinary_mixture_has_one_steady_state():
+    s = theory.solve(Mixture.common_alpha(10, 1, 1, 0.75))
+    assert len(s.steady_states) == 1 and "steady_states" not in s.as_dict()
+
+
+# --- the issue's examples, from the command line ------------------------------------------
+
+EXAMPLES = [  # (flags, mixture): a* lost most of its digits, or solve failed, before
+    (["--mass-ratio", "0.01", "--concentration-ratio", "1e-6", "--size-ratio", "10", "--alpha-11", "1",
+      "--alpha-22", "1", "--alpha-12", str(1 - 1e-12)], Mixture(0.01, 1e-6, 10, 1, 1, 1 - 1e-12)),
+    (["--mass-ratio", "1e-3", "--concentration-ratio", "1e-3", "--size-ratio", "2", "--alpha", str(1 - 1e-12)],
+     Mixture.common_alpha(1e-3, 1e-3, 2, 1 - 1e-12)),
+    (["--mass-ratio", "0.01", "--concentration-ratio", "1e-6", "--size-ratio", "0.1", "--alpha-11", "0.5",
+      "--alpha-22", "1", "--alpha-12", "1"], Mixture(0.01, 1e-6, 0.1, 0.5, 1, 1)),
+    (["--mass-ratio", "1e3", "--concentration-ratio", "1e-6", "--size-ratio", "1", "--alpha-11", "0.1",
+      "--alpha-22", "0.9999", "--alpha-12", "0.5"], THREE_ROOTS),
+]
+
+
+def granf(*args):
+    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=120)
+
+
+@pytest.mark.parametrize("flags,mixture", EXAMPLES)
+def test_theory_json_of_the_hard_examples_matches_50_digits(flags, mixture):
+    out = granf("theory", *flags, "--json")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    ref = reference.solve(mixture).as_floats()
+    assert d["gamma"] == pytest.approx(ref["gamma"], rel=1e-11)
+    assert d["a_star"] == pytest.approx(ref["a_star"], rel=1e-6)
+    assert d["P_xy"] == pytest.approx(ref["P_xy"], rel=1e-6)
+    assert ("steady_states" in d) == (mixture is THREE_ROOTS)
+    if mixture is THREE_ROOTS:
+        assert len(d["steady_states"]) == 3
+        assert {"gamma", "a_star", "T_star", "P_xy", "P_yy", "P_xx"} <= set(d["steady_states"][0])
+
+
+def test_theory_text_says_when_there_are_several_states():
+    out = granf("theory", *EXAMPLES[-1][0])
+    assert out.returncode == 0 and "3 steady states" in out.stdout
+
+
+def test_check_precision_reports_the_digits_against_the_reference():
+    out = granf("theory", "--check-precision", "--json")
+    d = json.loads(out.stdout)
+    assert d["reference_digits"] == 50
+    assert set(d["relative_error"]) >= {"gamma", "a_star", "P_xy", "species_2.P_xy"}
+    assert max(d["relative_error"].values()) < 1e-13
+
+
+# --- overflow-range input: one line naming the flag at fault ---------------------------------
+
+BAD = [
+    (["theory", "--mass-ratio", "1e308"], "--mass-ratio"),
+    (["theory", "--mass-ratio", "1e-300"], "--mass-ratio"),
+    (["theory", "--mass-ratio", "1e15"], "--mass-ratio"),
+    (["theory", "--concentration-ratio", "1e300"], "--concentration-ratio"),
+    (["theory", "--size-ratio", "1e-9"], "--size-ratio"),
+    (["theory", "--a-star", "1e308"], "--a-star"),
+    (["theory", "--a-star", "1e-308"], "--a-star"),
+    (["series", "--mass-ratio", "1e-308"], "--mass-ratio"),
+    (["series", "--mass-ratio", "1e308"], "--mass-ratio"),
+    (["series", "--mass-ratio", "1e308", "--json"], "--mass-ratio"),
+    (["dsmc", "--concentration-ratio", "1e300"], "--concentration-ratio"),
+    (["series", "--digits", "5"], "--digits"),
+    (["series", "--exact", "--arithmetic", "float"], "--arithmetic"),
+]
+
+
+@pytest.mark.parametrize("argv,flag", BAD)
+def test_overflow_range_input_is_one_line_naming_the_flag(argv, flag):
+    out = granf(*argv)
+    assert out.returncode == 2, (argv, out.stdout, out.stderr)
+    assert out.stdout == "" and out.stderr.count("\n") == 1 and "Traceback" not in out.stderr
+    assert out.stderr.startswith(f"granf {argv[0]}: error: {flag} "), out.stderr
