@@ -262,3 +262,12 @@ def main(argv: list[str] | None = None) -> int:
         message = _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))
         print(f"granf {args.command}: error: {message}", file=sys.stderr)
         return 2
+    except BrokenPipeError:
+        # The reader (e.g. `head`) closed the pipe: stop quietly, and keep the
+        # interpreter's final flush of stdout from raising again.
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
+    except KeyboardInterrupt:
+        print(f"granf {args.command}: interrupted", file=sys.stderr)
+        return 130

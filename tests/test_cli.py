@@ -146,3 +146,13 @@ def test_figure_is_written_atomically_as_a_png(tmp_path):
 def test_figure_bad_input_is_one_line_exit_2(args, needle):
     r = run("figure", *args)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and needle in r.stderr, r.stderr
+
+
+def test_output_piped_into_a_closed_reader_ends_quietly():
+    """`granf theory | head -1`: the reader goes away; no BrokenPipeError traceback."""
+    p = subprocess.Popen([sys.executable, "-m", "granf", "theory"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    p.stdout.close()
+    err = p.stderr.read()
+    p.wait(timeout=120)
+    assert b"Traceback" not in err and b"Exception ignored" not in err, err
+    assert p.returncode == 141
