@@ -89,6 +89,7 @@ class _Problem:
         th1, th2 = 1 / (g1 * self.mu21), 1 / (g2 * self.mu12)
         c = _sonine.collision_coefficients_generic(th1, th2, *self.args, _Ops)
         z1, z2, F11, G11, F12, G12, H12, F22, G22, F21, G21, H21 = c
+        # (2.26)-(2.27) written out again, not imported: nothing numeric is shared with the solver.
         G1, G2, H1, H2, F1, F2 = G11 + G12, G22 + G21, H12, H21, F11 + F12, F22 + F21
         det = G1 * G2 - H1 * H2
         Pyy1 = -(G2 * F1 - H1 * F2) / det
