@@ -34,7 +34,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
-    g = p.add_argument_group("mixture (defaults: the paper's Discussion example)")
+    g = p.add_argument_group("mixture (defaults: the paper's Discussion example; ratios within [1e-6, 1e6], "
+                             "the range checked against 50-digit arithmetic)")
     g.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 (default 10)")
     g.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA", help="n1/n2 (default 1)")
     g.add_argument("--size-ratio", type=float, default=1.0, metavar="W", help="sigma11/sigma22 (default 1)")
@@ -192,7 +193,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_mixture_arguments(p)
     p.add_argument("--approximation", choices=("two-temperature", "single-temperature"), default="two-temperature")
     p.add_argument("--a-star", type=float, default=None, metavar="X",
-                   help="evaluate the pressure tensor at this reduced shear rate a* = a/nu")
+                   help="evaluate the pressure tensor at this reduced shear rate a* = a/nu, in [1e-100, 1e100]")
     p.add_argument("--check-precision", action="store_true",
                    help="also solve at 50 digits (mpmath) and report the relative error of every quantity")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -219,9 +220,11 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Coefficients of the steady shear state in powers of a* = a/nu near the "
                                    "elastic limit, common alpha, computed exactly (decimal inputs are read as "
                                    "the rationals they spell).")
-    p.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 (default 10)")
-    p.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA", help="n1/n2 (default 1)")
-    p.add_argument("--size-ratio", type=float, default=1.0, metavar="W", help="sigma11/sigma22 (default 1)")
+    p.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 in [1e-6, 1e6] (default 10)")
+    p.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA",
+                   help="n1/n2 in [1e-6, 1e6] (default 1)")
+    p.add_argument("--size-ratio", type=float, default=1.0, metavar="W",
+                   help="sigma11/sigma22 in [1e-6, 1e6] (default 1)")
     p.add_argument("--order", type=int, default=4, metavar="K", help="orders k = 0..K (default 4, at most 12)")
     p.add_argument("--arithmetic", choices=("auto", "exact", "float"), default="auto",
                    help="exact (number field), float (--digits digits, correct digits measured) or auto: "

@@ -141,10 +141,14 @@ def _brentq(f, lo, hi):
     return brentq(f, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
 
 
-def _bisect(f, lo, hi, iterations=64):
-    """Vectorised bisection with f(lo) and f(hi) of opposite signs elementwise."""
+def _bisect(f, lo, hi, iterations=64, max_iterations=1100):
+    """Vectorised bisection with f(lo) and f(hi) of opposite signs elementwise:
+    at least `iterations` halvings, then on until every bracket is resolved to
+    the last bit (a root near 0 in a wide bracket needs more than 64)."""
     f_lo = f(lo)
-    for _ in range(iterations):
+    for done in range(max_iterations):
+        if done >= iterations and np.all(np.abs(hi - lo) <= 4 * np.finfo(float).eps * np.maximum(np.abs(lo), np.abs(hi))):
+            break
         mid = 0.5 * (lo + hi)
         f_mid = f(mid)
         same = np.sign(f_mid) == np.sign(f_lo)

@@ -94,15 +94,30 @@ def test_random_mixtures_match_50_digits(lmu, ldelta, lw, a11, a22, a12):
     assert_invariants(assert_matches_reference(Mixture(10**lmu, 10**ldelta, 10**lw, a11, a22, a12)))
 
 
-@pytest.mark.parametrize("mu,delta,w", [(mu, d, w) for mu in (1e-3, 1, 1e3) for d in (1e-6, 1, 1e6) for w in WS])
-def test_solve_curve_agrees_with_solve_at_every_point(mu, delta, w):
-    m = Mixture.common_alpha(mu, delta, w, 0.5)
-    c = theory.solve_curve(m, np.array(ALPHAS))
-    for k, a in enumerate(ALPHAS):
-        s = theory.solve(Mixture.common_alpha(mu, delta, w, a))
+def _assert_curve_matches_solve(c, mixtures):
+    for k, m in enumerate(mixtures):
+        s = theory.solve(m)
         for field, value in (("temperature_ratio", s.temperature_ratio), ("shear_rate", s.shear_rate),
                              ("P_xy", s.P_xy), ("P_yy", s.P_yy), ("P_xx", s.P_xx)):
-            assert getattr(c, field)[k] == pytest.approx(value, rel=1e-12), (a, field)
+            assert getattr(c, field)[k] == pytest.approx(value, rel=1e-12), (m, field)
+
+
+@pytest.mark.parametrize("mu", MUS)
+def test_solve_curve_agrees_with_solve_at_every_grid_point(mu):
+    for delta, w in itertools.product(DELTAS, WS):
+        c = theory.solve_curve(Mixture.common_alpha(mu, delta, w, 0.5), np.array(ALPHAS))
+        _assert_curve_matches_solve(c, [Mixture.common_alpha(mu, delta, w, a) for a in ALPHAS])
+
+
+@pytest.mark.parametrize("pattern", range(len(PATTERNS)))
+def test_solve_curve_agrees_with_solve_with_elastic_pairs(pattern):
+    values = np.array([0.1, 0.9, 1 - 1e-12])
+    a11, a22, a12 = (np.broadcast_to(np.asarray(x, dtype=float), values.shape) for x in PATTERNS[pattern](values))
+    for mu, delta, w in itertools.product((1e-3, 1, 1e3), (1e-6, 1, 1e6), (0.1, 10)):
+        base = Mixture(mu, delta, w, 0.5, 0.5, 0.5)
+        c = theory.solve_curve(base, alpha_11=a11, alpha_22=a22, alpha_12=a12)
+        _assert_curve_matches_solve(c, [Mixture(mu, delta, w, *(float(x[k]) for x in (a11, a22, a12)))
+                                        for k in range(values.size)])
 
 
 def test_solve_curve_raises_instead_of_returning_nan():
