@@ -108,9 +108,9 @@ contains
   !> parallel on `threads` threads; each owns its stream and its slices of the
   !> arrays, so results do not depend on the thread count.
   subroutine dsmc_advance(n1, n2, ntot, nrep, v, state, g_max, carry, mass, restitution, rate, &
-                          shear_rate, dt, nsteps, sample_every, flow, nsamples, threads, &
-                          moments, energy_change, counters, ierr)
-    integer(i4), intent(in) :: n1, n2, ntot, nrep, nsteps, sample_every, flow, nsamples, threads
+                          shear_rate, dt, nsteps, sample_every, flow, measure, nsamples, threads, &
+                          moments, energy_change, counters, effects, ierr)
+    integer(i4), intent(in) :: n1, n2, ntot, nrep, nsteps, sample_every, flow, measure, nsamples, threads
     real(dp), intent(inout) :: v(3, ntot, nrep)
     integer(i8), intent(inout) :: state(4, nrep)
     real(dp), intent(inout) :: g_max(3, nrep), carry(3, nrep)
@@ -118,6 +118,7 @@ contains
     real(dp), intent(out) :: moments(6, 2, nsamples, nrep)
     real(dp), intent(out) :: energy_change(2, nsamples, nrep)
     integer(i8), intent(out) :: counters(3, 3, nrep)
+    integer(i8), intent(out) :: effects(5, nrep)
     integer(i4), intent(out) :: ierr
     integer :: r
 
@@ -125,12 +126,14 @@ contains
     moments = 0.0_dp
     energy_change = 0.0_dp
     counters = 0_i8
+    effects = 0_i8
     if (n1 < 2 .or. n2 < 2 .or. ntot /= n1 + n2 .or. nrep < 1) then
       ierr = 1
     else if (any(.not. (mass > 0.0_dp))) then
       ierr = 2
     else if (.not. (dt > 0.0_dp) .or. nsteps < 0 .or. sample_every < 1 .or. &
              nsamples /= nsteps / sample_every .or. flow < flow_free .or. flow > flow_cooling .or. &
+             measure < 0 .or. measure > 3 .or. &
              any(.not. (restitution > 0.0_dp .and. restitution <= 1.0_dp)) .or. any(rate < 0.0_dp)) then
       ierr = 4
     end if
@@ -139,8 +142,8 @@ contains
     !$omp parallel do schedule(static, 1) num_threads(max(threads, 1)) default(shared) private(r)
     do r = 1, nrep
       call advance_replica(state(:, r), v(:, :, r), n1, n2, mass, restitution, rate, shear_rate, dt, &
-                           nsteps, sample_every, flow, g_max(:, r), carry(:, r), moments(:, :, :, r), &
-                           energy_change(:, :, r), counters(:, :, r))
+                           nsteps, sample_every, flow, measure, g_max(:, r), carry(:, r), moments(:, :, :, r), &
+                           energy_change(:, :, r), counters(:, :, r), effects(:, r))
     end do
     !$omp end parallel do
   end subroutine dsmc_advance

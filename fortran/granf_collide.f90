@@ -52,7 +52,7 @@ contains
   !> rate = pi sigma_ij^2 n_j. Post-collision rules (4.3)-(4.4).
   pure subroutine collide_pair(s, v, first_i, n_i, first_j, n_j, same_species, mass_i, mass_j, &
                                restitution, rate, dt, g_max, carry, candidates, collisions, &
-                               exceeded, de_i, de_j)
+                               exceeded, de_i, de_j, account, accounted)
     integer(i8), intent(inout) :: s(4)
     real(dp), intent(inout) :: v(:, :)
     integer, intent(in) :: first_i, n_i, first_j, n_j
@@ -61,7 +61,10 @@ contains
     real(dp), intent(inout) :: g_max, carry
     integer(i8), intent(inout) :: candidates, collisions, exceeded
     real(dp), intent(inout) :: de_i, de_j    ! energy gained by species i, j
-    real(dp) :: expected, u, g(3), g2, vk(3), vl(3), dek, del
+    logical, intent(in) :: account           ! accumulate the collisional energy (only for zeta)
+    integer(i8), intent(inout) :: accounted  ! particle updates whose energy was accumulated
+    real(dp) :: expected, u, g(3), g2, vk(3), vl(3), dek, del, h(3), w
+    logical :: energy
     integer(i8) :: c, count, bits, hi, lo
     integer(i8), parameter :: mask31 = 2147483647_i8
     integer :: k, l
@@ -76,6 +79,9 @@ contains
     count = int(expected, i8)
     carry = expected - real(count, dp)
     candidates = candidates + count
+    ! An elastic pair conserves energy exactly: no accounting to do.
+    energy = account .and. restitution < 1.0_dp
+    w = (1.0_dp + restitution) / (mass_i + mass_j)
 
     do c = 1, count
       ! One 64-bit draw picks both particles: two 31-bit fractions scaled by
@@ -100,16 +106,24 @@ contains
         cycle                 ! rejected: probability 1 - |g|/g_max, no square root taken
       end if
       collisions = collisions + 1
-      vk = v(:, k)
-      vl = v(:, l)
-      call binary_collision(s, vk, vl, mass_i, mass_j, restitution, dek, del)
-      v(:, k) = vk
-      v(:, l) = vl
-      de_i = de_i + dek
-      if (same_species) then
-        de_i = de_i + del
+      if (energy) then
+        vk = v(:, k)
+        vl = v(:, l)
+        call binary_collision(s, vk, vl, mass_i, mass_j, restitution, dek, del)
+        v(:, k) = vk
+        v(:, l) = vl
+        de_i = de_i + dek
+        if (same_species) then
+          de_i = de_i + del
+        else
+          de_j = de_j + del
+        end if
+        accounted = accounted + 2
       else
-        de_j = de_j + del
+        ! The same rule (4.3)-(4.4), without the energies.
+        call scatter_impulse(s, g, h)
+        v(:, k) = v(:, k) - (w * mass_j) * h
+        v(:, l) = v(:, l) + (w * mass_i) * h
       end if
     end do
   end subroutine collide_pair

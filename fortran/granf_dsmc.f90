@@ -12,32 +12,43 @@ module granf_dsmc
   use granf_kinds, only: dp, i8
   use granf_collide, only: collide_pair
   use granf_stream, only: shear_stream, rescale_peculiar
-  use granf_measure, only: second_moments, kinetic_energy
+  use granf_measure, only: second_moments, trace_moments, kinetic_energy
   implicit none
   private
-  public :: advance_replica, flow_free, flow_shear, flow_cooling
+  public :: advance_replica, flow_free, flow_shear, flow_cooling, measure_tensor, measure_energy
 
   integer, parameter :: flow_free = 0, flow_shear = 1, flow_cooling = 2
+  !> Bits of `measure`: the full pressure tensor (else the temperatures only),
+  !> and the collisional energy (for the cooling rates).
+  integer, parameter :: measure_tensor = 1, measure_energy = 2
 
 contains
 
   !> Advance `nsteps` steps of length dt; every `sample_every` steps store the
   !> species' second moments and the energy each species gained in collisions
   !> since the previous sample (per particle).
+  !> `effects` counts what was done: (1) particle updates by the shear stage,
+  !> (2) particle rescales by the thermostat, particle-sample accumulations of
+  !> (3) temperatures and (4) the full tensor, (5) collisional-energy updates.
   pure subroutine advance_replica(s, v, n1, n2, mass, restitution, rate, shear_rate, dt, &
-                                  nsteps, sample_every, flow, g_max, carry, moments, &
-                                  energy_change, counters)
+                                  nsteps, sample_every, flow, measure, g_max, carry, moments, &
+                                  energy_change, counters, effects)
     integer(i8), intent(inout) :: s(4)
     real(dp), intent(inout) :: v(:, :)
-    integer, intent(in) :: n1, n2, nsteps, sample_every, flow
+    integer, intent(in) :: n1, n2, nsteps, sample_every, flow, measure
     real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
     real(dp), intent(inout) :: g_max(3), carry(3)
     real(dp), intent(out) :: moments(:, :, :)        ! (6, 2, nsamples)
     real(dp), intent(out) :: energy_change(:, :)     ! (2, nsamples)
     integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
-    integer :: step, sample, f1, f2
+    integer(i8), intent(inout) :: effects(5)
+    integer :: step, sample, f1, f2, n
     real(dp) :: de(2), de_step(2), energy_target
-    logical :: at_whole_step
+    logical :: at_whole_step, tensor, account
+
+    tensor = iand(measure, measure_tensor) /= 0
+    account = iand(measure, measure_energy) /= 0
+    n = n1 + n2
 
     f1 = 1
     f2 = n1 + 1
@@ -54,22 +65,39 @@ contains
         else
           call shear_stream(v, shear_rate * dt)   ! previous trailing half + this leading half
         end if
+        effects(1) = effects(1) + n
       end if
       de_step = 0.0_dp
       call collide_pair(s, v, f1, n1, f1, n1, .true., mass(1), mass(1), restitution(1), rate(1), dt, &
-                        g_max(1), carry(1), counters(1, 1), counters(2, 1), counters(3, 1), de_step(1), de_step(1))
+                        g_max(1), carry(1), counters(1, 1), counters(2, 1), counters(3, 1), de_step(1), de_step(1), &
+                        account, effects(5))
       call collide_pair(s, v, f2, n2, f2, n2, .true., mass(2), mass(2), restitution(2), rate(2), dt, &
-                        g_max(2), carry(2), counters(1, 2), counters(2, 2), counters(3, 2), de_step(2), de_step(2))
+                        g_max(2), carry(2), counters(1, 2), counters(2, 2), counters(3, 2), de_step(2), de_step(2), &
+                        account, effects(5))
       call collide_pair(s, v, f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3), dt, &
-                        g_max(3), carry(3), counters(1, 3), counters(2, 3), counters(3, 3), de_step(1), de_step(2))
+                        g_max(3), carry(3), counters(1, 3), counters(2, 3), counters(3, 3), de_step(1), de_step(2), &
+                        account, effects(5))
       de = de + de_step
-      if (flow == flow_cooling) call rescale_peculiar(v, n1, mass, energy_target)
+      if (flow == flow_cooling) then
+        call rescale_peculiar(v, n1, mass, energy_target)
+        effects(2) = effects(2) + n
+      end if
       at_whole_step = mod(step, sample_every) == 0 .or. step == nsteps
-      if (at_whole_step .and. flow == flow_shear) call shear_stream(v, 0.5_dp * shear_rate * dt)
+      if (at_whole_step .and. flow == flow_shear) then
+        call shear_stream(v, 0.5_dp * shear_rate * dt)
+        effects(1) = effects(1) + n
+      end if
       if (mod(step, sample_every) == 0) then
         sample = sample + 1
-        call second_moments(v(:, 1:n1), mass(1), moments(:, 1, sample))
-        call second_moments(v(:, f2:n1 + n2), mass(2), moments(:, 2, sample))
+        if (tensor) then
+          call second_moments(v(:, 1:n1), mass(1), moments(:, 1, sample))
+          call second_moments(v(:, f2:n1 + n2), mass(2), moments(:, 2, sample))
+          effects(4) = effects(4) + n
+        else
+          call trace_moments(v(:, 1:n1), mass(1), moments(:, 1, sample))
+          call trace_moments(v(:, f2:n1 + n2), mass(2), moments(:, 2, sample))
+        end if
+        effects(3) = effects(3) + n
         energy_change(1, sample) = de(1) / real(n1, dp)
         energy_change(2, sample) = de(2) / real(n2, dp)
         de = 0.0_dp

@@ -173,13 +173,72 @@ def _cmd_derive(args) -> int:
     return 0
 
 
+# --- scenes: granf scenes / plan / run / figure ------------------------------------------
+
+def _scene(args):
+    from . import scenes
+    return scenes.load(args.scene, overrides=args.set or ())
+
+
+def _cmd_scenes(args) -> int:
+    from . import scenes
+    if args.show:
+        print(scenes.builtin_text(args.show), end="")
+        return 0
+    names = scenes.builtin_names()
+    width = max(map(len, names))
+    for n in names:
+        print(f"{n.ljust(width)}  {scenes.describe(n)}")
+    return 0
+
+
+def _cmd_plan(args) -> int:
+    from . import scenes
+    p = scenes.plan(_scene(args), quick=args.quick)
+    if args.json:
+        emit_json(p.as_dict())
+        return 0
+    from .report import format_table
+    rows = [[t.kind, str(len(t.points)), ", ".join(k for k, v in t.effects.items() if v) or "-",
+             f"{t.predicted_seconds:.3g}", t.key[:70]] for t in p.tasks]
+    print(f"scene {p.scene.name}: {len(p.tasks)} tasks, {len(p.points)} points, "
+          f"predicted {p.predicted_seconds:.3g} s")
+    print(format_table(["task", "points", "effects", "seconds", "computes"], rows))
+    return 0
+
+
+def _cmd_run(args) -> int:
+    from . import scenes
+    scene = _scene(args)
+    result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet)
+    if args.json:
+        emit_json(result.as_dict())
+    for path in result.outputs:
+        print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
+    return 0
+
+
 def _cmd_figure(args) -> int:
+    """The paper's Fig. N: a thin front-end of the built-in scene figN."""
     import os
-    from . import figures
+    from . import scenes
+    ext = os.path.splitext(args.out)[1].lower().lstrip(".")
+    if ext not in ("png", "pdf", "svg"):
+        raise InputError(f"--out must end in .png, .pdf or .svg, got {args.out!r}")
     folder = os.path.dirname(os.path.abspath(args.out))
     if not os.path.isdir(folder):
         raise InputError(f"--out folder does not exist: {folder}")
-    print(figures.draw(args.name, args.out, dsmc=args.dsmc, particles=args.particles, seed=args.seed))
+    overrides = [f"output.figure.format={ext}"]
+    scene = scenes.load(args.name, overrides=overrides)
+    if not args.dsmc and args.name != "fig1":
+        del scene.data["methods"]["dsmc"]
+    result = scenes.run_scene(scene, quick=args.quick, out=folder, progress=False, write=False)
+    from .scenes.figures import draw
+    from .scenes.run import write_atomic
+    from pathlib import Path
+    write_atomic(Path(args.out), draw(result))
+    write_atomic(Path(args.out).with_suffix(".csv"), result.table_csv())
+    print(args.out)
     return 0
 
 
@@ -241,15 +300,36 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", metavar="DIR", help="write under DIR instead of the source tree")
     p.set_defaults(run=_cmd_derive)
 
-    p = sub.add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7)",
-                       description="The paper's Figs. 1-7: first-Sonine curves, DSMC symbols with --dsmc "
-                                   "(fig1 is DSMC only).")
+    p = sub.add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7; the built-in scenes)",
+                       description="The paper's Figs. 1-7 (the built-in scenes fig1-fig7): first-Sonine curves, "
+                                   "DSMC symbols with --dsmc (fig1 is DSMC only). The data go next to FILE as CSV.")
     p.add_argument("name", choices=("fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"))
     p.add_argument("--out", required=True, metavar="FILE", help="output file (.png, .pdf or .svg)")
-    p.add_argument("--dsmc", action="store_true", help="add DSMC points at alpha = 0.5, 0.7, 0.9")
-    p.add_argument("--particles", type=int, default=4000, metavar="N", help="particles per DSMC run (default 4000)")
-    p.add_argument("--seed", type=int, default=1, metavar="S")
+    p.add_argument("--dsmc", action="store_true", help="add the scene's DSMC points")
+    p.add_argument("--quick", action="store_true", help="a smoke version: small, short DSMC runs")
     p.set_defaults(run=_cmd_figure)
+
+    p = sub.add_parser("scenes", help="list the built-in scenes (the paper's figures and its Discussion)",
+                       description="List the built-in scenes with a one-line description; --show NAME prints "
+                                   "one as TOML, to copy and edit.")
+    p.add_argument("--show", metavar="NAME", help="print this built-in scene's TOML")
+    p.set_defaults(run=_cmd_scenes)
+
+    for name, helptext in (("plan", "print what a scene would run, with its predicted cost"),
+                           ("run", "run a scene: tables (CSV, JSON) and its figure")):
+        p = sub.add_parser(name, help=helptext, description=helptext[0].upper() + helptext[1:] +
+                           ". SCENE is a built-in scene's name (granf scenes) or a TOML file.")
+        p.add_argument("scene", metavar="SCENE")
+        p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                       help="override a scene key (e.g. methods.dsmc.particles=2000); repeatable")
+        p.add_argument("--quick", action="store_true", help="a smoke version: small, short DSMC runs")
+        p.add_argument("--json", action="store_true", help="print one JSON object")
+        if name == "run":
+            p.add_argument("--out", metavar="DIR", help="output folder (default: the scene's output.folder)")
+            p.add_argument("--quiet", action="store_true", help="no progress bars")
+            p.set_defaults(run=_cmd_run)
+        else:
+            p.set_defaults(run=_cmd_plan)
     return parser
 
 
@@ -262,7 +342,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.run(args)
     except InputError as exc:
-        message = _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))
+        from_scene = type(exc).__name__ == "SceneError" or args.command in ("run", "plan")
+        message = str(exc) if from_scene else _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))
         print(f"granf {args.command}: error: {message}", file=sys.stderr)
         return 2
     except BrokenPipeError:

@@ -30,6 +30,9 @@ __all__ = ["RandomStreams", "Simulation", "DSMCResult", "run", "FLOWS", "ENGINES
 _api = _kernel.granf_api
 _KERNEL_ERRORS = {1: "particle count", 2: "mass", 3: "temperature", 4: "parameter"}
 FLOWS = {"free": 0, "shear": 1, "cooling": 2}
+MEASURE_TENSOR, MEASURE_ENERGY = 1, 2           # bits of the kernel's `measure` (granf_dsmc.f90)
+MEASURE_ALL = MEASURE_TENSOR | MEASURE_ENERGY
+_HIST_EDGES = np.linspace(-5.0, 5.0, 81)        # reduced velocity c = V / sqrt(2 T_i / m_i)
 ENGINES = ("fortran", "numpy")
 PAIRS = ("11", "22", "12")
 _COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
@@ -184,6 +187,8 @@ class Simulation:
         self.g_max = np.asfortranarray(np.repeat(5 * width[:, None], self.replicas, axis=1))
         self.carry = np.zeros((3, self.replicas), order="F")
         self.counters = np.zeros((3, 3), dtype=np.int64)  # (candidates, collisions, exceeded) x pair
+        # shear updates, thermostat rescales, accumulations: temperature, tensor, energy (see granf_dsmc.f90)
+        self.effects = np.zeros(5, dtype=np.int64)
         self.steps = 0
         self.time = 0.0           # in simulation units
         self.kernel_seconds = 0.0
@@ -217,10 +222,12 @@ class Simulation:
 
     # -- evolution --------------------------------------------------------------------
 
-    def advance(self, nsteps: int, dt: float, sample_every: int = 1):
+    def advance(self, nsteps: int, dt: float, sample_every: int = 1, measure: int = MEASURE_ALL):
         """Advance every replica by nsteps steps of dt. Returns the samples
         taken every `sample_every` steps: moments (R, S, 2, 6) of m V_k V_l per
-        species and energy gained in collisions per particle (R, S, 2)."""
+        species and energy gained in collisions per particle (R, S, 2).
+        measure: bits MEASURE_TENSOR (else only m <V.V>/3 on the diagonal)
+        and MEASURE_ENERGY (else no collisional energy: zeros)."""
         nsteps = positive_int("nsteps", nsteps, minimum=0)
         sample_every = positive_int("sample_every", sample_every)
         dt = positive_finite("dt", dt)
@@ -230,12 +237,13 @@ class Simulation:
                 FLOWS[self.flow])
         t0 = _time.perf_counter()
         if self.engine == "fortran":
-            moments, energy, counters, ierr = _api.dsmc_advance(
+            moments, energy, counters, effects, ierr = _api.dsmc_advance(
                 n1=u.n1, n2=u.n2, v=self.velocities, state=self.state, g_max=self.g_max, carry=self.carry,
                 mass=args[0], restitution=args[1], rate=args[2], shear_rate=args[3], dt=dt, nsteps=nsteps,
-                sample_every=sample_every, flow=args[7], nsamples=nsamples, threads=self.threads)
+                sample_every=sample_every, flow=args[7], measure=measure, nsamples=nsamples, threads=self.threads)
             _check_ierr(ierr, "dsmc")
-        else:
+            self.effects += effects.sum(axis=1)
+        else:   # the reference engine always measures everything and counts no effects
             moments, energy, counters = self._numpy.advance(u.n1, u.n2, self.velocities, self.g_max,
                                                             self.carry, *args, nsamples)
         self.kernel_seconds += _time.perf_counter() - t0
@@ -262,6 +270,7 @@ class DSMCResult:
     time_series: dict[str, np.ndarray] | None = field(default=None, repr=False)
     velocities: np.ndarray | None = field(default=None, repr=False)
     units: SimulationUnits | None = field(default=None, repr=False)
+    distribution: dict | None = field(default=None, repr=False)
 
     def __getitem__(self, key):
         return self.values[key]
@@ -277,6 +286,8 @@ class DSMCResult:
         out["settings"] = self.settings
         if self.time_series is not None:
             out["time_series"] = {k: np.asarray(v).tolist() for k, v in self.time_series.items()}
+        if self.distribution is not None:
+            out["distribution"] = self.distribution
         return out
 
 
@@ -332,7 +343,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         max_time: float = 5000.0, sample_interval: float = 0.25, chunk_time: float = 5.0,
         initial_temperature: float = 1.0, batches: int = 8, engine: str = "fortran",
         threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
-        progress=None) -> DSMCResult:
+        progress=None, measure: dict | None = None) -> DSMCResult:
     """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
 
     Times are reduced times nu t (about two collisions per particle per unit).
@@ -343,6 +354,15 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     replica-averaged T* (shear) or gamma and zeta* (cooling), then
     `measure_time` is averaged. Errors are batch means: `batches` blocks per
     replica, standard error over all R x batches block values.
+
+    measure: the effects to simulate and measure, as a scene's planner gives
+    them ({"tensor": bool, "energy": bool, "distribution": bool}); None
+    measures everything. Without "tensor" the kernel accumulates only the
+    temperatures and no P component is reported; without "energy" it skips
+    the collisional-energy accounting and no cooling rate is reported. With
+    "distribution" the result carries per-species marginal histograms of the
+    reduced peculiar velocity and the fourth cumulants a2_i. What the kernel
+    did is in counters: shear_updates, thermostat_rescales, accumulations.
     """
     collision_step = fraction("collision_step", collision_step)
     shear_step = fraction("shear_step", shear_step)
@@ -363,8 +383,13 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         except InputError:
             t_star = 1.0
         t_init *= t_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)  # T = T* a^2 m1 m2/(2 pi)
+    tensor = measure is None or bool(measure.get("tensor"))
+    energy_on = measure is None or bool(measure.get("energy"))
+    distribution = measure is not None and bool(measure.get("distribution"))
+    bits = (MEASURE_TENSOR if tensor else 0) | (MEASURE_ENERGY if energy_on else 0)
     sim = Simulation(mixture, flow, particles, replicas, seed, t_init, engine, threads)
     units = sim.units
+    histograms = []   # per chunk: (reduced time at its end, counts (2, 3, bins), V^2 and V^4 sums (2, 2))
     t0_temps = sim.temperatures()
     lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
     paper_time_unit = lam11 / math.sqrt(2 * t0_temps[0] / units.masses[0])   # lambda_11 / V_01(0)
@@ -379,7 +404,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         dt = sim.time_step(collision_step, shear_step)
         every = max(1, int(round(sample_interval / (nu * dt))))
         nsteps = every * max(1, int(math.ceil(chunk_time / (nu * dt * every))))
-        m, e = sim.advance(nsteps, dt, every)
+        m, e = sim.advance(nsteps, dt, every, bits)
         # Bounds follow the thermal speed through a transient, so they (and the
         # rejection rate) do not stay at their initial height; within 25% of
         # the last reference they are left to the kernel's own raising.
@@ -398,12 +423,15 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         reduced_t.append(reduced_time - (np.arange(S)[::-1]) * every * dt * nu)
         if progress is not None:
             progress(reduced_time)
+        if distribution:
+            histograms.append((reduced_time, *_velocity_histograms(sim)))
         all_m = np.concatenate(moments, axis=1)
         all_e = np.concatenate(energy, axis=1)
         all_dt = np.concatenate(intervals)
         all_tr = _rate_temperatures(flow, all_m, all_e, np.concatenate(per_sample_steps))
         series = _reduced(units, all_m.mean(axis=0), (all_e / all_dt[None, :, None]).mean(axis=0), all_tr.mean(axis=0))
-        watch = [series["T_star"]] if flow == "shear" else [series["gamma"], series["zeta_star"]]
+        watch = [series["T_star"]] if flow == "shear" else \
+            ([series["gamma"], series["zeta_star"]] if energy_on else [series["gamma"]])
         cuts = [mser_truncation(w) for w in watch]
         if all(c is not None for c in cuts):
             transient = max(cuts)
@@ -448,6 +476,13 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         if flow == "shear":
             k = f"energy_balance_{i}"
             top_values[k], top_errors[k] = values[k], errors[k]
+    # Report only what was measured.
+    unmeasured = (() if tensor else ("P_",)) + (() if energy_on else ("zeta", "energy_balance"))
+    if not (tensor and energy_on):
+        unmeasured += ("energy_balance",)
+    for d_ in (top_values, top_errors, *species):
+        for k in [k for k in d_ if k.startswith(unmeasured)]:
+            del d_[k]
     c = sim.counters
     counters = {"steps": int(sim.steps), "candidates": {p: int(c[0, k]) for k, p in enumerate(PAIRS)},
                 "collisions": {p: int(c[1, k]) for k, p in enumerate(PAIRS)},
@@ -456,6 +491,15 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
                 "transient_reduced_time": float(np.concatenate(reduced_t)[transient]),
                 "measured_reduced_time": float(np.concatenate(reduced_t)[-1] - np.concatenate(reduced_t)[transient]),
                 "blocks": nblocks}
+    fx = [int(x) for x in sim.effects]
+    n_total = units.n1 + units.n2
+    transient_time = float(np.concatenate(reduced_t)[transient])
+    kept = [h for h in histograms if h[0] >= transient_time]
+    counters.update({"shear_updates": fx[0], "thermostat_rescales": fx[1],
+                     "accumulations": {"temperature": fx[2], "tensor": fx[3], "energy": fx[4],
+                                       "time_series": n_total * sim.replicas * len(times) if time_series else 0,
+                                       "histogram": n_total * sim.replicas * len(kept)}})
+    dist = _distribution(kept) if distribution else None
     settings = {"particles": units.n1 + units.n2, "N1": units.n1, "N2": units.n2, "replicas": sim.replicas,
                 "seed": seed, "engine": engine, "collision_step": collision_step, "shear_step": shear_step,
                 "measure_time": measure_time, "initial_temperature": initial_temperature}
@@ -464,5 +508,38 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         ts = {"reduced_time": np.concatenate(reduced_t), "time_paper_units": np.array(times) / paper_time_unit}
         ts.update({k: v for k, v in series.items() if k in ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy",
                                                             "a_star", "zeta_star")})
-    return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
-                      sim.velocities.copy() if keep_velocities else None, units)
+    result = DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
+                        sim.velocities.copy() if keep_velocities else None, units)
+    result.distribution = dist
+    return result
+
+
+def _velocity_histograms(sim: Simulation):
+    """Counts of the reduced peculiar velocity components c = V/sqrt(2 T_i/m_i)
+    of each species (2, 3, bins) over all replicas, and sums of V^2, V^4 (2, 2)."""
+    u, v = sim.units, sim.velocities
+    counts = np.empty((2, 3, len(_HIST_EDGES) - 1))
+    sums = np.empty((2, 2))
+    for i, sl in enumerate((slice(0, u.n1), slice(u.n1, u.n1 + u.n2))):
+        vi = v[:, sl, :]
+        v2 = np.sum(vi**2, axis=0)                     # (N_i, R)
+        T = u.masses[i] * v2.mean() / 3
+        c = vi / math.sqrt(2 * T / u.masses[i])
+        for k in range(3):
+            counts[i, k] = np.histogram(c[k], bins=_HIST_EDGES)[0]
+        sums[i] = (v2.mean(), (v2**2).mean())
+    return counts, sums
+
+
+def _distribution(kept) -> dict:
+    """Marginal densities of c_x, c_y, c_z per species and the fourth cumulant
+    a2_i = (3/5) <V^4>/<V^2>^2 - 1 (zero for a Maxwellian; the first Sonine
+    approximation assumes it small), over the steady snapshots."""
+    if not kept:
+        return {"edges": _HIST_EDGES.tolist(), "density": [], "a2": [math.nan, math.nan], "snapshots": 0}
+    counts = sum(h[1] for h in kept)
+    sums = np.mean([h[2] for h in kept], axis=0)
+    width = np.diff(_HIST_EDGES)
+    density = counts / (counts.sum(axis=-1, keepdims=True) * width)
+    a2 = [float(0.6 * sums[i, 1] / sums[i, 0] ** 2 - 1) for i in range(2)]
+    return {"edges": _HIST_EDGES.tolist(), "density": density.tolist(), "a2": a2, "snapshots": len(kept)}

@@ -16,13 +16,33 @@ py.install_sources(
   'dsmc_numpy.py',
   '_stats.py',
   'errors.py',
-  'figures.py',
   'mixture.py',
   'reference.py',
   'report.py',
   'series.py',
   'theory.py',
   subdir: 'granf',
+)
+
+py.install_sources(
+  'scenes/__init__.py',
+  'scenes/figures.py',
+  'scenes/planner.py',
+  'scenes/run.py',
+  'scenes/schema.py',
+  subdir: 'granf/scenes',
+)
+
+py.install_sources(
+  'scenes/builtin/discussion.toml',
+  'scenes/builtin/fig1.toml',
+  'scenes/builtin/fig2.toml',
+  'scenes/builtin/fig3.toml',
+  'scenes/builtin/fig4.toml',
+  'scenes/builtin/fig5.toml',
+  'scenes/builtin/fig6.toml',
+  'scenes/builtin/fig7.toml',
+  subdir: 'granf/scenes/builtin',
 )
 
 py.install_sources(

@@ -136,7 +136,9 @@ def test_figure_is_written_atomically_as_a_png(tmp_path):
     assert r.returncode == 0, r.stderr
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
-    assert [p.name for p in tmp_path.iterdir()] == ["fig3.png"]  # no temporary left behind
+    # the figure's data beside it, and no temporary left behind
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig3.csv", "fig3.png"]
+    assert (tmp_path / "fig3.csv").read_text().startswith("method,mass_ratio,")
 
 
 @pytest.mark.parametrize("args,needle", [

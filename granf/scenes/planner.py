@@ -1,0 +1,211 @@
+"""From a scene to a plan of tasks, and the run that executes it.
+
+A plan is a list of tasks, each of one kind:
+
+* ``theory``: one line of the sweep (the points that differ only in the
+  figure's x) for one approximation: a single vectorised
+  :func:`granf.theory.solve_curve` call when the line runs over alpha in
+  shear flow, otherwise one solve per point;
+* ``series``: the low-dissipation series of one mixture (common alpha),
+  evaluated along its line;
+* ``dsmc``: one simulation per distinct DSMC point, however many
+  observables, panels or figures use it, with the *effects* its observables
+  need (the kernel runs only those; see granf.dsmc).
+
+Nothing here imports the kernel, SymPy or matplotlib until a task needs it:
+a theory-only scene never loads the kernel.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import os
+import time
+from dataclasses import dataclass, field
+
+from ..errors import InputError
+from ..mixture import Mixture
+from .schema import SWEEPABLE, FLOWS, Scene
+
+__all__ = ["Task", "Plan", "plan", "dsmc_effects"]
+
+_ALPHAS = ("alpha_11", "alpha_22", "alpha_12")
+# Kernel throughput used for predictions (measured: benchmarks/bench_dsmc.py,
+# about 6e6 accepted collisions per second and core at N = 1e4-1e5) and the
+# transient the driver typically needs before measuring (reduced time).
+_COLLISIONS_PER_SECOND = 5e6
+_TRANSIENT = 30.0
+
+
+def dsmc_effects(flow: str, quantities, time_series, distribution) -> dict:
+    """The effects a DSMC run needs for these observables (granf.dsmc.run's
+    `measure`): the full pressure tensor only when a P component (total or
+    partial) is asked, collisional energy only for cooling rates."""
+    names = set(quantities) | set(time_series)
+    bare = {q.split(".", 1)[-1] for q in names}
+    tensor = any(q.startswith("P") for q in bare)
+    energy = any(q.startswith("zeta") for q in bare) or "zeta" in bare
+    return {"streaming": "shear" if flow == "shear" else "thermostat", "tensor": tensor, "energy": energy,
+            "time_series": bool(time_series), "distribution": bool(distribution)}
+
+
+@dataclass
+class Task:
+    kind: str                   # theory | series | dsmc
+    key: str                    # unique, stable: what the task computes
+    points: list[dict]          # mixture parameters of each point it serves
+    settings: dict
+    effects: dict = field(default_factory=dict)
+    predicted_seconds: float = 0.0
+    counters: dict | None = None
+    seconds: float | None = None
+
+    def as_dict(self) -> dict:
+        out = {"kind": self.kind, "key": self.key, "mixtures": self.points, "settings": self.settings,
+               "effects": self.effects, "predicted_seconds": round(self.predicted_seconds, 4)}
+        if self.counters is not None:
+            out["counters"] = self.counters
+            out["seconds"] = self.seconds
+        return out
+
+
+@dataclass
+class Plan:
+    scene: Scene
+    points: list[dict]
+    tasks: list[Task]
+
+    @property
+    def predicted_seconds(self) -> float:
+        return sum(t.predicted_seconds for t in self.tasks)
+
+    def as_dict(self) -> dict:
+        return {"scene": self.scene.name, "flow": self.scene.flow, "points": len(self.points),
+                "predicted_seconds": round(self.predicted_seconds, 3),
+                "tasks": [t.as_dict() for t in self.tasks]}
+
+
+def _sweep(values: dict, zipped: bool) -> list[dict]:
+    """Grid (or zip) of the swept parameters; fixed ones are lists of one."""
+    keys = list(values)
+    if zipped:
+        lengths = {len(values[k]) for k in keys if len(values[k]) > 1}
+        if len(lengths) > 1:
+            raise InputError("mixture.zip: the zipped sweeps have different lengths "
+                             f"({', '.join(f'{k}: {len(values[k])}' for k in keys if len(values[k]) > 1)})")
+        n = lengths.pop() if lengths else 1
+        return [{k: (values[k][i] if len(values[k]) > 1 else values[k][0]) for k in keys} for i in range(n)]
+    return [dict(zip(keys, combo)) for combo in itertools.product(*(values[k] for k in keys))]
+
+
+def _mixture_values(mix: dict, override: dict | None = None) -> dict:
+    vals = {k: mix[k] for k in SWEEPABLE if k in mix}
+    if override:
+        vals.update({k: v for k, v in override.items() if k in SWEEPABLE})
+    return vals
+
+
+def _resolve(point: dict) -> dict:
+    """Mixture parameters of a point: alpha sets all three pairs, alpha_ij override."""
+    a = point.get("alpha", 0.75)
+    out = {"mass_ratio": point.get("mass_ratio", 10.0), "concentration_ratio": point.get("concentration_ratio", 1.0),
+           "size_ratio": point.get("size_ratio", 1.0)}
+    for k in _ALPHAS:
+        out[k] = point.get(k, a)
+    return out
+
+
+def mixture_of(point: dict) -> Mixture:
+    p = _resolve(point)
+    return Mixture(p["mass_ratio"], p["concentration_ratio"], p["size_ratio"], p["alpha_11"], p["alpha_22"],
+                   p["alpha_12"])
+
+
+def _x_key(scene: Scene, swept: list[str]) -> str | None:
+    fig = scene.data["output"].get("figure")
+    if fig and fig["x"] in SWEEPABLE:
+        return fig["x"]
+    if fig and fig["x"] == "dissipation_inverse":
+        return "alpha"
+    return swept[0] if swept else None
+
+
+def _lines(points: list[dict], x: str | None) -> list[list[dict]]:
+    """Group points into lines: equal in every parameter but x."""
+    groups: dict[tuple, list[dict]] = {}
+    for p in points:
+        key = tuple(sorted((k, v) for k, v in p.items() if k != x))
+        groups.setdefault(key, []).append(p)
+    return list(groups.values())
+
+
+def plan(scene: Scene, *, quick: bool = False) -> Plan:
+    """The tasks of `scene`, with their predicted cost. quick: a smoke version
+    (small DSMC runs at the two ends of each DSMC sweep, short curves)."""
+    d = scene.data
+    mix, obs, methods = d["mixture"], d["observe"], d["methods"]
+    values = _mixture_values(mix)
+    swept = [k for k, v in values.items() if len(v) > 1]
+    if quick:
+        values = {k: (v if len(v) <= 12 else [v[i * (len(v) - 1) // 11] for i in range(12)]) for k, v in values.items()}
+    points = _sweep(values, mix["zip"])
+    for p in points:   # every point a valid mixture, before anything runs
+        try:
+            mixture_of(p)
+        except InputError as exc:
+            raise InputError(f"{scene.source}: mixture: {exc}") from None
+    x = _x_key(scene, swept)
+    tasks: list[Task] = []
+    flow = scene.flow
+    quantities = obs["quantities"]
+    if "theory" in methods:
+        th_q = [q for q in quantities if q.split(".", 1)[-1] in FLOWS[flow].theory or q.startswith("species.")]
+        for approx in methods["theory"]["approximations"]:
+            if flow == "cooling" and approx != "two-temperature":
+                continue
+            for line in _lines(points, x):
+                vectorised = flow == "shear" and x in ("alpha", *_ALPHAS) and len(line) > 1
+                per = 2e-4 if vectorised else 1e-3
+                tasks.append(Task("theory", f"theory/{approx}/{_line_key(line, x)}", line,
+                                  {"approximation": approx, "vectorised": vectorised, "quantities": th_q},
+                                  predicted_seconds=0.002 + per * len(line)))
+    if "series" in methods:
+        s = methods["series"]
+        for line in _lines(points, x):
+            tasks.append(Task("series", f"series/order{s['order']}/{_line_key(line, x)}", line, dict(s),
+                              predicted_seconds=0.5 + 1e-5 * len(line)))
+    if "dsmc" in methods:
+        ds = dict(methods["dsmc"])
+        if quick:
+            ds.update(particles=min(ds["particles"], 600), replicas=1, measure_time=min(ds["measure_time"], 8.0))
+        dvals = _mixture_values(mix, {k: ds[k] for k in SWEEPABLE if k in ds})
+        if quick:
+            dvals = {k: (v if len(v) <= 2 else [v[0], v[-1]]) for k, v in dvals.items()}
+        dpoints = _sweep(dvals, mix["zip"]) if not (mix["zip"] and any(k in ds for k in SWEEPABLE)) \
+            else _sweep(dvals, False)
+        effects = dsmc_effects(flow, quantities, obs["time_series"], obs["distribution"])
+        seen: dict[str, Task] = {}
+        for p in dpoints:
+            for t0 in ds["initial_temperature"]:
+                resolved = _resolve(p)
+                mixture_of(p)
+                settings = {k: ds[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step")}
+                settings["initial_temperature"] = t0
+                key = "dsmc/" + "/".join(f"{k}={resolved[k]!r}" for k in sorted(resolved)) + \
+                      "/" + "/".join(f"{k}={settings[k]!r}" for k in sorted(settings))
+                if key in seen:
+                    seen[key].points.append(p)
+                    continue
+                work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
+                threads = min(settings["replicas"], os.cpu_count() or 1)
+                task = Task("dsmc", key, [p], settings, effects,
+                            predicted_seconds=0.05 + work / _COLLISIONS_PER_SECOND / threads)
+                seen[key] = task
+                tasks.append(task)
+    return Plan(scene, points, tasks)
+
+
+def _line_key(line: list[dict], x: str | None) -> str:
+    fixed = {k: v for k, v in line[0].items() if k != x}
+    return ",".join(f"{k}={v:g}" for k, v in sorted(fixed.items())) or "all"

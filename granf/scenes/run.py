@@ -1,0 +1,307 @@
+"""Executing a plan: tasks in order, a results table, outputs written atomically."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import InputError
+from .planner import Plan, Task, _resolve, mixture_of, plan
+from .schema import Scene
+
+__all__ = ["SceneResult", "run_scene", "check_output_folder", "write_atomic"]
+
+_MIXTURE_COLUMNS = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha_11", "alpha_22", "alpha_12")
+
+
+@dataclass
+class SceneResult:
+    plan: Plan
+    rows: list[dict]
+    time_series: list[dict] = field(default_factory=list)
+    distributions: list[dict] = field(default_factory=list)
+    outputs: list[str] = field(default_factory=list)
+
+    @property
+    def scene(self) -> Scene:
+        return self.plan.scene
+
+    def columns(self) -> list[str]:
+        cols = ["method", *_MIXTURE_COLUMNS, "initial_temperature"]
+        for q in self.scene.data["observe"]["quantities"]:
+            names = [q.replace("species.", "species1."), q.replace("species.", "species2.")] \
+                if q.startswith("species.") else [q]
+            for n in names:
+                cols += [n, n + "_err"]
+        return cols
+
+    def table_csv(self) -> str:
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, fieldnames=self.columns(), lineterminator="\n", extrasaction="ignore")
+        w.writeheader()
+        for r in self.rows:
+            w.writerow({k: ("" if r.get(k) is None else (repr(r[k]) if isinstance(r[k], float) else r[k]))
+                        for k in self.columns()})
+        return buf.getvalue()
+
+    def as_dict(self) -> dict:
+        out = self.plan.as_dict()
+        out["rows"] = self.rows
+        out["outputs"] = self.outputs
+        if self.distributions:
+            out["distributions"] = self.distributions
+        return out
+
+
+# --- quantities of each method --------------------------------------------------------------
+
+def _theory_values(state, flow: str) -> dict:
+    """Every observable name -> value of a SteadyShear or HomogeneousCooling."""
+    if flow == "cooling":
+        g1, g2 = state.species_temperature_ratios
+        v = {"gamma": state.temperature_ratio, "zeta_star": state.cooling_rate, "zeta_1": state.cooling_rate,
+             "zeta_2": state.cooling_rate, "P_xx": 1.0, "P_yy": 1.0, "P_zz": 1.0, "P_xy": 0.0, "P_xz": 0.0, "P_yz": 0.0}
+        for i, g in ((1, g1), (2, g2)):
+            v.update({f"species{i}.T_over_T": g, f"species{i}.zeta": state.cooling_rate, f"species{i}.P_xx": g,
+                      f"species{i}.P_yy": g, f"species{i}.P_zz": g, f"species{i}.P_xy": 0.0})
+        return v
+    v = {"gamma": state.temperature_ratio, "a_star": state.shear_rate, "T_star": state.reduced_temperature,
+         "zeta_star": state.cooling_rate, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_zz": state.P_zz,
+         "P_xy": state.P_xy, "P_xz": 0.0, "P_yz": 0.0,
+         "zeta_1": state.species[0].cooling_rate, "zeta_2": state.species[1].cooling_rate}
+    for i, s in enumerate(state.species, 1):
+        v.update({f"species{i}.T_over_T": s.temperature_ratio, f"species{i}.zeta": s.cooling_rate,
+                  f"species{i}.P_xx": s.P_xx, f"species{i}.P_yy": s.P_yy, f"species{i}.P_zz": s.P_zz,
+                  f"species{i}.P_xy": s.P_xy, f"species{i}.P_xz": 0.0, f"species{i}.P_yz": 0.0})
+    return v
+
+
+def _curve_values(c, k: int) -> dict:
+    m = c.mixture
+    x = (m.x1, m.x2)
+    g, z = c.species_temperature_ratio[:, k], c.species_cooling_rate[:, k]
+    v = {"gamma": c.temperature_ratio[k], "a_star": c.shear_rate[k], "T_star": c.reduced_temperature[k],
+         "zeta_star": x[0] * g[0] * z[0] + x[1] * g[1] * z[1], "P_xx": c.P_xx[k], "P_yy": c.P_yy[k],
+         "P_zz": c.P_zz[k], "P_xy": c.P_xy[k], "P_xz": 0.0, "P_yz": 0.0, "zeta_1": z[0], "zeta_2": z[1]}
+    for i in range(2):
+        n = f"species{i + 1}."
+        v.update({n + "T_over_T": g[i], n + "zeta": z[i], n + "P_xx": c.species_P_xx[i, k],
+                  n + "P_yy": c.species_P_yy[i, k], n + "P_zz": c.species_P_yy[i, k],
+                  n + "P_xy": c.species_P_xy[i, k], n + "P_xz": 0.0, n + "P_yz": 0.0})
+    return {key: float(val) for key, val in v.items()}
+
+
+def _run_theory(task: Task, flow: str) -> list[dict]:
+    from .. import theory
+    approx = task.settings["approximation"]
+    if task.settings["vectorised"]:
+        base = mixture_of(task.points[0])
+        arrays = {k: np.array([_resolve(p)[k] for p in task.points]) for k in ("alpha_11", "alpha_22", "alpha_12")}
+        c = theory.solve_curve(base, approximation=approx, **arrays)
+        return [_curve_values(c, k) for k in range(len(task.points))]
+    out = []
+    for p in task.points:
+        m = mixture_of(p)
+        state = theory.cooling(m) if flow == "cooling" else theory.solve(m, approx)
+        out.append(_theory_values(state, flow))
+    return out
+
+
+def _run_series(task: Task) -> list[dict]:
+    from .. import series
+    p0 = _resolve(task.points[0])
+    s = series.expand(p0["mass_ratio"], p0["concentration_ratio"], p0["size_ratio"], task.settings["order"])
+    d = s.dissipation
+    m = mixture_of(task.points[0])
+    x = (m.x1, m.x2)
+    K = s.order + 1
+    use_pade = task.settings["pade"] and K >= 2
+    L = K // 2
+
+    def one_plus(coeffs, e):
+        if use_pade:
+            return float(series.pade(coeffs, L, K - L)(e))
+        return 1.0 + sum(c * e ** (k + 1) for k, c in enumerate(coeffs))
+
+    out = []
+    for p in task.points:
+        alpha = _resolve(p)["alpha_12"]
+        e = 1.0 - alpha * alpha
+        a2 = sum(c * e ** (k + 1) for k, c in enumerate(d["a_star_squared"]))
+        v = {"gamma": one_plus(d["gamma"], e), "a_star": math.sqrt(a2), "T_star": 1.0 / a2}
+        for i in range(2):
+            v[f"species{i + 1}.P_yy"] = one_plus(d["P_yy"][i], e)
+            v[f"species{i + 1}.P_xx"] = one_plus(d["P_xx"][i], e)
+            v[f"species{i + 1}.P_zz"] = v[f"species{i + 1}.P_yy"]
+            v[f"species{i + 1}.P_xy"] = s.a0 * sum(c * e ** (k + 0.5) for k, c in enumerate(d["P_xy_over_a0"][i]))
+        for comp in ("P_xx", "P_yy", "P_zz", "P_xy"):
+            v[comp] = x[0] * v[f"species1.{comp}"] + x[1] * v[f"species2.{comp}"]
+        out.append(v)
+    return out
+
+
+def _run_dsmc(task: Task, flow: str, scene: Scene, bar) -> tuple[dict, dict, object]:
+    from .. import dsmc
+    st = task.settings
+    total = st["measure_time"] + 30.0
+    inner = None
+    if bar is not None:
+        from tqdm import tqdm
+        inner = tqdm(total=round(total, 1), desc="  DSMC reduced time", unit="", leave=False, file=sys.stderr,
+                     bar_format="{desc}: {n:.0f}/{total:.0f} [{elapsed}<{remaining}]")
+
+    def progress(t):
+        if inner is not None:
+            inner.total = max(inner.total, round(t + 1, 1))
+            inner.n = round(t, 1)
+            inner.refresh()
+
+    try:
+        r = dsmc.run(mixture_of(task.points[0]), flow=flow, particles=st["particles"], replicas=st["replicas"],
+                     seed=st["seed"], measure_time=st["measure_time"], collision_step=st["collision_step"],
+                     initial_temperature=st["initial_temperature"], time_series=task.effects["time_series"],
+                     measure=task.effects, progress=progress)
+    finally:
+        if inner is not None:
+            inner.close()
+    values, errors = dict(r.values), dict(r.errors)
+    for i, s in enumerate(r.species, 1):
+        for k, v in s.items():
+            if k.endswith("_err"):
+                errors[f"species{i}.{k[:-4]}"] = v
+            else:
+                values[f"species{i}.{k}"] = v
+    return values, errors, r
+
+
+def check_output_folder(folder) -> Path:
+    """The output folder must be (or be creatable as) a writable directory;
+    checked before anything runs, nothing created yet."""
+    p = Path(folder)
+    probe = p
+    while not probe.exists():
+        if probe.parent == probe:
+            break
+        probe = probe.parent
+    if probe.exists() and not probe.is_dir():
+        raise InputError(f"output folder {folder}: {probe} is not a directory")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise InputError(f"output folder {folder}: {probe} is not writable")
+    return p
+
+
+def write_atomic(path: Path, data: str | bytes) -> None:
+    """Write next to the target, then rename: never a half-written file; the
+    file gets the user's normal permissions (umask), unlike mkstemp's 0600."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    mode = "wb" if isinstance(data, bytes) else "w"
+    try:
+        with open(tmp, mode, **({} if isinstance(data, bytes) else {"encoding": "utf-8", "newline": ""})) as fh:
+            fh.write(data)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, progress: bool = True,
+              write: bool = True) -> SceneResult:
+    """Plan and run `scene`; write its table, JSON and figure under the output
+    folder (or `out`). progress: tqdm bars on stderr."""
+    folder = check_output_folder(out or scene.data["output"]["folder"])
+    p = plan(scene, quick=quick)
+    flow = scene.flow
+    rows: list[dict] = []
+    time_series, distributions = [], []
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=len(p.tasks), desc=f"granf run {scene.name}", unit="task", file=sys.stderr)
+    try:
+        for task in p.tasks:
+            t0 = time.perf_counter()
+            if task.kind == "theory":
+                for point, values in zip(task.points, _run_theory(task, flow)):
+                    rows.append(_row(f"theory:{task.settings['approximation']}", point, values, {}, None))
+                task.counters = {"points": len(task.points), "kernel_started": False}
+            elif task.kind == "series":
+                for point, values in zip(task.points, _run_series(task)):
+                    rows.append(_row("series" + (":pade" if task.settings["pade"] else ""), point, values, {}, None))
+                task.counters = {"points": len(task.points), "kernel_started": False}
+            else:
+                values, errors, r = _run_dsmc(task, flow, scene, bar)
+                for point in task.points:
+                    rows.append(_row("dsmc", point, values, errors, task.settings["initial_temperature"]))
+                task.counters = r.counters
+                if r.time_series is not None:
+                    time_series.append({"task": task.key, "initial_temperature": task.settings["initial_temperature"],
+                                        **{k: np.asarray(v).tolist() for k, v in r.time_series.items()}})
+                if getattr(r, "distribution", None) is not None:
+                    distributions.append({"task": task.key, **r.distribution})
+            task.seconds = time.perf_counter() - t0
+            if bar is not None:
+                bar.update(1)
+    finally:
+        if bar is not None:
+            bar.close()
+    result = SceneResult(p, rows, time_series, distributions)
+    if write:
+        _write_outputs(result, folder)
+    return result
+
+
+def _row(method, point, values, errors, t0) -> dict:
+    row = {"method": method, **_resolve(point), "initial_temperature": t0}
+    for k, v in values.items():
+        row[k] = v
+        if k in errors:
+            row[k + "_err"] = errors[k]
+    return row
+
+
+def _write_outputs(result: SceneResult, folder: Path) -> None:
+    scene = result.scene
+    folder.mkdir(parents=True, exist_ok=True)
+    base = folder / scene.name
+    out = []
+    if scene.data["output"]["table"]:
+        write_atomic(base.with_suffix(".csv"), result.table_csv())
+        out.append(str(base.with_suffix(".csv")))
+    if result.time_series:
+        keys = [k for k in result.time_series[0] if k not in ("task", "initial_temperature")]
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(["run", "initial_temperature", *keys])
+        for n, ts in enumerate(result.time_series):
+            for i in range(len(ts[keys[0]])):
+                w.writerow([n, ts["initial_temperature"], *(repr(float(ts[k][i])) for k in keys)])
+        path = folder / f"{scene.name}-time-series.csv"
+        write_atomic(path, buf.getvalue())
+        out.append(str(path))
+    fig = scene.data["output"].get("figure")
+    if fig:
+        from .figures import draw
+        path = base.with_suffix("." + fig["format"])
+        write_atomic(path, draw(result))
+        out.append(str(path))
+    result.outputs = out
+    json_path = base.with_suffix(".json")
+    result.outputs.append(str(json_path))
+    write_atomic(json_path, json.dumps(result.as_dict(), indent=1, default=_json_default, allow_nan=False))
+
+
+def _json_default(x):
+    if isinstance(x, (np.floating, np.integer)):
+        return x.item()
+    if isinstance(x, float) and not math.isfinite(x):
+        return str(x)
+    raise TypeError(type(x))
