@@ -149,7 +149,10 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
     swept = [k for k, v in values.items() if len(v) > 1]
     if quick:
         values = {k: (v if len(v) <= 12 else [v[i * (len(v) - 1) // 11] for i in range(12)]) for k, v in values.items()}
-    points = _sweep(values, mix["zip"])
+    try:
+        points = _sweep(values, mix["zip"])
+    except InputError as exc:
+        raise InputError(f"{scene.source}: {exc}") from None
     for p in points:   # every point a valid mixture, before anything runs
         try:
             mixture_of(p)

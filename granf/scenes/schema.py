@@ -140,6 +140,7 @@ class Scene:
     data: dict
     source: str = "<scene>"
     text: str | None = field(default=None, repr=False)
+    overridden: dict = field(default_factory=dict, repr=False)   # key -> the --set that gave it
 
     # -- construction ---------------------------------------------------------------------
     @classmethod
@@ -166,8 +167,10 @@ class Scene:
                   text: str | None = None) -> "Scene":
         data = copy.deepcopy(_DEFAULTS)
         _merge(data, raw, source, text, "")
+        overridden = {}
         for assignment in overrides:
             key, value = parse_set(assignment) if isinstance(assignment, str) else assignment
+            overridden[key] = f"--set {assignment}" if isinstance(assignment, str) else f"--set {key}"
             node = {}
             cur = node
             parts = key.split(".")
@@ -175,12 +178,19 @@ class Scene:
                 cur = cur.setdefault(p, {})
             cur[parts[-1]] = value
             _merge(data, node, f"--set {key}", None, "")
-        scene = cls(name, data, source, text)
+        scene = cls(name, data, source, text, overridden)
         scene._validate()
         return scene
 
     # -- validation -----------------------------------------------------------------------
     def _fail(self, key: str, message: str):
+        """One line naming where the value came from: the --set that gave it,
+        or the file (and the line that sets the key, where it can be found)."""
+        for k, assignment in self.overridden.items():
+            if key == k:
+                raise SceneError(f"{assignment}: {message}")
+            if key.startswith(k + ".") or k.startswith(key + "."):
+                raise SceneError(f"{assignment}: {key}: {message}")
         raise SceneError(f"{self.source}: {key}: {message}{_line_of(self.text, key)}")
 
     def _validate(self):

@@ -1,0 +1,273 @@
+"""Scenes: the schema and its errors, the planner, the effects the kernel runs
+(proven by its counters), the built-in scenes and their outputs."""
+
+import csv
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from granf import Mixture, dsmc, scenes
+from granf.scenes import Scene, SceneError
+
+BUILTIN = ["discussion", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
+
+COOLING_GAMMA = """
+description = "gamma against alpha in the cooling state, mu = 4, delta = 1/3 and 3"
+[mixture]
+mass_ratio = 4
+concentration_ratio = [0.3333333333333333, 3]
+alpha = { from = 0.5, to = 0.95, points = 10 }
+[flow]
+kind = "cooling"
+[observe]
+quantities = ["gamma"]
+[methods.theory]
+[methods.dsmc]
+particles = 1000
+replicas = 1
+measure_time = 10
+alpha = [0.6, 0.9]
+[output]
+folder = "OUT"
+[output.figure]
+x = "alpha"
+panels = [{ y = "gamma" }]
+"""
+
+
+def granf(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300,
+                          cwd=cwd)
+
+
+def scene_file(tmp_path, text, name="user"):
+    path = tmp_path / f"{name}.toml"
+    path.write_text(text.replace("OUT", str(tmp_path / "out")))
+    return path
+
+
+# --- the user's scene: only the effects it needs ------------------------------------------------
+
+def test_user_cooling_scene_runs_only_the_effects_it_needs(tmp_path):
+    result = scenes.run_scene(scenes.load(scene_file(tmp_path, COOLING_GAMMA)), progress=False)
+    runs = [t for t in result.plan.tasks if t.kind == "dsmc"]
+    assert len(runs) == 4                      # 2 concentration ratios x 2 DSMC alphas
+    for t in runs:
+        c = t.counters
+        assert c["shear_updates"] == 0 and c["thermostat_rescales"] > 0
+        acc = c["accumulations"]
+        assert acc["tensor"] == 0 and acc["energy"] == 0 and acc["time_series"] == 0 and acc["histogram"] == 0
+        assert acc["temperature"] > 0
+    theory = [r for r in result.rows if r["method"] == "theory:two-temperature"]
+    assert len(theory) == 20 and all(r["gamma"] > 1 for r in theory)   # the heavier species is hotter
+    names = sorted(p.name for p in (tmp_path / "out").iterdir())
+    assert names == ["user.csv", "user.json", "user.png"]
+    header = (tmp_path / "out" / "user.csv").read_text().splitlines()[0].split(",")
+    assert header[:7] == ["method", "mass_ratio", "concentration_ratio", "size_ratio", "alpha_11", "alpha_22",
+                          "alpha_12"] and "gamma" in header and "gamma_err" in header
+    dsmc_rows = [r for r in result.rows if r["method"] == "dsmc"]
+    assert all("P_xy" not in r and "zeta_star" not in r for r in dsmc_rows)   # not measured, not reported
+
+
+def test_measuring_the_tensor_and_zeta_switches_those_accumulations_on():
+    m = Mixture.common_alpha(4, 1 / 3, 1, 0.8)
+    full = dsmc.run(m, "shear", 1000, 1, measure_time=10, measure={"tensor": True, "energy": True})
+    only_gamma = dsmc.run(m, "shear", 1000, 1, measure_time=10, measure={"tensor": False, "energy": False})
+    a, b = full.counters["accumulations"], only_gamma.counters["accumulations"]
+    assert a["tensor"] == a["temperature"] > 0 and a["energy"] > 0
+    assert b["tensor"] == 0 and b["energy"] == 0 and b["temperature"] > 0
+    assert full.counters["shear_updates"] > 0 and full.counters["thermostat_rescales"] == 0
+    assert "P_xy" in full.values and "P_xy" not in only_gamma.values and "zeta_star" not in only_gamma.values
+    # Every accepted collision of an inelastic pair has its energy accounted, two particles each.
+    assert a["energy"] == 2 * sum(full.counters["collisions"].values())
+    # The same physics: gamma agrees within the errors.
+    assert abs(full["gamma"] - only_gamma["gamma"]) < 5 * np.hypot(full.errors["gamma"], only_gamma.errors["gamma"])
+
+
+def test_an_elastic_pair_takes_the_fast_path_without_energy_accounting():
+    m = Mixture(4, 1, 1, 0.8, 0.8, 1.0)
+    r = dsmc.run(m, "cooling", 1000, 1, measure_time=10, measure={"tensor": False, "energy": True})
+    c = r.counters
+    assert c["collisions"]["12"] > 0
+    assert c["accumulations"]["energy"] == 2 * (c["collisions"]["11"] + c["collisions"]["22"])
+
+
+def test_effects_change_no_trajectory():
+    """From one state, one step sequence with and without the tensor and the
+    energy accounting gives bit-identical velocities: the effects only measure."""
+    m = Mixture.common_alpha(4, 1 / 3, 1, 0.8)
+    a = dsmc.Simulation(m, "shear", 500, 2, seed=5)
+    b = dsmc.Simulation(m, "shear", 500, 2, seed=5)
+    dt = a.time_step(0.05, 0.02)
+    ma, ea = a.advance(40, dt, 4, dsmc.MEASURE_ALL)
+    mb, eb = b.advance(40, dt, 4, 0)
+    assert np.array_equal(a.velocities, b.velocities)
+    assert np.allclose(ma[..., :3].sum(-1), mb[..., :3].sum(-1), rtol=1e-13)   # the same temperatures
+    assert np.all(mb[..., 3:] == 0) and np.all(eb == 0) and np.any(ea != 0)
+
+
+def test_a_theory_only_scene_never_loads_the_kernel(tmp_path):
+    text = COOLING_GAMMA.split("[methods.dsmc]")[0] + '[output]\nfolder = "OUT"\n'
+    path = scene_file(tmp_path, text)
+    code = ("import sys; from granf import scenes; r = scenes.run_scene(scenes.load(sys.argv[1]), progress=False); "
+            "print(len(r.rows), 'granf._kernel' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code, str(path)], capture_output=True, text=True, timeout=120)
+    assert out.stdout.split() == ["20", "False"], out.stderr
+
+
+def test_observables_of_the_same_run_share_one_run():
+    text = COOLING_GAMMA.replace('quantities = ["gamma"]', 'quantities = ["gamma", "P_xx", "zeta_star"]') \
+                        .replace('alpha = [0.6, 0.9]', 'alpha = [0.6, 0.6, 0.9]')
+    p = scenes.plan(Scene.from_text(text, "s", "s.toml"))
+    runs = [t for t in p.tasks if t.kind == "dsmc"]
+    assert len(runs) == 4 and len({t.key for t in runs}) == 4
+    assert all(t.effects["tensor"] and t.effects["energy"] for t in runs)
+    assert sum(len(t.points) for t in runs) == 6   # the repeated alpha is served by the same run
+    theory = [t for t in p.tasks if t.kind == "theory"]
+    assert len(theory) == 2 and all(len(t.points) == 10 for t in theory)   # one task per line of the sweep
+
+
+def test_shear_alpha_line_is_one_vectorised_theory_call():
+    p = scenes.plan(scenes.load("fig3"))
+    theory = [t for t in p.tasks if t.kind == "theory"]
+    assert len(theory) == 3 and all(t.settings["vectorised"] and len(t.points) == 200 for t in theory)
+    assert len([t for t in p.tasks if t.kind == "dsmc"]) == 18
+
+
+def test_layered_configuration_set_overrides_the_file(tmp_path):
+    path = scene_file(tmp_path, COOLING_GAMMA)
+    p = scenes.plan(scenes.load(path, overrides=["methods.dsmc.particles=2000", "mixture.mass_ratio=2"]))
+    runs = [t for t in p.tasks if t.kind == "dsmc"]
+    assert {t.settings["particles"] for t in runs} == {2000}
+    assert {pt["mass_ratio"] for t in p.tasks for pt in t.points} == {2.0}
+    out = granf("plan", str(path), "--set", "methods.dsmc.replicas=3", "--json")
+    assert out.returncode == 0, out.stderr
+    assert {t["settings"]["replicas"] for t in json.loads(out.stdout)["tasks"] if t["kind"] == "dsmc"} == {3}
+    out = granf("plan", str(path), "--set", "mixture.zip=true")   # 2 concentrations cannot pair with 10 alphas
+    assert out.returncode == 2 and out.stderr == (f"granf plan: error: {path}: mixture.zip: the zipped sweeps have "
+                                                  "different lengths (concentration_ratio: 2, alpha: 10)\n")
+
+
+def test_zip_pairs_sweeps_and_a_grid_multiplies_them():
+    text = COOLING_GAMMA.replace('concentration_ratio = [0.3333333333333333, 3]', 'concentration_ratio = [0.5, 1, 2]') \
+                        .replace('points = 10', 'points = 3')
+    grid = scenes.plan(Scene.from_text(text, "s", "s.toml"))
+    zipped = scenes.plan(Scene.from_text(text.replace("[mixture]", "[mixture]\nzip = true"), "s", "s.toml"))
+    assert len(grid.points) == 9 and len(zipped.points) == 3
+    assert [(p["concentration_ratio"], p["alpha"]) for p in zipped.points] == [(0.5, 0.5), (1.0, 0.725), (2.0, 0.95)]
+
+
+# --- bad scenes: one line, status 2, nothing written -----------------------------------------------
+
+BAD = [
+    ("unknown key", COOLING_GAMMA.replace("[flow]", "colour = 3\n[flow]"), "mixture.colour: unknown key"),
+    ("wrong type", COOLING_GAMMA.replace("mass_ratio = 4", 'mass_ratio = "four"'), "mixture.mass_ratio: must be a number"),
+    ("alpha 1.5", COOLING_GAMMA.replace("to = 0.95", "to = 1.5"), "mixture.alpha.to: must lie in (0, 1]"),
+    ("empty sweep", COOLING_GAMMA.replace("alpha = [0.6, 0.9]", "alpha = []"), "methods.dsmc.alpha: empty sweep"),
+    ("malformed", COOLING_GAMMA.replace("[flow]", "[flow"), "malformed TOML"),
+    ("unknown quantity", COOLING_GAMMA.replace('["gamma"]', '["gama"]'), "unknown quantity 'gama'"),
+    ("unknown section", COOLING_GAMMA + "\n[extra]\nx = 1\n", "extra: unknown key"),
+    ("unknown method", COOLING_GAMMA.replace("[methods.theory]", "[methods.magic]"), "methods.magic: unknown method"),
+    ("shear-only quantity", COOLING_GAMMA.replace('["gamma"]', '["T_star"]'), "unknown quantity 'T_star'"),
+    ("panel not observed", COOLING_GAMMA.replace('panels = [{ y = "gamma" }]', 'panels = [{ y = "P_xy" }]'),
+     "is not observed"),
+]
+
+
+@pytest.mark.parametrize("label,text,needle", BAD, ids=[b[0] for b in BAD])
+def test_bad_scene_is_one_line_exit_2_and_writes_nothing(tmp_path, label, text, needle):
+    path = scene_file(tmp_path, text)
+    out = granf("run", str(path), "--quiet")
+    assert out.returncode == 2, (out.stdout, out.stderr)
+    assert out.stderr.count("\n") == 1 and "Traceback" not in out.stderr
+    assert out.stderr.startswith(f"granf run: error: {path}: ") or "malformed" in out.stderr, out.stderr
+    assert needle in out.stderr, out.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_bad_scene_names_the_line_where_it_can(tmp_path):
+    path = scene_file(tmp_path, COOLING_GAMMA.replace("mass_ratio = 4", "mass_ratio = -4"))
+    out = granf("plan", str(path))
+    assert out.returncode == 2 and "mixture.mass_ratio" in out.stderr and "(line 4)" in out.stderr, out.stderr
+
+
+def test_unwritable_output_folder_is_refused_before_running(tmp_path):
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    out = granf("run", "fig3", "--quick", "--quiet", "--out", str(blocker / "sub"))
+    assert out.returncode == 2 and out.stderr.count("\n") == 1 and "not a directory" in out.stderr, out.stderr
+    assert blocker.read_text() == ""
+
+
+def test_bad_set_names_the_set(tmp_path):
+    out = granf("plan", "fig3", "--set", "methods.dsmc.particles=-5")
+    assert out.returncode == 2 and out.stderr == ("granf plan: error: --set methods.dsmc.particles=-5: must lie in "
+                                                  "[8, 1e+07], got -5\n"), out.stderr
+    out = granf("plan", "fig3", "--set", "nokey")
+    assert out.returncode == 2 and "--set nokey: expected key=value" in out.stderr
+
+
+def test_unknown_scene_name_is_one_line():
+    out = granf("run", "fig9")
+    assert out.returncode == 2 and "fig9" in out.stderr and out.stderr.count("\n") == 1
+
+
+# --- built-in scenes ---------------------------------------------------------------------------------
+
+def test_granf_scenes_lists_the_builtins_and_shows_one():
+    out = granf("scenes")
+    assert [line.split()[0] for line in out.stdout.splitlines()] == BUILTIN
+    shown = granf("scenes", "--show", "fig3").stdout
+    assert Scene.from_text(shown, "fig3", "shown").data == scenes.load("fig3").data   # copy, edit, run
+
+
+@pytest.mark.parametrize("name", BUILTIN)
+def test_every_builtin_scene_runs_quick_and_writes_its_outputs(tmp_path, name):
+    result = scenes.run_scene(scenes.load(name), quick=True, out=str(tmp_path), progress=False)
+    files = sorted(p.name for p in tmp_path.iterdir())
+    assert f"{name}.csv" in files and f"{name}.json" in files
+    if name != "discussion":
+        png = (tmp_path / f"{name}.png").read_bytes()
+        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
+        assert oct((tmp_path / f"{name}.png").stat().st_mode & 0o777) != oct(0o600)
+    rows = list(csv.DictReader((tmp_path / f"{name}.csv").open()))
+    assert rows and {r["method"] for r in rows} >= {"dsmc"}
+    assert not [p for p in files if p.startswith(".")]     # no temporary left behind
+    assert json.loads((tmp_path / f"{name}.json").read_text())["outputs"] == result.outputs
+
+
+def test_fig4_points_agree_with_the_theory_where_the_paper_says(tmp_path):
+    """A full-budget fig4 point (mu = 1, alpha = 0.9): DSMC -P_xy within 2%
+    of the first-Sonine value, with an error bar below 1%."""
+    result = scenes.run_scene(scenes.load("fig4", overrides=["mixture.mass_ratio=1", "methods.dsmc.alpha=[0.9]"]),
+                              out=str(tmp_path), progress=False)
+    d = next(r for r in result.rows if r["method"] == "dsmc")
+    t = min((r for r in result.rows if r["method"].startswith("theory")), key=lambda r: abs(r["alpha_12"] - 0.9))
+    assert d["P_xy_err"] < 0.01 * abs(d["P_xy"])
+    assert abs(d["P_xy"] / t["P_xy"] - 1) < 0.02 + 3 * d["P_xy_err"] / abs(d["P_xy"])
+
+
+def test_cli_run_prints_where_outputs_landed(tmp_path):
+    out = granf("run", "fig3", "--quick", "--quiet", "--out", str(tmp_path))
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.splitlines() == [f"wrote {tmp_path}/fig3.{ext}" for ext in ("csv", "png", "json")]
+    js = granf("run", "fig3", "--quick", "--quiet", "--out", str(tmp_path), "--json")
+    d = json.loads(js.stdout)
+    assert {t["kind"] for t in d["tasks"]} == {"theory", "dsmc"} and d["outputs"]
+    assert all("counters" in t and "effects" in t and "predicted_seconds" in t for t in d["tasks"])
+
+
+def test_distribution_reports_histograms_and_a2():
+    m = Mixture.common_alpha(1, 1, 1, 0.8)
+    r = dsmc.run(m, "cooling", 2000, 1, measure_time=20, measure={"tensor": False, "energy": False,
+                                                                   "distribution": True})
+    d = r.distribution
+    assert d["snapshots"] > 0 and r.counters["accumulations"]["histogram"] == 2000 * d["snapshots"]
+    dens = np.array(d["density"])
+    assert dens.shape == (2, 3, 80) and np.allclose((dens * np.diff(d["edges"])).sum(-1), 1)
+    # alpha = 0.8 one-component-like mixture: a2 small and positive-ish, far from the Maxwellian's
+    # sampling noise only in sign; its size is what the Sonine theory assumes small.
+    assert all(abs(a) < 0.1 for a in d["a2"])
