@@ -43,7 +43,7 @@ contains
     integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
     integer(i8), intent(inout) :: effects(5)
     integer :: step, sample, f1, f2, n
-    real(dp) :: de(2), de_step(2), energy_target
+    real(dp) :: de(2), de_step(2), energy_target, e_species(2)
     logical :: at_whole_step, tensor, account
 
     tensor = iand(measure, measure_tensor) /= 0
@@ -79,7 +79,7 @@ contains
                         account, effects(5))
       de = de + de_step
       if (flow == flow_cooling) then
-        call rescale_peculiar(v, n1, mass, energy_target)
+        call rescale_peculiar(v, n1, mass, energy_target, e_species)
         effects(2) = effects(2) + n
       end if
       at_whole_step = mod(step, sample_every) == 0 .or. step == nsteps
@@ -93,6 +93,11 @@ contains
           call second_moments(v(:, 1:n1), mass(1), moments(:, 1, sample))
           call second_moments(v(:, f2:n1 + n2), mass(2), moments(:, 2, sample))
           effects(4) = effects(4) + n
+        else if (flow == flow_cooling) then
+          ! the thermostat has just summed the species' energies: m <V.V>/3 = (2/3) e_i / N_i
+          moments(1:3, 1, sample) = 2.0_dp * e_species(1) / (3.0_dp * n1)
+          moments(1:3, 2, sample) = 2.0_dp * e_species(2) / (3.0_dp * n2)
+          moments(4:6, :, sample) = 0.0_dp
         else
           call trace_moments(v(:, 1:n1), mass(1), moments(:, 1, sample))
           call trace_moments(v(:, f2:n1 + n2), mass(2), moments(:, 2, sample))

@@ -20,26 +20,40 @@ contains
   !> Collisions conserve the mean velocity but the scaling would amplify its
   !> round-off by sqrt(E0/E) every step (a growth exp(zeta t / 2)); removing
   !> it keeps the total momentum at round-off level for any run length.
-  pure subroutine rescale_peculiar(v, n1, mass, target)
+  !> One pass gathers the momentum and the energies, one pass rescales; the
+  !> species' kinetic energies after the rescaling come out in `e_species`,
+  !> so a temperature sample costs no further pass.
+  pure subroutine rescale_peculiar(v, n1, mass, target, e_species)
     real(dp), intent(inout) :: v(:, :)
     integer, intent(in) :: n1
     real(dp), intent(in) :: mass(2), target
-    real(dp) :: p(3), u(3), total_mass, e, factor
+    real(dp), intent(out) :: e_species(2)
+    real(dp) :: p(3, 2), s2(2), u(3), total_mass, e, factor, nm(2)
     integer :: k, n
     n = size(v, 2)
-    do k = 1, 3
-      p(k) = mass(1) * sum(v(k, 1:n1)) + mass(2) * sum(v(k, n1 + 1:n))
+    p = 0.0_dp
+    s2 = 0.0_dp
+    do k = 1, n1
+      p(:, 1) = p(:, 1) + v(:, k)
+      s2(1) = s2(1) + v(1, k) * v(1, k) + v(2, k) * v(2, k) + v(3, k) * v(3, k)
     end do
-    total_mass = mass(1) * n1 + mass(2) * (n - n1)
-    u = p / total_mass
+    do k = n1 + 1, n
+      p(:, 2) = p(:, 2) + v(:, k)
+      s2(2) = s2(2) + v(1, k) * v(1, k) + v(2, k) * v(2, k) + v(3, k) * v(3, k)
+    end do
+    nm = [mass(1) * n1, mass(2) * (n - n1)]
+    total_mass = nm(1) + nm(2)
+    u = (mass(1) * p(:, 1) + mass(2) * p(:, 2)) / total_mass
+    ! sum_k m/2 (v_k - u)^2 per species, from the sums: no second reading pass
+    e_species(1) = 0.5_dp * mass(1) * (s2(1) - 2.0_dp * dot_product(u, p(:, 1))) + 0.5_dp * nm(1) * dot_product(u, u)
+    e_species(2) = 0.5_dp * mass(2) * (s2(2) - 2.0_dp * dot_product(u, p(:, 2))) + 0.5_dp * nm(2) * dot_product(u, u)
+    e = e_species(1) + e_species(2)
+    factor = 1.0_dp
+    if (e > 0.0_dp) factor = sqrt(target / e)
     do k = 1, n
-      v(:, k) = v(:, k) - u
+      v(:, k) = factor * (v(:, k) - u)
     end do
-    e = 0.5_dp * (mass(1) * sum(v(:, 1:n1)**2) + mass(2) * sum(v(:, n1 + 1:n)**2))
-    if (e > 0.0_dp) then
-      factor = sqrt(target / e)
-      v = factor * v
-    end if
+    e_species = factor * factor * e_species
   end subroutine rescale_peculiar
 
 end module granf_stream

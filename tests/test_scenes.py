@@ -95,12 +95,14 @@ def test_an_elastic_pair_takes_the_fast_path_without_energy_accounting():
     assert c["accumulations"]["energy"] == 2 * (c["collisions"]["11"] + c["collisions"]["22"])
 
 
-def test_effects_change_no_trajectory():
+@pytest.mark.parametrize("flow", ["shear", "cooling"])
+def test_effects_change_no_trajectory(flow):
     """From one state, one step sequence with and without the tensor and the
-    energy accounting gives bit-identical velocities: the effects only measure."""
+    energy accounting gives bit-identical velocities: the effects only measure.
+    (In cooling the temperatures then come from the thermostat's own sums.)"""
     m = Mixture.common_alpha(4, 1 / 3, 1, 0.8)
-    a = dsmc.Simulation(m, "shear", 500, 2, seed=5)
-    b = dsmc.Simulation(m, "shear", 500, 2, seed=5)
+    a = dsmc.Simulation(m, flow, 500, 2, seed=5)
+    b = dsmc.Simulation(m, flow, 500, 2, seed=5)
     dt = a.time_step(0.05, 0.02)
     ma, ea = a.advance(40, dt, 4, dsmc.MEASURE_ALL)
     mb, eb = b.advance(40, dt, 4, 0)
