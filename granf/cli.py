@@ -199,7 +199,10 @@ def _cmd_plan(args) -> int:
         emit_json(p.as_dict())
         return 0
     from .report import format_table
-    rows = [[t.kind, str(len(t.points)), ", ".join(k for k, v in t.effects.items() if v) or "-",
+    def effects(t):
+        return ", ".join((v if k == "streaming" else k) for k, v in t.effects.items() if v) or "-"
+
+    rows = [[t.kind, str(len(t.points)), effects(t),
              f"{t.predicted_seconds:.3g}", t.key[:70]] for t in p.tasks]
     print(f"scene {p.scene.name}: {len(p.tasks)} tasks, {len(p.points)} points, "
           f"predicted {p.predicted_seconds:.3g} s")
