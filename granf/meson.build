@@ -12,9 +12,6 @@ py.install_sources(
   '__init__.py',
   '__main__.py',
   'cli.py',
-  'dsmc.py',
-  'dsmc_numpy.py',
-  '_stats.py',
   'errors.py',
   'mixture.py',
   'reference.py',
@@ -22,6 +19,16 @@ py.install_sources(
   'series.py',
   'theory.py',
   subdir: 'granf',
+)
+
+py.install_sources(
+  'dsmc/__init__.py',
+  'dsmc/distribution.py',
+  'dsmc/measured.py',
+  'dsmc/numpy_engine.py',
+  'dsmc/state.py',
+  'dsmc/statistics.py',
+  subdir: 'granf/dsmc',
 )
 
 py.install_sources(

@@ -1,0 +1,26 @@
+"""Direct Simulation Monte Carlo of the Boltzmann equation for a binary
+granular mixture (Sec. IV of the paper), driving the Fortran kernel.
+
+The rooms of this package:
+
+* :mod:`.state`: random streams, simulation units and `Simulation`, the
+  state the kernel advances (velocities, generator states, bounds, carries);
+* :mod:`.measured`: `run`, the measured run (to the steady state, the
+  transient detected, the steady part averaged) and its `DSMCResult`;
+* :mod:`.statistics`: the end of the transient (MSER) and batch means;
+* :mod:`.distribution`: velocity histograms and fourth cumulants;
+* :mod:`.numpy_engine`: the same algorithm in plain NumPy (the cross-check).
+
+Units of a simulation: sigma_12 = 1, n = n1 + n2 = 1, m1 + m2 = 1 and, in
+shear, a = 1. Results are reported in the paper's reduced form: P* = P/p,
+a* = a/nu, T* = nu^2/a^2, zeta* = zeta/nu with nu = sqrt(pi) n sigma_12^2 v0,
+v0 = sqrt(2 T (m1 + m2)/(m1 m2)). "Reduced time" s = integral of nu dt; one
+unit is about two collisions per particle.
+"""
+
+from .measured import DSMCResult, run
+from .state import (ENGINES, FLOWS, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, RandomStreams, Simulation,
+                    SimulationUnits, max_threads)
+
+__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "run", "FLOWS", "ENGINES", "PAIRS",
+           "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads"]

@@ -1,0 +1,350 @@
+"""The measured run: DSMC driven to its steady (shear) or self-similar
+(cooling) state, the transient detected, the steady part averaged with
+standard errors, and the result packaged.
+
+`run` is four steps, each its own function: the starting state
+(:func:`_starting_temperature`), stepping until steady (:func:`_run_to_steady`),
+the statistics of the steady part (:func:`_steady_statistics`) and the
+packaging (:func:`_package`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError, fraction, positive_finite, positive_int
+from ..mixture import Mixture
+from .distribution import distribution as _distribution, velocity_histograms
+from .state import MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, SimulationUnits, _collision_frequency
+from .statistics import batch_means, mser_truncation
+
+__all__ = ["DSMCResult", "run"]
+
+_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
+_TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
+
+
+@dataclass
+class DSMCResult:
+    """Steady-state averages with standard errors, counters and time series."""
+
+    mixture: Mixture
+    flow: str
+    values: dict[str, float]
+    errors: dict[str, float]
+    species: list[dict[str, float]]
+    counters: dict
+    settings: dict
+    time_series: dict[str, np.ndarray] | None = field(default=None, repr=False)
+    velocities: np.ndarray | None = field(default=None, repr=False)
+    units: SimulationUnits | None = field(default=None, repr=False)
+    distribution: dict | None = field(default=None, repr=False)
+
+    def __getitem__(self, key):
+        return self.values[key]
+
+    def as_dict(self) -> dict:
+        """The JSON form: every value X with its standard error X_err."""
+        out = {"flow": self.flow, "mixture": self.mixture.as_dict()}
+        for k, v in self.values.items():
+            out[k] = v
+            out[k + "_err"] = self.errors[k]
+        out["species"] = self.species
+        out["counters"] = self.counters
+        out["settings"] = self.settings
+        if self.time_series is not None:
+            out["time_series"] = {k: np.asarray(v).tolist() for k, v in self.time_series.items()}
+        if self.distribution is not None:
+            out["distribution"] = self.distribution
+        return out
+
+
+def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarray,
+             rate_temperatures: np.ndarray | None = None) -> dict[str, np.ndarray]:
+    """Reduced quantities from (..., 2, 6) averaged moments and (..., 2)
+    collisional energy change per particle per unit time. rate_temperatures:
+    the partial temperatures the energy was lost at (default: the sampled ones)."""
+    x = np.array(units.densities)
+    Ti = moments[..., :3].sum(axis=-1) / 3                      # (..., 2)
+    T = (x * Ti).sum(axis=-1)
+    P = (x[:, None] * moments).sum(axis=-2) / T[..., None]      # (..., 6): P/p
+    Tr = Ti if rate_temperatures is None else rate_temperatures
+    Tr_mix = (x * Tr).sum(axis=-1)
+    nu_r = _collision_frequency(Tr_mix, units.masses)
+    nu = _collision_frequency(T, units.masses)
+    zeta_i = -(2.0 / 3.0) * energy_rate / Tr / nu_r[..., None]  # (2.8.1), reduced
+    gam_i = Ti / T[..., None]
+    out = {f"P_{c}": P[..., k] for k, c in enumerate(_COMPONENTS)}
+    out["gamma"] = Ti[..., 0] / Ti[..., 1]
+    out["zeta_star"] = (x * gam_i * zeta_i).sum(axis=-1)
+    if units.shear_rate > 0:
+        out["a_star"] = units.shear_rate / nu
+        out["T_star"] = (nu / units.shear_rate) ** 2
+        # Energy balance (2.14): a* P_xy* + (3/2) zeta* = 0 in the steady state.
+        out["energy_balance"] = out["a_star"] * out["P_xy"] + 1.5 * out["zeta_star"]
+    for i in range(2):
+        out[f"T{i + 1}_over_T"] = gam_i[..., i]
+        out[f"zeta_{i + 1}"] = zeta_i[..., i]
+        for k, c in enumerate(_COMPONENTS):
+            out[f"P{i + 1}_{c}"] = moments[..., i, k] / T          # P_i* = P_i/(x_i p)
+        if units.shear_rate > 0:  # partial balance (2.19): a* P_i,xy* + (3/2) gamma_i zeta_i* = 0
+            out[f"energy_balance_{i + 1}"] = out["a_star"] * out[f"P{i + 1}_xy"] + 1.5 * gam_i[..., i] * zeta_i[..., i]
+    return out
+
+
+def _rate_temperatures(flow: str, moments: np.ndarray, energy: np.ndarray, steps: np.ndarray) -> np.ndarray:
+    """Partial temperatures at which the sampled collisional energy was lost,
+    to second order in dt (midpoint rule; Delta T_i = (2/3) Delta e_i).
+    cooling: every step starts at the sampled (rescaled) T_i and loses
+    energy/steps; free: T_i falls through the whole interval to the sample;
+    shear: heating and cooling balance within the Strang-split step."""
+    Ti = moments[..., :3].sum(axis=-1) / 3          # (R, S, 2)
+    if flow == "cooling":
+        return Ti + energy / steps[None, :, None] / 3
+    if flow == "free":
+        return Ti - energy / 3
+    return Ti
+
+
+class _Record:
+    """The samples of a run, chunk by chunk. Arrays grow by doubling, so
+    appending a chunk costs O(chunk) however long the run (no re-concatenation
+    of everything after every chunk)."""
+
+    def __init__(self):
+        self._m = self._e = None
+        self.n = 0
+        self._dt, self._steps, self._rt, self._t = [], [], [], []
+
+    def append(self, m, e, interval, every, reduced_times, times):
+        S = m.shape[1]
+        if self._m is None:
+            self._m = np.empty((m.shape[0], max(64, 2 * S)) + m.shape[2:])
+            self._e = np.empty((e.shape[0], max(64, 2 * S)) + e.shape[2:])
+        if self.n + S > self._m.shape[1]:
+            cap = 2 * (self.n + S)
+            self._m = np.concatenate([self._m[:, : self.n], np.empty((m.shape[0], cap - self.n) + m.shape[2:])], 1)
+            self._e = np.concatenate([self._e[:, : self.n], np.empty((e.shape[0], cap - self.n) + e.shape[2:])], 1)
+        self._m[:, self.n: self.n + S] = m
+        self._e[:, self.n: self.n + S] = e
+        self.n += S
+        self._dt.extend([interval] * S)
+        self._steps.extend([every] * S)
+        self._rt.extend(reduced_times)
+        self._t.extend(times)
+
+    @property
+    def moments(self):          # (R, S, 2, 6)
+        return self._m[:, : self.n]
+
+    @property
+    def energy(self):           # (R, S, 2)
+        return self._e[:, : self.n]
+
+    @property
+    def intervals(self):
+        return np.asarray(self._dt)
+
+    @property
+    def steps(self):
+        return np.asarray(self._steps)
+
+    @property
+    def reduced_times(self):
+        return np.asarray(self._rt)
+
+    @property
+    def times(self):
+        return np.asarray(self._t)
+
+
+def _starting_temperature(mixture: Mixture, flow: str, initial_temperature: float) -> float:
+    """T(0) in simulation units: in shear relative to the theory's steady
+    temperature (a good start shortens the transient), otherwise as given."""
+    t_init = positive_finite("initial_temperature", initial_temperature)
+    if flow == "shear":
+        from .. import theory
+        try:
+            t_star = theory.solve(mixture).reduced_temperature
+        except InputError:
+            t_star = 1.0
+        t_init *= t_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)  # T = T* a^2 m1 m2/(2 pi)
+    return t_init
+
+
+def _run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, shear_step, sample_interval,
+                   chunk_time, measure_time, max_time, progress, distribution):
+    """Advance in chunks until MSER finds the end of the transient and
+    `measure_time` has been averaged after it. Returns the record, the index
+    of the first steady sample, the reduced series and the histograms."""
+    units = sim.units
+    record, histograms = _Record(), []
+    reduced_time = 0.0
+    t_ref = float(sim.temperatures().max())
+    energy_on = bool(bits & MEASURE_ENERGY)
+    while True:
+        nu = units.collision_frequency(sim.temperatures())
+        dt = sim.time_step(collision_step, shear_step)
+        every = max(1, int(round(sample_interval / (nu * dt))))
+        nsteps = every * max(1, int(math.ceil(chunk_time / (nu * dt * every))))
+        m, e = sim.advance(nsteps, dt, every, bits)
+        # Bounds follow the thermal speed through a transient, so they (and the
+        # rejection rate) do not stay at their initial height; within 25% of
+        # the last reference they are left to the kernel's own raising.
+        t_now = float(sim.temperatures().max())
+        if not 0.8 < t_now / t_ref < 1.25:
+            sim.g_max *= math.sqrt(t_now / t_ref)
+            t_ref = t_now
+        S = m.shape[1]
+        back = np.arange(S)[::-1]
+        reduced_time += nsteps * dt * nu
+        record.append(m, e, every * dt, every, reduced_time - back * every * dt * nu, sim.time - back * every * dt)
+        if progress is not None:
+            progress(reduced_time)
+        if distribution:
+            histograms.append((reduced_time, *velocity_histograms(sim)))
+        rate_t = _rate_temperatures(flow, record.moments, record.energy, record.steps)
+        series = _reduced(units, record.moments.mean(axis=0),
+                          (record.energy / record.intervals[None, :, None]).mean(axis=0), rate_t.mean(axis=0))
+        watch = [series["T_star"]] if flow == "shear" else \
+            ([series["gamma"], series["zeta_star"]] if energy_on else [series["gamma"]])
+        cuts = [mser_truncation(w) for w in watch]
+        if all(c is not None for c in cuts):
+            transient = max(cuts)
+            rt = record.reduced_times
+            if rt[-1] - rt[transient] >= measure_time:
+                return record, transient, series, histograms
+        if reduced_time > max_time:
+            raise InputError(f"no steady state detected within max_time = {max_time:g} reduced times; "
+                             "raise max_time or check the parameters")
+
+
+def _steady_statistics(units: SimulationUnits, flow: str, record: _Record, transient: int, batches: int):
+    """Averages over the steady part and batch-means standard errors:
+    `batches` blocks per replica, the standard error over all R x batches."""
+    post_m = record.moments[:, transient:]          # (R, S, 2, 6)
+    post_e = record.energy[:, transient:]           # (R, S, 2)
+    post_dt = record.intervals[transient:]
+    post_tr = _rate_temperatures(flow, record.moments, record.energy, record.steps)[:, transient:]
+    bm = batch_means(np.moveaxis(post_m, 1, -1), batches)                 # (R, 2, 6, B)
+    be = batch_means(np.moveaxis(post_e, 1, -1), batches)                 # (R, 2, B) mean energy per sample
+    bdt = batch_means(post_dt, batches)                                   # (B,) mean interval
+    btr = batch_means(np.moveaxis(post_tr, 1, -1), batches)               # (R, 2, B)
+    block = _reduced(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1), np.moveaxis(btr, -1, 1))
+    whole = _reduced(units, post_m.mean(axis=(0, 1)), (post_e / post_dt[None, :, None]).mean(axis=(0, 1)),
+                     post_tr.mean(axis=(0, 1)))
+    nblocks = block["gamma"].size
+    values = {k: float(whole[k]) for k in block}
+    errors = {k: float(np.std(arr, ddof=1) / math.sqrt(nblocks)) for k, arr in block.items()}
+    return values, errors, nblocks
+
+
+def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: bool, energy_on: bool):
+    """The reported values and errors (only what was measured), per species too."""
+    public = ["gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "P_xz", "P_yz", "zeta_star",
+              "energy_balance"] if flow == "shear" else ["gamma", "zeta_star", "P_xx", "P_yy", "P_zz", "P_xy",
+                                                         "P_xz", "P_yz"]
+    species = []
+    for i in (1, 2):
+        d = {}
+        for key in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "P_xz", "P_yz"):
+            src = f"T{i}_over_T" if key == "T_over_T" else (f"zeta_{i}" if key == "zeta" else f"P{i}_{key[2:]}")
+            d[key], d[key + "_err"] = values[src], errors[src]
+        species.append(d)
+    top_values = {k: values[k] for k in public}
+    top_errors = {k: errors[k] for k in public}
+    for i in (1, 2):
+        top_values[f"zeta_{i}"], top_errors[f"zeta_{i}"] = values[f"zeta_{i}"], errors[f"zeta_{i}"]
+        if flow == "shear":
+            k = f"energy_balance_{i}"
+            top_values[k], top_errors[k] = values[k], errors[k]
+    unmeasured = (() if tensor else ("P_",)) + (() if energy_on else ("zeta",))
+    if not (tensor and energy_on):
+        unmeasured += ("energy_balance",)
+    for d in (top_values, top_errors, *species):
+        for k in [k for k in d if k.startswith(unmeasured)]:
+            del d[k]
+    return top_values, top_errors, species
+
+
+def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
+        *, collision_step: float = 0.05, shear_step: float = 0.02, measure_time: float = 100.0,
+        max_time: float = 5000.0, sample_interval: float = 0.25, chunk_time: float = 5.0,
+        initial_temperature: float = 1.0, batches: int = 8, engine: str = "fortran",
+        threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
+        progress=None, measure: dict | None = None) -> DSMCResult:
+    """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
+
+    Times are reduced times nu t (about two collisions per particle per unit).
+    collision_step, shear_step: dt as fractions of the fastest pair's mean free
+    time and of 1/a. initial_temperature: T(0) relative to the theory's steady
+    temperature in shear (any value converges to the same state: Fig. 1), in
+    simulation units otherwise. The transient is detected by MSER-5 on the
+    replica-averaged T* (shear) or gamma and zeta* (cooling), then
+    `measure_time` is averaged. Errors are batch means: `batches` blocks per
+    replica, standard error over all R x batches block values.
+
+    measure: the effects to simulate and measure, as a scene's planner gives
+    them ({"tensor": bool, "energy": bool, "distribution": bool}); None
+    measures everything. Without "tensor" the kernel accumulates only the
+    temperatures and no P component is reported; without "energy" it skips
+    the collisional-energy accounting and no cooling rate is reported. With
+    "distribution" the result carries per-species marginal histograms of the
+    reduced peculiar velocity and the fourth cumulants a2_i. What the kernel
+    did is in counters: shear_updates, thermostat_rescales, accumulations.
+    """
+    collision_step = fraction("collision_step", collision_step)
+    shear_step = fraction("shear_step", shear_step)
+    measure_time = positive_finite("measure_time", measure_time)
+    max_time = positive_finite("max_time", max_time)
+    sample_interval = positive_finite("sample_interval", sample_interval)
+    chunk_time = positive_finite("chunk_time", chunk_time)
+    batches = positive_int("batches", batches, minimum=2)
+    if flow == "shear" and mixture.elastic:
+        raise InputError("alpha = 1 for every pair: an elastic mixture has no steady shear state")
+    if flow == "cooling" and mixture.elastic:
+        raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
+    tensor = measure is None or bool(measure.get("tensor"))
+    energy_on = measure is None or bool(measure.get("energy"))
+    distribution = measure is not None and bool(measure.get("distribution"))
+    bits = (MEASURE_TENSOR if tensor else 0) | (MEASURE_ENERGY if energy_on else 0)
+    sim = Simulation(mixture, flow, particles, replicas, seed, _starting_temperature(mixture, flow, initial_temperature),
+                     engine, threads)
+    units = sim.units
+    t0 = sim.temperatures()
+    lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
+    paper_time_unit = lam11 / math.sqrt(2 * t0[0] / units.masses[0])   # lambda_11 / V_01(0)
+
+    record, transient, series, histograms = _run_to_steady(
+        sim, flow, bits, collision_step=collision_step, shear_step=shear_step, sample_interval=sample_interval,
+        chunk_time=chunk_time, measure_time=measure_time, max_time=max_time, progress=progress,
+        distribution=distribution)
+    values, errors, nblocks = _steady_statistics(units, flow, record, transient, batches)
+    top_values, top_errors, species = _package(sim, flow, values, errors, tensor=tensor, energy_on=energy_on)
+
+    rt = record.reduced_times
+    kept = [h for h in histograms if h[0] >= rt[transient]]
+    c, fx = sim.counters, [int(x) for x in sim.effects]
+    n_total = units.n1 + units.n2
+    counters = {"steps": int(sim.steps), "candidates": {p: int(c[0, k]) for k, p in enumerate(PAIRS)},
+                "collisions": {p: int(c[1, k]) for k, p in enumerate(PAIRS)},
+                "bound_exceeded": {p: int(c[2, k]) for k, p in enumerate(PAIRS)},
+                "kernel_seconds": sim.kernel_seconds, "threads": sim.threads,
+                "transient_reduced_time": float(rt[transient]), "measured_reduced_time": float(rt[-1] - rt[transient]),
+                "blocks": nblocks, "shear_updates": fx[0], "thermostat_rescales": fx[1],
+                "accumulations": {"temperature": fx[2], "tensor": fx[3], "energy": fx[4],
+                                  "time_series": n_total * sim.replicas * record.n if time_series else 0,
+                                  "histogram": n_total * sim.replicas * len(kept)}}
+    settings = {"particles": n_total, "N1": units.n1, "N2": units.n2, "replicas": sim.replicas,
+                "seed": seed, "engine": engine, "collision_step": collision_step, "shear_step": shear_step,
+                "measure_time": measure_time, "initial_temperature": initial_temperature}
+    ts = None
+    if time_series:
+        ts = {"reduced_time": rt, "time_paper_units": record.times / paper_time_unit}
+        ts.update({k: v for k, v in series.items() if k in _TIME_SERIES_KEYS})
+    return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
+                      sim.velocities.copy() if keep_velocities else None, units,
+                      _distribution(kept) if distribution else None)

@@ -1,0 +1,252 @@
+"""The state of a DSMC run and its stepping: random streams, simulation
+units, and `Simulation`, which owns every array the Fortran kernel advances.
+
+Arguments are checked here, on the Python side of the f2py boundary, so bad
+input raises :class:`granf.InputError` instead of reaching Fortran.
+
+Units of a simulation: sigma_12 = 1, n = n1 + n2 = 1, m1 + m2 = 1 and, in
+shear, a = 1 (see granf.dsmc).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time as _time
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import _kernel
+from ..errors import InputError, positive_finite, positive_int, restitution as _restitution, seed64
+from ..mixture import Mixture
+
+__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOWS", "ENGINES", "PAIRS", "MEASURE_TENSOR",
+           "MEASURE_ENERGY", "MEASURE_ALL", "max_threads"]
+
+_api = _kernel.granf_api
+_KERNEL_ERRORS = {1: "particle count", 2: "mass", 3: "temperature", 4: "parameter"}
+FLOWS = {"free": 0, "shear": 1, "cooling": 2}
+MEASURE_TENSOR, MEASURE_ENERGY = 1, 2           # bits of the kernel's `measure` (granf_dsmc.f90)
+MEASURE_ALL = MEASURE_TENSOR | MEASURE_ENERGY
+ENGINES = ("fortran", "numpy")
+PAIRS = ("11", "22", "12")
+_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
+
+
+def _check_ierr(ierr: int, where: str) -> None:
+    if ierr != 0:  # the Python checks should make this unreachable
+        raise InputError(f"{where}: kernel rejected the {_KERNEL_ERRORS.get(int(ierr), 'input')}")
+
+
+class RandomStreams:
+    """Independent xoshiro256** streams, one per replica.
+
+    Stream ``r`` of ``seed`` is the seed's SplitMix64 state advanced by ``r``
+    jumps of 2**128 draws, so streams never overlap and a replica's numbers do
+    not depend on how many replicas run or on which thread runs them.
+    """
+
+    def __init__(self, seed: int, replicas: int = 1):
+        self.seed = seed
+        self.replicas = positive_int("replicas", replicas)
+        self.state = np.asfortranarray(_api.seed_streams(seed64("seed", seed), self.replicas))
+
+    def _column(self, replica: int) -> np.ndarray:
+        r = positive_int("replica", replica, minimum=0, maximum=self.replicas - 1)
+        return self.state[:, r]  # a contiguous view: the kernel advances it in place
+
+    def uniform(self, n: int, replica: int = 0) -> np.ndarray:
+        """n doubles uniform in [0, 1)."""
+        n = positive_int("n", n)
+        return _api.uniform_draws(self._column(replica), n)
+
+    def unit_vectors(self, n: int, replica: int = 0) -> np.ndarray:
+        """n unit vectors uniform on the sphere, shape (n, 3)."""
+        n = positive_int("n", n)
+        return np.ascontiguousarray(_api.unit_vector_draws(self._column(replica), n).T)
+
+    def scatter_impulses(self, g, n: int, replica: int = 0) -> np.ndarray:
+        """n impulses (g.s) s of accepted collisions at relative velocity g, (n, 3)."""
+        g = np.ascontiguousarray(g, dtype=float)
+        if g.shape != (3,) or not np.all(np.isfinite(g)):
+            raise InputError("g must be a finite 3-vector")
+        return np.ascontiguousarray(_api.scatter_draws(self._column(replica), g, positive_int("n", n)).T)
+
+    def collide(self, vk, vl, mass_k: float, mass_l: float, restitution: float, replica: int = 0):
+        """Apply the kernel's post-collision rule (4.3)-(4.4) once to each pair of
+        rows of vk, vl (n, 3). Returns the new velocities and the energies gained."""
+        vk = np.asfortranarray(np.asarray(vk, dtype=float).T.copy())
+        vl = np.asfortranarray(np.asarray(vl, dtype=float).T.copy())
+        if vk.shape != vl.shape or vk.shape[0] != 3:
+            raise InputError("vk and vl must both have shape (n, 3)")
+        de_k, de_l = _api.collide_pairs(state=self._column(replica), vk=vk, vl=vl,
+                                        mass_k=positive_finite("mass", mass_k), mass_l=positive_finite("mass", mass_l),
+                                        restitution=_restitution("restitution", restitution))
+        return vk.T.copy(), vl.T.copy(), de_k, de_l
+
+    def maxwellian(self, n: int, mass: float, temperature: float, replica: int = 0) -> np.ndarray:
+        """Velocities (n, 3) of one species from the Maxwellian (Eq. 4.2),
+        with the species' total momentum subtracted."""
+        n = positive_int("particles", n)
+        mass = positive_finite("mass", mass)
+        temperature = positive_finite("temperature", temperature)
+        v, ierr = _api.maxwellian_init(self._column(replica), n, mass, temperature)
+        _check_ierr(ierr, "maxwellian")
+        return np.ascontiguousarray(v.T)
+
+
+def _collision_frequency(T, masses):
+    """nu = sqrt(pi) n sigma_12^2 v0, v0 = sqrt(2T(m1+m2)/(m1 m2)), in simulation
+    units (n = sigma_12 = 1); T may be an array."""
+    m1, m2 = masses
+    return math.sqrt(math.pi) * np.sqrt(2 * T * (m1 + m2) / (m1 * m2))
+
+
+def max_threads() -> int:
+    return int(_api.max_threads())
+
+
+@dataclass(frozen=True)
+class SimulationUnits:
+    """The physical parameters of a simulation in its own units."""
+
+    n1: int
+    n2: int
+    masses: tuple[float, float]
+    densities: tuple[float, float]         # n_i = N_i / N
+    diameters: tuple[float, float, float]  # sigma_11, sigma_22, sigma_12
+    shear_rate: float
+
+    @property
+    def rates(self) -> np.ndarray:
+        """pi sigma_ij^2 n_j for pairs 11, 22, 12: collision frequency per unit relative speed."""
+        s11, s22, s12 = self.diameters
+        return np.array([math.pi * s11**2 * self.densities[0], math.pi * s22**2 * self.densities[1],
+                         math.pi * s12**2 * self.densities[1]])
+
+    def collision_frequency(self, temperatures) -> float:
+        """nu = sqrt(pi) n sigma_12^2 v0 at the mixture temperature."""
+        T = self.densities[0] * temperatures[0] + self.densities[1] * temperatures[1]
+        return float(_collision_frequency(T, self.masses))
+
+    def pair_frequencies(self, temperatures) -> np.ndarray:
+        """Mean collision frequency of one particle of i with species j,
+        pi sigma_ij^2 n_j <g_ij>, <g_ij> = sqrt(8/pi (T_i/m_i + T_j/m_j))."""
+        (T1, T2), (m1, m2) = temperatures, self.masses
+        speeds = np.sqrt(8 / math.pi * np.array([2 * T1 / m1, 2 * T2 / m2, T1 / m1 + T2 / m2]))
+        r = self.rates
+        # the unlike pair as seen from species 2 collides at pi sigma_12^2 n_1 <g>
+        return np.array([r[0] * speeds[0], r[1] * speeds[1], r[2] * speeds[2],
+                         r[2] * self.densities[0] / self.densities[1] * speeds[2]])
+
+
+class Simulation:
+    """The state of R replicas of one DSMC run, advanced in chunks of steps.
+
+    Every array (velocities, generator states, bounds) lives here and is handed
+    to the kernel, which keeps nothing between calls. Serves notebooks and
+    tests directly; :func:`run` drives it to a measured steady state.
+    """
+
+    def __init__(self, mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4,
+                 seed: int = 1, initial_temperature: float = 1.0, engine: str = "fortran",
+                 threads: int | None = None):
+        if flow not in FLOWS:
+            raise InputError(f"flow must be one of {', '.join(FLOWS)}, got {flow!r}")
+        if engine not in ENGINES:
+            raise InputError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
+        n = positive_int("particles", particles, minimum=4)
+        self.replicas = positive_int("replicas", replicas)
+        self.threads = positive_int("threads", threads if threads is not None else
+                                    int(os.environ.get("GRANF_THREADS", max_threads())))
+        t0 = positive_finite("initial_temperature", initial_temperature)
+        self.mixture, self.flow, self.engine, self.seed = mixture, flow, engine, seed
+        n1 = int(round(n * mixture.x1))
+        n1 = min(max(n1, 2), n - 2)
+        n2 = n - n1
+        m1, m2 = mixture.mu12, mixture.mu21
+        w = mixture.size_ratio
+        self.units = SimulationUnits(n1, n2, (m1, m2), (n1 / n, n2 / n), (2 * w / (1 + w), 2 / (1 + w), 1.0),
+                                     1.0 if flow == "shear" else 0.0)
+        self.restitution = np.array(mixture.alphas, dtype=float)
+        streams = RandomStreams(seed, self.replicas)
+        self._streams = streams
+        v = np.empty((3, n, self.replicas), order="F")
+        for r in range(self.replicas):
+            v[:, :n1, r] = streams.maxwellian(n1, m1, t0, r).T
+            v[:, n1:, r] = streams.maxwellian(n2, m2, t0, r).T
+        self.velocities = v
+        self.state = streams.state
+        # Bounds on |g| start at five thermal widths; the kernel raises them when exceeded.
+        width = np.sqrt(t0 * np.array([2 / m1, 2 / m2, 1 / m1 + 1 / m2]))
+        self.g_max = np.asfortranarray(np.repeat(5 * width[:, None], self.replicas, axis=1))
+        self.carry = np.zeros((3, self.replicas), order="F")
+        self.counters = np.zeros((3, 3), dtype=np.int64)  # (candidates, collisions, exceeded) x pair
+        # shear updates, thermostat rescales, accumulations: temperature, tensor, energy (see granf_dsmc.f90)
+        self.effects = np.zeros(5, dtype=np.int64)
+        self.steps = 0
+        self.time = 0.0           # in simulation units
+        self.kernel_seconds = 0.0
+        if engine == "numpy":
+            from .numpy_engine import NumpyEngine
+            self._numpy = NumpyEngine(seed, self.replicas)
+
+    # -- observation ------------------------------------------------------------------
+
+    def temperatures(self) -> np.ndarray:
+        """Replica-averaged partial temperatures T_1, T_2."""
+        u, v = self.units, self.velocities
+        t1 = u.masses[0] * np.mean(np.sum(v[:, : u.n1, :] ** 2, axis=0)) / 3
+        t2 = u.masses[1] * np.mean(np.sum(v[:, u.n1:, :] ** 2, axis=0)) / 3
+        return np.array([t1, t2])
+
+    def momentum(self) -> np.ndarray:
+        """Total momentum of each species, per replica: shape (R, 2, 3)."""
+        u, v = self.units, self.velocities
+        return np.stack([u.masses[0] * v[:, : u.n1, :].sum(axis=1).T,
+                         u.masses[1] * v[:, u.n1:, :].sum(axis=1).T], axis=1)
+
+    def time_step(self, collision_fraction: float, shear_fraction: float) -> float:
+        """dt from the fastest collision frequency of any species pair at the
+        current temperatures and from the shear rate (both as fractions)."""
+        nu_max = float(np.max(self.units.pair_frequencies(self.temperatures())))
+        dt = collision_fraction / nu_max
+        if self.units.shear_rate > 0:
+            dt = min(dt, shear_fraction / self.units.shear_rate)
+        return dt
+
+    # -- evolution --------------------------------------------------------------------
+
+    def advance(self, nsteps: int, dt: float, sample_every: int = 1, measure: int = MEASURE_ALL):
+        """Advance every replica by nsteps steps of dt. Returns the samples
+        taken every `sample_every` steps: moments (R, S, 2, 6) of m V_k V_l per
+        species and energy gained in collisions per particle (R, S, 2).
+        measure: bits MEASURE_TENSOR (else only m <V.V>/3 on the diagonal)
+        and MEASURE_ENERGY (else no collisional energy: zeros)."""
+        nsteps = positive_int("nsteps", nsteps, minimum=0)
+        sample_every = positive_int("sample_every", sample_every)
+        dt = positive_finite("dt", dt)
+        nsamples = nsteps // sample_every
+        u = self.units
+        args = (np.array(u.masses), self.restitution, u.rates, u.shear_rate, dt, nsteps, sample_every,
+                FLOWS[self.flow])
+        t0 = _time.perf_counter()
+        if self.engine == "fortran":
+            moments, energy, counters, effects, ierr = _api.dsmc_advance(
+                n1=u.n1, n2=u.n2, v=self.velocities, state=self.state, g_max=self.g_max, carry=self.carry,
+                mass=args[0], restitution=args[1], rate=args[2], shear_rate=args[3], dt=dt, nsteps=nsteps,
+                sample_every=sample_every, flow=args[7], measure=measure, nsamples=nsamples, threads=self.threads)
+            _check_ierr(ierr, "dsmc")
+            self.effects += effects.sum(axis=1)
+        else:   # the reference engine always measures everything and counts no effects
+            moments, energy, counters = self._numpy.advance(u.n1, u.n2, self.velocities, self.g_max,
+                                                            self.carry, *args, nsamples)
+        self.kernel_seconds += _time.perf_counter() - t0
+        self.counters += counters.sum(axis=2)
+        self.steps += nsteps
+        self.time += nsteps * dt
+        # (6, 2, S, R) -> (R, S, 2, 6)
+        return np.transpose(moments, (3, 2, 1, 0)), np.transpose(energy, (2, 1, 0))
+
+
