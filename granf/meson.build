@@ -17,8 +17,16 @@ py.install_sources(
   'reference.py',
   'report.py',
   'series.py',
-  'theory.py',
   subdir: 'granf',
+)
+
+py.install_sources(
+  'theory/__init__.py',
+  'theory/cooling.py',
+  'theory/equations.py',
+  'theory/roots.py',
+  'theory/shear.py',
+  subdir: 'granf/theory',
 )
 
 py.install_sources(

@@ -19,9 +19,7 @@ a theory-only scene never loads the kernel.
 from __future__ import annotations
 
 import itertools
-import math
 import os
-import time
 from dataclasses import dataclass, field
 
 from ..errors import InputError

@@ -1,0 +1,48 @@
+"""The homogeneous cooling state of the mixture (zeta_1 = zeta_2)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from ..errors import InputError
+from ..mixture import Mixture
+from .equations import _Lane, _cooling_rates, _terms
+from .roots import _brentq, _zeta_root
+
+__all__ = ["HomogeneousCooling", "cooling", "sonine_a2"]
+
+
+
+@dataclass(frozen=True)
+class HomogeneousCooling:
+    """Homogeneous cooling state with Maxwellian reference distributions
+    (Garzo & Dufty 1999): zeta_1* = zeta_2* fixes gamma."""
+
+    mixture: Mixture
+    temperature_ratio: float
+    cooling_rate: float  # zeta* = zeta_1* = zeta_2*
+    species_temperature_ratios: tuple[float, float]
+
+
+def cooling(mixture: Mixture) -> HomogeneousCooling:
+    """The cooling state. The bracket is proven as for shear: zeta_1 - zeta_2 is
+    -zeta_2 < 0 where zeta_1 = 0 and zeta_1 > 0 where zeta_2 = 0."""
+    if mixture.elastic:
+        raise InputError("alpha = 1 for every pair: an elastic mixture does not cool")
+    lane = _Lane(mixture, *mixture.alphas)
+
+    def difference(lg):
+        z1, z2, _ = _cooling_rates(lane, lg, True)
+        return z1 - z2
+
+    lg = _brentq(difference, _zeta_root(lane, 0), _zeta_root(lane, 1))
+    g1, g2, z1, *_ = _terms(lane, lg, True)
+    return HomogeneousCooling(mixture, math.exp(lg), z1, (g1, g2))
+
+
+def sonine_a2(alpha: float) -> float:
+    """Fourth cumulant of the one-component homogeneous cooling state in the
+    first Sonine approximation (van Noije & Ernst 1998), d = 3; the cooling
+    rate is then zeta = zeta_Maxwell (1 + 3 a2 / 16)."""
+    return 16 * (1 - alpha) * (1 - 2 * alpha**2) / (81 - 17 * alpha + 30 * alpha**2 * (1 - alpha))
