@@ -126,17 +126,30 @@ def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> Non
 # --- granf compare (the main job) ---------------------------------------------------
 
 def _cmd_compare(args) -> int:
-    from . import theory
-    mixture = _mixture(args)
-    args.flow = "shear"
-    result = _dsmc_run(args)
-    two = theory.solve(mixture)
-    one = theory.solve(mixture, "single-temperature", a_star=two.shear_rate)
+    """The paper's Discussion: a thin front-end of the built-in scene `discussion`."""
+    from . import scenes
+    from .errors import positive_finite, positive_int
+    m = _mixture(args)   # the flags are checked here, so an error names the flag
+    positive_int("particles", args.particles, minimum=8)
+    positive_int("replicas", args.replicas)
+    positive_finite("measure_time", args.measure_time)
+    if args.threads is not None:
+        positive_int("threads", args.threads, maximum=1024)
+    overrides = [(f"mixture.{k}", v) for k, v in m.as_dict().items()] + [("mixture.alpha", m.alpha_12)]
+    overrides += [("methods.dsmc.particles", args.particles), ("methods.dsmc.replicas", args.replicas),
+                  ("methods.dsmc.seed", args.seed), ("methods.dsmc.measure_time", float(args.measure_time)),
+                  ("methods.dsmc.threads", args.threads or 0)]
+    result = scenes.run_scene(scenes.load("discussion", overrides=overrides), progress=False, write=False)
+    (dsmc_result,) = result.dsmc_results.values()
+    two = next(r for r in result.rows if r["method"] == "theory:two-temperature")
+    one = next(r for r in result.rows if r["method"] == "theory:single-temperature")
+    keys = ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
     if args.json:
-        emit_json({"dsmc": result.as_dict(), "two_temperature": two.as_dict(), "single_temperature": one.as_dict()})
+        emit_json({"dsmc": dsmc_result.as_dict(), "two_temperature": {k: two[k] for k in keys},
+                   "single_temperature": {k: one[k] for k in keys}})
         return 0
     from .report import compare_table
-    print(compare_table(result, two, one))
+    print(compare_table(dsmc_result, two, one))
     return 0
 
 

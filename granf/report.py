@@ -83,21 +83,18 @@ def dsmc_table(result) -> str:
             + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(result.counters))
 
 
-def compare_table(result, two, one) -> str:
+def compare_table(result, two: dict, one: dict) -> str:
+    """DSMC beside the two theories; two, one: the theories' values by --json name."""
     v, e, st = result.values, result.errors, result.settings
     head = ["Steady simple shear flow: DSMC against the first-Sonine theories (the paper's Sec. VI)",
             _mixture_line(result.mixture),
             f"DSMC: {st['particles']} particles, {st['replicas']} replicas, seed {st['seed']}; "
-            f"single-temperature theory at the two-temperature a* = {two.shear_rate:.4f}", ""]
+            f"single-temperature theory at the two-temperature a* = {two['a_star']:.4f}", ""]
     rows = []
     for label, k in (("gamma = T1/T2", "gamma"), ("a*", "a_star"), ("T*", "T_star"), ("-P_xy*", "P_xy"),
                      ("P_xx*", "P_xx"), ("P_yy*", "P_yy"), ("P_zz*", "P_zz")):
         sign = -1 if k == "P_xy" else 1
-        t2 = {"gamma": two.temperature_ratio, "a_star": two.shear_rate, "T_star": two.reduced_temperature}.get(k)
-        t1 = {"gamma": one.temperature_ratio, "a_star": one.shear_rate, "T_star": one.reduced_temperature}.get(k)
-        t2 = sign * getattr(two, k) if t2 is None else t2
-        t1 = sign * getattr(one, k) if t1 is None else t1
-        rows.append([label, with_error(sign * v[k], e[k]), f"{t2:.4f}", f"{t1:.4f}"])
+        rows.append([label, with_error(sign * v[k], e[k]), f"{sign * two[k]:.4f}", f"{sign * one[k]:.4f}"])
     text = ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature"], rows)
             + "\n" + _counters_line(result.counters))
     if _is_discussion(result.mixture):

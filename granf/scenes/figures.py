@@ -96,7 +96,9 @@ def draw(result) -> bytes:
             for ci, c in enumerate(curves):
                 ls, mk = _LINES[ci % 4], _MARKERS[ci % 4]
                 tag = ", ".join(f"${_SYMBOL[k]} = {_nice(v)}$" for k, v in zip(curve_keys, c))
-                for method in sorted({r["method"] for r in rows}, key=lambda m: (m == "dsmc", m)):
+                methods = sorted({r["method"] for r in rows},
+                                 key=lambda m: (m == "dsmc", m != "theory:two-temperature", m))
+                for method in methods:
                     pts = [r for r in rows if r["method"] == method and tuple(r[k] for k in curve_keys) == c
                            and r.get(col) is not None]
                     if not pts:
@@ -116,8 +118,9 @@ def draw(result) -> bytes:
                         style = {"theory:two-temperature": dict(ls=ls, lw=1.2),
                                  "theory:single-temperature": dict(ls=ls, lw=0.7, color="0.45")}.get(
                             method, dict(ls=ls, lw=0.8, color="0.6"))
-                        name = {"theory:two-temperature": "theory", "theory:single-temperature": "single-T theory"}.get(
-                            method, method)
+                        both = "theory:single-temperature" in methods
+                        name = {"theory:two-temperature": "two-temperature theory" if both else "theory",
+                                "theory:single-temperature": "single-temperature theory"}.get(method, method)
                         ax.plot(xs, ys, color=style.pop("color", "k"), label=f"{name}, {tag}" if tag else name, **style)
             ax.set_xlabel(LABELS.get(x, x))
             ax.set_ylabel(_label(q))

@@ -166,10 +166,12 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
             if flow == "cooling" and approx != "two-temperature":
                 continue
             for line in _lines(points, x):
-                vectorised = flow == "shear" and x in ("alpha", *_ALPHAS) and len(line) > 1
+                at_two_t = approx == "single-temperature" and methods["theory"]["same_a_star"]
+                vectorised = flow == "shear" and x in ("alpha", *_ALPHAS) and len(line) > 1 and not at_two_t
                 per = 2e-4 if vectorised else 1e-3
                 tasks.append(Task("theory", f"theory/{approx}/{_line_key(line, x)}", line,
-                                  {"approximation": approx, "vectorised": vectorised, "quantities": th_q},
+                                  {"approximation": approx, "vectorised": vectorised, "quantities": th_q,
+                                   "at_two_temperature_a_star": at_two_t},
                                   predicted_seconds=0.002 + per * len(line)))
     if "series" in methods:
         s = methods["series"]
@@ -193,15 +195,16 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
                 mixture_of(p)
                 settings = {k: ds[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step")}
                 settings["initial_temperature"] = t0
+                threads = ds["threads"] or None   # not part of the key: results do not depend on it
                 key = "dsmc/" + "/".join(f"{k}={resolved[k]!r}" for k in sorted(resolved)) + \
                       "/" + "/".join(f"{k}={settings[k]!r}" for k in sorted(settings))
                 if key in seen:
                     seen[key].points.append(p)
                     continue
                 work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
-                threads = min(settings["replicas"], os.cpu_count() or 1)
-                task = Task("dsmc", key, [p], settings, effects,
-                            predicted_seconds=0.05 + work / _COLLISIONS_PER_SECOND / threads)
+                cores = min(settings["replicas"], threads or os.cpu_count() or 1)
+                task = Task("dsmc", key, [p], dict(settings, threads=threads), effects,
+                            predicted_seconds=0.05 + work / _COLLISIONS_PER_SECOND / cores)
                 seen[key] = task
                 tasks.append(task)
     return Plan(scene, points, tasks)

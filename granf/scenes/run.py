@@ -30,6 +30,7 @@ class SceneResult:
     time_series: list[dict] = field(default_factory=list)
     distributions: list[dict] = field(default_factory=list)
     outputs: list[str] = field(default_factory=list)
+    dsmc_results: dict = field(default_factory=dict, repr=False)   # task key -> granf.dsmc.DSMCResult
 
     @property
     def scene(self) -> Scene:
@@ -111,7 +112,12 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
     out = []
     for p in task.points:
         m = mixture_of(p)
-        state = theory.cooling(m) if flow == "cooling" else theory.solve(m, approx)
+        if flow == "cooling":
+            state = theory.cooling(m)
+        elif task.settings.get("at_two_temperature_a_star"):
+            state = theory.solve(m, approx, a_star=theory.solve(m).shear_rate)
+        else:
+            state = theory.solve(m, approx)
         out.append(_theory_values(state, flow))
     return out
 
@@ -169,7 +175,7 @@ def _run_dsmc(task: Task, flow: str, scene: Scene, bar) -> tuple[dict, dict, obj
         r = dsmc.run(mixture_of(task.points[0]), flow=flow, particles=st["particles"], replicas=st["replicas"],
                      seed=st["seed"], measure_time=st["measure_time"], collision_step=st["collision_step"],
                      initial_temperature=st["initial_temperature"], time_series=task.effects["time_series"],
-                     measure=task.effects, progress=progress)
+                     measure=task.effects, progress=progress, threads=st.get("threads"))
     finally:
         if inner is not None:
             inner.close()
@@ -221,7 +227,7 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     p = plan(scene, quick=quick)
     flow = scene.flow
     rows: list[dict] = []
-    time_series, distributions = [], []
+    time_series, distributions, dsmc_results = [], [], {}
     bar = None
     if progress:
         from tqdm import tqdm
@@ -242,6 +248,7 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
                 for point in task.points:
                     rows.append(_row("dsmc", point, values, errors, task.settings["initial_temperature"]))
                 task.counters = r.counters
+                dsmc_results[task.key] = r
                 if r.time_series is not None:
                     time_series.append({"task": task.key, "initial_temperature": task.settings["initial_temperature"],
                                         **{k: np.asarray(v).tolist() for k, v in r.time_series.items()}})
@@ -253,7 +260,7 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     finally:
         if bar is not None:
             bar.close()
-    result = SceneResult(p, rows, time_series, distributions)
+    result = SceneResult(p, rows, time_series, distributions, dsmc_results=dsmc_results)
     if write:
         _write_outputs(result, folder)
     return result

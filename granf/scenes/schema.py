@@ -19,6 +19,7 @@ the file (or the --set), the key and, where it can be found, the line.
     distribution = false           # velocity histograms and a2_i
     [methods.theory]               # any of theory, series, dsmc
     approximations = ["two-temperature"]
+    same_a_star = false            # every approximation at the two-temperature a*
     [methods.series]
     order = 4
     [methods.dsmc]
@@ -82,10 +83,10 @@ _DEFAULTS = {
     "output": {"folder": "granf-out", "table": True},
 }
 _METHOD_DEFAULTS = {
-    "theory": {"approximations": ["two-temperature"]},
+    "theory": {"approximations": ["two-temperature"], "same_a_star": False},
     "series": {"order": 4, "pade": False},
     "dsmc": {"particles": 5000, "replicas": 2, "seed": 1, "measure_time": 60.0, "collision_step": 0.05,
-             "initial_temperature": 1.0},
+             "initial_temperature": 1.0, "threads": 0},
 }
 _FIGURE_DEFAULTS = {"format": "png", "x": None, "panels": [], "log_x": False, "title": ""}
 _PANEL_DEFAULTS = {"y": None, "log_y": False}
@@ -292,6 +293,9 @@ class Scene:
         ap = t["approximations"]
         if not isinstance(ap, list) or not ap or not all(a in APPROXIMATIONS for a in ap):
             self._fail("methods.theory.approximations", f"must be a non-empty list drawn from {', '.join(APPROXIMATIONS)}")
+        # same_a_star: every approximation at the two-temperature steady a* (the paper's Discussion)
+        if not isinstance(t["same_a_star"], bool):
+            self._fail("methods.theory.same_a_star", "must be true or false")
 
     def _validate_series(self, t):
         self._number("methods.series.order", t["order"], 0, 12, integer=True)
@@ -309,6 +313,7 @@ class Scene:
         self._number("methods.dsmc.seed", t["seed"], 0, 2**63 - 1, integer=True)
         self._number("methods.dsmc.measure_time", t["measure_time"], 0, 1e5, open_lo=True)
         self._number("methods.dsmc.collision_step", t["collision_step"], 0, 0.5, open_lo=True)
+        self._number("methods.dsmc.threads", t["threads"], 0, 1024, integer=True)   # 0: all cores
         t["initial_temperature"] = [self._number("methods.dsmc.initial_temperature", x, 1e-3, 1e3)
                                     for x in (t["initial_temperature"] if isinstance(t["initial_temperature"], list)
                                               else [t["initial_temperature"]])]
