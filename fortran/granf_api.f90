@@ -5,7 +5,7 @@
 !> 2 bad mass, 3 bad temperature, 4 bad parameter.
 module granf_api
   use granf_kinds, only: dp, i4, i8
-  use granf_rng, only: rng_seed, rng_uniform, rng_unit_vector
+  use granf_rng, only: rng_seed, rng_jump, rng_uniform, rng_unit_vector
   use granf_maxwell, only: maxwellian_velocities
   use granf_collide, only: scatter_impulse, binary_collision
   use granf_dsmc, only: advance_replica, flow_free, flow_cooling
@@ -16,14 +16,18 @@ module granf_api
 
 contains
 
-  !> States of streams 0 .. nrep-1 for `seed`.
+  !> States of streams 0 .. nrep-1 for `seed`: stream r is stream r-1
+  !> advanced by one jump, so seeding R streams costs R jumps, not R^2/2.
   subroutine seed_streams(seed, nrep, state)
     integer(i8), intent(in) :: seed
     integer(i4), intent(in) :: nrep
     integer(i8), intent(out) :: state(4, nrep)
-    integer(i8) :: r
-    do r = 1, nrep
-      call rng_seed(seed, r - 1_i8, state(:, r))
+    integer :: r
+    if (nrep < 1) return
+    call rng_seed(seed, 0_i8, state(:, 1))
+    do r = 2, nrep
+      state(:, r) = state(:, r - 1)
+      call rng_jump(state(:, r))
     end do
   end subroutine seed_streams
 

@@ -20,7 +20,7 @@ _FLAG_NAMES = {
     "size_ratio": "--size-ratio", "alpha_11": "--alpha-11", "alpha_22": "--alpha-22",
     "alpha_12": "--alpha-12", "alpha": "--alpha", "a_star": "--a-star", "particles": "--particles",
     "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
-    "digits": "--digits", "arithmetic": "--arithmetic",
+    "digits": "--digits", "arithmetic": "--arithmetic", "measure_time": "--measure-time",
     "figure": "NAME", "output": "--out",
 }
 _FLAG_RE = re.compile(r"\b(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
@@ -94,11 +94,17 @@ def _cmd_theory(args) -> int:
 
 # --- granf dsmc ---------------------------------------------------------------------
 
+MAX_MEASURE_TIME = 1e5   # reduced times; a run to it takes hours here
+
+
 def _dsmc_run(args):
     from . import dsmc
-    return dsmc.run(_mixture(args), flow=args.flow, particles=args.particles, replicas=args.replicas,
-                    seed=args.seed, measure_time=args.measure_time, threads=args.threads,
-                    time_series=getattr(args, "time_series", False))
+    from .errors import bounded_positive
+    mixture = _mixture(args)
+    measure_time = bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
+    return dsmc.run(mixture, flow=args.flow, particles=args.particles, replicas=args.replicas,
+                    seed=args.seed, measure_time=measure_time, threads=args.threads,
+                    max_time=max(5000.0, 3 * measure_time), time_series=getattr(args, "time_series", False))
 
 
 def _cmd_dsmc(args) -> int:
@@ -128,11 +134,11 @@ def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> Non
 def _cmd_compare(args) -> int:
     """The paper's Discussion: a thin front-end of the built-in scene `discussion`."""
     from . import scenes
-    from .errors import positive_finite, positive_int
+    from .errors import bounded_positive, positive_int
     m = _mixture(args)   # the flags are checked here, so an error names the flag
     positive_int("particles", args.particles, minimum=8)
     positive_int("replicas", args.replicas)
-    positive_finite("measure_time", args.measure_time)
+    bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
     if args.threads is not None:
         positive_int("threads", args.threads, maximum=1024)
     overrides = [(f"mixture.{k}", v) for k, v in m.as_dict().items()] + [("mixture.alpha", m.alpha_12)]
@@ -349,9 +355,25 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+_NEGATIVE_WORD = re.compile(r"-(inf|infinity|nan)", re.IGNORECASE)
+
+
+def _join_negative_words(argv: list[str]) -> list[str]:
+    """argparse takes "-inf" after a flag for another flag ("expected one
+    argument"); glue it to its flag so the value reaches the checks, which
+    then name the flag (e.g. "--mass-ratio must be finite")."""
+    out: list[str] = []
+    for token in argv:
+        if out and out[-1].startswith("--") and "=" not in out[-1] and _NEGATIVE_WORD.fullmatch(token):
+            out[-1] = f"{out[-1]}={token}"
+        else:
+            out.append(token)
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_join_negative_words(sys.argv[1:] if argv is None else list(argv)))
     if args.command is None:
         parser.print_help()
         return 0

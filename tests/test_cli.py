@@ -158,3 +158,15 @@ def test_output_piped_into_a_closed_reader_ends_quietly():
     p.wait(timeout=120)
     assert b"Traceback" not in err and b"Exception ignored" not in err, err
     assert p.returncode == 141
+
+
+@pytest.mark.parametrize("argv,flag", [
+    (["theory", "--mass-ratio", "-inf"], "--mass-ratio"), (["theory", "--alpha", "-nan"], "--alpha"),
+    (["dsmc", "--measure-time", "-inf"], "--measure-time"), (["dsmc", "--measure-time", "0"], "--measure-time"),
+    (["dsmc", "--measure-time", "1e12"], "--measure-time"), (["compare", "--measure-time", "1e12"], "--measure-time"),
+    (["theory", "--a-star", "-Infinity"], "--a-star"),
+])
+def test_negative_words_and_out_of_range_times_name_the_flag(argv, flag):
+    out = run(*argv)
+    assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
+    assert out.stderr.startswith(f"granf {argv[0]}: error: {flag} "), out.stderr
