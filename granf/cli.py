@@ -21,6 +21,7 @@ _FLAG_NAMES = {
     "alpha_12": "--alpha-12", "alpha": "--alpha", "a_star": "--a-star", "particles": "--particles",
     "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
     "digits": "--digits", "arithmetic": "--arithmetic", "measure_time": "--measure-time",
+    "allow a coarse composition": "--allow-coarse",
     "figure": "NAME", "output": "--out",
 }
 _FLAG_RE = re.compile(r"\b(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
@@ -104,7 +105,8 @@ def _dsmc_run(args):
     measure_time = bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
     return dsmc.run(mixture, flow=args.flow, particles=args.particles, replicas=args.replicas,
                     seed=args.seed, measure_time=measure_time, threads=args.threads,
-                    max_time=max(5000.0, 3 * measure_time), time_series=getattr(args, "time_series", False))
+                    max_time=max(5000.0, 3 * measure_time), time_series=getattr(args, "time_series", False),
+                    allow_coarse=args.allow_coarse)
 
 
 def _cmd_dsmc(args) -> int:
@@ -127,6 +129,9 @@ def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> Non
     g.add_argument("--measure-time", type=float, default=100.0, metavar="T",
                    help="reduced time nu t averaged after the transient (default 100)")
     g.add_argument("--threads", type=int, default=None, metavar="K", help="OpenMP threads (default: all cores)")
+    g.add_argument("--allow-coarse", action="store_true",
+                   help="run a composition N1/N2 more than 1%% off the concentration ratio (too few particles), "
+                        "with a warning, instead of refusing it")
 
 
 # --- granf compare (the main job) ---------------------------------------------------
@@ -371,12 +376,23 @@ def _join_negative_words(argv: list[str]) -> list[str]:
     return out
 
 
+def _one_line_warnings(command: str):
+    """granf's own warnings as one line on stderr, named after the command."""
+    import warnings
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        print(f"granf {command}: warning: {message}", file=sys.stderr)
+
+    warnings.showwarning = show
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(_join_negative_words(sys.argv[1:] if argv is None else list(argv)))
     if args.command is None:
         parser.print_help()
         return 0
+    _one_line_warnings(args.command)
     try:
         return args.run(args)
     except InputError as exc:

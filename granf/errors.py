@@ -9,12 +9,16 @@ from __future__ import annotations
 import math
 import numbers
 
-__all__ = ["InputError", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
+__all__ = ["InputError", "GranfWarning", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
            "fraction"]
 
 
 class InputError(ValueError):
     """Invalid user input; the message names the parameter."""
+
+
+class GranfWarning(UserWarning):
+    """Something the user should know about a run (the CLI prints it as one line)."""
 
 
 def _real(name: str, value) -> float:

@@ -9,9 +9,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
-from .errors import bounded_positive, restitution
+import math
 
-__all__ = ["Mixture", "RATIO_RANGE"]
+from .errors import GranfWarning, InputError, bounded_positive, restitution
+
+__all__ = ["Mixture", "RATIO_RANGE", "species_counts", "check_composition"]
 
 # Mass, concentration and size ratios: the range over which the theory is
 # checked against 50-digit arithmetic (tests/test_stability.py: every reported
@@ -90,3 +92,39 @@ class Mixture:
                 "alpha_22": self.alpha_22, "alpha_12": self.alpha_12}
 
 
+# --- a mixture as a simulation holds it ------------------------------------------------
+
+COMPOSITION_TOLERANCE = 0.01   # relative error of the simulated concentration ratio n1/n2
+FEW_PARTICLES = 100            # below this, a species' own observables get a warning
+
+
+def species_counts(mixture: Mixture, particles: int) -> tuple[int, int]:
+    """N1, N2 for N = particles: N1 = round(N x1), at least two of each species."""
+    n1 = min(max(int(round(particles * mixture.x1)), 2), particles - 2)
+    return n1, particles - n1
+
+
+def check_composition(mixture: Mixture, particles: int, allow_coarse: bool = False) -> tuple[int, int]:
+    """The species counts, refused (InputError) when the simulated concentration
+    ratio N1/N2 misses the requested one by more than 1%, unless allow_coarse
+    (then a GranfWarning); a GranfWarning for a species of fewer than 100
+    particles. Nothing is allocated."""
+    import warnings
+    n1, n2 = species_counts(mixture, particles)
+    simulated = n1 / n2
+    off = abs(simulated / mixture.concentration_ratio - 1)
+    if off > COMPOSITION_TOLERANCE:
+        x_min = min(mixture.x1, mixture.x2)
+        needed = int(math.ceil(0.5 / (COMPOSITION_TOLERANCE * x_min * (1 - x_min)))) if x_min > 0 else 0
+        message = (f"particles {particles} give N1 = {n1}, N2 = {n2}: a concentration ratio of {simulated:.3g} "
+                   f"for the {mixture.concentration_ratio:.3g} asked ({off:.0%} off); within 1% needs about "
+                   f"{needed:,} of them")
+        if not allow_coarse:
+            raise InputError(message + " (or allow a coarse composition)")
+        warnings.warn(message + "; running the coarse composition as allowed", GranfWarning, stacklevel=3)
+    for i, count in ((1, n1), (2, n2)):
+        if count < FEW_PARTICLES:
+            warnings.warn(f"species {i} has only {count} particles per replica: its own observables (T_{i}, "
+                          f"P_{i}, zeta_{i}, gamma) are noisy and their error bars unreliable", GranfWarning,
+                          stacklevel=3)
+    return n1, n2

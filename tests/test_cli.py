@@ -1,5 +1,6 @@
 """The `granf` command: version, help, and one-line errors with exit status 2."""
 
+import json
 import subprocess
 import sys
 
@@ -170,3 +171,19 @@ def test_negative_words_and_out_of_range_times_name_the_flag(argv, flag):
     out = run(*argv)
     assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
     assert out.stderr.startswith(f"granf {argv[0]}: error: {flag} "), out.stderr
+
+
+def test_a_composition_off_by_more_than_one_percent_is_refused_or_run_coarse_with_a_warning():
+    out = run("dsmc", "--concentration-ratio", "1e-6", "--particles", "2000")
+    assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
+    assert out.stderr.startswith("granf dsmc: error: --particles 2000 give N1 = 2, N2 = 1998") and \
+        "50,000,101 of them (or --allow-coarse)" in out.stderr
+    out = run("dsmc", "--concentration-ratio", "1e-3", "--particles", "300", "--replicas", "1", "--measure-time", "5",
+              "--allow-coarse", "--json")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    st = d["settings"]
+    assert (st["N1"], st["N2"]) == (2, 298) and st["x1_simulated"] == 2 / 300 and st["x1_requested"] == 1e-3 / 1.001
+    warnings = out.stderr.splitlines()
+    assert any("concentration ratio of 0.00671" in w and "coarse composition as allowed" in w for w in warnings)
+    assert any(w.startswith("granf dsmc: warning: species 1 has only 2 particles") for w in warnings)

@@ -19,8 +19,9 @@ unit is about two collisions per particle.
 """
 
 from .measured import DSMCResult, run
-from .state import (ENGINES, FLOWS, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, RandomStreams, Simulation,
-                    SimulationUnits, max_threads)
+from .state import (ENGINES, FLOWS, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, GranfWarning, RandomStreams,
+                    Simulation, SimulationUnits, check_composition, max_threads, species_counts)
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "run", "FLOWS", "ENGINES", "PAIRS",
-           "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads"]
+           "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition",
+           "GranfWarning"]

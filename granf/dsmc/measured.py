@@ -18,7 +18,8 @@ import numpy as np
 from ..errors import InputError, fraction, positive_finite, positive_int
 from ..mixture import Mixture
 from .distribution import distribution as _distribution, velocity_histograms
-from .state import MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, SimulationUnits, _collision_frequency
+from .state import (MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, SimulationUnits, _collision_frequency,
+                    check_composition)
 from .statistics import batch_means, mser_truncation
 
 __all__ = ["DSMCResult", "run"]
@@ -275,7 +276,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         max_time: float = 5000.0, sample_interval: float = 0.25, chunk_time: float = 5.0,
         initial_temperature: float = 1.0, batches: int = 8, engine: str = "fortran",
         threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
-        progress=None, measure: dict | None = None) -> DSMCResult:
+        progress=None, measure: dict | None = None, allow_coarse: bool = False) -> DSMCResult:
     """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
 
     Times are reduced times nu t (about two collisions per particle per unit).
@@ -295,6 +296,10 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     "distribution" the result carries per-species marginal histograms of the
     reduced peculiar velocity and the fourth cumulants a2_i. What the kernel
     did is in counters: shear_updates, thermostat_rescales, accumulations.
+
+    The simulated composition is reported in settings (N1, N2, x1_simulated
+    beside x1_requested); a particle count that cannot meet the concentration
+    ratio within 1% is refused unless allow_coarse (see check_composition).
     """
     collision_step = fraction("collision_step", collision_step)
     shear_step = fraction("shear_step", shear_step)
@@ -307,6 +312,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         raise InputError("alpha = 1 for every pair: an elastic mixture has no steady shear state")
     if flow == "cooling" and mixture.elastic:
         raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
+    check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)
     tensor = measure is None or bool(measure.get("tensor"))
     energy_on = measure is None or bool(measure.get("energy"))
     distribution = measure is not None and bool(measure.get("distribution"))
@@ -338,7 +344,8 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
                 "accumulations": {"temperature": fx[2], "tensor": fx[3], "energy": fx[4],
                                   "time_series": n_total * sim.replicas * record.n if time_series else 0,
                                   "histogram": n_total * sim.replicas * len(kept)}}
-    settings = {"particles": n_total, "N1": units.n1, "N2": units.n2, "replicas": sim.replicas,
+    settings = {"particles": n_total, "N1": units.n1, "N2": units.n2, "x1_requested": mixture.x1,
+                "x1_simulated": units.n1 / n_total, "replicas": sim.replicas,
                 "seed": seed, "engine": engine, "collision_step": collision_step, "shear_step": shear_step,
                 "measure_time": measure_time, "initial_temperature": initial_temperature}
     ts = None

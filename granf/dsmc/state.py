@@ -19,10 +19,11 @@ import numpy as np
 
 from .. import _kernel
 from ..errors import InputError, positive_finite, positive_int, restitution as _restitution, seed64
-from ..mixture import Mixture
+from ..mixture import Mixture, check_composition, species_counts  # noqa: F401 (re-exported)
+from ..errors import GranfWarning  # noqa: F401 (re-exported)
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOWS", "ENGINES", "PAIRS", "MEASURE_TENSOR",
-           "MEASURE_ENERGY", "MEASURE_ALL", "max_threads"]
+           "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition", "GranfWarning"]
 
 _api = _kernel.granf_api
 _KERNEL_ERRORS = {1: "particle count", 2: "mass", 3: "temperature", 4: "parameter"}
@@ -162,9 +163,7 @@ class Simulation:
                                     int(os.environ.get("GRANF_THREADS", max_threads())))
         t0 = positive_finite("initial_temperature", initial_temperature)
         self.mixture, self.flow, self.engine, self.seed = mixture, flow, engine, seed
-        n1 = int(round(n * mixture.x1))
-        n1 = min(max(n1, 2), n - 2)
-        n2 = n - n1
+        n1, n2 = species_counts(mixture, n)
         m1, m2 = mixture.mu12, mixture.mu21
         w = mixture.size_ratio
         self.units = SimulationUnits(n1, n2, (m1, m2), (n1 / n, n2 / n), (2 * w / (1 + w), 2 / (1 + w), 1.0),

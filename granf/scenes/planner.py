@@ -20,10 +20,11 @@ from __future__ import annotations
 
 import itertools
 import os
+import warnings
 from dataclasses import dataclass, field
 
 from ..errors import InputError
-from ..mixture import Mixture
+from ..mixture import Mixture, check_composition
 from .schema import SWEEPABLE, FLOWS, Scene
 
 __all__ = ["Task", "Plan", "plan", "dsmc_effects"]
@@ -192,7 +193,12 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
         for p in dpoints:
             for t0 in ds["initial_temperature"]:
                 resolved = _resolve(p)
-                mixture_of(p)
+                try:   # a composition the particle count cannot meet is refused before anything runs
+                    with warnings.catch_warnings():   # warned once, when the run starts
+                        warnings.simplefilter("ignore")
+                        check_composition(mixture_of(p), ds["particles"], ds["allow_coarse"])
+                except InputError as exc:
+                    raise InputError(f"{scene.source}: methods.dsmc.particles: {exc}") from None
                 settings = {k: ds[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step")}
                 settings["initial_temperature"] = t0
                 threads = ds["threads"] or None   # not part of the key: results do not depend on it

@@ -175,7 +175,8 @@ def _run_dsmc(task: Task, flow: str, scene: Scene, bar) -> tuple[dict, dict, obj
         r = dsmc.run(mixture_of(task.points[0]), flow=flow, particles=st["particles"], replicas=st["replicas"],
                      seed=st["seed"], measure_time=st["measure_time"], collision_step=st["collision_step"],
                      initial_temperature=st["initial_temperature"], time_series=task.effects["time_series"],
-                     measure=task.effects, progress=progress, threads=st.get("threads"))
+                     measure=task.effects, progress=progress, threads=st.get("threads"),
+                     allow_coarse=scene.data["methods"]["dsmc"]["allow_coarse"])
     finally:
         if inner is not None:
             inner.close()

@@ -86,7 +86,7 @@ _METHOD_DEFAULTS = {
     "theory": {"approximations": ["two-temperature"], "same_a_star": False},
     "series": {"order": 4, "pade": False},
     "dsmc": {"particles": 5000, "replicas": 2, "seed": 1, "measure_time": 60.0, "collision_step": 0.05,
-             "initial_temperature": 1.0, "threads": 0},
+             "initial_temperature": 1.0, "threads": 0, "allow_coarse": False},
 }
 _FIGURE_DEFAULTS = {"format": "png", "x": None, "panels": [], "log_x": False, "title": ""}
 _PANEL_DEFAULTS = {"y": None, "log_y": False}
@@ -314,6 +314,8 @@ class Scene:
         self._number("methods.dsmc.measure_time", t["measure_time"], 0, 1e5, open_lo=True)
         self._number("methods.dsmc.collision_step", t["collision_step"], 0, 0.5, open_lo=True)
         self._number("methods.dsmc.threads", t["threads"], 0, 1024, integer=True)   # 0: all cores
+        if not isinstance(t["allow_coarse"], bool):
+            self._fail("methods.dsmc.allow_coarse", "must be true or false")
         t["initial_temperature"] = [self._number("methods.dsmc.initial_temperature", x, 1e-3, 1e3)
                                     for x in (t["initial_temperature"] if isinstance(t["initial_temperature"], list)
                                               else [t["initial_temperature"]])]
