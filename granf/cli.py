@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import re
 import sys
 
@@ -179,21 +180,41 @@ def _cmd_series(args) -> int:
 
 
 def _cmd_derive(args) -> int:
+    """--out DIR works from any install (the derivation ships as
+    granf.derivation); --check and rewriting in place need a source checkout."""
+    import time
     from pathlib import Path
     from .derivation import codegen
-    try:
-        root = codegen.source_root()
-    except FileNotFoundError as exc:
-        raise InputError(str(exc)) from None
+    if args.out:
+        out = Path(args.out)
+        probe = out
+        while not probe.exists() and probe.parent != probe:
+            probe = probe.parent
+        if not probe.is_dir():
+            raise InputError(f"--out {args.out}: {probe} is not a directory")
+        if not os.access(probe, os.W_OK | os.X_OK):
+            raise InputError(f"--out {args.out}: {probe} is not writable")
+    else:
+        try:
+            out = codegen.source_root()
+        except FileNotFoundError as exc:
+            raise InputError(f"{exc}; from an installed granf, give --out DIR") from None
     if args.check:
-        problems = codegen.check(root)
+        problems = codegen.check(out if not args.out else codegen.source_root())
         for p in problems:
             print(p, file=sys.stderr)
         print("generated files up to date" if not problems else f"{len(problems)} generated file(s) out of date")
         return 1 if problems else 0
-    out = Path(args.out) if args.out else root
-    for p in codegen.generate(out):
-        print(f"wrote {p}")
+    t0 = time.perf_counter()
+
+    def progress(rel):
+        print(f"deriving {rel} ({time.perf_counter() - t0:.0f} s so far)", file=sys.stderr, flush=True)
+
+    try:
+        for p in codegen.generate(out, progress=progress):
+            print(f"wrote {p}", flush=True)
+    except OSError as exc:
+        raise InputError(f"--out {out}: cannot write ({exc.strerror})") from None
     return 0
 
 

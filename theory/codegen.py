@@ -232,12 +232,15 @@ GENERATORS: dict[str, Callable[[], str]] = {
 }
 
 
-def generate(root: Path, only: Sequence[str] | None = None) -> list[Path]:
-    """Write every generated file under `root`; returns the paths written."""
+def generate(root: Path, only: Sequence[str] | None = None, progress: Callable[[str], None] | None = None) -> list[Path]:
+    """Write every generated file under `root`; returns the paths written.
+    progress(rel) is called before each file is derived (minutes in all)."""
     written = []
     for rel, render in GENERATORS.items():
         if only and rel not in only:
             continue
+        if progress is not None:
+            progress(rel)
         path = root / rel
         path.parent.mkdir(parents=True, exist_ok=True)
         text = render()
