@@ -75,7 +75,7 @@ def _cmd_theory(args) -> int:
     state = theory.solve(_mixture(args), approximation=args.approximation, a_star=args.a_star)
     precision = None
     if args.check_precision:
-        if state.approximation != "two-temperature" or state.prescribed_shear_rate:
+        if state.approximation != "two-temperature" or state.prescribed_a_star:
             raise InputError("--check-precision checks the two-temperature steady state (no --a-star, "
                              "no --approximation single-temperature)")
         from . import reference

@@ -210,14 +210,14 @@ def relative_errors(state, digits: int = DIGITS) -> dict[str, float]:
     """|double / reference - 1| for every reported quantity of a
     granf.theory.SteadyShear (two-temperature, steady a*)."""
     ref = solve(state.mixture, digits)
-    mine = {"gamma": state.temperature_ratio, "a_star": state.shear_rate, "T_star": state.reduced_temperature,
-            "zeta_star": state.cooling_rate, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_xy": state.P_xy}
+    mine = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star,
+            "zeta_star": state.zeta_star, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_xy": state.P_xy}
     out = {}
     with mpmath.workdps(digits + _GUARD):
         for k, v in mine.items():
             out[k] = float(abs(mpmath.mpf(v) / getattr(ref, k) - 1))
         for i, s in enumerate(state.species):
-            for k, v in (("T_over_T", s.temperature_ratio), ("zeta", s.cooling_rate), ("P_xx", s.P_xx),
+            for k, v in (("T_over_T", s.T_over_T), ("zeta", s.zeta), ("P_xx", s.P_xx),
                          ("P_yy", s.P_yy), ("P_xy", s.P_xy)):
                 r = ref.species[i][k]
                 out[f"species_{i + 1}.{k}"] = float(abs(mpmath.mpf(v) / r - 1)) if r != 0 else float(abs(v))

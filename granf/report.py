@@ -23,12 +23,12 @@ def theory_table(state) -> str:
     f = lambda x: f"{x:.6f}"  # noqa: E731
     head = [f"Steady simple shear, first-Sonine {state.approximation} theory",
             _mixture_line(state.mixture),
-            f"gamma = T1/T2 = {state.temperature_ratio:.6f}   a* = {state.shear_rate:.6f}"
-            + (" (prescribed)" if state.prescribed_shear_rate else "")
-            + f"   T* = {state.reduced_temperature:.6f}   zeta* = {state.cooling_rate:.6f}", "", ""]
+            f"gamma = T1/T2 = {state.gamma:.6f}   a* = {state.a_star:.6f}"
+            + (" (prescribed)" if state.prescribed_a_star else "")
+            + f"   T* = {state.T_star:.6f}   zeta* = {state.zeta_star:.6f}", "", ""]
     s1, s2 = state.species
-    rows = [["T_i/T", "1", f(s1.temperature_ratio), f(s2.temperature_ratio)],
-            ["zeta_i*", f(state.cooling_rate), f(s1.cooling_rate), f(s2.cooling_rate)],
+    rows = [["T_i/T", "1", f(s1.T_over_T), f(s2.T_over_T)],
+            ["zeta_i*", f(state.zeta_star), f(s1.zeta), f(s2.zeta)],
             ["P_xx*", f(state.P_xx), f(s1.P_xx), f(s2.P_xx)],
             ["P_yy*", f(state.P_yy), f(s1.P_yy), f(s2.P_yy)],
             ["P_zz*", f(state.P_zz), f(s1.P_zz), f(s2.P_zz)],

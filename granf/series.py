@@ -218,8 +218,8 @@ def accuracy_map(mass_ratio, concentration_ratio, size_ratio, alphas, order: int
     s = expand(mass_ratio, concentration_ratio, size_ratio, order)
     m = Mixture.common_alpha(mass_ratio, concentration_ratio, size_ratio, 0.5)
     curve = theory.solve_curve(m, np.asarray(alphas, dtype=float))
-    a = curve.shear_rate
-    exact_gamma = curve.temperature_ratio
+    a = curve.a_star
+    exact_gamma = curve.gamma
     out = {"alpha": np.asarray(alphas, dtype=float), "a_star": a, "gamma": exact_gamma, "truncated": {}}
     for terms in range(1, order + 2):
         out["truncated"][terms] = np.abs(evaluate(s, a, terms)["gamma"] / exact_gamma - 1)

@@ -110,3 +110,12 @@ def test_bad_run_arguments_and_elastic_shear():
         dsmc.run(Mixture.common_alpha(2, 1, 1, 1.0))
     with pytest.raises(InputError, match="dt"):
         dsmc.Simulation(m).advance(1, -1.0)
+
+
+def test_simulation_has_a_readable_repr_and_as_dict():
+    sim = dsmc.Simulation(Mixture.common_alpha(4, 1 / 3, 1, 0.8), "cooling", 400, 2, seed=9)
+    sim.advance(5, sim.time_step(0.05, 0.02))
+    assert repr(sim) == ("Simulation(cooling, mu=4, delta=0.333333, w=1, alpha=(0.8, 0.8, 0.8), N1=100, N2=300, "
+                         f"replicas=2, seed=9, steps=5, time={sim.time:.4g})")
+    d = sim.as_dict()
+    assert (d["N1"], d["N2"], d["steps"], d["replicas"]) == (100, 300, 5, 2) and sum(d["collisions"].values()) > 0

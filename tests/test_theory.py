@@ -145,3 +145,21 @@ def test_bad_approximation_and_a_star():
         theory.solve(m, "three-temperature")
     with pytest.raises(InputError, match="a_star"):
         theory.solve(m, a_star=-1)
+
+
+
+def test_results_carry_the_json_names_and_keep_the_long_ones_as_aliases():
+    s = theory.solve(Mixture.common_alpha(10, 1, 1, 0.75))
+    d = s.as_dict()
+    for name, long in (("gamma", "temperature_ratio"), ("a_star", "shear_rate"), ("T_star", "reduced_temperature"),
+                       ("zeta_star", "cooling_rate")):
+        assert getattr(s, name) == d[name] == getattr(s, long)
+    assert s.species[1].T_over_T == d["species"][1]["T_over_T"] == s.species[1].temperature_ratio
+    assert s.species[0].zeta == d["zeta_1"] == s.species[0].cooling_rate
+    c = theory.solve_curve(s.mixture, [0.75])
+    assert c.gamma[0] == pytest.approx(s.gamma, rel=1e-12) and c.temperature_ratio is c.gamma
+    h = theory.cooling(Mixture.common_alpha(4, 1 / 3, 1, 0.8))
+    assert h.as_dict()["gamma"] == h.gamma == h.temperature_ratio
+    with pytest.raises(AttributeError, match="no attribute 'gama'"):
+        s.gama
+    assert "gamma=2.945" in repr(s)

@@ -169,7 +169,7 @@ def _starting_temperature(mixture: Mixture, flow: str, initial_temperature: floa
     if flow == "shear":
         from .. import theory
         try:
-            t_star = theory.solve(mixture).reduced_temperature
+            t_star = theory.solve(mixture).T_star
         except InputError:
             t_star = 1.0
         t_init *= t_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)  # T = T* a^2 m1 m2/(2 pi)

@@ -191,6 +191,20 @@ class Simulation:
             from .numpy_engine import NumpyEngine
             self._numpy = NumpyEngine(seed, self.replicas)
 
+    def as_dict(self) -> dict:
+        """Where the run stands: its settings, composition, clock and counters."""
+        u = self.units
+        return {"mixture": self.mixture.as_dict(), "flow": self.flow, "engine": self.engine, "seed": self.seed,
+                "particles": u.n1 + u.n2, "N1": u.n1, "N2": u.n2, "replicas": self.replicas, "threads": self.threads,
+                "steps": int(self.steps), "time": self.time, "kernel_seconds": self.kernel_seconds,
+                "collisions": {p: int(self.counters[1, k]) for k, p in enumerate(PAIRS)}}
+
+    def __repr__(self) -> str:
+        m, u = self.mixture, self.units
+        return (f"Simulation({self.flow}, mu={m.mass_ratio:g}, delta={m.concentration_ratio:g}, w={m.size_ratio:g}, "
+                f"alpha=({m.alpha_11:g}, {m.alpha_22:g}, {m.alpha_12:g}), N1={u.n1}, N2={u.n2}, "
+                f"replicas={self.replicas}, seed={self.seed}, steps={self.steps}, time={self.time:.4g})")
+
     # -- observation ------------------------------------------------------------------
 
     def temperatures(self) -> np.ndarray:

@@ -68,19 +68,19 @@ class SceneResult:
 def _theory_values(state, flow: str) -> dict:
     """Every observable name -> value of a SteadyShear or HomogeneousCooling."""
     if flow == "cooling":
-        g1, g2 = state.species_temperature_ratios
-        v = {"gamma": state.temperature_ratio, "zeta_star": state.cooling_rate, "zeta_1": state.cooling_rate,
-             "zeta_2": state.cooling_rate, "P_xx": 1.0, "P_yy": 1.0, "P_zz": 1.0, "P_xy": 0.0, "P_xz": 0.0, "P_yz": 0.0}
+        g1, g2 = state.species_T_over_T
+        v = {"gamma": state.gamma, "zeta_star": state.zeta_star, "zeta_1": state.zeta_star,
+             "zeta_2": state.zeta_star, "P_xx": 1.0, "P_yy": 1.0, "P_zz": 1.0, "P_xy": 0.0, "P_xz": 0.0, "P_yz": 0.0}
         for i, g in ((1, g1), (2, g2)):
-            v.update({f"species{i}.T_over_T": g, f"species{i}.zeta": state.cooling_rate, f"species{i}.P_xx": g,
+            v.update({f"species{i}.T_over_T": g, f"species{i}.zeta": state.zeta_star, f"species{i}.P_xx": g,
                       f"species{i}.P_yy": g, f"species{i}.P_zz": g, f"species{i}.P_xy": 0.0})
         return v
-    v = {"gamma": state.temperature_ratio, "a_star": state.shear_rate, "T_star": state.reduced_temperature,
-         "zeta_star": state.cooling_rate, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_zz": state.P_zz,
+    v = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star,
+         "zeta_star": state.zeta_star, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_zz": state.P_zz,
          "P_xy": state.P_xy, "P_xz": 0.0, "P_yz": 0.0,
-         "zeta_1": state.species[0].cooling_rate, "zeta_2": state.species[1].cooling_rate}
+         "zeta_1": state.species[0].zeta, "zeta_2": state.species[1].zeta}
     for i, s in enumerate(state.species, 1):
-        v.update({f"species{i}.T_over_T": s.temperature_ratio, f"species{i}.zeta": s.cooling_rate,
+        v.update({f"species{i}.T_over_T": s.T_over_T, f"species{i}.zeta": s.zeta,
                   f"species{i}.P_xx": s.P_xx, f"species{i}.P_yy": s.P_yy, f"species{i}.P_zz": s.P_zz,
                   f"species{i}.P_xy": s.P_xy, f"species{i}.P_xz": 0.0, f"species{i}.P_yz": 0.0})
     return v
@@ -89,8 +89,8 @@ def _theory_values(state, flow: str) -> dict:
 def _curve_values(c, k: int) -> dict:
     m = c.mixture
     x = (m.x1, m.x2)
-    g, z = c.species_temperature_ratio[:, k], c.species_cooling_rate[:, k]
-    v = {"gamma": c.temperature_ratio[k], "a_star": c.shear_rate[k], "T_star": c.reduced_temperature[k],
+    g, z = c.species_T_over_T[:, k], c.species_zeta[:, k]
+    v = {"gamma": c.gamma[k], "a_star": c.a_star[k], "T_star": c.T_star[k],
          "zeta_star": x[0] * g[0] * z[0] + x[1] * g[1] * z[1], "P_xx": c.P_xx[k], "P_yy": c.P_yy[k],
          "P_zz": c.P_zz[k], "P_xy": c.P_xy[k], "P_xz": 0.0, "P_yz": 0.0, "zeta_1": z[0], "zeta_2": z[1]}
     for i in range(2):
@@ -115,7 +115,7 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
         if flow == "cooling":
             state = theory.cooling(m)
         elif task.settings.get("at_two_temperature_a_star"):
-            state = theory.solve(m, approx, a_star=theory.solve(m).shear_rate)
+            state = theory.solve(m, approx, a_star=theory.solve(m).a_star)
         else:
             state = theory.solve(m, approx)
         out.append(_theory_values(state, flow))

@@ -9,20 +9,29 @@ from ..errors import InputError
 from ..mixture import Mixture
 from .equations import _Lane, _cooling_rates, _terms
 from .roots import _brentq, _zeta_root
+from .shear import _LongNames
 
 __all__ = ["HomogeneousCooling", "cooling", "sonine_a2"]
 
 
 
 @dataclass(frozen=True)
-class HomogeneousCooling:
+class HomogeneousCooling(_LongNames):
     """Homogeneous cooling state with Maxwellian reference distributions
-    (Garzo & Dufty 1999): zeta_1* = zeta_2* fixes gamma."""
+    (Garzo & Dufty 1999): zeta_1* = zeta_2* fixes gamma. Aliases:
+    temperature_ratio, cooling_rate, species_temperature_ratios."""
 
+    _ALIASES = {"temperature_ratio": "gamma", "cooling_rate": "zeta_star",
+                "species_temperature_ratios": "species_T_over_T"}
     mixture: Mixture
-    temperature_ratio: float
-    cooling_rate: float  # zeta* = zeta_1* = zeta_2*
-    species_temperature_ratios: tuple[float, float]
+    gamma: float
+    zeta_star: float     # zeta* = zeta_1* = zeta_2*
+    species_T_over_T: tuple[float, float]
+
+    def as_dict(self) -> dict:
+        return {"mixture": self.mixture.as_dict(), "gamma": self.gamma, "zeta_star": self.zeta_star,
+                "zeta_1": self.zeta_star, "zeta_2": self.zeta_star,
+                "species": [{"T_over_T": g, "zeta": self.zeta_star} for g in self.species_T_over_T]}
 
 
 def cooling(mixture: Mixture) -> HomogeneousCooling:

@@ -35,12 +35,27 @@ class SteadyStateBranch:
 
 # --- the reported state ------------------------------------------------------------------
 
-@dataclass(frozen=True)
-class SpeciesState:
-    """Partial quantities of one species; pressures P_i* = P_i/(x_i p) (Sec. III)."""
+class _LongNames:
+    """The long names of earlier versions as read-only aliases of the
+    --json names (e.g. temperature_ratio for gamma)."""
 
-    temperature_ratio: float  # gamma_i = T_i / T
-    cooling_rate: float       # zeta_i* = zeta_i / nu
+    _ALIASES: dict = {}
+
+    def __getattr__(self, name):
+        target = type(self)._ALIASES.get(name)
+        if target is None:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        return getattr(self, target)
+
+
+@dataclass(frozen=True)
+class SpeciesState(_LongNames):
+    """Partial quantities of one species; pressures P_i* = P_i/(x_i p) (Sec. III).
+    Aliases: temperature_ratio (T_over_T), cooling_rate (zeta)."""
+
+    _ALIASES = {"temperature_ratio": "T_over_T", "cooling_rate": "zeta"}
+    T_over_T: float           # gamma_i = T_i / T
+    zeta: float               # zeta_i* = zeta_i / nu
     P_xx: float
     P_yy: float
     P_zz: float
@@ -48,39 +63,41 @@ class SpeciesState:
 
 
 @dataclass(frozen=True)
-class SteadyShear:
+class SteadyShear(_LongNames):
     """Steady simple shear flow in the first-Sonine approximation.
 
-    Pressures are reduced by p = nT; shear_rate is a* = a/nu and
-    reduced_temperature T* = nu^2/a^2, nu = sqrt(pi) n sigma_12^2 v0.
-    steady_states lists every steady state of the equations (usually one);
-    this object is the selected one (see `solve`).
+    Attributes carry the --json names: gamma = T1/T2, a_star = a/nu,
+    T_star = nu^2/a^2 (nu = sqrt(pi) n sigma_12^2 v0), zeta_star, and the
+    pressures reduced by p = nT. Aliases: temperature_ratio, shear_rate,
+    reduced_temperature, cooling_rate. steady_states lists every steady state
+    of the equations (usually one); this object is the selected one (`solve`).
     """
 
+    _ALIASES = {"temperature_ratio": "gamma", "shear_rate": "a_star", "reduced_temperature": "T_star",
+                "cooling_rate": "zeta_star", "prescribed_shear_rate": "prescribed_a_star"}
     mixture: Mixture
     approximation: str
-    temperature_ratio: float  # gamma = T1/T2
-    shear_rate: float         # a*
-    reduced_temperature: float
-    cooling_rate: float       # zeta* = sum_i x_i gamma_i zeta_i*
+    gamma: float              # T1/T2
+    a_star: float             # a/nu
+    T_star: float             # nu^2/a^2
+    zeta_star: float          # sum_i x_i gamma_i zeta_i*
     P_xx: float
     P_yy: float
     P_zz: float
     P_xy: float
     species: tuple[SpeciesState, SpeciesState]
-    prescribed_shear_rate: bool = False
+    prescribed_a_star: bool = False
     steady_states: tuple[SteadyStateBranch, ...] = ()
 
     def as_dict(self) -> dict:
         """The stable JSON form (`granf theory --json`)."""
         out = {"approximation": self.approximation, "mixture": self.mixture.as_dict(),
-               "gamma": self.temperature_ratio, "a_star": self.shear_rate,
-               "T_star": self.reduced_temperature, "P_xx": self.P_xx, "P_yy": self.P_yy,
-               "P_zz": self.P_zz, "P_xy": self.P_xy, "zeta_star": self.cooling_rate,
-               "zeta_1": self.species[0].cooling_rate, "zeta_2": self.species[1].cooling_rate,
-               "prescribed_a_star": self.prescribed_shear_rate, "species": []}
+               "gamma": self.gamma, "a_star": self.a_star, "T_star": self.T_star, "P_xx": self.P_xx,
+               "P_yy": self.P_yy, "P_zz": self.P_zz, "P_xy": self.P_xy, "zeta_star": self.zeta_star,
+               "zeta_1": self.species[0].zeta, "zeta_2": self.species[1].zeta,
+               "prescribed_a_star": self.prescribed_a_star, "species": []}
         for s in self.species:
-            out["species"].append({"T_over_T": s.temperature_ratio, "zeta": s.cooling_rate,
+            out["species"].append({"T_over_T": s.T_over_T, "zeta": s.zeta,
                                    "P_xx": s.P_xx, "P_yy": s.P_yy, "P_zz": s.P_zz, "P_xy": s.P_xy})
         if len(self.steady_states) > 1:
             out["steady_states"] = [b.as_dict() for b in self.steady_states]
@@ -164,26 +181,30 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
     _check_physical(q, "")
     s1, s2 = (SpeciesState(s["g"], s["z"], s["Pxx"], s["Pyy"], s["Pyy"], s["Pxy"]) for s in q["species"])
     return SteadyShear(
-        mixture=mixture, approximation=approximation, temperature_ratio=q["gamma"], shear_rate=q["a_star"],
-        reduced_temperature=1.0 / q["a2"], cooling_rate=q["zeta"], P_xx=q["Pxx"], P_yy=q["Pyy"], P_zz=q["Pyy"],
-        P_xy=q["Pxy"], species=(s1, s2), prescribed_shear_rate=prescribed, steady_states=branches)
+        mixture=mixture, approximation=approximation, gamma=q["gamma"], a_star=q["a_star"],
+        T_star=1.0 / q["a2"], zeta_star=q["zeta"], P_xx=q["Pxx"], P_yy=q["Pyy"], P_zz=q["Pyy"],
+        P_xy=q["Pxy"], species=(s1, s2), prescribed_a_star=prescribed, steady_states=branches)
 
 
 # --- vectorised path (curves over alpha) ------------------------------------------
 
 @dataclass(frozen=True)
-class ShearCurve:
+class ShearCurve(_LongNames):
     """SteadyShear over an array of common restitution coefficients alpha (or
-    of per-pair arrays); every field is an array of the broadcast shape."""
+    of per-pair arrays); every field is an array of the broadcast shape.
+    Aliases: temperature_ratio, shear_rate, reduced_temperature,
+    species_temperature_ratio, species_cooling_rate."""
 
+    _ALIASES = {"temperature_ratio": "gamma", "shear_rate": "a_star", "reduced_temperature": "T_star",
+                "species_temperature_ratio": "species_T_over_T", "species_cooling_rate": "species_zeta"}
     mixture: Mixture
     approximation: str
     alpha_11: np.ndarray
     alpha_22: np.ndarray
     alpha_12: np.ndarray
-    temperature_ratio: np.ndarray
-    shear_rate: np.ndarray
-    reduced_temperature: np.ndarray
+    gamma: np.ndarray
+    a_star: np.ndarray
+    T_star: np.ndarray
     P_xx: np.ndarray
     P_yy: np.ndarray
     P_zz: np.ndarray
@@ -191,12 +212,14 @@ class ShearCurve:
     species_P_yy: np.ndarray = field(repr=False)  # shape (2, ...)
     species_P_xy: np.ndarray = field(repr=False)
     species_P_xx: np.ndarray = field(repr=False)
-    species_temperature_ratio: np.ndarray = field(repr=False)
-    species_cooling_rate: np.ndarray = field(repr=False)
+    species_T_over_T: np.ndarray = field(repr=False)
+    species_zeta: np.ndarray = field(repr=False)
 
     def as_dict(self) -> dict:
-        return {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in asdict(self).items()
-                if k != "mixture"}
+        out = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in asdict(self).items()
+               if k != "mixture"}
+        out["mixture"] = self.mixture.as_dict()
+        return out
 
 
 def solve_curve(mixture: Mixture, alpha=None, *, alpha_11=None, alpha_22=None, alpha_12=None,
@@ -244,9 +267,9 @@ def solve_curve(mixture: Mixture, alpha=None, *, alpha_11=None, alpha_22=None, a
     sp_ = q["species"]
     st = lambda k: np.stack([np.broadcast_to(sp_[0][k], shape), np.broadcast_to(sp_[1][k], shape)])  # noqa: E731
     return ShearCurve(mixture=mixture, approximation=approximation, alpha_11=a11, alpha_22=a22, alpha_12=a12,
-                      temperature_ratio=np.broadcast_to(q["gamma"], shape).copy(), shear_rate=q["a_star"],
-                      reduced_temperature=1.0 / q["a2"], P_xx=q["Pxx"], P_yy=q["Pyy"], P_zz=q["Pyy"],
+                      gamma=np.broadcast_to(q["gamma"], shape).copy(), a_star=q["a_star"],
+                      T_star=1.0 / q["a2"], P_xx=q["Pxx"], P_yy=q["Pyy"], P_zz=q["Pyy"],
                       P_xy=q["Pxy"], species_P_yy=st("Pyy"), species_P_xy=st("Pxy"), species_P_xx=st("Pxx"),
-                      species_temperature_ratio=st("g"), species_cooling_rate=st("z"))
+                      species_T_over_T=st("g"), species_zeta=st("z"))
 
 
