@@ -29,7 +29,12 @@ _FLAG_RE = re.compile(r"\b(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=Tru
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse, but a usage error is one line on stderr and exit status 2."""
+    """argparse, but a usage error is one line on stderr and exit status 2, and
+    no abbreviated flags: an error names the flag exactly as it was typed."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
 
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {message}\n")
@@ -140,10 +145,11 @@ def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> Non
 def _cmd_compare(args) -> int:
     """The paper's Discussion: a thin front-end of the built-in scene `discussion`."""
     from . import scenes
-    from .errors import bounded_positive, positive_int
+    from .errors import bounded_positive, positive_int, seed64
     m = _mixture(args)   # the flags are checked here, so an error names the flag
     positive_int("particles", args.particles, minimum=8)
-    positive_int("replicas", args.replicas)
+    positive_int("replicas", args.replicas, maximum=1024)
+    seed64("seed", args.seed)
     bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
     if args.threads is not None:
         positive_int("threads", args.threads, maximum=1024)

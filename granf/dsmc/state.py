@@ -104,6 +104,22 @@ def _collision_frequency(T, masses):
     return math.sqrt(math.pi) * np.sqrt(2 * T * (m1 + m2) / (m1 * m2))
 
 
+MAX_THREADS = 1024
+
+
+def _check_memory(particles: int, replicas: int) -> None:
+    """Refuse, before allocating, velocities that would take more than half
+    of this machine's memory (3 doubles per particle and replica)."""
+    need = 24 * particles * replicas
+    try:
+        total = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return
+    if need > total / 2:
+        raise InputError(f"particles x replicas = {particles:,} x {replicas:,} needs {need / 2**30:.1f} GiB of "
+                         f"velocities, more than half of this machine's {total / 2**30:.0f} GiB")
+
+
 def max_threads() -> int:
     return int(_api.max_threads())
 
@@ -159,8 +175,9 @@ class Simulation:
             raise InputError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
         n = positive_int("particles", particles, minimum=4)
         self.replicas = positive_int("replicas", replicas)
+        _check_memory(n, self.replicas)
         self.threads = positive_int("threads", threads if threads is not None else
-                                    int(os.environ.get("GRANF_THREADS", max_threads())))
+                                    int(os.environ.get("GRANF_THREADS", max_threads())), maximum=MAX_THREADS)
         t0 = positive_finite("initial_temperature", initial_temperature)
         self.mixture, self.flow, self.engine, self.seed = mixture, flow, engine, seed
         n1, n2 = species_counts(mixture, n)

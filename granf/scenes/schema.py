@@ -310,7 +310,7 @@ class Scene:
     def _validate_dsmc(self, t):
         self._number("methods.dsmc.particles", t["particles"], 8, 10_000_000, integer=True)
         self._number("methods.dsmc.replicas", t["replicas"], 1, 1024, integer=True)
-        self._number("methods.dsmc.seed", t["seed"], 0, 2**63 - 1, integer=True)
+        self._number("methods.dsmc.seed", t["seed"], 0, 2**64 - 1, integer=True)
         self._number("methods.dsmc.measure_time", t["measure_time"], 0, 1e5, open_lo=True)
         self._number("methods.dsmc.collision_step", t["collision_step"], 0, 0.5, open_lo=True)
         self._number("methods.dsmc.threads", t["threads"], 0, 1024, integer=True)   # 0: all cores

@@ -1,0 +1,55 @@
+"""The bad-input contract, table-driven over every command and option: exit
+status 2, one line on stderr naming the flag exactly as the user typed it,
+no traceback, nothing written."""
+
+import re
+
+import pytest
+
+from granf import cli
+
+MIXTURE_FLOATS = ["--mass-ratio", "--concentration-ratio", "--size-ratio", "--alpha", "--alpha-11", "--alpha-22",
+                  "--alpha-12"]
+BAD_FLOATS = ["nan", "inf", "-inf", "-1", "0", "1e308", "abc", ""]
+BAD_COUNTS = ["-1", "0", "abc", "", "1.5", str(10**30)]
+
+CASES = []
+for command in ("theory", "dsmc", "compare"):
+    for flag in MIXTURE_FLOATS:
+        CASES += [([command, flag, v], flag) for v in BAD_FLOATS]
+CASES += [(["theory", "--a-star", v], "--a-star") for v in BAD_FLOATS]
+for command in ("dsmc", "compare"):
+    for flag in ("--particles", "--replicas", "--threads"):
+        CASES += [([command, flag, v], flag) for v in BAD_COUNTS]
+    CASES += [([command, "--seed", v], "--seed") for v in ("-1", "abc", "", "1.5", str(2**64))]
+    CASES += [([command, "--measure-time", v], "--measure-time") for v in BAD_FLOATS]
+    CASES += [([command, "--particles", "10000000", "--replicas", "100000"], "--replicas")]   # 24 TB of velocities
+for flag in ("--mass-ratio", "--concentration-ratio", "--size-ratio"):
+    CASES += [(["series", flag, v], flag) for v in BAD_FLOATS]
+CASES += [(["series", "--order", v], "--order") for v in ("-1", "13", "abc", "", "1.5", str(10**30))]
+CASES += [(["series", "--digits", v], "--digits") for v in ("0", "5", "100000", "abc")]
+CASES += [(["series", "--arithmetic", "fast"], "--arithmetic"), (["dsmc", "--flow", "sideways"], "--flow"),
+          (["theory", "--approximation", "three-temperature"], "--approximation"),
+          (["theory", "--no-such-flag"], "--no-such-flag"), (["dsmc", "--particle", "5"], "--particle"),
+          (["figure", "fig3", "--out", "/nonexistent/dir/x.png"], "--out"), (["figure", "fig3", "--out", "x.gif"], "--out"),
+          (["derive", "--out", "/proc/version/sub"], "--out")]
+
+
+def _call(argv, capsys):
+    try:
+        code = cli.main(argv)
+    except SystemExit as exc:      # argparse's own errors
+        code = exc.code
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+@pytest.mark.parametrize("argv,flag", CASES, ids=[" ".join(a) or "-" for a, _ in CASES])
+def test_bad_input_is_one_line_naming_the_flag(argv, flag, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    code, out, err = _call(argv, capsys)
+    assert code == 2, (argv, out, err)
+    assert out == "" and err.count("\n") == 1 and "Traceback" not in err, err
+    assert err.startswith(f"granf {argv[0]}: error: ") or err.startswith("granf: error: "), err
+    assert re.search(rf"(?<![\w-]){re.escape(flag)}(?![\w-])", err), (flag, err)
+    assert list(tmp_path.iterdir()) == []   # nothing written
