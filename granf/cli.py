@@ -266,7 +266,8 @@ def _cmd_run(args) -> int:
     scene = _scene(args)
     result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet)
     if args.json:
-        emit_json(result.as_dict())
+        from .scenes.run import json_ready
+        emit_json(json_ready(result.as_dict()))
     for path in result.outputs:
         print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
     return 0

@@ -304,12 +304,18 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
     result.outputs = out
     json_path = base.with_suffix(".json")
     result.outputs.append(str(json_path))
-    write_atomic(json_path, json.dumps(result.as_dict(), indent=1, default=_json_default, allow_nan=False))
+    write_atomic(json_path, json.dumps(json_ready(result.as_dict()), indent=1))
 
 
-def _json_default(x):
-    if isinstance(x, (np.floating, np.integer)):
-        return x.item()
-    if isinstance(x, float) and not math.isfinite(x):
-        return str(x)
-    raise TypeError(type(x))
+def json_ready(obj):
+    """Plain JSON: NumPy scalars as numbers, a non-finite float as null
+    (strict JSON has no NaN or Infinity)."""
+    if isinstance(obj, dict):
+        return {k: json_ready(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [json_ready(v) for v in obj]
+    if isinstance(obj, (np.floating, np.integer)):
+        obj = obj.item()
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    return obj
