@@ -22,7 +22,7 @@ _FLAG_NAMES = {
     "alpha_12": "--alpha-12", "alpha": "--alpha", "a_star": "--a-star", "particles": "--particles",
     "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
     "digits": "--digits", "arithmetic": "--arithmetic", "measure_time": "--measure-time",
-    "allow a coarse composition": "--allow-coarse",
+    "allow a coarse composition": "--allow-coarse", "checkpoint_every": "--checkpoint-every",
     "figure": "NAME", "output": "--out",
 }
 _FLAG_RE = re.compile(r"\b(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
@@ -107,12 +107,35 @@ MAX_MEASURE_TIME = 1e5   # reduced times; a run to it takes hours here
 def _dsmc_run(args):
     from . import dsmc
     from .errors import bounded_positive
+    every = positive_checkpoint_interval(getattr(args, "checkpoint_every", 5.0))
+    if getattr(args, "resume", None):
+        return dsmc.resume(args.resume, checkpoint=args.checkpoint, checkpoint_every=every)
+    if getattr(args, "checkpoint", None):
+        _check_writable_file("--checkpoint", args.checkpoint)
     mixture = _mixture(args)
     measure_time = bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
     return dsmc.run(mixture, flow=args.flow, particles=args.particles, replicas=args.replicas,
                     seed=args.seed, measure_time=measure_time, threads=args.threads,
                     max_time=max(5000.0, 3 * measure_time), time_series=getattr(args, "time_series", False),
-                    allow_coarse=args.allow_coarse)
+                    allow_coarse=args.allow_coarse, checkpoint=getattr(args, "checkpoint", None),
+                    checkpoint_every=every)
+
+
+def positive_checkpoint_interval(value) -> float:
+    from .errors import bounded_positive
+    return bounded_positive("checkpoint_every", value, (1e-3, 1e6))
+
+
+def _check_writable_file(flag: str, path: str) -> None:
+    """A file we may write atomically: its folder exists and is writable, and
+    it is not a folder itself."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if os.path.isdir(path):
+        raise InputError(f"{flag} {path}: is a folder")
+    if not os.path.isdir(folder):
+        raise InputError(f"{flag} {path}: folder {folder} does not exist")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise InputError(f"{flag} {path}: folder {folder} is not writable")
 
 
 def _cmd_dsmc(args) -> int:
@@ -320,6 +343,13 @@ def build_parser() -> argparse.ArgumentParser:
     _add_dsmc_arguments(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--time-series", action="store_true", help="include T*(t), gamma(t), P*(t) in --json")
+    p.add_argument("--checkpoint", metavar="FILE",
+                   help="write the whole state to FILE (atomically) every --checkpoint-every seconds and on Ctrl-C")
+    p.add_argument("--checkpoint-every", type=float, default=5.0, metavar="S",
+                   help="seconds of wall time between checkpoints (default 5)")
+    p.add_argument("--resume", metavar="FILE",
+                   help="continue the run saved in FILE (its settings come from the file; the mixture and "
+                        "simulation flags are ignored) to exactly the uninterrupted result")
     p.set_defaults(run=_cmd_dsmc)
 
     p = sub.add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
@@ -434,6 +464,7 @@ def main(argv: list[str] | None = None) -> int:
         import os
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
-    except KeyboardInterrupt:
-        print(f"granf {args.command}: interrupted", file=sys.stderr)
+    except KeyboardInterrupt as exc:
+        detail = f"; {exc}" if str(exc) else ""
+        print(f"granf {args.command}: interrupted{detail}", file=sys.stderr)
         return 130

@@ -31,6 +31,7 @@ py.install_sources(
 
 py.install_sources(
   'dsmc/__init__.py',
+  'dsmc/checkpoint.py',
   'dsmc/distribution.py',
   'dsmc/measured.py',
   'dsmc/numpy_engine.py',

@@ -9,6 +9,7 @@ The rooms of this package:
   transient detected, the steady part averaged) and its `DSMCResult`;
 * :mod:`.statistics`: the end of the transient (MSER) and batch means;
 * :mod:`.distribution`: velocity histograms and fourth cumulants;
+* :mod:`.checkpoint`: the whole state of a run in one file, to resume it;
 * :mod:`.numpy_engine`: the same algorithm in plain NumPy (the cross-check).
 
 Units of a simulation: sigma_12 = 1, n = n1 + n2 = 1, m1 + m2 = 1 and, in
@@ -18,10 +19,10 @@ v0 = sqrt(2 T (m1 + m2)/(m1 m2)). "Reduced time" s = integral of nu dt; one
 unit is about two collisions per particle.
 """
 
-from .measured import DSMCResult, run
+from .measured import DSMCResult, resume, run
 from .state import (ENGINES, FLOWS, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, GranfWarning, RandomStreams,
                     Simulation, SimulationUnits, check_composition, max_threads, species_counts)
 
-__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "run", "FLOWS", "ENGINES", "PAIRS",
+__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "run", "resume", "FLOWS", "ENGINES", "PAIRS",
            "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition",
            "GranfWarning"]

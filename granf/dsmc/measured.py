@@ -22,7 +22,7 @@ from .state import (MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, Simulatio
                     check_composition)
 from .statistics import batch_means, mser_truncation
 
-__all__ = ["DSMCResult", "run"]
+__all__ = ["DSMCResult", "run", "resume"]
 
 _COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
@@ -176,17 +176,46 @@ def _starting_temperature(mixture: Mixture, flow: str, initial_temperature: floa
     return t_init
 
 
+class _Loop:
+    """Where stepping to the steady state stands: with the Simulation, all a
+    checkpoint needs to continue the run to exactly the uninterrupted result."""
+
+    def __init__(self, record=None, reduced_time=0.0, t_ref=None, histograms=None):
+        self.record = record if record is not None else _Record()
+        self.reduced_time = reduced_time
+        self.t_ref = t_ref
+        self.histograms = histograms if histograms is not None else []
+
+
 def _run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, shear_step, sample_interval,
-                   chunk_time, measure_time, max_time, progress, distribution):
+                   chunk_time, measure_time, max_time, progress, distribution, loop: _Loop | None = None,
+                   after_chunk=None):
     """Advance in chunks until MSER finds the end of the transient and
     `measure_time` has been averaged after it. Returns the record, the index
-    of the first steady sample, the reduced series and the histograms."""
+    of the first steady sample, the reduced series and the histograms.
+    after_chunk(loop) runs at every chunk boundary (checkpoints, stops)."""
     units = sim.units
-    record, histograms = _Record(), []
-    reduced_time = 0.0
-    t_ref = float(sim.temperatures().max())
+    loop = loop or _Loop()
+    if loop.t_ref is None:
+        loop.t_ref = float(sim.temperatures().max())
+    record = loop.record
     energy_on = bool(bits & MEASURE_ENERGY)
     while True:
+        if record.n:
+            rate_t = _rate_temperatures(flow, record.moments, record.energy, record.steps)
+            series = _reduced(units, record.moments.mean(axis=0),
+                              (record.energy / record.intervals[None, :, None]).mean(axis=0), rate_t.mean(axis=0))
+            watch = [series["T_star"]] if flow == "shear" else \
+                ([series["gamma"], series["zeta_star"]] if energy_on else [series["gamma"]])
+            cuts = [mser_truncation(w) for w in watch]
+            if all(c is not None for c in cuts):
+                transient = max(cuts)
+                rt = record.reduced_times
+                if rt[-1] - rt[transient] >= measure_time:
+                    return record, transient, series, loop.histograms
+            if loop.reduced_time > max_time:
+                raise InputError(f"no steady state detected within max_time = {max_time:g} reduced times; "
+                                 "raise max_time or check the parameters")
         nu = units.collision_frequency(sim.temperatures())
         dt = sim.time_step(collision_step, shear_step)
         every = max(1, int(round(sample_interval / (nu * dt))))
@@ -196,31 +225,20 @@ def _run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, she
         # rejection rate) do not stay at their initial height; within 25% of
         # the last reference they are left to the kernel's own raising.
         t_now = float(sim.temperatures().max())
-        if not 0.8 < t_now / t_ref < 1.25:
-            sim.g_max *= math.sqrt(t_now / t_ref)
-            t_ref = t_now
+        if not 0.8 < t_now / loop.t_ref < 1.25:
+            sim.g_max *= math.sqrt(t_now / loop.t_ref)
+            loop.t_ref = t_now
         S = m.shape[1]
         back = np.arange(S)[::-1]
-        reduced_time += nsteps * dt * nu
-        record.append(m, e, every * dt, every, reduced_time - back * every * dt * nu, sim.time - back * every * dt)
+        loop.reduced_time += nsteps * dt * nu
+        record.append(m, e, every * dt, every, loop.reduced_time - back * every * dt * nu,
+                      sim.time - back * every * dt)
         if progress is not None:
-            progress(reduced_time)
+            progress(loop.reduced_time)
         if distribution:
-            histograms.append((reduced_time, *velocity_histograms(sim)))
-        rate_t = _rate_temperatures(flow, record.moments, record.energy, record.steps)
-        series = _reduced(units, record.moments.mean(axis=0),
-                          (record.energy / record.intervals[None, :, None]).mean(axis=0), rate_t.mean(axis=0))
-        watch = [series["T_star"]] if flow == "shear" else \
-            ([series["gamma"], series["zeta_star"]] if energy_on else [series["gamma"]])
-        cuts = [mser_truncation(w) for w in watch]
-        if all(c is not None for c in cuts):
-            transient = max(cuts)
-            rt = record.reduced_times
-            if rt[-1] - rt[transient] >= measure_time:
-                return record, transient, series, histograms
-        if reduced_time > max_time:
-            raise InputError(f"no steady state detected within max_time = {max_time:g} reduced times; "
-                             "raise max_time or check the parameters")
+            loop.histograms.append((loop.reduced_time, *velocity_histograms(sim)))
+        if after_chunk is not None:
+            after_chunk(loop)
 
 
 def _steady_statistics(units: SimulationUnits, flow: str, record: _Record, transient: int, batches: int):
@@ -276,7 +294,8 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         max_time: float = 5000.0, sample_interval: float = 0.25, chunk_time: float = 5.0,
         initial_temperature: float = 1.0, batches: int = 8, engine: str = "fortran",
         threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
-        progress=None, measure: dict | None = None, allow_coarse: bool = False) -> DSMCResult:
+        progress=None, measure: dict | None = None, allow_coarse: bool = False, checkpoint=None,
+        checkpoint_every: float = 5.0) -> DSMCResult:
     """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
 
     Times are reduced times nu t (about two collisions per particle per unit).
@@ -300,6 +319,11 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     The simulated composition is reported in settings (N1, N2, x1_simulated
     beside x1_requested); a particle count that cannot meet the concentration
     ratio within 1% is refused unless allow_coarse (see check_composition).
+
+    checkpoint: a file to which the whole state is written atomically every
+    `checkpoint_every` seconds of wall time and, under Ctrl-C, at the next
+    chunk boundary (then KeyboardInterrupt); resume(file) continues to exactly
+    the uninterrupted result.
     """
     collision_step = fraction("collision_step", collision_step)
     shear_step = fraction("shear_step", shear_step)
@@ -322,15 +346,70 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     units = sim.units
     t0 = sim.temperatures()
     lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
-    paper_time_unit = lam11 / math.sqrt(2 * t0[0] / units.masses[0])   # lambda_11 / V_01(0)
+    settings = dict(collision_step=collision_step, shear_step=shear_step, sample_interval=sample_interval,
+                    chunk_time=chunk_time, measure_time=measure_time, max_time=max_time, batches=batches, bits=bits,
+                    tensor=tensor, energy_on=energy_on, distribution=distribution, time_series=time_series,
+                    initial_temperature=initial_temperature,
+                    paper_time_unit=lam11 / math.sqrt(2 * t0[0] / units.masses[0]))   # lambda_11 / V_01(0)
+    if checkpoint is not None and engine != "fortran":
+        raise InputError("checkpoints need the Fortran engine")
+    return _measure(sim, settings, None, progress=progress, keep_velocities=keep_velocities,
+                    checkpoint=checkpoint, checkpoint_every=checkpoint_every)
 
-    record, transient, series, histograms = _run_to_steady(
-        sim, flow, bits, collision_step=collision_step, shear_step=shear_step, sample_interval=sample_interval,
-        chunk_time=chunk_time, measure_time=measure_time, max_time=max_time, progress=progress,
-        distribution=distribution)
-    values, errors, nblocks = _steady_statistics(units, flow, record, transient, batches)
-    top_values, top_errors, species = _package(sim, flow, values, errors, tensor=tensor, energy_on=energy_on)
 
+def resume(path, *, progress=None, checkpoint=None, checkpoint_every: float = 5.0,
+           keep_velocities: bool = False) -> DSMCResult:
+    """Continue the measured run saved in `path` (by run(..., checkpoint=path))
+    to exactly the values and errors the uninterrupted run gives. It keeps
+    checkpointing to `checkpoint` (default: the same file)."""
+    from .checkpoint import load
+    sim, loop, settings = load(path)
+    if settings is None or loop is None:
+        raise InputError(f"checkpoint {path}: holds a Simulation, not a measured run (use Simulation.load)")
+    return _measure(sim, settings, loop, progress=progress, keep_velocities=keep_velocities,
+                    checkpoint=checkpoint or path, checkpoint_every=checkpoint_every)
+
+
+def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, checkpoint, checkpoint_every):
+    """Step to the steady state (checkpointing if asked), then the statistics
+    and the packaging: the part of a run a checkpoint can resume."""
+    import signal
+    import threading
+    import time
+    from . import checkpoint as ck
+    flow, units, mixture = sim.flow, sim.units, sim.mixture
+    stop = {"asked": False, "saved": time.monotonic()}
+    after_chunk = previous = None
+    if checkpoint is not None:
+        def save_or_stop(lp):
+            if stop["asked"] or time.monotonic() - stop["saved"] >= checkpoint_every:
+                ck.save(checkpoint, sim, lp, st)
+                stop["saved"] = time.monotonic()
+            if stop["asked"]:
+                raise KeyboardInterrupt(f"checkpoint written to {checkpoint}")
+
+        after_chunk = save_or_stop
+
+        if threading.current_thread() is threading.main_thread():
+            # Ctrl-C asks for a stop at the next chunk boundary, where the
+            # state is whole; a second Ctrl-C interrupts at once.
+            def ask(signum, frame):
+                if stop["asked"]:
+                    raise KeyboardInterrupt
+                stop["asked"] = True
+            previous = signal.signal(signal.SIGINT, ask)
+    try:
+        record, transient, series, histograms = _run_to_steady(
+            sim, flow, st["bits"], collision_step=st["collision_step"], shear_step=st["shear_step"],
+            sample_interval=st["sample_interval"], chunk_time=st["chunk_time"], measure_time=st["measure_time"],
+            max_time=st["max_time"], progress=progress, distribution=st["distribution"], loop=loop,
+            after_chunk=after_chunk)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGINT, previous)
+    values, errors, nblocks = _steady_statistics(units, flow, record, transient, st["batches"])
+    top_values, top_errors, species = _package(sim, flow, values, errors, tensor=st["tensor"],
+                                               energy_on=st["energy_on"])
     rt = record.reduced_times
     kept = [h for h in histograms if h[0] >= rt[transient]]
     c, fx = sim.counters, [int(x) for x in sim.effects]
@@ -342,16 +421,17 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
                 "transient_reduced_time": float(rt[transient]), "measured_reduced_time": float(rt[-1] - rt[transient]),
                 "blocks": nblocks, "shear_updates": fx[0], "thermostat_rescales": fx[1],
                 "accumulations": {"temperature": fx[2], "tensor": fx[3], "energy": fx[4],
-                                  "time_series": n_total * sim.replicas * record.n if time_series else 0,
+                                  "time_series": n_total * sim.replicas * record.n if st["time_series"] else 0,
                                   "histogram": n_total * sim.replicas * len(kept)}}
     settings = {"particles": n_total, "N1": units.n1, "N2": units.n2, "x1_requested": mixture.x1,
                 "x1_simulated": units.n1 / n_total, "replicas": sim.replicas,
-                "seed": seed, "engine": engine, "collision_step": collision_step, "shear_step": shear_step,
-                "measure_time": measure_time, "initial_temperature": initial_temperature}
+                "seed": sim.seed, "engine": sim.engine, "collision_step": st["collision_step"],
+                "shear_step": st["shear_step"], "measure_time": st["measure_time"],
+                "initial_temperature": st["initial_temperature"]}
     ts = None
-    if time_series:
-        ts = {"reduced_time": rt, "time_paper_units": record.times / paper_time_unit}
+    if st["time_series"]:
+        ts = {"reduced_time": rt, "time_paper_units": record.times / st["paper_time_unit"]}
         ts.update({k: v for k, v in series.items() if k in _TIME_SERIES_KEYS})
     return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
                       sim.velocities.copy() if keep_velocities else None, units,
-                      _distribution(kept) if distribution else None)
+                      _distribution(kept) if st["distribution"] else None)

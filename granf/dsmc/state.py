@@ -208,6 +208,19 @@ class Simulation:
             from .numpy_engine import NumpyEngine
             self._numpy = NumpyEngine(seed, self.replicas)
 
+    def save(self, path) -> None:
+        """Write the whole state to `path` atomically (see granf.dsmc.checkpoint)."""
+        if self.engine != "fortran":
+            raise InputError("only the Fortran engine's state can be saved")
+        from .checkpoint import save
+        save(path, self)
+
+    @classmethod
+    def load(cls, path) -> "Simulation":
+        """The Simulation saved in `path`; it continues exactly where it stopped."""
+        from .checkpoint import load
+        return load(path)[0]
+
     def as_dict(self) -> dict:
         """Where the run stands: its settings, composition, clock and counters."""
         u = self.units

@@ -1,0 +1,90 @@
+"""Checkpoint and resume: a run stopped by Ctrl-C or killed outright
+continues from its checkpoint to exactly the values and errors of the
+uninterrupted run with the same seed; a damaged or foreign file is refused."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from granf import Mixture, dsmc
+
+ARGS = ["dsmc", "--particles", "20000", "--replicas", "2", "--seed", "7", "--measure-time", "500", "--json"]
+
+
+def granf(*args):
+    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300)
+
+
+@pytest.fixture(scope="module")
+def uninterrupted():
+    out = granf(*ARGS)
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
+
+
+def _same_result(a, b):
+    timing = ("kernel_seconds", "threads")
+    assert {k: v for k, v in a.items() if k != "counters"} == {k: v for k, v in b.items() if k != "counters"}
+    assert {k: v for k, v in a["counters"].items() if k not in timing} == \
+        {k: v for k, v in b["counters"].items() if k not in timing}
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGKILL], ids=["SIGINT", "SIGKILL"])
+def test_stopped_run_resumes_to_the_uninterrupted_result(tmp_path, uninterrupted, sig):
+    ck = tmp_path / "run.ck"
+    p = subprocess.Popen([sys.executable, "-m", "granf", *ARGS, "--checkpoint", str(ck), "--checkpoint-every", "0.2"],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while not ck.exists() and time.monotonic() < deadline and p.poll() is None:
+        time.sleep(0.05)
+    time.sleep(0.4)
+    assert p.poll() is None, "the run ended before it could be stopped: make it longer"
+    p.send_signal(sig)
+    out, err = p.communicate(timeout=120)
+    if sig == signal.SIGINT:
+        assert p.returncode == 130 and out == ""
+        assert err == f"granf dsmc: interrupted; checkpoint written to {ck}\n"
+    else:
+        assert p.returncode == -signal.SIGKILL
+    assert not list(tmp_path.glob(".*.tmp"))      # atomic: no half-written file left behind
+    resumed = granf("dsmc", "--resume", str(ck), "--json")
+    assert resumed.returncode == 0, resumed.stderr
+    _same_result(json.loads(resumed.stdout), uninterrupted)
+
+
+def test_simulation_save_and_load_continue_bit_for_bit(tmp_path):
+    m = Mixture.common_alpha(4, 1 / 3, 1, 0.8)
+    a = dsmc.Simulation(m, "shear", 600, 2, seed=11)
+    dt = a.time_step(0.05, 0.02)
+    a.advance(20, dt, 5)
+    a.save(tmp_path / "sim.ck")
+    b = dsmc.Simulation.load(tmp_path / "sim.ck")
+    ma, _ = a.advance(30, dt, 5)
+    mb, _ = b.advance(30, dt, 5)
+    assert np.array_equal(a.velocities, b.velocities) and np.array_equal(ma, mb)
+    assert np.array_equal(a.counters, b.counters) and a.steps == b.steps and repr(a) == repr(b)
+
+
+def test_a_damaged_or_foreign_checkpoint_is_one_line(tmp_path):
+    bad = tmp_path / "bad.ck"
+    bad.write_bytes(b"not a checkpoint")
+    out = granf("dsmc", "--resume", str(bad))
+    assert out.returncode == 2 and out.stderr == f"granf dsmc: error: checkpoint {bad}: not a granf checkpoint " \
+                                                "(damaged or another kind of file)\n"
+    sim = dsmc.Simulation(Mixture.common_alpha(4, 1 / 3, 1, 0.8), "shear", 200, 1, seed=1)
+    sim.save(tmp_path / "sim.ck")
+    data = dict(np.load(tmp_path / "sim.ck"))
+    header = json.loads(bytes(data["header"]).decode())
+    header["granf"] = "0.0.1"
+    data["header"] = np.frombuffer(json.dumps(header).encode(), dtype=np.uint8)
+    with open(tmp_path / "old.ck", "wb") as fh:
+        np.savez(fh, **data)
+    out = granf("dsmc", "--resume", str(tmp_path / "old.ck"))
+    assert out.returncode == 2 and "written by granf 0.0.1" in out.stderr and out.stderr.count("\n") == 1
+    out = granf("dsmc", "--resume", str(tmp_path / "sim.ck"))
+    assert out.returncode == 2 and "holds a Simulation, not a measured run" in out.stderr
