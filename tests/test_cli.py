@@ -7,6 +7,12 @@ import sys
 import granf
 
 
+def _names(flag: str, line: str) -> bool:
+    """The flag appears as a whole word (not as part of another flag)."""
+    import re
+    return re.search(rf"(?<![\w-]){re.escape(flag)}(?![\w-])", line) is not None
+
+
 def run(*args):
     return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300)
 
@@ -46,9 +52,14 @@ def test_theory_json_has_the_stable_keys_and_values():
         assert k in d, k
     assert round(-d["P_xy"], 3) == 0.498 and round(d["P_yy"], 3) == 0.743
     assert len(d["species"]) == 2 and {"P_xx", "P_yy", "P_xy", "T_over_T"} <= set(d["species"][0])
-    x1 = 0.5
-    assert x1 * d["species"][0]["P_xy"] + (1 - x1) * d["species"][1]["P_xy"] == d["P_xy"] or \
-        abs(x1 * d["species"][0]["P_xy"] + (1 - x1) * d["species"][1]["P_xy"] - d["P_xy"]) < 1e-14
+    # Every value as the 50-digit reference has it (an independent solution of the same equations).
+    from granf import Mixture, reference
+    ref = reference.solve(Mixture.common_alpha(10, 1, 1, 0.75)).as_floats()
+    for k in ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_xy"):
+        assert abs(d[k] / ref[k] - 1) < 1e-13, k
+    for i in range(2):
+        for k in ("P_xy", "P_yy", "T_over_T"):
+            assert abs(d["species"][i][k] / ref["species"][i][k] - 1) < 1e-13, (i, k)
 
 
 def test_theory_per_pair_flags_override_alpha():
@@ -73,7 +84,7 @@ import pytest  # noqa: E402
     (("--alpha", "1.5"), "--alpha"), (("--alpha-12", "0"), "--alpha-12"),
     (("--mass-ratio", "-1"), "--mass-ratio"), (("--size-ratio", "nan"), "--size-ratio"),
     (("--concentration-ratio", "inf"), "--concentration-ratio"), (("--a-star", "-0.1"), "--a-star"),
-    (("--alpha", "1"), "--alpha"), (("--approximation", "bogus"), "approximation"),
+    (("--alpha", "1"), "--alpha"), (("--approximation", "bogus"), "--approximation"),
     (("--frobnicate",), "--frobnicate"),
 ])
 def test_theory_bad_input_is_one_line_exit_2(args, flag):
@@ -81,7 +92,7 @@ def test_theory_bad_input_is_one_line_exit_2(args, flag):
     assert out.returncode == 2
     assert out.stdout == ""
     lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1 and flag in lines[0] and "Traceback" not in out.stderr, out.stderr
+    assert len(lines) == 1 and _names(flag, lines[0]) and "Traceback" not in out.stderr, out.stderr
 
 
 def test_elastic_mixture_says_there_is_no_steady_state():
@@ -118,7 +129,7 @@ def test_dsmc_bad_input_is_one_line_exit_2(args, flag):
     out = run("dsmc", *args)
     assert out.returncode == 2 and out.stdout == ""
     lines = out.stderr.strip().splitlines()
-    assert len(lines) == 1 and flag in lines[0], out.stderr
+    assert len(lines) == 1 and _names(flag, lines[0]), out.stderr
 
 
 def test_compare_table_shows_all_three_columns():

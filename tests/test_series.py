@@ -35,7 +35,7 @@ def test_coefficients_are_the_limits_of_the_numeric_solution(mix, expansions):
     """(gamma - 1)/a*^2 -> gamma_0 and so on, extrapolated to a* -> 0 from the
     solver; the tolerance is the spread of two extrapolation degrees."""
     s = expansions[mix]
-    alphas = 1 - np.geomspace(2e-4, 2e-2, 12)
+    alphas = 1 - np.geomspace(1e-6, 1e-3, 12)   # close to elastic: the solver keeps its digits there
     c = _numeric(*mix, alphas)
     eps, a = c.shear_rate**2, c.shear_rate
     quantities = {
@@ -50,6 +50,7 @@ def test_coefficients_are_the_limits_of_the_numeric_solution(mix, expansions):
     for name, (f, want) in quantities.items():
         e3, e4 = _extrapolate(eps, f, 3), _extrapolate(eps, f, 4)
         tol = 20 * abs(e3 - e4) + 1e-7 * max(1.0, abs(want))
+        assert tol < 0.1 * abs(want), (mix, name, "the tolerance would not tell the coefficient from zero", tol)
         assert abs(e4 - want) < tol, (mix, name, e4, want, tol)
 
 

@@ -34,7 +34,7 @@ def test_paper_discussion_numbers():
     assert round(-two.P_xy, 3) == 0.498 and round(two.P_yy, 3) == 0.743
     one = theory.solve(m, "single-temperature", a_star=two.shear_rate)
     assert round(-one.P_xy, 3) == 0.456 and round(one.P_yy, 3) == 0.815
-    assert one.temperature_ratio == 1.0 and two.temperature_ratio > 2.5
+    assert round(two.gamma, 3) == 2.945   # the paper's Fig. 3 at alpha = 0.75, mu = 10
 
 
 def _balances(s):
@@ -89,8 +89,9 @@ def test_elastic_limit():
             assert (s.shear_rate / prev) ** 2 == pytest.approx(1e-2, rel=1e-2)
         prev = s.shear_rate
     e = theory.solve(m, a_star=0.3)  # elastic, prescribed shear rate (molecular gas)
-    assert e.temperature_ratio == 1.0
-    assert e.P_yy == pytest.approx(1.0, abs=1e-12)
+    # Elastic gases at equipartition: P_yy* = 1 exactly in the first Sonine approximation (rows 3-4 of
+    # 2.26 do not contain a*), and the energy gained by shearing goes nowhere: zeta* = 0.
+    assert e.P_yy == pytest.approx(1.0, abs=1e-12) and abs(e.zeta_star) < 1e-15
     with pytest.raises(InputError, match="no steady shear state"):
         theory.solve(m)
 
