@@ -198,3 +198,10 @@ def test_a_composition_off_by_more_than_one_percent_is_refused_or_run_coarse_wit
     warnings = out.stderr.splitlines()
     assert any("concentration ratio of 0.00671" in w and "coarse composition as allowed" in w for w in warnings)
     assert any(w.startswith("granf dsmc: warning: species 1 has only 2 particles") for w in warnings)
+
+
+def test_granf_theory_needs_no_scipy():
+    """The steady-state solve imports nothing heavy (start-up, issue 9)."""
+    code = "import sys; from granf import cli; cli.main(['theory']); print('scipy' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.stdout.strip().splitlines()[-1] == "False", out.stderr

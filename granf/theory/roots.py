@@ -12,8 +12,51 @@ from .equations import _LOG_GAMMA_LIMIT, _Lane, _cooling_rates, _residual
 
 
 def _brentq(f, lo, hi):
-    from scipy.optimize import brentq  # SciPy loads only when a root is needed
-    return brentq(f, lo, hi, xtol=1e-15, rtol=4 * np.finfo(float).eps, maxiter=200)
+    """The root of f in [lo, hi] (opposite signs at the ends) to the last bits:
+    the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11 (1971) 168),
+    superlinear and never leaving the bracket, with a bisection step whenever
+    the bracket fails to halve. Ten lines instead of importing scipy.optimize,
+    which is most of the start-up of `granf theory`. Raises ValueError when the
+    signs at the ends do not differ (as scipy's brentq does)."""
+    a, b, fa, fb = lo, hi, f(lo), f(hi)
+    if fa == 0.0 or fb == 0.0:
+        return a if fa == 0.0 else b
+    if (fa > 0) == (fb > 0):
+        raise ValueError("f(a) and f(b) must have different signs")
+    side = 0
+    for _ in range(400):
+        width = abs(b - a)
+        c = (a * fb - b * fa) / (fb - fa)
+        if not min(a, b) < c < max(a, b):
+            c = 0.5 * (a + b)
+        fc = f(c)
+        if fc == 0.0:
+            return c
+        if (fc > 0) == (fb > 0):
+            b, fb = c, fc
+            if side == -1:
+                fa *= 0.5
+            side = -1
+        else:
+            a, fa = c, fc
+            if side == 1:
+                fb *= 0.5
+            side = 1
+        if abs(b - a) <= 4.5e-16 * max(abs(a), abs(b)) + 1e-300:   # two ulps: resolved
+            return 0.5 * (a + b)
+        if abs(b - a) > 0.5 * width:       # slow progress: bisect once
+            m = 0.5 * (a + b)
+            if not min(a, b) < m < max(a, b):
+                return m
+            fm = f(m)
+            if fm == 0.0:
+                return m
+            if (fm > 0) == (fb > 0):
+                b, fb = m, fm
+            else:
+                a, fa = m, fm
+            side = 0
+    return 0.5 * (a + b)
 
 
 def _bisect(f, lo, hi, iterations=64, max_iterations=1100):
