@@ -38,3 +38,33 @@ def test_batch_means_are_block_averages():
     v = np.arange(12.0)
     assert np.array_equal(batch_means(v, 3), [1.5, 5.5, 9.5])
     assert np.array_equal(batch_means(np.arange(13.0), 3), [1.5, 5.5, 9.5])   # the remainder is dropped
+
+
+# --- the error bars mean what they say ------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def seeded_runs():
+    """48 seeded short runs of the paper's mu = 10 shear flow (N = 1000, R = 4,
+    100 reduced times): values and reported errors."""
+    from granf import Mixture, dsmc
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    runs = [dsmc.run(m, particles=1000, replicas=4, seed=5000 + s, measure_time=100) for s in range(48)]
+    keys = ("P_xy", "P_yy", "gamma", "T_star", "zeta_star")
+    return {k: (np.array([r[k] for r in runs]), np.array([r.errors[k] for r in runs])) for k in keys}
+
+
+def _calibrated(values, errors, scale=1.0):
+    """The RMS reported error against the scatter between seeds: within the
+    sampling uncertainty of that scatter (48 seeds: about 10%, so 0.7-1.4)."""
+    ratio = np.sqrt(np.mean((scale * errors) ** 2)) / np.std(values, ddof=1)
+    return 0.7 < ratio < 1.4, ratio
+
+
+@pytest.mark.parametrize("key", ["P_xy", "P_yy", "gamma", "T_star", "zeta_star"])
+def test_reported_errors_match_the_scatter_between_seeds(seeded_runs, key):
+    """T* relaxes on the slow energy time scale (about 20 reduced times): the
+    reblocking reaches the whole-replica level and stays calibrated."""
+    values, errors = seeded_runs[key]
+    ok, ratio = _calibrated(values, errors)
+    assert ok, (key, ratio)
+    assert not _calibrated(values, errors, 0.5)[0] and not _calibrated(values, errors, 2.0)[0], (key, ratio)

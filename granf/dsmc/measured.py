@@ -20,7 +20,7 @@ from ..mixture import Mixture
 from .distribution import distribution as _distribution, velocity_histograms
 from .state import (MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, SimulationUnits, _collision_frequency,
                     check_composition)
-from .statistics import batch_means, mser_truncation
+from .statistics import batch_means, mser_truncation, optimal_block_level
 
 __all__ = ["DSMCResult", "run", "resume"]
 
@@ -242,23 +242,50 @@ def _run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, she
 
 
 def _steady_statistics(units: SimulationUnits, flow: str, record: _Record, transient: int, batches: int):
-    """Averages over the steady part and batch-means standard errors:
-    `batches` blocks per replica, the standard error over all R x batches."""
+    """Averages over the steady part and standard errors that follow each
+    observable's correlation time, by reblocking.
+
+    The steady samples of every replica are averaged in blocks of 2**l
+    samples, l = 0, 1, ... while a replica holds two blocks, each observable
+    is computed per block, and its standard error is the spread of the
+    R x blocks values (statistics.optimal_block_level picks the plateau).
+    Without a plateau, and with R >= 2 replicas, the last level is the whole
+    replica: R independent means, an unbiased estimate however long the
+    correlation time (with R - 1 degrees of freedom); with one replica the
+    largest blocks give a lower bound. Returns the values, the errors, the
+    smallest block count and per observable (block samples, plateau found)."""
     post_m = record.moments[:, transient:]          # (R, S, 2, 6)
     post_e = record.energy[:, transient:]           # (R, S, 2)
     post_dt = record.intervals[transient:]
     post_tr = _rate_temperatures(flow, record.moments, record.energy, record.steps)[:, transient:]
-    bm = batch_means(np.moveaxis(post_m, 1, -1), batches)                 # (R, 2, 6, B)
-    be = batch_means(np.moveaxis(post_e, 1, -1), batches)                 # (R, 2, B) mean energy per sample
-    bdt = batch_means(post_dt, batches)                                   # (B,) mean interval
-    btr = batch_means(np.moveaxis(post_tr, 1, -1), batches)               # (R, 2, B)
-    block = _reduced(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1), np.moveaxis(btr, -1, 1))
+    R, S = post_m.shape[:2]
     whole = _reduced(units, post_m.mean(axis=(0, 1)), (post_e / post_dt[None, :, None]).mean(axis=(0, 1)),
                      post_tr.mean(axis=(0, 1)))
-    nblocks = block["gamma"].size
-    values = {k: float(whole[k]) for k in block}
-    errors = {k: float(np.std(arr, ddof=1) / math.sqrt(nblocks)) for k, arr in block.items()}
-    return values, errors, nblocks
+    counts = []
+    nb = S
+    while nb >= 2:
+        counts.append(nb)
+        nb = S // (2 ** len(counts))
+    if R >= 2:
+        counts.append(1)                            # the whole replica as one block
+    levels = []
+    for nb in counts:
+        bm = batch_means(np.moveaxis(post_m, 1, -1), nb)                  # (R, 2, 6, nb)
+        be = batch_means(np.moveaxis(post_e, 1, -1), nb)                  # (R, 2, nb)
+        bdt = batch_means(post_dt, nb)                                    # (nb,)
+        btr = batch_means(np.moveaxis(post_tr, 1, -1), nb)                # (R, 2, nb)
+        block = _reduced(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1), np.moveaxis(btr, -1, 1))
+        levels.append({k: float(np.std(arr, ddof=1) / math.sqrt(arr.size)) for k, arr in block.items()})
+    values = {k: float(whole[k]) for k in whole}
+    errors, estimate = {}, {}
+    for k in values:
+        se = [lv[k] for lv in levels]
+        level, found = optimal_block_level(se[: len(counts) - (1 if R >= 2 else 0)] or se, R * S)
+        if not found and R >= 2:
+            level = len(se) - 1
+        errors[k] = se[level]
+        estimate[k] = (S // counts[level], found)
+    return values, errors, min(counts) * R, estimate
 
 
 def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: bool, energy_on: bool):
@@ -304,8 +331,14 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     temperature in shear (any value converges to the same state: Fig. 1), in
     simulation units otherwise. The transient is detected by MSER-5 on the
     replica-averaged T* (shear) or gamma and zeta* (cooling), then
-    `measure_time` is averaged. Errors are batch means: `batches` blocks per
-    replica, standard error over all R x batches block values.
+    `measure_time` is averaged. Standard errors follow each observable's own
+    correlation time: reblocking (Flyvbjerg-Petersen) up to whole replicas,
+    the level picked by the criterion of Lee, Needs and Drummond; without a
+    plateau, the spread of the R replica means (unbiased for R >= 2). With one
+    replica and no plateau the observable is listed in
+    counters["too_short_for"] and a GranfWarning says its error bar is a lower
+    bound. counters["error_estimate"] gives each block size. (`batches` is
+    kept for compatibility and unused.)
 
     measure: the effects to simulate and measure, as a scene's planner gives
     them ({"tensor": bool, "energy": bool, "distribution": bool}); None
@@ -407,11 +440,18 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
     finally:
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
-    values, errors, nblocks = _steady_statistics(units, flow, record, transient, st["batches"])
+    values, errors, nblocks, estimate = _steady_statistics(units, flow, record, transient, st["batches"])
     top_values, top_errors, species = _package(sim, flow, values, errors, tensor=st["tensor"],
                                                energy_on=st["energy_on"])
     rt = record.reduced_times
     kept = [h for h in histograms if h[0] >= rt[transient]]
+    lower_bounds = sorted(k for k in top_values if k in estimate and not estimate[k][1]) if sim.replicas < 2 else []
+    if lower_bounds:
+        import warnings
+        from ..errors import GranfWarning
+        warnings.warn(f"one replica and a run too short for its correlation times: the error bars of "
+                      f"{', '.join(lower_bounds)} are lower bounds (use two or more replicas, or measure longer)",
+                      GranfWarning, stacklevel=3)
     c, fx = sim.counters, [int(x) for x in sim.effects]
     n_total = units.n1 + units.n2
     counters = {"steps": int(sim.steps), "candidates": {p: int(c[0, k]) for k, p in enumerate(PAIRS)},
@@ -420,6 +460,9 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
                 "kernel_seconds": sim.kernel_seconds, "threads": sim.threads,
                 "transient_reduced_time": float(rt[transient]), "measured_reduced_time": float(rt[-1] - rt[transient]),
                 "blocks": nblocks, "shear_updates": fx[0], "thermostat_rescales": fx[1],
+                "error_estimate": {k: {"block_samples": estimate[k][0], "plateau": estimate[k][1]}
+                                   for k in top_values if k in estimate},
+                "too_short_for": lower_bounds,
                 "accumulations": {"temperature": fx[2], "tensor": fx[3], "energy": fx[4],
                                   "time_series": n_total * sim.replicas * record.n if st["time_series"] else 0,
                                   "histogram": n_total * sim.replicas * len(kept)}}

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["mser_truncation", "batch_means"]
+__all__ = ["mser_truncation", "batch_means", "optimal_block_level"]
 
 
 def mser_truncation(series: np.ndarray, batch: int = 5, drift_sigmas: float = 4.0) -> int | None:
@@ -42,3 +42,24 @@ def batch_means(values: np.ndarray, batches: int) -> np.ndarray:
     n = values.shape[-1] // batches
     v = values[..., : n * batches]
     return v.reshape(*v.shape[:-1], batches, n).mean(axis=-1)
+
+
+def optimal_block_level(standard_errors, samples: int) -> tuple[int, bool]:
+    """The reblocking level at which a standard error has plateaued.
+
+    standard_errors[l] is the standard error of the mean estimated from
+    blocks of B_l samples, B_0 = 1 (Flyvbjerg & Petersen, J. Chem. Phys. 91
+    (1989) 461: correlated samples make the naive estimate too small, and it
+    grows with the block size until the blocks are independent). The optimal
+    level is the first with B**3 > 2 n (se_l / se_0)**4 (Lee, Needs &
+    Drummond, Phys. Rev. B 83 (2011) 066706, the criterion of pyblock), n the
+    number of samples; B_l = 2**l here. Returns (level, found); without a
+    plateau the last level is returned with found = False.
+    """
+    se = np.asarray(standard_errors, dtype=float)
+    if se.size == 0 or not se[0] > 0:
+        return 0, se.size > 0
+    for level, value in enumerate(se):
+        if (2.0**level) ** 3 > 2.0 * samples * (value / se[0]) ** 4:
+            return level, True
+    return se.size - 1, False
