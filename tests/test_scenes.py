@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from granf import Mixture, dsmc, scenes
-from granf.scenes import Scene, SceneError
+from granf.scenes import Scene
 
 BUILTIN = ["discussion", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
 
