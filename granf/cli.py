@@ -107,7 +107,7 @@ MAX_MEASURE_TIME = 1e5   # reduced times; a run to it takes hours here
 def _dsmc_run(args):
     from . import dsmc
     from .errors import bounded_positive
-    every = positive_checkpoint_interval(getattr(args, "checkpoint_every", 5.0))
+    every = bounded_positive("checkpoint_every", getattr(args, "checkpoint_every", 5.0), (1e-3, 1e6))
     if getattr(args, "resume", None):
         return dsmc.resume(args.resume, checkpoint=args.checkpoint, checkpoint_every=every)
     if getattr(args, "checkpoint", None):
@@ -119,11 +119,6 @@ def _dsmc_run(args):
                     max_time=max(5000.0, 3 * measure_time), time_series=getattr(args, "time_series", False),
                     allow_coarse=args.allow_coarse, checkpoint=getattr(args, "checkpoint", None),
                     checkpoint_every=every)
-
-
-def positive_checkpoint_interval(value) -> float:
-    from .errors import bounded_positive
-    return bounded_positive("checkpoint_every", value, (1e-3, 1e6))
 
 
 def _check_writable_file(flag: str, path: str) -> None:
@@ -212,17 +207,10 @@ def _cmd_derive(args) -> int:
     """--out DIR works from any install (the derivation ships as
     granf.derivation); --check and rewriting in place need a source checkout."""
     import time
-    from pathlib import Path
     from .derivation import codegen
     if args.out:
-        out = Path(args.out)
-        probe = out
-        while not probe.exists() and probe.parent != probe:
-            probe = probe.parent
-        if not probe.is_dir():
-            raise InputError(f"--out {args.out}: {probe} is not a directory")
-        if not os.access(probe, os.W_OK | os.X_OK):
-            raise InputError(f"--out {args.out}: {probe} is not writable")
+        from .errors import writable_folder
+        out = writable_folder("--out", args.out)
     else:
         try:
             out = codegen.source_root()
@@ -303,9 +291,8 @@ def _cmd_figure(args) -> int:
     ext = os.path.splitext(args.out)[1].lower().lstrip(".")
     if ext not in ("png", "pdf", "svg"):
         raise InputError(f"--out must end in .png, .pdf or .svg, got {args.out!r}")
+    _check_writable_file("--out", args.out)
     folder = os.path.dirname(os.path.abspath(args.out))
-    if not os.path.isdir(folder):
-        raise InputError(f"--out folder does not exist: {folder}")
     overrides = [f"output.figure.format={ext}"]
     scene = scenes.load(args.name, overrides=overrides)
     if not args.dsmc and args.name != "fig1":

@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
+from pathlib import Path
 
-__all__ = ["InputError", "GranfWarning", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
+__all__ = ["InputError", "GranfWarning", "writable_folder", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
            "fraction"]
 
 
@@ -83,3 +85,18 @@ def seed64(name: str, value) -> int:
     if not 0 <= s < 2**64:
         raise InputError(f"{name} must be an integer in [0, 2**64), got {s}")
     return s - 2**64 if s >= 2**63 else s
+
+
+def writable_folder(name: str, folder) -> Path:
+    """A folder that is, or can be created as, a writable directory: the
+    nearest existing ancestor must be a writable directory. Checked before
+    anything runs; nothing is created."""
+    p = Path(folder)
+    probe = p
+    while not probe.exists() and probe.parent != probe:
+        probe = probe.parent
+    if not probe.is_dir():
+        raise InputError(f"{name} {folder}: {probe} is not a directory")
+    if not os.access(probe, os.W_OK | os.X_OK):
+        raise InputError(f"{name} {folder}: {probe} is not writable")
+    return p

@@ -241,7 +241,7 @@ def _run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, she
             after_chunk(loop)
 
 
-def _steady_statistics(units: SimulationUnits, flow: str, record: _Record, transient: int, batches: int):
+def _steady_statistics(units: SimulationUnits, flow: str, record: _Record, transient: int):
     """Averages over the steady part and standard errors that follow each
     observable's correlation time, by reblocking.
 
@@ -319,7 +319,7 @@ def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: 
 def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
         *, collision_step: float = 0.05, shear_step: float = 0.02, measure_time: float = 100.0,
         max_time: float = 5000.0, sample_interval: float = 0.25, chunk_time: float = 5.0,
-        initial_temperature: float = 1.0, batches: int = 8, engine: str = "fortran",
+        initial_temperature: float = 1.0, engine: str = "fortran",
         threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
         progress=None, measure: dict | None = None, allow_coarse: bool = False, checkpoint=None,
         checkpoint_every: float = 5.0) -> DSMCResult:
@@ -337,8 +337,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     plateau, the spread of the R replica means (unbiased for R >= 2). With one
     replica and no plateau the observable is listed in
     counters["too_short_for"] and a GranfWarning says its error bar is a lower
-    bound. counters["error_estimate"] gives each block size. (`batches` is
-    kept for compatibility and unused.)
+    bound. counters["error_estimate"] gives each block size.
 
     measure: the effects to simulate and measure, as a scene's planner gives
     them ({"tensor": bool, "energy": bool, "distribution": bool}); None
@@ -364,7 +363,6 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     max_time = positive_finite("max_time", max_time)
     sample_interval = positive_finite("sample_interval", sample_interval)
     chunk_time = positive_finite("chunk_time", chunk_time)
-    batches = positive_int("batches", batches, minimum=2)
     if flow == "shear" and mixture.elastic:
         raise InputError("alpha = 1 for every pair: an elastic mixture has no steady shear state")
     if flow == "cooling" and mixture.elastic:
@@ -380,7 +378,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     t0 = sim.temperatures()
     lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
     settings = dict(collision_step=collision_step, shear_step=shear_step, sample_interval=sample_interval,
-                    chunk_time=chunk_time, measure_time=measure_time, max_time=max_time, batches=batches, bits=bits,
+                    chunk_time=chunk_time, measure_time=measure_time, max_time=max_time, bits=bits,
                     tensor=tensor, energy_on=energy_on, distribution=distribution, time_series=time_series,
                     initial_temperature=initial_temperature,
                     paper_time_unit=lam11 / math.sqrt(2 * t0[0] / units.masses[0]))   # lambda_11 / V_01(0)
@@ -440,7 +438,7 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
     finally:
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
-    values, errors, nblocks, estimate = _steady_statistics(units, flow, record, transient, st["batches"])
+    values, errors, nblocks, estimate = _steady_statistics(units, flow, record, transient)
     top_values, top_errors, species = _package(sim, flow, values, errors, tensor=st["tensor"],
                                                energy_on=st["energy_on"])
     rt = record.reduced_times

@@ -14,11 +14,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import writable_folder
 from .planner import Plan, Task, _resolve, mixture_of, plan
 from .schema import Scene
 
-__all__ = ["SceneResult", "run_scene", "check_output_folder", "write_atomic"]
+__all__ = ["SceneResult", "run_scene", "write_atomic"]
 
 _MIXTURE_COLUMNS = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha_11", "alpha_22", "alpha_12")
 
@@ -190,22 +190,6 @@ def _run_dsmc(task: Task, flow: str, scene: Scene, bar) -> tuple[dict, dict, obj
     return values, errors, r
 
 
-def check_output_folder(folder) -> Path:
-    """The output folder must be (or be creatable as) a writable directory;
-    checked before anything runs, nothing created yet."""
-    p = Path(folder)
-    probe = p
-    while not probe.exists():
-        if probe.parent == probe:
-            break
-        probe = probe.parent
-    if probe.exists() and not probe.is_dir():
-        raise InputError(f"output folder {folder}: {probe} is not a directory")
-    if not os.access(probe, os.W_OK | os.X_OK):
-        raise InputError(f"output folder {folder}: {probe} is not writable")
-    return p
-
-
 def write_atomic(path: Path, data: str | bytes) -> None:
     """Write next to the target, then rename: never a half-written file; the
     file gets the user's normal permissions (umask), unlike mkstemp's 0600."""
@@ -224,7 +208,7 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
               write: bool = True) -> SceneResult:
     """Plan and run `scene`; write its table, JSON and figure under the output
     folder (or `out`). progress: tqdm bars on stderr."""
-    folder = check_output_folder(out or scene.data["output"]["folder"])
+    folder = writable_folder("output folder", out or scene.data["output"]["folder"])
     p = plan(scene, quick=quick)
     flow = scene.flow
     rows: list[dict] = []

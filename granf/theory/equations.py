@@ -25,20 +25,9 @@ def _parameters(m: Mixture, alpha_11=None, alpha_22=None, alpha_12=None):
             m.alpha_12 if alpha_12 is None else alpha_12)
 
 
-def _partial_temperatures(gamma, m: Mixture):
-    """gamma_i = T_i/T from gamma = T1/T2 (Eq. 2.25)."""
-    g2 = 1.0 / (m.x2 + m.x1 * gamma)
-    return gamma * g2, g2
-
-
-def _thetas(gamma, m: Mixture):
-    g1, g2 = _partial_temperatures(gamma, m)
-    return 1.0 / (g1 * m.mu21), 1.0 / (g2 * m.mu12), g1, g2
-
-
 def coefficients(mixture: Mixture, gamma: float = 1.0) -> dict[str, float]:
     """zeta_i*, F_ij, G_ij, H_ij at temperature ratio gamma (Appendices A-B)."""
-    th1, th2, _, _ = _thetas(gamma, mixture)
+    _, _, th1, th2, _, _ = _kinematics(_Lane(mixture, *mixture.alphas), math.log(gamma), True)
     values = _sonine.collision_coefficients_scalar(th1, th2, *_parameters(mixture))
     return dict(zip(_sonine.COEFFICIENT_NAMES, values))
 
