@@ -1,7 +1,10 @@
 """An independent check of the derived coefficients: Monte Carlo evaluation of
 the collision integrals (a1)/(b1) for the Sonine trial functions, with the
 paper's own collision kernel (sigma uniform on the sphere, weight
-Theta(s.g)(s.g)). Shares no code with the derivation."""
+Theta(s.g)(s.g)). Shares no code with the derivation. Coarse (about 1% on
+the larger integrals): it checks the kernel and the collision rule with no
+choice of coordinates at all; test_collision_integrals_quadrature is the
+sharp check of each coefficient."""
 
 import numpy as np
 import pytest
