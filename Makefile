@@ -23,6 +23,8 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_theory.py
 	$(BIN)/python benchmarks/bench_dsmc.py
 	$(BIN)/python benchmarks/bench_series.py
+	$(BIN)/python benchmarks/bench_effects.py
+	$(BIN)/python benchmarks/bench_distributed.py
 
 derive: $(STAMP)
 	$(BIN)/granf derive
@@ -38,7 +40,7 @@ $(STAMP): pyproject.toml meson.build fortran/meson.build granf/meson.build
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-venv >/dev/null; }
 	@[ -x $(BIN)/python ] || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --disable-pip-version-check "meson-python>=0.22" "meson>=1.12" ninja "numpy>=2.4"
-	$(BIN)/python -m pip install -q --disable-pip-version-check --no-build-isolation -e '.[test]'
+	$(BIN)/python -m pip install -q --disable-pip-version-check --no-build-isolation -e '.[test,distributed]'
 	@touch $@
 
 clean:

@@ -275,7 +275,14 @@ def _cmd_plan(args) -> int:
 def _cmd_run(args) -> int:
     from . import scenes
     scene = _scene(args)
-    result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet)
+    if args.workers is None and args.scheduler is None:   # as always: no Dask
+        result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet, fresh=args.fresh)
+    else:
+        from .scenes.distributed import connect
+        scenes.plan(scene, quick=args.quick)   # a bad scene is refused before a cluster starts
+        with connect(workers=args.workers, scheduler=args.scheduler) as client:
+            result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet,
+                                      client=client, fresh=args.fresh)
     if args.json:
         from .scenes.run import json_ready
         emit_json(json_ready(result.as_dict()))
@@ -399,6 +406,14 @@ def build_parser() -> argparse.ArgumentParser:
         if name == "run":
             p.add_argument("--out", metavar="DIR", help="output folder (default: the scene's output.folder)")
             p.add_argument("--quiet", action="store_true", help="no progress bars")
+            p.add_argument("--fresh", action="store_true",
+                           help="recompute every DSMC task instead of reusing the results cached in DIR/.granf-cache")
+            g = p.add_argument_group("on Dask distributed (pip install 'granf[distributed]')")
+            g.add_argument("--workers", type=int, metavar="N",
+                           help="run the DSMC tasks on a local cluster of N worker processes")
+            g.add_argument("--scheduler", metavar="ADDRESS", nargs="?", const="",
+                           help="submit to a running Dask scheduler, tcp://HOST:PORT "
+                                "(without ADDRESS: $DASK_SCHEDULER_ADDRESS)")
             p.set_defaults(run=_cmd_run)
         else:
             p.set_defaults(run=_cmd_plan)

@@ -31,6 +31,7 @@ py.install_sources(
 
 py.install_sources(
   'dsmc/__init__.py',
+  'dsmc/blocks.py',
   'dsmc/checkpoint.py',
   'dsmc/distribution.py',
   'dsmc/measured.py',
@@ -42,10 +43,13 @@ py.install_sources(
 
 py.install_sources(
   'scenes/__init__.py',
+  'scenes/cache.py',
+  'scenes/distributed.py',
   'scenes/figures.py',
   'scenes/planner.py',
   'scenes/run.py',
   'scenes/schema.py',
+  'scenes/tasks.py',
   subdir: 'granf/scenes',
 )
 

@@ -33,6 +33,9 @@ CASES += [(["series", "--arithmetic", "fast"], "--arithmetic"), (["dsmc", "--flo
           (["theory", "--no-such-flag"], "--no-such-flag"), (["dsmc", "--particle", "5"], "--particle"),
           (["figure", "fig3", "--out", "/nonexistent/dir/x.png"], "--out"), (["figure", "fig3", "--out", "x.gif"], "--out"),
           (["derive", "--out", "/proc/version/sub"], "--out")]
+CASES += [(["run", "fig3", "--quick", "--workers", v], "--workers") for v in BAD_COUNTS]
+CASES += [(["run", "fig3", "--quick", "--scheduler", "tcp://127.0.0.1:1"], "--scheduler"),   # nobody listens
+          (["run", "fig3", "--quick", "--scheduler", "nonsense://x"], "--scheduler")]
 
 
 def _call(argv, capsys):

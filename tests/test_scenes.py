@@ -64,7 +64,8 @@ def test_user_cooling_scene_runs_only_the_effects_it_needs(tmp_path):
     theory = [r for r in result.rows if r["method"] == "theory:two-temperature"]
     assert len(theory) == 20 and all(r["gamma"] > 1 for r in theory)   # the heavier species is hotter
     names = sorted(p.name for p in (tmp_path / "out").iterdir())
-    assert names == ["user.csv", "user.json", "user.png"]
+    assert names == [".granf-cache", "user-manifest.json", "user.csv", "user.json", "user.png"]
+    assert len(list((tmp_path / "out" / ".granf-cache").iterdir())) == 4     # one result per DSMC task
     header = (tmp_path / "out" / "user.csv").read_text().splitlines()[0].split(",")
     assert header[:7] == ["method", "mass_ratio", "concentration_ratio", "size_ratio", "alpha_11", "alpha_22",
                           "alpha_12"] and "gamma" in header and "gamma_err" in header
@@ -237,7 +238,8 @@ def test_every_builtin_scene_runs_quick_and_writes_its_outputs(tmp_path, name):
         assert oct((tmp_path / f"{name}.png").stat().st_mode & 0o777) != oct(0o600)
     rows = list(csv.DictReader((tmp_path / f"{name}.csv").open()))
     assert rows and {r["method"] for r in rows} >= {"dsmc"}
-    assert not [p for p in files if p.startswith(".")]     # no temporary left behind
+    assert not [p for p in files if p.startswith(".") and p != ".granf-cache"]     # no temporary left behind
+    assert not [p for p in (tmp_path / ".granf-cache").iterdir() if not p.name.endswith(".json")]
     assert json.loads((tmp_path / f"{name}.json").read_text())["outputs"] == result.outputs
 
 
@@ -255,7 +257,8 @@ def test_fig4_points_agree_with_the_theory_where_the_paper_says(tmp_path):
 def test_cli_run_prints_where_outputs_landed(tmp_path):
     out = granf("run", "fig3", "--quick", "--quiet", "--out", str(tmp_path))
     assert out.returncode == 0, out.stderr
-    assert out.stdout.splitlines() == [f"wrote {tmp_path}/fig3.{ext}" for ext in ("csv", "png", "json")]
+    assert out.stdout.splitlines() == [f"wrote {tmp_path}/fig3{ext}" for ext in (".csv", ".png", "-manifest.json",
+                                                                               ".json")]
     js = granf("run", "fig3", "--quick", "--quiet", "--out", str(tmp_path), "--json")
     d = json.loads(js.stdout)
     assert {t["kind"] for t in d["tasks"]} == {"theory", "dsmc"} and d["outputs"]

@@ -10,6 +10,7 @@ The rooms of this package:
 * :mod:`.statistics`: the end of the transient (MSER) and batch means;
 * :mod:`.distribution`: velocity histograms and fourth cumulants;
 * :mod:`.checkpoint`: the whole state of a run in one file, to resume it;
+* :mod:`.blocks`: one run's replicas in blocks over a Dask cluster;
 * :mod:`.numpy_engine`: the same algorithm in plain NumPy (the cross-check).
 
 Units of a simulation: sigma_12 = 1, n = n1 + n2 = 1, m1 + m2 = 1 and, in

@@ -36,7 +36,7 @@ def save(path, sim, loop=None, run_settings: dict | None = None) -> None:
     u = sim.units
     header = {"format": FORMAT, "granf": _version(), "mixture": sim.mixture.as_dict(), "flow": sim.flow,
               "engine": sim.engine, "seed": int(sim.seed), "replicas": sim.replicas, "threads": sim.threads,
-              "steps": int(sim.steps), "time": sim.time, "kernel_seconds": sim.kernel_seconds,
+              "first_replica": sim.first_replica, "steps": int(sim.steps), "time": sim.time, "kernel_seconds": sim.kernel_seconds,
               "units": {"n1": u.n1, "n2": u.n2, "masses": list(u.masses), "densities": list(u.densities),
                         "diameters": list(u.diameters), "shear_rate": u.shear_rate},
               "run": run_settings, "loop": None}
@@ -85,6 +85,7 @@ def load(path):
         sim.mixture = Mixture(**header["mixture"])
         sim.flow, sim.engine, sim.seed = header["flow"], header["engine"], header["seed"]
         sim.replicas, sim.threads = header["replicas"], header["threads"]
+        sim.first_replica = header["first_replica"]
         uu = header["units"]
         sim.units = SimulationUnits(uu["n1"], uu["n2"], tuple(uu["masses"]), tuple(uu["densities"]),
                                     tuple(uu["diameters"]), uu["shear_rate"])

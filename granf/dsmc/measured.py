@@ -322,7 +322,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         initial_temperature: float = 1.0, engine: str = "fortran",
         threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
         progress=None, measure: dict | None = None, allow_coarse: bool = False, checkpoint=None,
-        checkpoint_every: float = 5.0) -> DSMCResult:
+        checkpoint_every: float = 5.0, client=None, blocks: int | None = None) -> DSMCResult:
     """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
 
     Times are reduced times nu t (about two collisions per particle per unit).
@@ -356,6 +356,11 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     `checkpoint_every` seconds of wall time and, under Ctrl-C, at the next
     chunk boundary (then KeyboardInterrupt); resume(file) continues to exactly
     the uninterrupted result.
+
+    client: a dask.distributed Client; the replicas are then spread over its
+    workers in `blocks` blocks (default: one per worker; see granf.dsmc.blocks)
+    and the result is bit for bit the one-process result. Not with
+    checkpoints or distributions.
     """
     collision_step = fraction("collision_step", collision_step)
     shear_step = fraction("shear_step", shear_step)
@@ -372,20 +377,42 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     energy_on = measure is None or bool(measure.get("energy"))
     distribution = measure is not None and bool(measure.get("distribution"))
     bits = (MEASURE_TENSOR if tensor else 0) | (MEASURE_ENERGY if energy_on else 0)
-    sim = Simulation(mixture, flow, particles, replicas, seed, _starting_temperature(mixture, flow, initial_temperature),
-                     engine, threads)
-    units = sim.units
-    t0 = sim.temperatures()
-    lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
-    settings = dict(collision_step=collision_step, shear_step=shear_step, sample_interval=sample_interval,
-                    chunk_time=chunk_time, measure_time=measure_time, max_time=max_time, bits=bits,
-                    tensor=tensor, energy_on=energy_on, distribution=distribution, time_series=time_series,
-                    initial_temperature=initial_temperature,
-                    paper_time_unit=lam11 / math.sqrt(2 * t0[0] / units.masses[0]))   # lambda_11 / V_01(0)
+    t_start = _starting_temperature(mixture, flow, initial_temperature)
+    if client is not None:
+        if checkpoint is not None or distribution or engine != "fortran":
+            raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+        from .blocks import ReplicaBlocks
+        positive_int("replicas", replicas)
+        sim = ReplicaBlocks(client, mixture, flow, particles, replicas, seed, t_start,
+                            blocks=None if blocks is None else positive_int("blocks", blocks))
+        try:
+            return _measure(sim, _settings(sim, collision_step, shear_step, sample_interval, chunk_time,
+                                           measure_time, max_time, bits, tensor, energy_on, distribution,
+                                           time_series, initial_temperature),
+                            None, progress=progress, keep_velocities=keep_velocities, checkpoint=None,
+                            checkpoint_every=checkpoint_every)
+        finally:
+            sim.close()
+    sim = Simulation(mixture, flow, particles, replicas, seed, t_start, engine, threads)
+    settings = _settings(sim, collision_step, shear_step, sample_interval, chunk_time, measure_time, max_time,
+                         bits, tensor, energy_on, distribution, time_series, initial_temperature)
     if checkpoint is not None and engine != "fortran":
         raise InputError("checkpoints need the Fortran engine")
     return _measure(sim, settings, None, progress=progress, keep_velocities=keep_velocities,
                     checkpoint=checkpoint, checkpoint_every=checkpoint_every)
+
+
+def _settings(sim, collision_step, shear_step, sample_interval, chunk_time, measure_time, max_time, bits,
+              tensor, energy_on, distribution, time_series, initial_temperature) -> dict:
+    """The settings of a measured run (kept in checkpoints)."""
+    units = sim.units
+    t0 = sim.temperatures()
+    lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
+    return dict(collision_step=collision_step, shear_step=shear_step, sample_interval=sample_interval,
+                chunk_time=chunk_time, measure_time=measure_time, max_time=max_time, bits=bits,
+                tensor=tensor, energy_on=energy_on, distribution=distribution, time_series=time_series,
+                initial_temperature=initial_temperature,
+                paper_time_unit=lam11 / math.sqrt(2 * t0[0] / units.masses[0]))   # lambda_11 / V_01(0)
 
 
 def resume(path, *, progress=None, checkpoint=None, checkpoint_every: float = 5.0,

@@ -40,6 +40,12 @@ def _check_ierr(ierr: int, where: str) -> None:
         raise InputError(f"{where}: kernel rejected the {_KERNEL_ERRORS.get(int(ierr), 'input')}")
 
 
+def replica_mean(per_replica: np.ndarray) -> np.ndarray:
+    """The mean over replicas (axis 0) in one fixed order, the same for a
+    single process and for replica blocks gathered from a cluster."""
+    return np.add.reduce(np.ascontiguousarray(per_replica), axis=0) / per_replica.shape[0]
+
+
 class RandomStreams:
     """Independent xoshiro256** streams, one per replica.
 
@@ -48,10 +54,12 @@ class RandomStreams:
     not depend on how many replicas run or on which thread runs them.
     """
 
-    def __init__(self, seed: int, replicas: int = 1):
+    def __init__(self, seed: int, replicas: int = 1, first: int = 0):
         self.seed = seed
         self.replicas = positive_int("replicas", replicas)
-        self.state = np.asfortranarray(_api.seed_streams(seed64("seed", seed), self.replicas))
+        first = positive_int("first replica", first, minimum=0)
+        # replicas first .. first + replicas - 1 of the seed: a block of a larger run
+        self.state = np.asfortranarray(_api.seed_streams(seed64("seed", seed), first + self.replicas)[:, first:])
 
     def _column(self, replica: int) -> np.ndarray:
         r = positive_int("replica", replica, minimum=0, maximum=self.replicas - 1)
@@ -158,6 +166,14 @@ class SimulationUnits:
                          r[2] * self.densities[0] / self.densities[1] * speeds[2]])
 
 
+def simulation_units(mixture: Mixture, flow: str, particles: int) -> SimulationUnits:
+    """The units of a simulation of `particles` particles (see the module docstring)."""
+    n1, n2 = species_counts(mixture, particles)
+    w = mixture.size_ratio
+    return SimulationUnits(n1, n2, (mixture.mu12, mixture.mu21), (n1 / particles, n2 / particles),
+                           (2 * w / (1 + w), 2 / (1 + w), 1.0), 1.0 if flow == "shear" else 0.0)
+
+
 class Simulation:
     """The state of R replicas of one DSMC run, advanced in chunks of steps.
 
@@ -168,7 +184,10 @@ class Simulation:
 
     def __init__(self, mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4,
                  seed: int = 1, initial_temperature: float = 1.0, engine: str = "fortran",
-                 threads: int | None = None):
+                 threads: int | None = None, first_replica: int = 0):
+        """first_replica: this Simulation holds replicas first_replica ..
+        first_replica + replicas - 1 of the run with this seed, each exactly as
+        that run has it (the block of a run spread over a cluster)."""
         if flow not in FLOWS:
             raise InputError(f"flow must be one of {', '.join(FLOWS)}, got {flow!r}")
         if engine not in ENGINES:
@@ -180,13 +199,14 @@ class Simulation:
                                     int(os.environ.get("GRANF_THREADS", max_threads())), maximum=MAX_THREADS)
         t0 = positive_finite("initial_temperature", initial_temperature)
         self.mixture, self.flow, self.engine, self.seed = mixture, flow, engine, seed
-        n1, n2 = species_counts(mixture, n)
-        m1, m2 = mixture.mu12, mixture.mu21
-        w = mixture.size_ratio
-        self.units = SimulationUnits(n1, n2, (m1, m2), (n1 / n, n2 / n), (2 * w / (1 + w), 2 / (1 + w), 1.0),
-                                     1.0 if flow == "shear" else 0.0)
+        self.units = simulation_units(mixture, flow, n)
+        n1, n2 = self.units.n1, self.units.n2
+        m1, m2 = self.units.masses
         self.restitution = np.array(mixture.alphas, dtype=float)
-        streams = RandomStreams(seed, self.replicas)
+        if first_replica and engine != "fortran":
+            raise InputError("replica blocks need the Fortran engine")
+        self.first_replica = first_replica
+        streams = RandomStreams(seed, self.replicas, first_replica)
         self._streams = streams
         v = np.empty((3, n, self.replicas), order="F")
         for r in range(self.replicas):
@@ -237,12 +257,20 @@ class Simulation:
 
     # -- observation ------------------------------------------------------------------
 
+    def replica_temperatures(self) -> np.ndarray:
+        """Partial temperatures T_1, T_2 of each replica, shape (R, 2). Each
+        row is computed from its own replica alone, so it is the same bits
+        whichever block of replicas holds it."""
+        u, v = self.units, self.velocities
+        out = np.empty((self.replicas, 2))
+        for r in range(self.replicas):
+            out[r, 0] = u.masses[0] * np.sum(v[:, : u.n1, r] ** 2) / (3 * u.n1)
+            out[r, 1] = u.masses[1] * np.sum(v[:, u.n1:, r] ** 2) / (3 * u.n2)
+        return out
+
     def temperatures(self) -> np.ndarray:
         """Replica-averaged partial temperatures T_1, T_2."""
-        u, v = self.units, self.velocities
-        t1 = u.masses[0] * np.mean(np.sum(v[:, : u.n1, :] ** 2, axis=0)) / 3
-        t2 = u.masses[1] * np.mean(np.sum(v[:, u.n1:, :] ** 2, axis=0)) / 3
-        return np.array([t1, t2])
+        return replica_mean(self.replica_temperatures())
 
     def momentum(self) -> np.ndarray:
         """Total momentum of each species, per replica: shape (R, 2, 3)."""

@@ -6,6 +6,15 @@ that runs only the physics and measurements it needs.
     scene = scenes.load("my.toml", overrides=["methods.dsmc.particles=2000"])
     print(scenes.plan(scene).as_dict())                # what would run, and its cost
     result = scenes.run_scene(scene, quick=True)       # tables, JSON and figure written
+    result = scenes.run_scene(scene, client=client)    # DSMC tasks on a dask.distributed Client
+
+The rooms: :mod:`.schema` (the TOML contract, layered and validated),
+:mod:`.planner` (scene to tasks, with effects and predicted cost),
+:mod:`.run` (executing a plan, the table and the outputs), :mod:`.tasks`
+(a DSMC task as data: its specification, computed anywhere), :mod:`.cache`
+(task seeds and the content-addressed results), :mod:`.distributed` (Dask:
+a LocalCluster or a scheduler; imported only when asked for) and
+:mod:`.figures` (the paper's style).
 """
 
 from __future__ import annotations

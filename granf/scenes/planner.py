@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 
 from ..errors import InputError
 from ..mixture import Mixture, check_composition
+from .cache import task_seed
 from .schema import SWEEPABLE, FLOWS, Scene
 
 __all__ = ["Task", "Plan", "plan", "dsmc_effects"]
@@ -59,6 +60,9 @@ class Task:
     predicted_seconds: float = 0.0
     counters: dict | None = None
     seconds: float | None = None
+    ran_on: str | None = None   # a worker's address, "local", or replica blocks on a cluster
+    cached: bool = False        # the result came from the output folder's cache
+
 
     def as_dict(self) -> dict:
         out = {"kind": self.kind, "key": self.key, "mixtures": self.points, "settings": self.settings,
@@ -66,6 +70,8 @@ class Task:
         if self.counters is not None:
             out["counters"] = self.counters
             out["seconds"] = self.seconds
+            out["ran_on"] = self.ran_on
+            out["cached"] = self.cached
         return out
 
 
@@ -207,6 +213,8 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
                 if key in seen:
                     seen[key].points.append(p)
                     continue
+                # The task's own streams: keyed by what it computes, not by when it runs.
+                settings["scene_seed"], settings["seed"] = settings["seed"], task_seed(settings["seed"], key)
                 work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
                 cores = min(settings["replicas"], threads or os.cpu_count() or 1)
                 task = Task("dsmc", key, [p], dict(settings, threads=threads), effects,

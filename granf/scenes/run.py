@@ -31,6 +31,7 @@ class SceneResult:
     distributions: list[dict] = field(default_factory=list)
     outputs: list[str] = field(default_factory=list)
     dsmc_results: dict = field(default_factory=dict, repr=False)   # task key -> granf.dsmc.DSMCResult
+    manifest: dict = field(default_factory=dict, repr=False)       # where and how long each task ran
 
     @property
     def scene(self) -> Scene:
@@ -155,39 +156,31 @@ def _run_series(task: Task) -> list[dict]:
     return out
 
 
-def _run_dsmc(task: Task, flow: str, scene: Scene, bar) -> tuple[dict, dict, object]:
-    from .. import dsmc
-    st = task.settings
-    total = st["measure_time"] + 30.0
-    inner = None
-    if bar is not None:
-        from tqdm import tqdm
-        inner = tqdm(total=round(total, 1), desc="  DSMC reduced time", unit="", leave=False, file=sys.stderr,
-                     bar_format="{desc}: {n:.0f}/{total:.0f} [{elapsed}<{remaining}]")
+def _dsmc_bar(bar, measure_time: float):
+    """The inner bar of a DSMC task run here: reduced time done, and left."""
+    if bar is None:
+        return None, None
+    from tqdm import tqdm
+    inner = tqdm(total=round(measure_time + 30.0, 1), desc="  DSMC reduced time", unit="", leave=False,
+                 file=sys.stderr, bar_format="{desc}: {n:.0f}/{total:.0f} [{elapsed}<{remaining}]")
 
     def progress(t):
-        if inner is not None:
-            inner.total = max(inner.total, round(t + 1, 1))
-            inner.n = round(t, 1)
-            inner.refresh()
+        inner.total = max(inner.total, round(t + 1, 1))
+        inner.n = round(t, 1)
+        inner.refresh()
 
-    try:
-        r = dsmc.run(mixture_of(task.points[0]), flow=flow, particles=st["particles"], replicas=st["replicas"],
-                     seed=st["seed"], measure_time=st["measure_time"], collision_step=st["collision_step"],
-                     initial_temperature=st["initial_temperature"], time_series=task.effects["time_series"],
-                     measure=task.effects, progress=progress, threads=st.get("threads"),
-                     allow_coarse=scene.data["methods"]["dsmc"]["allow_coarse"])
-    finally:
-        if inner is not None:
-            inner.close()
-    values, errors = dict(r.values), dict(r.errors)
-    for i, s in enumerate(r.species, 1):
-        for k, v in s.items():
+    return inner, progress
+
+
+def _dsmc_rows_values(payload: dict) -> tuple[dict, dict]:
+    values, errors = dict(payload["values"]), dict(payload["errors"])
+    for i, sp in enumerate(payload["species"], 1):
+        for k, v in sp.items():
             if k.endswith("_err"):
                 errors[f"species{i}.{k[:-4]}"] = v
             else:
                 values[f"species{i}.{k}"] = v
-    return values, errors, r
+    return values, errors
 
 
 def write_atomic(path: Path, data: str | bytes) -> None:
@@ -205,50 +198,125 @@ def write_atomic(path: Path, data: str | bytes) -> None:
 
 
 def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, progress: bool = True,
-              write: bool = True) -> SceneResult:
-    """Plan and run `scene`; write its table, JSON and figure under the output
-    folder (or `out`). progress: tqdm bars on stderr."""
+              write: bool = True, client=None, fresh: bool = False) -> SceneResult:
+    """Plan and run `scene`; write its table, JSON, manifest and figure under
+    the output folder (or `out`). progress: tqdm bars on stderr.
+
+    client: a dask.distributed Client. DSMC tasks then run on its workers,
+    each whole, streamed back as they finish; when there are fewer tasks
+    than workers, each is spread over the cluster in replica blocks instead.
+    Either way the results are bit for bit those of the serial run.
+
+    With `write`, each DSMC result is kept as soon as it is known in a
+    content-addressed cache under the output folder (.granf-cache): a run
+    stopped midway keeps its finished tasks, and running it again computes
+    only the missing ones. fresh: ignore (and overwrite) cached results."""
+    from .cache import TaskCache, spec_hash
+    from .tasks import compute_dsmc, dsmc_result, dsmc_spec
     folder = writable_folder("output folder", out or scene.data["output"]["folder"])
     p = plan(scene, quick=quick)
     flow = scene.flow
-    rows: list[dict] = []
-    time_series, distributions, dsmc_results = [], [], {}
+    allow_coarse = scene.data["methods"].get("dsmc", {}).get("allow_coarse", False)
+    rows_of: dict[str, list[dict]] = {}
     bar = None
     if progress:
         from tqdm import tqdm
         bar = tqdm(total=len(p.tasks), desc=f"granf run {scene.name}", unit="task", file=sys.stderr)
+    t_start = time.perf_counter()
+    dsmc_tasks = [t for t in p.tasks if t.kind == "dsmc"]
+    specs = {t.key: dsmc_spec(t, flow, allow_coarse) for t in dsmc_tasks}
+    hashes = {k: spec_hash(spec) for k, spec in specs.items()}
+    cache = TaskCache(folder) if write else None
+    payloads: dict[str, dict] = {}
     try:
-        for task in p.tasks:
+        for task in p.tasks:            # the curves: microseconds a point, here
+            if task.kind == "dsmc":
+                continue
             t0 = time.perf_counter()
             if task.kind == "theory":
-                for point, values in zip(task.points, _run_theory(task, flow)):
-                    rows.append(_row(f"theory:{task.settings['approximation']}", point, values, {}, None))
-                task.counters = {"points": len(task.points), "kernel_started": False}
-            elif task.kind == "series":
-                for point, values in zip(task.points, _run_series(task)):
-                    rows.append(_row("series" + (":pade" if task.settings["pade"] else ""), point, values, {}, None))
-                task.counters = {"points": len(task.points), "kernel_started": False}
+                method = f"theory:{task.settings['approximation']}"
+                values = _run_theory(task, flow)
             else:
-                values, errors, r = _run_dsmc(task, flow, scene, bar)
-                for point in task.points:
-                    rows.append(_row("dsmc", point, values, errors, task.settings["initial_temperature"]))
-                task.counters = r.counters
-                dsmc_results[task.key] = r
-                if r.time_series is not None:
-                    time_series.append({"task": task.key, "initial_temperature": task.settings["initial_temperature"],
-                                        **{k: np.asarray(v).tolist() for k, v in r.time_series.items()}})
-                if getattr(r, "distribution", None) is not None:
-                    distributions.append({"task": task.key, **r.distribution})
+                method = "series" + (":pade" if task.settings["pade"] else "")
+                values = _run_series(task)
+            rows_of[task.key] = [_row(method, pt, v, {}, None) for pt, v in zip(task.points, values)]
+            task.counters = {"points": len(task.points), "kernel_started": False}
             task.seconds = time.perf_counter() - t0
+            task.ran_on = "local"
             if bar is not None:
                 bar.update(1)
+        for task in dsmc_tasks:
+            entry = None if (cache is None or fresh) else cache.get(hashes[task.key])
+            if entry is not None:
+                payloads[task.key] = entry
+                task.cached = True
+                if bar is not None:
+                    bar.update(1)
+        pending = [t for t in dsmc_tasks if t.key not in payloads]
+
+        def finished(task, payload):
+            if cache is not None:
+                cache.put(hashes[task.key], payload)
+            payloads[task.key] = payload
+            task.cached = False
+            if bar is not None:
+                bar.update(1)
+
+        if client is None:
+            for task in pending:
+                inner, prog = _dsmc_bar(bar, task.settings["measure_time"])
+                try:
+                    finished(task, compute_dsmc(specs[task.key], progress=prog, threads=task.settings.get("threads")))
+                finally:
+                    if inner is not None:
+                        inner.close()
+        else:
+            from .distributed import submit_all, worker_count
+            if len(pending) < worker_count(client):     # too few tasks to fill the cluster: split replicas
+                for task in pending:
+                    finished(task, compute_dsmc(specs[task.key], client=client))
+            else:
+                by_hash = {hashes[t.key]: t for t in pending}
+                for h, payload in submit_all(client, {h: specs[t.key] for h, t in by_hash.items()}):
+                    finished(by_hash[h], payload)
     finally:
         if bar is not None:
             bar.close()
+    time_series, distributions, dsmc_results = [], [], {}
+    for task in dsmc_tasks:
+        payload = payloads[task.key]
+        values, errors = _dsmc_rows_values(payload)
+        rows_of[task.key] = [_row("dsmc", pt, values, errors, task.settings["initial_temperature"])
+                             for pt in task.points]
+        task.counters, task.seconds, task.ran_on = payload["counters"], payload["seconds"], payload["ran_on"]
+        dsmc_results[task.key] = dsmc_result(specs[task.key], payload)
+        if payload["time_series"] is not None:
+            time_series.append({"task": task.key, "initial_temperature": task.settings["initial_temperature"],
+                                **payload["time_series"]})
+        if payload["distribution"] is not None:
+            distributions.append({"task": task.key, **payload["distribution"]})
+    rows = [r for t in p.tasks for r in rows_of[t.key]]     # plan order, whatever order tasks finished in
     result = SceneResult(p, rows, time_series, distributions, dsmc_results=dsmc_results)
+    result.manifest = _manifest(p, hashes, client, time.perf_counter() - t_start)
     if write:
         _write_outputs(result, folder)
     return result
+
+
+def _manifest(p: Plan, hashes: dict, client, seconds: float) -> dict:
+    """How the run went (not what it found): where and how long each task ran."""
+    from .. import __version__
+    cluster = None
+    if client is not None:
+        info = client.scheduler_info()
+        cluster = {"scheduler": info.get("address"), "workers": len(info["workers"]),
+                   "threads": sum(w["nthreads"] for w in info["workers"].values())}
+    tasks = [{"key": t.key, "kind": t.kind, "hash": hashes.get(t.key), "seconds": t.seconds, "ran_on": t.ran_on,
+              "cached": bool(t.cached)} for t in p.tasks]
+    dsmc = [t for t in tasks if t["kind"] == "dsmc"]
+    return {"scene": p.scene.name, "granf": __version__, "cluster": cluster, "wall_seconds": seconds,
+            "dsmc_tasks": len(dsmc), "computed": sum(not t["cached"] for t in dsmc),
+            "cached": sum(t["cached"] for t in dsmc), "tasks": tasks}
 
 
 def _row(method, point, values, errors, t0) -> dict:
@@ -285,6 +353,9 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
         path = base.with_suffix("." + fig["format"])
         write_atomic(path, draw(result))
         out.append(str(path))
+    manifest = folder / f"{scene.name}-manifest.json"
+    write_atomic(manifest, json.dumps(json_ready(result.manifest), indent=1))
+    out.append(str(manifest))
     result.outputs = out
     json_path = base.with_suffix(".json")
     result.outputs.append(str(json_path))

@@ -1,0 +1,74 @@
+"""DSMC task results, content-addressed, under a scene's output folder.
+
+A task's result depends only on its specification (the mixture, the flow,
+the settings with the task's own seed, the effects) and on the granf version
+that computed it; its cache key is the SHA-256 of exactly those, as
+canonical JSON. A run writes each task's result as soon as it has it
+(atomically), so a run stopped midway keeps every finished task and the same
+command, run again, computes only the missing ones.
+
+Entries are JSON: floats round-trip exactly (Python writes the shortest repr
+that reads back to the same double).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["task_seed", "spec_hash", "TaskCache", "FOLDER"]
+
+FOLDER = ".granf-cache"
+
+
+def task_seed(scene_seed: int, key: str) -> int:
+    """The 64-bit seed of the task with this key: numpy's SeedSequence of the
+    scene's seed, spawned at a child keyed by the task itself (its key, hashed
+    to four 32-bit words). Never the order in which tasks run or finish, and
+    unchanged when other points are added to the sweep."""
+    digest = hashlib.sha256(key.encode()).digest()
+    words = tuple(int.from_bytes(digest[4 * k: 4 * k + 4], "little") for k in range(4))
+    return int(np.random.SeedSequence(scene_seed, spawn_key=words).generate_state(1, np.uint64)[0])
+
+
+def spec_hash(spec: dict) -> str:
+    from .. import __version__
+    canonical = json.dumps({"granf": __version__, **spec}, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(canonical.encode()).hexdigest()
+
+
+class TaskCache:
+    """Results by specification hash, in `folder`/.granf-cache/."""
+
+    def __init__(self, folder):
+        self.root = Path(folder) / FOLDER
+
+    def _path(self, h: str) -> Path:
+        return self.root / f"{h}.json"
+
+    def get(self, h: str) -> dict | None:
+        try:
+            with open(self._path(h), encoding="utf-8") as fh:
+                entry = json.load(fh)
+        except (OSError, ValueError):
+            return None                     # missing or damaged: computed again
+        return entry if entry.get("hash") == h else None
+
+    def put(self, h: str, payload: dict) -> None:
+        self.root.mkdir(parents=True, exist_ok=True)
+        path = self._path(h)
+        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+        try:
+            with open(tmp, "w", encoding="utf-8") as fh:
+                json.dump({"hash": h, **payload}, fh)
+            os.replace(tmp, path)
+        finally:
+            if tmp.exists():
+                tmp.unlink()
+
+    def __len__(self) -> int:
+        return len(list(self.root.glob("*.json"))) if self.root.is_dir() else 0

@@ -1,0 +1,82 @@
+"""Scenes on Dask distributed: a LocalCluster of worker processes, or a
+running scheduler, and the DSMC tasks of a plan handed to it.
+
+Dask is an optional extra (``pip install granf[distributed]``) and is
+imported only here, only when a cluster is asked for.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+
+from ..errors import InputError, positive_int
+
+__all__ = ["connect", "submit_all", "local_cluster_threads", "worker_count"]
+
+_MISSING = ("{flag} needs Dask distributed, which is not installed: "
+            "pip install 'granf[distributed]' (or pip install 'dask[distributed]')")
+
+
+def _import_distributed(flag: str):
+    try:
+        import distributed
+    except ImportError:
+        raise InputError(_MISSING.format(flag=flag)) from None
+    return distributed
+
+
+def local_cluster_threads(workers: int) -> int:
+    """Kernel threads per worker so that N workers use the machine's cores once."""
+    return max(1, (os.cpu_count() or 1) // workers)
+
+
+@contextlib.contextmanager
+def connect(workers: int | None = None, scheduler: str | None = None):
+    """A dask.distributed Client: to `scheduler` (or DASK_SCHEDULER_ADDRESS)
+    or to a LocalCluster of `workers` processes on the loopback interface,
+    closed on exit. Each local worker runs one task at a time and gives its
+    kernel cores/N threads."""
+    if workers is not None and scheduler is not None:
+        raise InputError("--workers and --scheduler: give one of them (a local cluster or a running scheduler)")
+    flag = "--workers" if workers is not None else "--scheduler"
+    distributed = _import_distributed(flag)
+    if workers is not None:
+        n = positive_int("--workers", workers, maximum=4 * (os.cpu_count() or 1))
+        with distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                      dashboard_address=":0", silence_logs=50,
+                                      env={"GRANF_THREADS": str(local_cluster_threads(n))}) as cluster, \
+                distributed.Client(cluster) as client:
+            yield client
+        return
+    address = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
+    if not address:
+        raise InputError("--scheduler: give an address (tcp://HOST:PORT) or set DASK_SCHEDULER_ADDRESS")
+    try:
+        client = distributed.Client(address, timeout="10s")
+    except (OSError, TimeoutError) as exc:
+        raise InputError(f"--scheduler: cannot reach a Dask scheduler at {address} ({type(exc).__name__})") from None
+    except ValueError as exc:     # not an address Dask knows
+        raise InputError(f"--scheduler: {exc}") from None
+    with client:
+        yield client
+
+
+def worker_count(client) -> int:
+    return len(client.scheduler_info()["workers"])
+
+
+def submit_all(client, specs: dict[str, dict]):
+    """Submit every DSMC task (hash -> spec) and yield (hash, payload) as
+    each finishes. The Dask key is the task's hash, so a resubmission or a
+    retry after a lost worker computes the same thing."""
+    from distributed import as_completed
+    from .tasks import compute_dsmc
+    futures = {client.submit(compute_dsmc, spec, key=f"granf-dsmc-{h}", pure=False): h
+               for h, spec in specs.items()}
+    try:
+        for future in as_completed(futures):
+            yield futures[future], future.result()
+    finally:
+        for future in futures:
+            future.cancel()

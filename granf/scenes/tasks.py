@@ -1,0 +1,93 @@
+"""A DSMC task of a plan as data: its specification (what a worker needs),
+the function that computes it anywhere, and its result back as a DSMCResult.
+
+A task travels as its specification (a few numbers) and comes back as its
+averages, errors and counters (and a time series or distribution only when
+the scene asks for them): large arrays never travel.
+"""
+
+from __future__ import annotations
+
+import os
+import socket
+import sys
+import time
+
+import numpy as np
+
+from .planner import Task, _resolve
+
+__all__ = ["dsmc_spec", "compute_dsmc", "dsmc_result"]
+
+
+def dsmc_spec(task: Task, flow: str, allow_coarse: bool) -> dict:
+    """Everything the result of a DSMC task depends on (threads excepted:
+    results do not depend on them)."""
+    st = task.settings
+    return {"kind": "dsmc", "key": task.key, "flow": flow, "mixture": _resolve(task.points[0]),
+            "settings": {k: st[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step",
+                                            "initial_temperature", "scene_seed")},
+            "effects": dict(task.effects), "allow_coarse": bool(allow_coarse)}
+
+
+def _this_worker():
+    """The Dask worker running this task, or None (a worker has imported
+    distributed already; elsewhere it is not imported just to ask)."""
+    if "distributed" not in sys.modules:
+        return None
+    try:
+        return sys.modules["distributed"].get_worker()
+    except ValueError:
+        return None
+
+
+def _worker_threads() -> int | None:
+    """On a Dask worker running k tasks at once, the kernel gets cores/k
+    threads, so the machine's cores are used once (GRANF_THREADS overrides)."""
+    w = _this_worker()
+    if w is None or "GRANF_THREADS" in os.environ:
+        return None
+    return max(1, (os.cpu_count() or 1) // max(1, int(getattr(w.state, "nthreads", 1))))
+
+
+def _where() -> str:
+    w = _this_worker()
+    return w.address if w is not None else f"local:{socket.gethostname()}"
+
+
+def compute_dsmc(spec: dict, progress=None, client=None, threads: int | None = None) -> dict:
+    """Run the DSMC task `spec` here (or, with `client`, its replicas in blocks
+    over the cluster) and return its payload: values, errors, species,
+    counters, settings, the time series and distribution if asked, the
+    seconds it took and where it ran."""
+    from .. import dsmc
+    from ..mixture import Mixture
+    t0 = time.perf_counter()
+    m, st = spec["mixture"], spec["settings"]
+    mixture = Mixture(m["mass_ratio"], m["concentration_ratio"], m["size_ratio"], m["alpha_11"], m["alpha_22"],
+                      m["alpha_12"])
+    effects = spec["effects"]
+    r = dsmc.run(mixture, flow=spec["flow"], particles=st["particles"], replicas=st["replicas"], seed=st["seed"],
+                 measure_time=st["measure_time"], collision_step=st["collision_step"],
+                 initial_temperature=st["initial_temperature"], time_series=effects["time_series"],
+                 measure=effects, progress=progress, threads=threads or _worker_threads(),
+                 allow_coarse=spec["allow_coarse"], client=client)
+    ts = None if r.time_series is None else {k: np.asarray(v).tolist() for k, v in r.time_series.items()}
+    return {"values": r.values, "errors": r.errors, "species": r.species, "counters": r.counters,
+            "settings": r.settings, "time_series": ts, "distribution": r.distribution,
+            "seconds": time.perf_counter() - t0,
+            "ran_on": "replica blocks on the cluster" if client is not None else _where()}
+
+
+def dsmc_result(spec: dict, payload: dict):
+    """The payload as a granf.dsmc.DSMCResult."""
+    from ..dsmc import DSMCResult
+    from ..mixture import Mixture
+    m = spec["mixture"]
+    mixture = Mixture(m["mass_ratio"], m["concentration_ratio"], m["size_ratio"], m["alpha_11"], m["alpha_22"],
+                      m["alpha_12"])
+    ts = None if payload["time_series"] is None else {k: np.asarray(v) for k, v in payload["time_series"].items()}
+    settings = dict(payload["settings"], scene_seed=spec["settings"]["scene_seed"])
+    return DSMCResult(mixture, spec["flow"], dict(payload["values"]), dict(payload["errors"]),
+                      [dict(s) for s in payload["species"]], dict(payload["counters"]), settings,
+                      ts, None, None, payload["distribution"])

@@ -1,0 +1,209 @@
+"""Scenes and replicas on Dask distributed: bit-identical to the serial run,
+surviving a killed worker, and resumable from the output folder's cache.
+A real LocalCluster of worker processes on the loopback interface."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import numpy as np
+import pytest
+
+from granf import Mixture, dsmc, scenes
+
+distributed = pytest.importorskip("distributed")
+
+SWEEP = """
+description = "a small seeded sweep: 2 concentrations x 3 alphas"
+[mixture]
+mass_ratio = 4
+concentration_ratio = [0.5, 2]
+alpha = { from = 0.6, to = 0.9, points = 4 }
+[flow]
+kind = "shear"
+[observe]
+quantities = ["gamma", "T_star", "P_xy", "species.P_yy"]
+[methods.theory]
+[methods.dsmc]
+particles = PARTICLES
+replicas = 2
+seed = 11
+measure_time = MEASURE
+alpha = [0.6, 0.75, 0.9]
+[output]
+folder = "OUT"
+"""
+
+
+def _scene(tmp_path, particles=1000, measure=10, name="sweep"):
+    path = tmp_path / f"{name}.toml"
+    path.write_text(SWEEP.replace("PARTICLES", str(particles)).replace("MEASURE", str(measure))
+                    .replace("OUT", str(tmp_path / "out")))
+    return path
+
+
+@pytest.fixture(scope="module")
+def client():
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=":0", silence_logs=50, env={"GRANF_THREADS": "1"}) as cluster, \
+            distributed.Client(cluster) as c:
+        yield c
+
+
+def _table(result):
+    return result.table_csv()
+
+
+def test_a_scene_on_two_workers_gives_the_serial_table_bit_for_bit(tmp_path, client):
+    scene = scenes.load(_scene(tmp_path))
+    serial = scenes.run_scene(scene, progress=False, out=str(tmp_path / "serial"))
+    spread = scenes.run_scene(scene, progress=False, out=str(tmp_path / "spread"), client=client)
+    assert (tmp_path / "serial" / "sweep.csv").read_bytes() == (tmp_path / "spread" / "sweep.csv").read_bytes()
+    assert _table(serial) == _table(spread)
+    ran_on = {t["ran_on"] for t in spread.manifest["tasks"] if t["kind"] == "dsmc"}
+    assert len(ran_on) == 2 and all(r.startswith("tcp://127.0.0.1:") for r in ran_on)   # both workers used
+    assert spread.manifest["computed"] == 6 and spread.manifest["cluster"]["workers"] == 2
+    # the table holds results only: no timings, no host names
+    csv_text = _table(spread)
+    assert "tcp://" not in csv_text and "seconds" not in csv_text
+
+
+def test_tasks_have_their_own_seeds_from_the_scene_seed(tmp_path):
+    p = scenes.plan(scenes.load(_scene(tmp_path)))
+    seeds = [t.settings["seed"] for t in p.tasks if t.kind == "dsmc"]
+    assert len(set(seeds)) == len(seeds) == 6
+    again = scenes.plan(scenes.load(_scene(tmp_path)))
+    assert seeds == [t.settings["seed"] for t in again.tasks if t.kind == "dsmc"]
+    # keyed by what the task computes: a wider sweep keeps the seeds of the points it shares
+    wider = scenes.plan(scenes.load(_scene(tmp_path), overrides=["methods.dsmc.alpha=[0.5, 0.6, 0.75, 0.9]"]))
+    by_key = {t.key: t.settings["seed"] for t in wider.tasks if t.kind == "dsmc"}
+    assert all(by_key[t.key] == t.settings["seed"] for t in p.tasks if t.kind == "dsmc")
+    other = scenes.plan(scenes.load(_scene(tmp_path), overrides=["methods.dsmc.seed=12"]))
+    assert not set(seeds) & {t.settings["seed"] for t in other.tasks if t.kind == "dsmc"}
+
+
+def test_replica_blocks_on_the_cluster_merge_into_the_one_process_run(client):
+    m = Mixture(10, 1, 1, 0.75, 0.75, 0.75)
+    one = dsmc.run(m, particles=1500, replicas=5, seed=3, measure_time=15)
+    spread = dsmc.run(m, particles=1500, replicas=5, seed=3, measure_time=15, client=client)
+    assert spread.values == one.values and spread.errors == one.errors and spread.species == one.species
+    for k in ("steps", "collisions", "candidates", "bound_exceeded", "shear_updates", "accumulations"):
+        assert spread.counters[k] == one.counters[k], k
+    three = dsmc.run(m, particles=1500, replicas=5, seed=3, measure_time=15, client=client, blocks=3)
+    assert three.values == one.values and three.errors == one.errors
+
+
+def test_a_single_task_scene_is_spread_in_replica_blocks(tmp_path, client):
+    scene = scenes.load(_scene(tmp_path), overrides=["methods.dsmc.alpha=[0.75]", "mixture.concentration_ratio=1"])
+    serial = scenes.run_scene(scene, progress=False, out=str(tmp_path / "serial"))
+    spread = scenes.run_scene(scene, progress=False, out=str(tmp_path / "spread"), client=client)
+    assert _table(serial) == _table(spread)
+    (task,) = [t for t in spread.manifest["tasks"] if t["kind"] == "dsmc"]
+    assert task["ran_on"] == "replica blocks on the cluster"
+
+
+def test_a_killed_worker_does_not_change_the_result(tmp_path, client):
+    """SIGKILL one worker process while it runs a task: Dask reruns the task
+    elsewhere (the nanny restarts the worker) and the table is the same."""
+    scene = scenes.load(_scene(tmp_path, particles=2000, measure=30))
+    serial = scenes.run_scene(scene, progress=False, out=str(tmp_path / "serial"))
+    killed = {}
+
+    def kill_a_busy_worker():
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not killed:
+            busy = [w for w, keys in client.processing().items() if any("granf-dsmc" in str(k) for k in keys)]
+            if busy:
+                pids = client.run(os.getpid, workers=[busy[0]])
+                os.kill(pids[busy[0]], signal.SIGKILL)
+                killed["worker"] = busy[0]
+                return
+            time.sleep(0.02)
+
+    killer = threading.Thread(target=kill_a_busy_worker)
+    killer.start()
+    spread = scenes.run_scene(scene, progress=False, out=str(tmp_path / "spread"), client=client)
+    killer.join()
+    assert killed, "no worker was running a task to kill"
+    assert _table(spread) == _table(serial)
+    client.wait_for_workers(2, timeout=60)   # the nanny brings it back for the next test
+
+
+def test_an_interrupted_run_resumes_with_only_the_missing_tasks(tmp_path):
+    path = _scene(tmp_path, particles=2000, measure=40)
+    cache = tmp_path / "out" / ".granf-cache"
+    proc = subprocess.Popen([sys.executable, "-m", "granf", "run", str(path), "--quiet"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (cache.is_dir() and any(cache.glob("*.json"))):
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert err.strip().splitlines()[-1] == "granf run: interrupted"
+    done = len(list(cache.glob("*.json")))
+    assert 1 <= done < 6
+    assert not (tmp_path / "out" / "sweep.csv").exists()          # nothing half-written
+    again = subprocess.run([sys.executable, "-m", "granf", "run", str(path), "--quiet"], capture_output=True,
+                           text=True, timeout=300)
+    assert again.returncode == 0, again.stderr
+    manifest = json.loads((tmp_path / "out" / "sweep-manifest.json").read_text())
+    assert (manifest["cached"], manifest["computed"]) == (done, 6 - done)
+    whole = scenes.run_scene(scenes.load(path), progress=False, out=str(tmp_path / "whole"))
+    assert (tmp_path / "out" / "sweep.csv").read_text() == _table(whole)
+
+
+def test_a_cached_result_is_the_computed_one_and_fresh_recomputes(tmp_path):
+    scene = scenes.load(_scene(tmp_path))
+    first = scenes.run_scene(scene, progress=False)
+    second = scenes.run_scene(scene, progress=False)
+    assert second.manifest["cached"] == 6 and second.manifest["computed"] == 0
+    assert _table(first) == _table(second)
+    for key, r in first.dsmc_results.items():
+        assert second.dsmc_results[key].values == r.values and second.dsmc_results[key].counters == r.counters
+    third = scenes.run_scene(scene, progress=False, fresh=True)
+    assert third.manifest["computed"] == 6 and _table(third) == _table(first)
+    # a damaged entry is computed again, not trusted
+    entry = next((tmp_path / "out" / ".granf-cache").glob("*.json"))
+    entry.write_text("{ not json")
+    fourth = scenes.run_scene(scene, progress=False)
+    assert fourth.manifest["computed"] == 1 and _table(fourth) == _table(first)
+
+
+def test_granf_run_without_cluster_flags_never_imports_dask(tmp_path):
+    code = ("import sys; from granf.cli import main; rc = main(['run', sys.argv[1], '--quiet']); "
+            "print('distributed' in sys.modules, 'dask' in sys.modules); sys.exit(rc)")
+    out = subprocess.run([sys.executable, "-c", code, str(_scene(tmp_path))], capture_output=True, text=True,
+                         timeout=300)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip().splitlines()[-1] == "False False"
+
+
+@pytest.mark.parametrize("flag", [["--workers", "2"], ["--scheduler", "tcp://127.0.0.1:1"]])
+def test_cluster_flags_without_dask_say_how_to_install_it(tmp_path, flag):
+    code = ("import sys; sys.modules['distributed'] = None; from granf.cli import main; "
+            "sys.exit(main(['run', sys.argv[1], *sys.argv[2:]]))")
+    out = subprocess.run([sys.executable, "-c", code, str(_scene(tmp_path)), *flag], capture_output=True,
+                         text=True, timeout=60)
+    assert out.returncode == 2
+    assert out.stderr == (f"granf run: error: {flag[0]} needs Dask distributed, which is not installed: "
+                          "pip install 'granf[distributed]' (or pip install 'dask[distributed]')\n")
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--workers", "0"], "--workers must be an integer in [1, "),
+    (["--workers", "100000"], "--workers must be an integer in [1, "),
+    (["--workers", "2", "--scheduler", "tcp://127.0.0.1:1"], "--workers and --scheduler: give one of them"),
+    (["--scheduler"], "--scheduler: give an address (tcp://HOST:PORT) or set DASK_SCHEDULER_ADDRESS"),
+])
+def test_bad_cluster_flags_get_one_line(tmp_path, args, message):
+    out = subprocess.run([sys.executable, "-m", "granf", "run", str(_scene(tmp_path)), "--quiet", *args],
+                         capture_output=True, text=True, timeout=120, env={**os.environ, "DASK_SCHEDULER_ADDRESS": ""})
+    assert out.returncode == 2
+    assert out.stderr.startswith(f"granf run: error: {message}") and out.stderr.count("\n") == 1, out.stderr
+    assert not (tmp_path / "out").exists()
