@@ -11,7 +11,7 @@ import re
 import sys
 
 from . import __version__
-from .errors import InputError
+from .errors import ClusterLost, InputError
 
 __all__ = ["main", "build_parser"]
 
@@ -280,9 +280,13 @@ def _cmd_run(args) -> int:
     else:
         from .scenes.distributed import connect
         scenes.plan(scene, quick=args.quick)   # a bad scene is refused before a cluster starts
-        with connect(workers=args.workers, scheduler=args.scheduler) as client:
-            result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet,
-                                      client=client, fresh=args.fresh)
+        from .scenes.distributed import cluster_failures, cluster_lost
+        try:
+            with connect(workers=args.workers, scheduler=args.scheduler) as client:
+                result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet,
+                                          client=client, fresh=args.fresh)
+        except cluster_failures() as exc:
+            raise cluster_lost(exc, args.out or scene.data["output"]["folder"]) from None
     if args.json:
         from .scenes.run import json_ready
         emit_json(json_ready(result.as_dict()))
@@ -455,6 +459,9 @@ def main(argv: list[str] | None = None) -> int:
     _one_line_warnings(args.command)
     try:
         return args.run(args)
+    except ClusterLost as exc:
+        print(f"granf {args.command}: error: {exc}", file=sys.stderr)
+        return 1
     except InputError as exc:
         from_scene = type(exc).__name__ == "SceneError" or args.command in ("run", "plan")
         message = str(exc) if from_scene else _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))

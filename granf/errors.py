@@ -11,12 +11,16 @@ import numbers
 import os
 from pathlib import Path
 
-__all__ = ["InputError", "GranfWarning", "writable_folder", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
+__all__ = ["InputError", "ClusterLost", "GranfWarning", "writable_folder", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
            "fraction"]
 
 
 class InputError(ValueError):
     """Invalid user input; the message names the parameter."""
+
+
+class ClusterLost(RuntimeError):
+    """A Dask cluster failed midway through a scene (granf.scenes.distributed)."""
 
 
 class GranfWarning(UserWarning):

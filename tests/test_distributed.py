@@ -207,3 +207,41 @@ def test_bad_cluster_flags_get_one_line(tmp_path, args, message):
     assert out.returncode == 2
     assert out.stderr.startswith(f"granf run: error: {message}") and out.stderr.count("\n") == 1, out.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_a_lost_scheduler_keeps_the_finished_tasks(tmp_path):
+    """A scheduler and a worker of their own (the dask commands); the
+    scheduler is killed after the first task has landed: one line, status 1,
+    the finished tasks kept, and the rerun (serial) computes only the rest."""
+    path = _scene(tmp_path, particles=3000, measure=60)
+    cache = tmp_path / "out" / ".granf-cache"
+    dask = [sys.executable, "-m", "distributed.cli.dask_scheduler"]
+    port = 8700 + os.getpid() % 200
+    address = f"tcp://127.0.0.1:{port}"
+    quiet = dict(stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    scheduler = subprocess.Popen([*dask, "--host", "127.0.0.1", "--port", str(port), "--dashboard-address", ":0"],
+                                 **quiet)
+    worker = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address, "--nthreads", "1"],
+                              **quiet)
+    try:
+        with distributed.Client(address, timeout="30s") as c:
+            c.wait_for_workers(1, timeout=30)
+        run = subprocess.Popen([sys.executable, "-m", "granf", "run", str(path), "--quiet", "--scheduler", address],
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 120
+        while time.monotonic() < deadline and not (cache.is_dir() and any(cache.glob("*.json"))):
+            time.sleep(0.01)
+        scheduler.kill()
+        out, err = run.communicate(timeout=120)
+    finally:
+        for p in (scheduler, worker):
+            p.kill()
+            p.wait()
+    assert run.returncode == 1, err
+    assert err == ("granf run: error: the Dask cluster failed (lost the connection to the scheduler); every "
+                   f"finished task is kept in {tmp_path / 'out'}/.granf-cache: run the same command again to "
+                   "continue\n")
+    done = len(list(cache.glob("*.json")))
+    assert 1 <= done < 6
+    result = scenes.run_scene(scenes.load(path), progress=False)
+    assert (result.manifest["cached"], result.manifest["computed"]) == (done, 6 - done)

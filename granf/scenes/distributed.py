@@ -10,9 +10,36 @@ from __future__ import annotations
 import contextlib
 import os
 
-from ..errors import InputError, positive_int
+from ..errors import ClusterLost, InputError, positive_int
 
-__all__ = ["connect", "submit_all", "local_cluster_threads", "worker_count"]
+__all__ = ["connect", "submit_all", "local_cluster_threads", "worker_count", "cluster_lost", "cluster_failures"]
+
+
+def cluster_lost(cause, folder) -> ClusterLost:
+    """What to tell the user when the cluster fails midway (a lost scheduler,
+    a task that killed its workers): what failed, in one line, and that the
+    finished tasks are kept."""
+    name = type(cause).__name__
+    if name == "KilledWorker":
+        what = "a task killed every worker it ran on"
+    elif name == "TimeoutError":
+        what = "the scheduler stopped answering"
+    else:                       # CommClosedError, FutureCancelledError, OSError
+        what = "lost the connection to the scheduler"
+    return ClusterLost(f"the Dask cluster failed ({what}); every finished task is kept in {folder}/.granf-cache: "
+                       "run the same command again to continue")
+
+
+def cluster_failures() -> tuple[type, ...]:
+    """The exceptions by which a cluster fails (not granf's own errors);
+    none without Dask (then connect has said so already)."""
+    try:
+        import distributed
+    except ImportError:
+        return ()
+    from distributed.client import FutureCancelledError
+    from distributed.comm.core import CommClosedError
+    return (CommClosedError, FutureCancelledError, distributed.KilledWorker, OSError, TimeoutError)
 
 _MISSING = ("{flag} needs Dask distributed, which is not installed: "
             "pip install 'granf[distributed]' (or pip install 'dask[distributed]')")
@@ -41,6 +68,10 @@ def connect(workers: int | None = None, scheduler: str | None = None):
         raise InputError("--workers and --scheduler: give one of them (a local cluster or a running scheduler)")
     flag = "--workers" if workers is not None else "--scheduler"
     distributed = _import_distributed(flag)
+    import logging
+    # granf says what failed, in one line
+    for name in ["distributed", *(n for n in logging.root.manager.loggerDict if n.startswith("distributed."))]:
+        logging.getLogger(name).setLevel(logging.CRITICAL)
     if workers is not None:
         n = positive_int("--workers", workers, maximum=4 * (os.cpu_count() or 1))
         with distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
