@@ -125,6 +125,8 @@ contains
     integer(i8), intent(out) :: effects(5, nrep)
     integer(i4), intent(out) :: ierr
     integer :: r
+    integer(i8) :: s_own(4), counters_own(3, 3), effects_own(5)
+    real(dp) :: g_own(3), carry_own(3)
 
     ierr = 0
     moments = 0.0_dp
@@ -143,11 +145,27 @@ contains
     end if
     if (ierr /= 0) return
 
-    !$omp parallel do schedule(static, 1) num_threads(max(threads, 1)) default(shared) private(r)
+    ! Each replica's generator state, bounds, carries and counters are copied
+    ! to the thread's own variables for the call: in the shared arrays the
+    ! columns of neighbouring replicas share cache lines, and every random
+    ! draw writing to them would bounce the line between cores (measured:
+    ! two threads slower than one).
+    !$omp parallel do schedule(static, 1) num_threads(max(threads, 1)) default(shared) &
+    !$omp   private(r, s_own, g_own, carry_own, counters_own, effects_own)
     do r = 1, nrep
-      call advance_replica(state(:, r), v(:, :, r), n1, n2, mass, restitution, rate, shear_rate, dt, &
-                           nsteps, sample_every, flow, measure, g_max(:, r), carry(:, r), moments(:, :, :, r), &
-                           energy_change(:, :, r), counters(:, :, r), effects(:, r))
+      s_own = state(:, r)
+      g_own = g_max(:, r)
+      carry_own = carry(:, r)
+      counters_own = 0_i8
+      effects_own = 0_i8
+      call advance_replica(s_own, v(:, :, r), n1, n2, mass, restitution, rate, shear_rate, dt, &
+                           nsteps, sample_every, flow, measure, g_own, carry_own, moments(:, :, :, r), &
+                           energy_change(:, :, r), counters_own, effects_own)
+      state(:, r) = s_own
+      g_max(:, r) = g_own
+      carry(:, r) = carry_own
+      counters(:, :, r) = counters_own
+      effects(:, r) = effects_own
     end do
     !$omp end parallel do
   end subroutine dsmc_advance

@@ -50,14 +50,18 @@ contains
   !> unlike pair n_i rate g_max dt (the paper's (i,j) and (j,i) stages merged,
   !> since N_i n_j = N_j n_i); `carry` keeps the fractional part between steps.
   !> rate = pi sigma_ij^2 n_j. Post-collision rules (4.3)-(4.4).
+  !> strain: the stored velocities are u with V = (u_x - strain u_y, u_y, u_z)
+  !> (the shear stream not yet applied, see granf_dsmc); a collision changes
+  !> V by dV, so u by (dV_x + strain dV_y, dV_y, dV_z). Zero outside shear,
+  !> where every operation below reduces exactly to the plain rule.
   pure subroutine collide_pair(s, v, first_i, n_i, first_j, n_j, same_species, mass_i, mass_j, &
-                               restitution, rate, dt, g_max, carry, candidates, collisions, &
+                               restitution, rate, dt, strain, g_max, carry, candidates, collisions, &
                                exceeded, de_i, de_j, account, accounted)
     integer(i8), intent(inout) :: s(4)
     real(dp), intent(inout) :: v(:, :)
     integer, intent(in) :: first_i, n_i, first_j, n_j
     logical, intent(in) :: same_species
-    real(dp), intent(in) :: mass_i, mass_j, restitution, rate, dt
+    real(dp), intent(in) :: mass_i, mass_j, restitution, rate, dt, strain
     real(dp), intent(inout) :: g_max, carry
     integer(i8), intent(inout) :: candidates, collisions, exceeded
     real(dp), intent(inout) :: de_i, de_j    ! energy gained by species i, j
@@ -97,6 +101,7 @@ contains
         l = first_j + int(shiftr(lo * int(n_j, i8), 31))
       end if
       g = v(:, k) - v(:, l)
+      g(1) = g(1) - strain * g(2)
       g2 = g(1) * g(1) + g(2) * g(2) + g(3) * g(3)
       call rng_uniform(s, u)
       if (g2 > g_max * g_max) then
@@ -109,7 +114,11 @@ contains
       if (energy) then
         vk = v(:, k)
         vl = v(:, l)
+        vk(1) = vk(1) - strain * vk(2)
+        vl(1) = vl(1) - strain * vl(2)
         call binary_collision(s, vk, vl, mass_i, mass_j, restitution, dek, del)
+        vk(1) = vk(1) + strain * vk(2)
+        vl(1) = vl(1) + strain * vl(2)
         v(:, k) = vk
         v(:, l) = vl
         de_i = de_i + dek
@@ -122,6 +131,7 @@ contains
       else
         ! The same rule (4.3)-(4.4), without the energies.
         call scatter_impulse(s, g, h)
+        h(1) = h(1) + strain * h(2)
         v(:, k) = v(:, k) - (w * mass_j) * h
         v(:, l) = v(:, l) + (w * mass_i) * h
       end if

@@ -5,9 +5,15 @@
 !> 1 simple shear, 2 homogeneous cooling rescaled to constant temperature.
 !>
 !> Streaming and collisions are Strang-split (stream dt/2, collide, stream
-!> dt/2), so samples taken at whole steps are second order in dt; the
-!> half-streams of consecutive steps are merged into one pass unless a
-!> sample falls between them.
+!> dt/2), so samples taken at whole steps are second order in dt.
+!>
+!> The shear stream V_x -> V_x - a dt V_y is linear and the same for every
+!> particle, so it is not applied step by step: between anchors the stored
+!> velocities are u with V = (u_x - e u_y, u_y, u_z), e the shear strain
+!> accumulated since the last anchor, and the collision stage works through
+!> that map (granf_collide). The strain is applied to every particle only
+!> where the velocities are looked at, at samples and at the end of the call:
+!> one O(N) pass per sample instead of one per step.
 module granf_dsmc
   use granf_kinds, only: dp, i8
   use granf_collide, only: collide_pair
@@ -43,7 +49,7 @@ contains
     integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
     integer(i8), intent(inout) :: effects(5)
     integer :: step, sample, f1, f2, n
-    real(dp) :: de(2), de_step(2), energy_target, e_species(2)
+    real(dp) :: de(2), de_step(2), energy_target, e_species(2), strain
     logical :: at_whole_step, tensor, account
 
     tensor = iand(measure, measure_tensor) /= 0
@@ -58,23 +64,17 @@ contains
       energy_target = kinetic_energy(v(:, 1:n1), mass(1)) + kinetic_energy(v(:, f2:n1 + n2), mass(2))
     end if
     at_whole_step = .true.
+    strain = 0.0_dp
     do step = 1, nsteps
-      if (flow == flow_shear) then
-        if (at_whole_step) then
-          call shear_stream(v, 0.5_dp * shear_rate * dt)
-        else
-          call shear_stream(v, shear_rate * dt)   ! previous trailing half + this leading half
-        end if
-        effects(1) = effects(1) + n
-      end if
+      if (flow == flow_shear) strain = strain + 0.5_dp * shear_rate * dt   ! the leading half-stream
       de_step = 0.0_dp
-      call collide_pair(s, v, f1, n1, f1, n1, .true., mass(1), mass(1), restitution(1), rate(1), dt, &
+      call collide_pair(s, v, f1, n1, f1, n1, .true., mass(1), mass(1), restitution(1), rate(1), dt, strain, &
                         g_max(1), carry(1), counters(1, 1), counters(2, 1), counters(3, 1), de_step(1), de_step(1), &
                         account, effects(5))
-      call collide_pair(s, v, f2, n2, f2, n2, .true., mass(2), mass(2), restitution(2), rate(2), dt, &
+      call collide_pair(s, v, f2, n2, f2, n2, .true., mass(2), mass(2), restitution(2), rate(2), dt, strain, &
                         g_max(2), carry(2), counters(1, 2), counters(2, 2), counters(3, 2), de_step(2), de_step(2), &
                         account, effects(5))
-      call collide_pair(s, v, f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3), dt, &
+      call collide_pair(s, v, f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3), dt, strain, &
                         g_max(3), carry(3), counters(1, 3), counters(2, 3), counters(3, 3), de_step(1), de_step(2), &
                         account, effects(5))
       de = de + de_step
@@ -83,9 +83,13 @@ contains
         effects(2) = effects(2) + n
       end if
       at_whole_step = mod(step, sample_every) == 0 .or. step == nsteps
-      if (at_whole_step .and. flow == flow_shear) then
-        call shear_stream(v, 0.5_dp * shear_rate * dt)
-        effects(1) = effects(1) + n
+      if (flow == flow_shear) then
+        strain = strain + 0.5_dp * shear_rate * dt                        ! the trailing half-stream
+        if (at_whole_step) then                                           ! anchor: V itself again
+          call shear_stream(v, strain)
+          effects(1) = effects(1) + n
+          strain = 0.0_dp
+        end if
       end if
       if (mod(step, sample_every) == 0) then
         sample = sample + 1
