@@ -111,16 +111,17 @@ contains
         cycle                 ! rejected: probability 1 - |g|/g_max, no square root taken
       end if
       collisions = collisions + 1
+      ! Rule (4.3)-(4.4) in V; the stored u change by the impulse mapped
+      ! through the strain. One path with and without the energy accounting,
+      ! so measuring never changes a trajectory.
+      call scatter_impulse(s, g, h)
       if (energy) then
         vk = v(:, k)
         vl = v(:, l)
-        vk(1) = vk(1) - strain * vk(2)
+        vk(1) = vk(1) - strain * vk(2)          ! V before the collision
         vl(1) = vl(1) - strain * vl(2)
-        call binary_collision(s, vk, vl, mass_i, mass_j, restitution, dek, del)
-        vk(1) = vk(1) + strain * vk(2)
-        vl(1) = vl(1) + strain * vl(2)
-        v(:, k) = vk
-        v(:, l) = vl
+        dek = 0.5_dp * mass_i * (sum((vk - (w * mass_j) * h)**2) - sum(vk**2))
+        del = 0.5_dp * mass_j * (sum((vl + (w * mass_i) * h)**2) - sum(vl**2))
         de_i = de_i + dek
         if (same_species) then
           de_i = de_i + del
@@ -128,13 +129,10 @@ contains
           de_j = de_j + del
         end if
         accounted = accounted + 2
-      else
-        ! The same rule (4.3)-(4.4), without the energies.
-        call scatter_impulse(s, g, h)
-        h(1) = h(1) + strain * h(2)
-        v(:, k) = v(:, k) - (w * mass_j) * h
-        v(:, l) = v(:, l) + (w * mass_i) * h
       end if
+      h(1) = h(1) + strain * h(2)
+      v(:, k) = v(:, k) - (w * mass_j) * h
+      v(:, l) = v(:, l) + (w * mass_i) * h
     end do
   end subroutine collide_pair
 

@@ -23,9 +23,11 @@ _FLAG_NAMES = {
     "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
     "digits": "--digits", "arithmetic": "--arithmetic", "measure_time": "--measure-time",
     "allow a coarse composition": "--allow-coarse", "checkpoint_every": "--checkpoint-every",
-    "figure": "NAME", "output": "--out",
+    "figure": "NAME", "output": "--out", "tolerance": "--tolerance", "collision_step": "--collision-step",
+    "observables": "--observables",
 }
-_FLAG_RE = re.compile(r"\b(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
+# a library name not already part of a flag ("--figure" stays itself)
+_FLAG_RE = re.compile(r"(?<![-\w])(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -106,19 +108,38 @@ MAX_MEASURE_TIME = 1e5   # reduced times; a run to it takes hours here
 
 def _dsmc_run(args):
     from . import dsmc
-    from .errors import bounded_positive
+    from .errors import bounded_positive, fraction, positive_int, seed64
     every = bounded_positive("checkpoint_every", getattr(args, "checkpoint_every", 5.0), (1e-3, 1e6))
     if getattr(args, "resume", None):
         return dsmc.resume(args.resume, checkpoint=args.checkpoint, checkpoint_every=every)
     if getattr(args, "checkpoint", None):
         _check_writable_file("--checkpoint", args.checkpoint)
     mixture = _mixture(args)
+    step = None if args.collision_step is None else fraction("collision_step", args.collision_step)
+    if getattr(args, "tolerance", None) is not None:
+        from .accuracy import run_to_tolerance
+        if args.checkpoint or args.time_series:
+            raise InputError("--tolerance sizes its own runs: not with --checkpoint or --time-series")
+        obs = [o.strip() for o in ("P_xy" if args.observables is None else args.observables).split(",")
+               if o.strip()]
+        seed64("seed", args.seed)
+        if args.threads is not None:
+            positive_int("threads", args.threads, maximum=1024)
+
+        def announce(budget):   # before the long run, on stderr: --json stays clean
+            print(f"granf dsmc: tolerance {args.tolerance:g}: {budget.line()}", file=sys.stderr, flush=True)
+
+        return run_to_tolerance(mixture, args.tolerance, obs, flow=args.flow, seed=args.seed,
+                                collision_step=step, threads=args.threads, on_prediction=announce,
+                                allow_coarse=args.allow_coarse)
+    if args.observables is not None:
+        raise InputError("--observables: only with --tolerance (which sizes the run for them)")
     measure_time = bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
     return dsmc.run(mixture, flow=args.flow, particles=args.particles, replicas=args.replicas,
                     seed=args.seed, measure_time=measure_time, threads=args.threads,
                     max_time=max(5000.0, 3 * measure_time), time_series=getattr(args, "time_series", False),
                     allow_coarse=args.allow_coarse, checkpoint=getattr(args, "checkpoint", None),
-                    checkpoint_every=every)
+                    checkpoint_every=every, **({} if step is None else {"collision_step": step}))
 
 
 def _check_writable_file(flag: str, path: str) -> None:
@@ -186,6 +207,48 @@ def _cmd_compare(args) -> int:
         return 0
     from .report import compare_table
     print(compare_table(dsmc_result, two, one))
+    return 0
+
+
+# --- granf cost ------------------------------------------------------------------------
+
+def _cmd_cost(args) -> int:
+    from .accuracy import cost
+    from .accuracy.sized import OBSERVABLES
+    from .errors import seed64
+    seed64("seed", args.seed)
+    if args.figure:
+        ext = os.path.splitext(args.figure)[1].lower().lstrip(".")
+        if ext not in ("png", "pdf", "svg"):
+            raise InputError(f"--figure must end in .png, .pdf or .svg, got {args.figure!r}")
+        _check_writable_file("--figure", args.figure)
+    if args.scene:
+        from . import scenes
+        from .scenes.planner import mixture_of
+        sc = scenes.load(args.scene)
+        p = scenes.plan(sc, quick=True)
+        if sc.flow != "shear":
+            raise InputError(f"{args.scene}: granf cost measures steady shear flow, the scene is {sc.flow}")
+        mixture = mixture_of(p.points[0])
+        default = [q for q in sc.data["observe"]["quantities"] if q in OBSERVABLES["shear"]] or ["P_xy", "gamma"]
+    else:
+        mixture, default = _mixture(args), ["P_xy", "gamma"]
+    obs = [o.strip() for o in args.observables.split(",")] if args.observables else default
+    report = cost.measure_cost(mixture, obs, quick=args.quick, seed=args.seed,
+                               progress=lambda m: print(f"granf cost: {m}", file=sys.stderr, flush=True))
+    if args.figure:
+        from .accuracy.figure import draw
+        from .scenes.run import write_atomic
+        from pathlib import Path
+        write_atomic(Path(args.figure), draw(report, os.path.splitext(args.figure)[1].lstrip(".").lower()))
+    if args.json:
+        from .scenes.run import json_ready
+        emit_json(json_ready(report.as_dict()))
+    else:
+        from .report import cost_table
+        print(cost_table(report))
+    if args.figure:
+        print(f"wrote {args.figure}", file=sys.stderr if args.json else sys.stdout)
     return 0
 
 
@@ -348,7 +411,34 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--resume", metavar="FILE",
                    help="continue the run saved in FILE (its settings come from the file; the mixture and "
                         "simulation flags are ignored) to exactly the uninterrupted result")
+    p.add_argument("--collision-step", type=float, default=None, metavar="F",
+                   help="dt as a fraction of the fastest pair's mean free time, in (0, 1) (default 0.01; "
+                        "its bias is first order: granf cost measures it)")
+    g = p.add_argument_group("sized to a tolerance")
+    g.add_argument("--tolerance", type=float, default=None, metavar="TOL",
+                   help="relative standard error to reach on every --observables, in [1e-5, 0.5]: a short pilot "
+                        "predicts the particles, replicas and averaging time (printed on stderr), then the run "
+                        "reports the achieved error (overrides --particles, --replicas, --measure-time)")
+    g.add_argument("--observables", metavar="LIST",
+                   help="comma-separated, for --tolerance (default P_xy; shear: P_xy, P_xx, P_yy, P_zz, gamma, "
+                        "T_star, a_star, zeta_star; cooling: gamma, zeta_star)")
     p.set_defaults(run=_cmd_dsmc)
+
+    p = sub.add_parser("cost", help="what accuracy costs in time: error against seconds for every method",
+                       description="For one mixture (or a scene's first point): DSMC statistical error over a "
+                                   "ladder of budgets with its fit, the time-step and finite-N biases, the "
+                                   "transient, the series and Pade against the exact first-Sonine solution, and "
+                                   "the first-Sonine model error against DSMC. Default ladder a few minutes, "
+                                   "--quick about 10 s.")
+    p.add_argument("scene", nargs="?", metavar="SCENE", help="take the mixture and observables from this scene")
+    _add_mixture_arguments(p)
+    p.add_argument("--observables", metavar="LIST", default=None,
+                   help="comma-separated (default P_xy,gamma; or the scene's quantities)")
+    p.add_argument("--figure", metavar="FILE", help="write the log-log figure of error against seconds (.png, .pdf, .svg)")
+    p.add_argument("--quick", action="store_true", help="a short ladder (about 10 s here)")
+    p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_cost)
 
     p = sub.add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
                        description="The paper's Discussion comparison: DSMC with error bars beside the "

@@ -16,6 +16,7 @@ py.install_sources(
   'mixture.py',
   'reference.py',
   'report.py',
+  'seeds.py',
   'series.py',
   subdir: 'granf',
 )
@@ -27,6 +28,15 @@ py.install_sources(
   'theory/roots.py',
   'theory/shear.py',
   subdir: 'granf/theory',
+)
+
+py.install_sources(
+  'accuracy/__init__.py',
+  'accuracy/cost.py',
+  'accuracy/figure.py',
+  'accuracy/model.py',
+  'accuracy/sized.py',
+  subdir: 'granf/accuracy',
 )
 
 py.install_sources(

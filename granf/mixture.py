@@ -104,6 +104,13 @@ def species_counts(mixture: Mixture, particles: int) -> tuple[int, int]:
     return n1, particles - n1
 
 
+def particles_for_composition(mixture: Mixture) -> int:
+    """The fewest particles whose N1/N2 meets the concentration ratio within 1%
+    (about; check_composition has the last word)."""
+    x_min = min(mixture.x1, mixture.x2)
+    return int(math.ceil(0.5 / (COMPOSITION_TOLERANCE * x_min * (1 - x_min))))
+
+
 def check_composition(mixture: Mixture, particles: int, allow_coarse: bool = False) -> tuple[int, int]:
     """The species counts, refused (InputError) when the simulated concentration
     ratio N1/N2 misses the requested one by more than 1%, unless allow_coarse
@@ -114,8 +121,7 @@ def check_composition(mixture: Mixture, particles: int, allow_coarse: bool = Fal
     simulated = n1 / n2
     off = abs(simulated / mixture.concentration_ratio - 1)
     if off > COMPOSITION_TOLERANCE:
-        x_min = min(mixture.x1, mixture.x2)
-        needed = int(math.ceil(0.5 / (COMPOSITION_TOLERANCE * x_min * (1 - x_min)))) if x_min > 0 else 0
+        needed = particles_for_composition(mixture)
         message = (f"particles {particles} give N1 = {n1}, N2 = {n2}: a concentration ratio of {simulated:.3g} "
                    f"for the {mixture.concentration_ratio:.3g} asked ({off:.0%} off); within 1% needs about "
                    f"{needed:,} of them")

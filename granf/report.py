@@ -78,9 +78,52 @@ def dsmc_table(result) -> str:
     rows = [[k, with_error(v[k], e[k])] for k in keys if k in v]
     s1, s2 = result.species
     srows = [[k, with_error(s1[k], s1[k + "_err"]), with_error(s2[k], s2[k + "_err"])]
-             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy")]
-    return ("\n".join(head) + format_table(["quantity", "value(error)"], rows) + "\n\n"
-            + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(result.counters))
+             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy") if k in s1]   # what was measured
+    out = ("\n".join(head) + format_table(["quantity", "value(error)"], rows) + "\n\n"
+           + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(result.counters))
+    tol = result.counters.get("tolerance")
+    if tol:
+        achieved = ", ".join(f"{k} {v:.3%}" for k, v in tol["achieved"].items())
+        out += (f"\ntolerance {tol['requested']:g} requested; achieved {achieved} in "
+                f"{result.counters['wall_seconds']:.2f} s (predicted {tol['prediction']['predicted_seconds']:.2g} s, "
+                f"{tol['extensions']} extension(s)) after a pilot of {tol['pilot']['wall_seconds']:.2f} s")
+    return out
+
+
+def cost_table(report) -> str:
+    """granf cost as text: each method's points and fit, the biases and floors."""
+    m = report.mixture
+    lines = [f"What accuracy costs: {_mixture_line(m)}", ""]
+    for k in report.observables:
+        lines.append(f"{k}:")
+        rows = []
+        for meth in (x for x in report.methods if x["observable"] == k):
+            f = meth["fit"]
+            fit = "-" if not f else f"{f['law'].split('=')[1].strip()}: C = {f['constant']:.3g}, " \
+                                    f"p = {f['exponent']:.3f} +- {f['exponent_err']:.3f}"
+            for p in meth["points"]:
+                budget = (f"N={p['particles']} R={p['replicas']} T={p['measure_time']:g}" if meth["name"] == "dsmc"
+                          else (f"order {p['order']}" if "order" in p else "solver"))
+                err = "-" if p["error"] is None else f"{p['error']:.3g}"
+                sec = "-" if p["seconds"] is None else f"{p['seconds']:.3g}"
+                rows.append([meth["name"], budget, sec, err, fit])
+                fit = ""
+        lines.append(format_table(["method", "budget / order", "seconds", "rel. error", "fit"], rows))
+        em, b, me = report.error_model[k], report.biases[k], report.model_error[k]
+        prior = "-" if not em["variance_over_prior"] else f"{em['variance_over_prior']:.2f}"
+        lines.append(f"  error model: se/|X| = sqrt(K/(N R T)), K = {em['K']:.3g}; integrated autocorrelation "
+                     f"time {em['tau_int']:.3g}; variance per particle / equilibrium prior = {prior}")
+        ts, fn = b["time_step"], b["particles"]
+        lines.append(f"  time-step bias: c = {ts['c']:.3g} +- {ts['c_err']:.2g} per unit collision_step "
+                     f"({ts['at_default_step']:.2g} at 0.01); finite-N bias: b = {fn['b']:.3g} +- {fn['b_err']:.2g} "
+                     f"({fn['at_N_1e4']:.2g} at N = 1e4)")
+        lines.append(f"  first-Sonine model error: {me['relative']:+.3%} +- {me['relative_err']:.3%} against DSMC "
+                     f"{me['dsmc']:.5g}: a floor no theory precision removes")
+        lines.append("")
+    t = report.transient
+    lines.append(f"transient: median {t['reduced_time_median']:.1f} reduced times (max {t['reduced_time_max']:.1f}); "
+                 f"measured in {report.seconds:.1f} s")
+    return "\n".join(lines)
 
 
 def compare_table(result, two: dict, one: dict) -> str:

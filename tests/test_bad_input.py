@@ -34,6 +34,14 @@ CASES += [(["series", "--arithmetic", "fast"], "--arithmetic"), (["dsmc", "--flo
           (["figure", "fig3", "--out", "/nonexistent/dir/x.png"], "--out"), (["figure", "fig3", "--out", "x.gif"], "--out"),
           (["derive", "--out", "/proc/version/sub"], "--out")]
 CASES += [(["run", "fig3", "--quick", "--workers", v], "--workers") for v in BAD_COUNTS]
+CASES += [(["dsmc", "--tolerance", v], "--tolerance") for v in BAD_FLOATS + ["1e-9", "0.9"]]
+CASES += [(["dsmc", "--collision-step", v], "--collision-step") for v in BAD_FLOATS + ["1"]]
+CASES += [(["dsmc", "--tolerance", "0.01", "--observables", "P_xz"], "--observables"),
+          (["dsmc", "--tolerance", "0.01", "--observables", ""], "--observables"),
+          (["dsmc", "--observables", "P_xy"], "--observables"),
+          (["cost", "--observables", "nonsense"], "--observables"), (["cost", "--figure", "x.gif"], "--figure"),
+          (["cost", "--figure", "/nonexistent/dir/x.png"], "--figure"), (["cost", "--seed", "-1"], "--seed")]
+CASES += [(["cost", flag, v], flag) for flag in MIXTURE_FLOATS for v in ("nan", "-1", "abc")]
 CASES += [(["run", "fig3", "--quick", "--scheduler", "tcp://127.0.0.1:1"], "--scheduler"),   # nobody listens
           (["run", "fig3", "--quick", "--scheduler", "nonsense://x"], "--scheduler")]
 

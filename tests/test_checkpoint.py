@@ -28,7 +28,7 @@ def uninterrupted():
 
 
 def _same_result(a, b):
-    timing = ("kernel_seconds", "threads")
+    timing = ("kernel_seconds", "wall_seconds", "threads")
     assert {k: v for k, v in a.items() if k != "counters"} == {k: v for k, v in b.items() if k != "counters"}
     assert {k: v for k, v in a["counters"].items() if k not in timing} == \
         {k: v for k, v in b["counters"].items() if k not in timing}

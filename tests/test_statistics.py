@@ -44,20 +44,22 @@ def test_batch_means_are_block_averages():
 
 @pytest.fixture(scope="module")
 def seeded_runs():
-    """48 seeded short runs of the paper's mu = 10 shear flow (N = 1000, R = 4,
-    100 reduced times): values and reported errors."""
+    """144 seeded short runs of the paper's mu = 10 shear flow (N = 1000, R = 4,
+    100 reduced times): values and reported errors. (With 48 the ratio below
+    strayed to 1.47 for P_xy on one set of seeds: its own sampling error is
+    larger than the sqrt(1/(2n)) of a Gaussian scatter.)"""
     from granf import Mixture, dsmc
     m = Mixture.common_alpha(10, 1, 1, 0.75)
-    runs = [dsmc.run(m, particles=1000, replicas=4, seed=5000 + s, measure_time=100) for s in range(48)]
+    runs = [dsmc.run(m, particles=1000, replicas=4, seed=5000 + s, measure_time=100) for s in range(144)]
     keys = ("P_xy", "P_yy", "gamma", "T_star", "zeta_star")
     return {k: (np.array([r[k] for r in runs]), np.array([r.errors[k] for r in runs])) for k in keys}
 
 
 def _calibrated(values, errors, scale=1.0):
     """The RMS reported error against the scatter between seeds: within the
-    sampling uncertainty of that scatter (48 seeds: about 10%, so 0.7-1.4)."""
+    sampling uncertainty of that scatter (144 seeds: about 6%, so 0.8-1.25)."""
     ratio = np.sqrt(np.mean((scale * errors) ** 2)) / np.std(values, ddof=1)
-    return 0.7 < ratio < 1.4, ratio
+    return 0.8 < ratio < 1.25, ratio
 
 
 @pytest.mark.parametrize("key", ["P_xy", "P_yy", "gamma", "T_star", "zeta_star"])

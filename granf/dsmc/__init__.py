@@ -20,10 +20,10 @@ v0 = sqrt(2 T (m1 + m2)/(m1 m2)). "Reduced time" s = integral of nu dt; one
 unit is about two collisions per particle.
 """
 
-from .measured import DSMCResult, resume, run
+from .measured import DSMCResult, extend, resume, run
 from .state import (ENGINES, FLOWS, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, GranfWarning, RandomStreams,
                     Simulation, SimulationUnits, check_composition, max_threads, species_counts)
 
-__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "run", "resume", "FLOWS", "ENGINES", "PAIRS",
+__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "run", "extend", "resume", "FLOWS", "ENGINES", "PAIRS",
            "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition",
            "GranfWarning"]

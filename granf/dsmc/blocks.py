@@ -34,9 +34,10 @@ def block_sizes(replicas: int, blocks: int) -> list[int]:
 class _Block:
     """A Dask actor: one block of replicas of a run, advanced on its worker."""
 
-    def __init__(self, mixture, flow, particles, replicas, seed, initial_temperature, threads, first_replica):
+    def __init__(self, mixture, flow, particles, replicas, seed, initial_temperature, pressures, threads,
+                 first_replica):
         self.sim = Simulation(mixture, flow, particles, replicas, seed, initial_temperature, "fortran", threads,
-                              first_replica=first_replica)
+                              first_replica=first_replica, initial_pressures=pressures)
 
     def advance(self, nsteps, dt, every, bits):
         s = self.sim
@@ -74,7 +75,8 @@ class ReplicaBlocks:
     worker, at most one per replica); each block's kernel uses its worker's
     threads."""
 
-    def __init__(self, client, mixture, flow, particles, replicas, seed, initial_temperature, blocks=None):
+    def __init__(self, client, mixture, flow, particles, replicas, seed, initial_temperature, pressures=None,
+                 blocks=None):
         workers = client.scheduler_info()["workers"]
         if not workers:
             raise InputError("the Dask cluster has no workers")
@@ -85,7 +87,7 @@ class ReplicaBlocks:
         futures = []
         for k, (n, first) in enumerate(zip(sizes, firsts)):
             addr = addresses[k % len(addresses)]
-            futures.append(client.submit(_Block, mixture, flow, particles, n, seed, initial_temperature,
+            futures.append(client.submit(_Block, mixture, flow, particles, n, seed, initial_temperature, pressures,
                                          int(workers[addr]["nthreads"]), int(first), actor=True, workers=[addr],
                                          allow_other_workers=False, pure=False))
         self.actors = [f.result() for f in futures]

@@ -3,7 +3,7 @@
 standard errors, and the result packaged.
 
 `run` is four steps, each its own function: the starting state
-(:func:`_starting_temperature`), stepping until steady (:func:`_run_to_steady`),
+(:func:`_starting_state`), stepping until steady (:func:`_run_to_steady`),
 the statistics of the steady part (:func:`_steady_statistics`) and the
 packaging (:func:`_package`).
 """
@@ -162,18 +162,24 @@ class _Record:
         return np.asarray(self._t)
 
 
-def _starting_temperature(mixture: Mixture, flow: str, initial_temperature: float) -> float:
-    """T(0) in simulation units: in shear relative to the theory's steady
-    temperature (a good start shortens the transient), otherwise as given."""
+def _starting_state(mixture: Mixture, flow: str, initial_temperature: float):
+    """T(0) in simulation units and the partial pressure tensors to start
+    from. In shear: relative to the theory's steady temperature, each species
+    an anisotropic Gaussian of the theory's P_i* (so T_1/T_2 and the stresses
+    start where they end up, not at equipartition: a shorter transient);
+    otherwise Maxwellians at the temperature given."""
     t_init = positive_finite("initial_temperature", initial_temperature)
-    if flow == "shear":
-        from .. import theory
-        try:
-            t_star = theory.solve(mixture).T_star
-        except InputError:
-            t_star = 1.0
-        t_init *= t_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)  # T = T* a^2 m1 m2/(2 pi)
-    return t_init
+    if flow != "shear":
+        return t_init, None
+    from .. import theory
+    try:
+        state = theory.solve(mixture)
+    except InputError:
+        return t_init * mixture.mu12 * mixture.mu21 / (2 * math.pi), None
+    t_init *= state.T_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)  # T = T* a^2 m1 m2/(2 pi)
+    pressures = [np.array([[s.P_xx, s.P_xy, 0.0], [s.P_xy, s.P_yy, 0.0], [0.0, 0.0, s.P_zz]])
+                 for s in state.species]
+    return t_init, pressures
 
 
 class _Loop:
@@ -253,7 +259,8 @@ def _steady_statistics(units: SimulationUnits, flow: str, record: _Record, trans
     replica: R independent means, an unbiased estimate however long the
     correlation time (with R - 1 degrees of freedom); with one replica the
     largest blocks give a lower bound. Returns the values, the errors, the
-    smallest block count and per observable (block samples, plateau found)."""
+    smallest block count and per observable (block samples, plateau found,
+    the error the samples would have if uncorrelated: level 0)."""
     post_m = record.moments[:, transient:]          # (R, S, 2, 6)
     post_e = record.energy[:, transient:]           # (R, S, 2)
     post_dt = record.intervals[transient:]
@@ -284,7 +291,7 @@ def _steady_statistics(units: SimulationUnits, flow: str, record: _Record, trans
         if not found and R >= 2:
             level = len(se) - 1
         errors[k] = se[level]
-        estimate[k] = (S // counts[level], found)
+        estimate[k] = (S // counts[level], found, se[0])
     return values, errors, min(counts) * R, estimate
 
 
@@ -317,12 +324,13 @@ def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: 
 
 
 def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
-        *, collision_step: float = 0.05, shear_step: float = 0.02, measure_time: float = 100.0,
+        *, collision_step: float = 0.01, shear_step: float = 0.02, measure_time: float = 100.0,
         max_time: float = 5000.0, sample_interval: float = 0.25, chunk_time: float = 5.0,
         initial_temperature: float = 1.0, engine: str = "fortran",
         threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
         progress=None, measure: dict | None = None, allow_coarse: bool = False, checkpoint=None,
-        checkpoint_every: float = 5.0, client=None, blocks: int | None = None) -> DSMCResult:
+        checkpoint_every: float = 5.0, client=None, blocks: int | None = None, _keep: dict | None = None
+        ) -> DSMCResult:
     """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
 
     Times are reduced times nu t (about two collisions per particle per unit).
@@ -362,6 +370,8 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     and the result is bit for bit the one-process result. Not with
     checkpoints or distributions.
     """
+    import time
+    wall_start = time.perf_counter()
     collision_step = fraction("collision_step", collision_step)
     shear_step = fraction("shear_step", shear_step)
     measure_time = positive_finite("measure_time", measure_time)
@@ -377,29 +387,52 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     energy_on = measure is None or bool(measure.get("energy"))
     distribution = measure is not None and bool(measure.get("distribution"))
     bits = (MEASURE_TENSOR if tensor else 0) | (MEASURE_ENERGY if energy_on else 0)
-    t_start = _starting_temperature(mixture, flow, initial_temperature)
+    t_start, pressures = _starting_state(mixture, flow, initial_temperature)
     if client is not None:
         if checkpoint is not None or distribution or engine != "fortran":
             raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
         from .blocks import ReplicaBlocks
         positive_int("replicas", replicas)
-        sim = ReplicaBlocks(client, mixture, flow, particles, replicas, seed, t_start,
+        sim = ReplicaBlocks(client, mixture, flow, particles, replicas, seed, t_start, pressures,
                             blocks=None if blocks is None else positive_int("blocks", blocks))
         try:
-            return _measure(sim, _settings(sim, collision_step, shear_step, sample_interval, chunk_time,
-                                           measure_time, max_time, bits, tensor, energy_on, distribution,
-                                           time_series, initial_temperature),
-                            None, progress=progress, keep_velocities=keep_velocities, checkpoint=None,
-                            checkpoint_every=checkpoint_every)
+            result = _measure(sim, _settings(sim, collision_step, shear_step, sample_interval, chunk_time,
+                                             measure_time, max_time, bits, tensor, energy_on, distribution,
+                                             time_series, initial_temperature),
+                              None, progress=progress, keep_velocities=keep_velocities, checkpoint=None,
+                              checkpoint_every=checkpoint_every)
         finally:
             sim.close()
-    sim = Simulation(mixture, flow, particles, replicas, seed, t_start, engine, threads)
+        result.counters["wall_seconds"] = time.perf_counter() - wall_start
+        return result
+    sim = Simulation(mixture, flow, particles, replicas, seed, t_start, engine, threads,
+                     initial_pressures=pressures)
     settings = _settings(sim, collision_step, shear_step, sample_interval, chunk_time, measure_time, max_time,
                          bits, tensor, energy_on, distribution, time_series, initial_temperature)
     if checkpoint is not None and engine != "fortran":
         raise InputError("checkpoints need the Fortran engine")
-    return _measure(sim, settings, None, progress=progress, keep_velocities=keep_velocities,
-                    checkpoint=checkpoint, checkpoint_every=checkpoint_every)
+    loop = None
+    if _keep is not None:   # what extend() needs to continue this run
+        loop = _Loop()
+        _keep.update(sim=sim, settings=settings, loop=loop)
+    result = _measure(sim, settings, loop, progress=progress, keep_velocities=keep_velocities,
+                      checkpoint=checkpoint, checkpoint_every=checkpoint_every)
+    result.counters["wall_seconds"] = time.perf_counter() - wall_start   # of dsmc.run, start-up included
+    return result
+
+
+def extend(kept: dict, measure_time: float, *, progress=None) -> DSMCResult:
+    """Continue a run made with run(..., _keep=kept) until `measure_time`
+    reduced times have been averaged after its transient, and measure it
+    again: the same result as a run asked for that measure_time from the
+    start, up to where the transient is detected."""
+    import time
+    t0 = time.perf_counter()
+    kept["settings"] = dict(kept["settings"], measure_time=positive_finite("measure_time", measure_time))
+    result = _measure(kept["sim"], kept["settings"], kept["loop"], progress=progress, keep_velocities=False,
+                      checkpoint=None, checkpoint_every=5.0)
+    result.counters["wall_seconds"] = time.perf_counter() - t0
+    return result
 
 
 def _settings(sim, collision_step, shear_step, sample_interval, chunk_time, measure_time, max_time, bits,
@@ -485,8 +518,10 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
                 "kernel_seconds": sim.kernel_seconds, "threads": sim.threads,
                 "transient_reduced_time": float(rt[transient]), "measured_reduced_time": float(rt[-1] - rt[transient]),
                 "blocks": nblocks, "shear_updates": fx[0], "thermostat_rescales": fx[1],
-                "error_estimate": {k: {"block_samples": estimate[k][0], "plateau": estimate[k][1]}
+                "error_estimate": {k: {"block_samples": estimate[k][0], "plateau": estimate[k][1],
+                                       "uncorrelated_error": estimate[k][2]}
                                    for k in top_values if k in estimate},
+                "sample_interval": float(np.mean(np.diff(rt[transient:]))) if rt.size - transient > 1 else math.nan,
                 "too_short_for": lower_bounds,
                 "accumulations": {"temperature": fx[2], "tensor": fx[3], "energy": fx[4],
                                   "time_series": n_total * sim.replicas * record.n if st["time_series"] else 0,

@@ -184,10 +184,15 @@ class Simulation:
 
     def __init__(self, mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4,
                  seed: int = 1, initial_temperature: float = 1.0, engine: str = "fortran",
-                 threads: int | None = None, first_replica: int = 0):
+                 threads: int | None = None, first_replica: int = 0, initial_pressures=None):
         """first_replica: this Simulation holds replicas first_replica ..
         first_replica + replicas - 1 of the run with this seed, each exactly as
-        that run has it (the block of a run spread over a cluster)."""
+        that run has it (the block of a run spread over a cluster).
+
+        initial_pressures: None for Maxwellians at initial_temperature, or the
+        reduced partial pressure tensors P_i* = m_i <V V>_i / T of a state to
+        start from, two 3x3 arrays (the theory's steady state: each species
+        an anisotropic Gaussian, T = initial_temperature)."""
         if flow not in FLOWS:
             raise InputError(f"flow must be one of {', '.join(FLOWS)}, got {flow!r}")
         if engine not in ENGINES:
@@ -212,6 +217,13 @@ class Simulation:
         for r in range(self.replicas):
             v[:, :n1, r] = streams.maxwellian(n1, m1, t0, r).T
             v[:, n1:, r] = streams.maxwellian(n2, m2, t0, r).T
+        if initial_pressures is not None:
+            # V = L z with L L^T = <V V>_i = T P_i*/m_i, z the unit Gaussians drawn above
+            for i, (sl, mass) in enumerate(((slice(0, n1), m1), (slice(n1, n), m2))):
+                cov = t0 * np.asarray(initial_pressures[i], dtype=float) / mass
+                L = np.linalg.cholesky(cov) / math.sqrt(t0 / mass)
+                for r in range(self.replicas):
+                    v[:, sl, r] = L @ v[:, sl, r]
         self.velocities = v
         self.state = streams.state
         # Bounds on |g| start at five thermal widths; the kernel raises them when exceeded.

@@ -18,7 +18,7 @@ import json
 import os
 from pathlib import Path
 
-import numpy as np
+from ..seeds import derived_seed
 
 __all__ = ["task_seed", "spec_hash", "TaskCache", "FOLDER"]
 
@@ -27,12 +27,10 @@ FOLDER = ".granf-cache"
 
 def task_seed(scene_seed: int, key: str) -> int:
     """The 64-bit seed of the task with this key: numpy's SeedSequence of the
-    scene's seed, spawned at a child keyed by the task itself (its key, hashed
-    to four 32-bit words). Never the order in which tasks run or finish, and
-    unchanged when other points are added to the sweep."""
-    digest = hashlib.sha256(key.encode()).digest()
-    words = tuple(int.from_bytes(digest[4 * k: 4 * k + 4], "little") for k in range(4))
-    return int(np.random.SeedSequence(scene_seed, spawn_key=words).generate_state(1, np.uint64)[0])
+    scene's seed, spawned at a child keyed by the task itself (granf.seeds).
+    Never the order in which tasks run or finish, and unchanged when other
+    points are added to the sweep."""
+    return derived_seed(scene_seed, key)
 
 
 def spec_hash(spec: dict) -> str:

@@ -36,6 +36,7 @@ _ALPHAS = ("alpha_11", "alpha_22", "alpha_12")
 # transient the driver typically needs before measuring (reduced time).
 _COLLISIONS_PER_SECOND = 5e6
 _TRANSIENT = 30.0
+_TOLERANCE_K = 25.0   # K of gamma at mu = 10 (granf cost): N R T ~ K / tolerance^2
 
 
 def dsmc_effects(flow: str, quantities, time_series, distribution) -> dict:
@@ -206,6 +207,10 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
                 except InputError as exc:
                     raise InputError(f"{scene.source}: methods.dsmc.particles: {exc}") from None
                 settings = {k: ds[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step")}
+                if ds["tolerance"]:     # the run is sized for these; they are part of what it computes
+                    from ..accuracy.sized import OBSERVABLES
+                    settings["tolerance"] = ds["tolerance"]
+                    settings["observables"] = [q for q in quantities if q in OBSERVABLES[flow]]
                 settings["initial_temperature"] = t0
                 threads = ds["threads"] or None   # not part of the key: results do not depend on it
                 key = "dsmc/" + "/".join(f"{k}={resolved[k]!r}" for k in sorted(resolved)) + \
@@ -216,6 +221,8 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
                 # The task's own streams: keyed by what it computes, not by when it runs.
                 settings["scene_seed"], settings["seed"] = settings["seed"], task_seed(settings["seed"], key)
                 work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
+                if ds["tolerance"]:   # the pilot decides; a rough guess from the model's constants at mu = 10
+                    work = _TOLERANCE_K / ds["tolerance"] ** 2 * 1.3
                 cores = min(settings["replicas"], threads or os.cpu_count() or 1)
                 task = Task("dsmc", key, [p], dict(settings, threads=threads), effects,
                             predicted_seconds=0.05 + work / _COLLISIONS_PER_SECOND / cores)

@@ -85,8 +85,8 @@ _DEFAULTS = {
 _METHOD_DEFAULTS = {
     "theory": {"approximations": ["two-temperature"], "same_a_star": False},
     "series": {"order": 4, "pade": False},
-    "dsmc": {"particles": 5000, "replicas": 2, "seed": 1, "measure_time": 60.0, "collision_step": 0.05,
-             "initial_temperature": 1.0, "threads": 0, "allow_coarse": False},
+    "dsmc": {"particles": 5000, "replicas": 2, "seed": 1, "measure_time": 60.0, "collision_step": 0.01,
+             "initial_temperature": 1.0, "threads": 0, "allow_coarse": False, "tolerance": 0.0},
 }
 _FIGURE_DEFAULTS = {"format": "png", "x": None, "panels": [], "log_x": False, "title": ""}
 _PANEL_DEFAULTS = {"y": None, "log_y": False}
@@ -314,6 +314,14 @@ class Scene:
         self._number("methods.dsmc.measure_time", t["measure_time"], 0, 1e5, open_lo=True)
         self._number("methods.dsmc.collision_step", t["collision_step"], 0, 0.5, open_lo=True)
         self._number("methods.dsmc.threads", t["threads"], 0, 1024, integer=True)   # 0: all cores
+        if t["tolerance"] != 0:     # 0: off; else a run sized to it (granf.accuracy.run_to_tolerance)
+            self._number("methods.dsmc.tolerance", t["tolerance"], 1e-5, 0.5)
+            from ..accuracy.sized import OBSERVABLES
+            flow = self.data["flow"]["kind"]
+            sizable = [q for q in self.data["observe"]["quantities"] if q in OBSERVABLES.get(flow, ())]
+            if not sizable:
+                self._fail("methods.dsmc.tolerance", f"needs one of {', '.join(OBSERVABLES.get(flow, ()))} "
+                                                     "among observe.quantities to size the runs for")
         if not isinstance(t["allow_coarse"], bool):
             self._fail("methods.dsmc.allow_coarse", "must be true or false")
         t["initial_temperature"] = [self._number("methods.dsmc.initial_temperature", x, 1e-3, 1e3)

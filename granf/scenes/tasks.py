@@ -24,10 +24,14 @@ def dsmc_spec(task: Task, flow: str, allow_coarse: bool) -> dict:
     """Everything the result of a DSMC task depends on (threads excepted:
     results do not depend on them)."""
     st = task.settings
-    return {"kind": "dsmc", "key": task.key, "flow": flow, "mixture": _resolve(task.points[0]),
+    spec = {"kind": "dsmc", "key": task.key, "flow": flow, "mixture": _resolve(task.points[0]),
             "settings": {k: st[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step",
                                             "initial_temperature", "scene_seed")},
             "effects": dict(task.effects), "allow_coarse": bool(allow_coarse)}
+    if st.get("tolerance"):
+        spec["settings"]["tolerance"] = st["tolerance"]
+        spec["tolerance_observables"] = list(st["observables"])
+    return spec
 
 
 def _this_worker():
@@ -67,11 +71,21 @@ def compute_dsmc(spec: dict, progress=None, client=None, threads: int | None = N
     mixture = Mixture(m["mass_ratio"], m["concentration_ratio"], m["size_ratio"], m["alpha_11"], m["alpha_22"],
                       m["alpha_12"])
     effects = spec["effects"]
+    if st.get("tolerance"):     # sized by a pilot: particles, replicas, measure_time and the step chosen
+        from ..accuracy import run_to_tolerance
+        r = run_to_tolerance(mixture, st["tolerance"], spec["tolerance_observables"], flow=spec["flow"],
+                             seed=st["seed"], threads=threads or _worker_threads(),
+                             allow_coarse=spec["allow_coarse"], progress=progress, client=client)
+        return _payload(r, t0, client)
     r = dsmc.run(mixture, flow=spec["flow"], particles=st["particles"], replicas=st["replicas"], seed=st["seed"],
                  measure_time=st["measure_time"], collision_step=st["collision_step"],
                  initial_temperature=st["initial_temperature"], time_series=effects["time_series"],
                  measure=effects, progress=progress, threads=threads or _worker_threads(),
                  allow_coarse=spec["allow_coarse"], client=client)
+    return _payload(r, t0, client)
+
+
+def _payload(r, t0: float, client) -> dict:
     ts = None if r.time_series is None else {k: np.asarray(v).tolist() for k, v in r.time_series.items()}
     return {"values": r.values, "errors": r.errors, "species": r.species, "counters": r.counters,
             "settings": r.settings, "time_series": ts, "distribution": r.distribution,

@@ -1,0 +1,290 @@
+"""`granf cost`: what accuracy costs in time, measured for one mixture.
+
+* DSMC statistical error over a ladder of budgets (particles x replicas x
+  averaging time, each twice as much work as the last), against kernel and
+  wall seconds, fitted as error = C work^p (p should be -1/2) and against
+  the error model of granf.accuracy.model (its constants, the integrated
+  autocorrelation time of each observable and the equilibrium-fluctuation
+  prior of Hadjiconstantinou et al. 2003);
+* the DSMC biases: a ladder of collision_step fitted as X0 (1 + c step)
+  (first order here), and a ladder of N at equal statistical error fitted as
+  X_inf (1 + b/N);
+* the transient, in reduced time and seconds;
+* theory: the low-dissipation series at orders 0..K and its Pade
+  approximants against the exact first-Sonine solution (error and seconds per
+  point), the first-Sonine solver against its 50-digit reference, and the
+  first-Sonine *model* error against the best DSMC estimate of the ladder:
+  a floor no theory precision removes.
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..mixture import Mixture
+
+__all__ = ["CostReport", "measure_cost", "fit_power_law", "fit_linear"]
+
+# (particles, replicas, measure_time): each rung four times the work of the last
+LADDER = [(1000, 4, 25.0), (2000, 4, 50.0), (4000, 4, 100.0), (8000, 4, 200.0), (16000, 4, 400.0),
+          (32000, 4, 800.0)]
+QUICK_LADDER = [(1000, 4, 20.0), (2000, 4, 40.0), (4000, 4, 80.0)]
+STEPS = [0.2, 0.1, 0.05, 0.025]
+QUICK_STEPS = [0.2, 0.05]
+SIZES = [250, 500, 1000, 2000, 4000]
+QUICK_SIZES = [500, 2000]
+
+
+def fit_power_law(x, y) -> dict:
+    """Least squares of log y = log C + p log x: C, p and the standard error of p."""
+    lx, ly = np.log(np.asarray(x, float)), np.log(np.asarray(y, float))
+    A = np.vstack([np.ones_like(lx), lx]).T
+    coef, res, *_ = np.linalg.lstsq(A, ly, rcond=None)
+    n = len(lx)
+    resid = ly - A @ coef
+    s2 = float(resid @ resid) / max(n - 2, 1)
+    cov = s2 * np.linalg.inv(A.T @ A)
+    return {"law": "error = C * x^p", "constant": float(math.exp(coef[0])), "exponent": float(coef[1]),
+            "exponent_err": float(math.sqrt(cov[1, 1])) if n > 2 else math.nan}
+
+
+def fit_linear(x, y, w=None) -> tuple[float, float, float, float]:
+    """Weighted least squares y = a + b x: (a, b, se_a, se_b)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    w = np.ones_like(x) if w is None else np.asarray(w, float)
+    A = np.vstack([np.ones_like(x), x]).T * np.sqrt(w)[:, None]
+    coef, *_ = np.linalg.lstsq(A, y * np.sqrt(w), rcond=None)
+    cov = np.linalg.inv(A.T @ A)
+    return float(coef[0]), float(coef[1]), float(math.sqrt(cov[0, 0])), float(math.sqrt(cov[1, 1]))
+
+
+@dataclass
+class CostReport:
+    mixture: Mixture
+    observables: tuple[str, ...]
+    methods: list[dict]
+    biases: dict
+    transient: dict
+    error_model: dict
+    model_error: dict
+    seconds: float
+    quick: bool = False
+    notes: list[str] = field(default_factory=list)
+
+    def as_dict(self) -> dict:
+        return {"mixture": self.mixture.as_dict(), "observables": list(self.observables), "quick": self.quick,
+                "methods": self.methods, "biases": self.biases, "transient": self.transient,
+                "error_model": self.error_model, "first_sonine_model_error": self.model_error,
+                "seconds": self.seconds}
+
+
+def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, collision_step=0.01):
+    from .. import dsmc
+    from .sized import _measure_for
+    r = dsmc.run(mixture, "shear", particles=particles, replicas=replicas, seed=seed, measure_time=measure_time,
+                 collision_step=collision_step, measure=_measure_for(observables),
+                 max_time=max(5000.0, 3 * measure_time))
+    return r
+
+
+def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool = False, seed: int = 1,
+                 series_order: int | None = None, progress=None) -> CostReport:
+    """Measure everything `granf cost` reports (see the module docstring).
+    progress(message): called as each stage starts."""
+    from .. import reference, series, theory
+    from ..seeds import derived_seed
+    from .model import ErrorModel
+    from .sized import check_observables
+    t_start = time.perf_counter()
+    obs = check_observables(observables, "shear")
+    say = progress or (lambda message: None)
+    from ..mixture import particles_for_composition
+    # a scarce species needs more particles: every rung scaled by the same factor
+    scale = max(1, math.ceil(particles_for_composition(mixture) / 250))
+    ladder = [(n * scale, R, T) for n, R, T in (QUICK_LADDER if quick else LADDER)]
+    seeds = (1,) if quick else (1, 2, 3)
+    methods = []
+    # --- DSMC statistical error ------------------------------------------------------------
+    runs = []
+    for n, R, T in ladder:
+        for s in seeds:
+            say(f"DSMC ladder: N = {n}, R = {R}, measure_time = {T:g}, seed {s}")
+            r = _dsmc_point(mixture, obs, n, R, T, derived_seed(seed, f"ladder/{n}/{R}/{T}/{s}"))
+            runs.append((n, R, T, r))
+    for k in obs:
+        points = []
+        for n, R, T, r in runs:
+            c = r.counters
+            points.append({"particles": n, "replicas": R, "measure_time": T,
+                           "work": n * R * c["measured_reduced_time"], "seconds": c["wall_seconds"],
+                           "kernel_seconds": c["kernel_seconds"], "error": r.errors[k] / abs(r.values[k]),
+                           "value": r.values[k]})
+        fit_work = fit_power_law([p["work"] for p in points], [p["error"] for p in points])
+        fit_sec = fit_power_law([p["seconds"] for p in points], [p["error"] for p in points])
+        fit_sec["law"] = "error = C * seconds^p"
+        fit_work["law"] = "error = C * (N R T)^p"
+        methods.append({"name": "dsmc", "observable": k, "points": points, "fit": fit_sec, "fit_work": fit_work,
+                        "fit_kernel": dict(fit_power_law([p["kernel_seconds"] for p in points],
+                                                         [p["error"] for p in points]),
+                                           law="error = C * kernel_seconds^p")})
+    # the error model from the largest rungs (the best estimates of tau and sigma)
+    best = [r for n, R, T, r in runs if (n, R, T) == ladder[-1]]
+    models = [ErrorModel.from_run(r, obs) for r in best]
+    error_model = {}
+    for k in obs:
+        K = statistics.mean(m.K[k] for m in models)
+        tau = statistics.mean(m.tau_int[k] for m in models)
+        var = statistics.mean(m.variance[k] for m in models)
+        prior = models[0].prior[k]
+        error_model[k] = {"K": K, "tau_int": tau, "variance_per_particle": var, "prior_variance": prior,
+                          "variance_over_prior": var / prior if prior else None}
+    # --- biases ------------------------------------------------------------------------------
+    n_b, R_b, T_b = (4000 * scale, 4, 100.0) if quick else (16000 * scale, 4, 800.0)
+    step_runs = []
+    for step in (QUICK_STEPS if quick else STEPS):
+        say(f"time-step ladder: collision_step = {step:g}")
+        from .. import dsmc
+        from .sized import _measure_for
+        r = dsmc.run(mixture, "shear", particles=n_b, replicas=R_b, seed=derived_seed(seed, f"step/{step}"),
+                     measure_time=T_b, collision_step=step, shear_step=0.99, measure=_measure_for(obs))
+        step_runs.append((step, r))
+    size_runs = []
+    for n in (n * scale for n in (QUICK_SIZES if quick else SIZES)):
+        T = T_b * n_b / n / 4            # the same work at every N: equal statistical errors
+        say(f"particle-number ladder: N = {n}")
+        r = _dsmc_point(mixture, obs, n, R_b, T, derived_seed(seed, f"size/{n}"))
+        size_runs.append((n, r))
+    biases = {}
+    for k in obs:
+        x = [s for s, _ in step_runs]
+        y = [r.values[k] for _, r in step_runs]
+        w = [1 / r.errors[k] ** 2 for _, r in step_runs]
+        a, b, sa, sb = fit_linear(x, y, w)
+        xs = [1 / n for n, _ in size_runs]
+        ys = [r.values[k] for _, r in size_runs]
+        ws = [1 / r.errors[k] ** 2 for _, r in size_runs]
+        a2, b2, sa2, sb2 = fit_linear(xs, ys, ws)
+        biases[k] = {
+            "time_step": {"law": "X = X0 (1 + c collision_step)", "X0": a, "c": b / a, "c_err": sb / abs(a),
+                          "at_default_step": b / a * 0.01,
+                          "points": [{"collision_step": s, "value": r.values[k], "error": r.errors[k]}
+                                     for s, r in step_runs]},
+            "particles": {"law": "X = X_inf (1 + b / N)", "X_inf": a2, "b": b2 / a2, "b_err": sb2 / abs(a2),
+                          "at_N_1e4": b2 / a2 / 1e4,
+                          "points": [{"particles": n, "value": r.values[k], "error": r.errors[k]}
+                                     for n, r in size_runs]}}
+    # --- the transient ------------------------------------------------------------------------
+    tr = [(r.counters["transient_reduced_time"], r.counters["kernel_seconds"] * r.counters["transient_reduced_time"]
+           / (r.counters["transient_reduced_time"] + r.counters["measured_reduced_time"])) for *_, r in runs]
+    transient = {"reduced_time_median": statistics.median(t for t, _ in tr),
+                 "reduced_time_max": max(t for t, _ in tr),
+                 "kernel_seconds_of_largest_rung": statistics.median(
+                     s for (t, s), (n, R, T, _) in zip(tr, runs) if (n, R, T) == ladder[-1])}
+    # --- theory ---------------------------------------------------------------------------------
+    say("theory: first-Sonine solver, its 50-digit reference, series and Pade")
+    exact = theory.solve(mixture)
+    t_solve = _median_seconds(lambda: theory.solve(mixture), 7)
+    ref = reference.solve(mixture)
+    K = series_order if series_order is not None else (4 if quick else 8)
+    common_alpha = len(set(mixture.alphas)) == 1   # the series is in 1 - alpha^2 of a common alpha
+    t0 = time.perf_counter()
+    s = series.expand(mixture.mass_ratio, mixture.concentration_ratio, mixture.size_ratio, K)
+    t_expand = time.perf_counter() - t0
+    e = 1 - mixture.alpha_12 ** 2
+    dsmc_best = {k: (statistics.mean(r.values[k] for r in best),
+                     math.sqrt(sum(r.errors[k] ** 2 for r in best)) / len(best)) for k in obs}
+    model_error = {}
+    for k in obs:
+        x_exact = _theory_value(exact, k)
+        x_ref = float(getattr(ref, k)) if hasattr(ref, k) else None
+        series_pts, pade_pts = [], []
+        for order in range(K + 1 if common_alpha else 0):
+            val, sec = _series_value(s, k, order, e, pade=False, mixture=mixture)
+            if val is not None:
+                series_pts.append({"order": order, "value": val, "seconds": sec,
+                                   "error": abs(val / x_exact - 1)})
+            if order >= 2:
+                val, sec = _series_value(s, k, order, e, pade=True, mixture=mixture)
+                if val is not None and math.isfinite(val):
+                    pade_pts.append({"order": order, "value": val, "seconds": sec, "error": abs(val / x_exact - 1)})
+        for name, pts in (("series", series_pts), ("pade", pade_pts)):
+            if not pts:      # Pade of P_xy: a series in half-integer powers, none here
+                continue
+            good = [p for p in pts if p["error"] > 0]
+            fit = None
+            if len(good) >= 3:
+                a, b, sa, sb = fit_linear([p["order"] for p in good], [math.log(p["error"]) for p in good])
+                fit = {"law": "error = C * exp(p * order)", "constant": math.exp(a), "exponent": b,
+                       "exponent_err": sb}
+            methods.append({"name": name, "observable": k, "points": pts, "fit": fit,
+                            "setup_seconds": t_expand})
+        methods.append({"name": "theory", "observable": k,
+                        "points": [{"value": x_exact, "seconds": t_solve,
+                                    "error": abs(x_exact / x_ref - 1) if x_ref else None}],
+                        "fit": None, "reference": "granf.reference (mpmath, 50 digits)"})
+        d, de = dsmc_best[k]
+        model_error[k] = {"first_sonine": x_exact, "dsmc": d, "dsmc_err": de,
+                          "relative": x_exact / d - 1, "relative_err": abs(x_exact / d) * de / abs(d)}
+    return CostReport(mixture, obs, methods, biases, transient, error_model, model_error,
+                      time.perf_counter() - t_start, quick)
+
+
+def _median_seconds(fn, repeats):
+    times = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t)
+    return statistics.median(times)
+
+
+def _theory_value(state, k):
+    return {"P_xy": state.P_xy, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_zz": state.P_zz, "gamma": state.gamma,
+            "T_star": state.T_star, "a_star": state.a_star, "zeta_star": state.zeta_star}[k]
+
+
+def _series_value(s, k, order, e, *, pade, mixture):
+    """The series (or its [L/M] Pade) of observable k truncated at `order`,
+    at e = 1 - alpha^2, and the median seconds of one evaluation."""
+    from .. import series
+    d = s.dissipation
+    x = (mixture.x1, mixture.x2)
+
+    def one_plus(coeffs):
+        c = coeffs[: order]
+        if pade:   # [L/M] with L + M = order, as the scenes' series method
+            if order < 2:
+                return None
+            L = order // 2
+            return float(series.pade(list(c), L, order - L)(e))
+        return 1.0 + sum(ci * e ** (j + 1) for j, ci in enumerate(c))
+
+    def value():
+        if k == "gamma":
+            return one_plus(d["gamma"])
+        if k in ("T_star", "a_star"):
+            a2 = sum(ci * e ** (j + 1) for j, ci in enumerate(d["a_star_squared"][: order + 1]))
+            return 1 / a2 if k == "T_star" else math.sqrt(a2)
+        if k == "P_xy":
+            return sum(x[i] * s.a0 * sum(ci * e ** (j + 0.5) for j, ci in enumerate(d["P_xy_over_a0"][i][: order + 1]))
+                       for i in range(2))
+        if k in ("P_xx", "P_yy", "P_zz"):
+            key = "P_yy" if k == "P_zz" else k
+            parts = [one_plus(d[key][i]) for i in range(2)]
+            return None if None in parts else x[0] * parts[0] + x[1] * parts[1]
+        return None
+
+    if pade and k not in ("gamma", "P_xx", "P_yy", "P_zz"):
+        return None, None
+    try:
+        v = value()
+    except (ZeroDivisionError, ValueError, IndexError):
+        return None, None
+    if v is None:
+        return None, None
+    return v, _median_seconds(value, 5)

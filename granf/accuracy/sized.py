@@ -1,0 +1,120 @@
+"""DSMC runs sized to a requested tolerance: a short pilot measures the
+constants of the error model (granf.accuracy.model), the model picks the
+particles, replicas and averaging time, and the run reports the achieved
+error beside the requested one."""
+
+from __future__ import annotations
+
+from ..errors import InputError, bounded_positive, fraction
+from ..mixture import Mixture, particles_for_composition
+from ..seeds import derived_seed
+from .model import ErrorModel, time_step_bias_floor
+
+__all__ = ["run_to_tolerance", "OBSERVABLES", "check_observables"]
+
+OBSERVABLES = {"shear": ("P_xy", "P_xx", "P_yy", "P_zz", "gamma", "T_star", "a_star", "zeta_star"),
+               "cooling": ("gamma", "zeta_star")}
+TOLERANCE_RANGE = (1e-5, 0.5)
+# The pilot: long enough for the slow observables' correlation times (T*,
+# a*, gamma: 2-20 reduced times at mu = 10) when they are asked for.
+_PILOT = {"particles": 2000, "measure_time": 60.0, "slow_measure_time": 240.0}
+_SLOW = ("T_star", "a_star", "gamma", "zeta_star")
+# The main run starts from the pilot's steady temperature, so its transient is
+# shorter than the pilot's (measured over the tolerance tests: about 20 reduced times).
+_TRANSIENT_AFTER_PILOT = 20.0
+_FIRST_SHARE = 0.8        # of the predicted averaging time, before extending
+_MAX_EXTENSIONS = 3
+
+
+def check_observables(observables, flow: str) -> tuple[str, ...]:
+    known = OBSERVABLES[flow]
+    obs = tuple(observables)
+    if not obs:
+        raise InputError("observables: give at least one")
+    bad = [o for o in obs if o not in known]
+    if bad:
+        raise InputError(f"observables: {', '.join(bad)} cannot be sized in {flow} flow (choose from "
+                         f"{', '.join(known)})")
+    return obs
+
+
+def _measure_for(observables) -> dict:
+    return {"tensor": any(o.startswith("P") for o in observables) or "zeta_star" in observables,
+            "energy": "zeta_star" in observables}
+
+
+def run_to_tolerance(mixture: Mixture, tolerance: float, observables=("P_xy",), *, flow: str = "shear",
+                     seed: int = 1, collision_step: float | None = None, threads: int | None = None,
+                     on_prediction=None, allow_coarse: bool = False, progress=None, client=None):
+    """Run DSMC until the relative standard error of every observable is
+    about `tolerance`, and return the DSMCResult with
+    counters["tolerance"]: requested, achieved, the prediction, the pilot.
+
+    collision_step: None chooses it so that its time-step bias (model.
+    TIME_STEP_BIAS) stays below a third of the tolerance; given, a tolerance
+    below twice its bias floor is refused. on_prediction(budget) is called
+    before the long run (the CLI prints it on stderr)."""
+    from .. import dsmc
+    from ..dsmc import max_threads
+    tol = bounded_positive("tolerance", tolerance, TOLERANCE_RANGE)
+    obs = check_observables(observables, flow)
+    floors = {k: time_step_bias_floor(k, 1.0) for k in obs}
+    worst = max(floors, key=floors.get)
+    if collision_step is None:
+        step = min(0.01, tol / (3 * floors[worst]))
+    else:
+        step = fraction("collision_step", collision_step)
+        floor = floors[worst] * step
+        if floor > tol / 2:
+            raise InputError(f"tolerance {tol:g} is below the time-step bias of {worst} at collision_step "
+                             f"{step:g} (about {floor:.2g}): reduce collision_step to "
+                             f"{tol / (3 * floors[worst]):.2g} or less, or leave it out to have it chosen")
+    cores = threads or max_threads()
+    min_n = max(_PILOT["particles"], particles_for_composition(mixture))
+    measure = _measure_for(obs)
+    pilot_time = _PILOT["slow_measure_time"] if any(o in _SLOW for o in obs) else _PILOT["measure_time"]
+    pilot = dsmc.run(mixture, flow, particles=min_n, replicas=max(4, cores), seed=derived_seed(seed, "pilot"),
+                     measure_time=pilot_time, collision_step=step, measure=measure, threads=threads,
+                     allow_coarse=allow_coarse)
+    model = ErrorModel.from_run(pilot, obs)
+    budget = model.budget(tol, obs, cores=cores, collision_step=step, min_particles=min_n,
+                          transient=_TRANSIENT_AFTER_PILOT)
+    if on_prediction is not None:
+        on_prediction(budget)
+    start = 1.0
+    if flow == "shear":   # from the pilot's steady temperature, relative to the theory's
+        from .. import theory
+        try:
+            start = pilot.values["T_star"] / theory.solve(mixture).T_star
+        except (InputError, KeyError):
+            start = 1.0
+    # The pilot's constants are uncertain (a short run; tau of T* is ~20 reduced
+    # times), so the run is asked for a little less than predicted and then
+    # extended, from its own better estimate, until the tolerance is met.
+    kept = {} if client is None else None
+    result = dsmc.run(mixture, flow, particles=budget.particles, replicas=budget.replicas, seed=seed,
+                      measure_time=round(_FIRST_SHARE * budget.measure_time, 1), collision_step=step,
+                      initial_temperature=start, measure=measure, threads=threads, allow_coarse=allow_coarse,
+                      progress=progress, client=client, _keep=kept)
+    wall = result.counters["wall_seconds"]
+    extensions = 0
+    while kept is not None and extensions < _MAX_EXTENSIONS:
+        worst_ratio = max(result.errors[k] / abs(result.values[k]) / tol for k in obs)
+        if worst_ratio <= 1.0:
+            break
+        measured = result.counters["measured_reduced_time"]
+        result = dsmc.extend(kept, round(measured * min(worst_ratio ** 2 * 1.05, 4.0), 1), progress=progress)
+        wall += result.counters["wall_seconds"]
+        extensions += 1
+    result.counters["wall_seconds"] = wall
+    achieved = {k: result.errors[k] / abs(result.values[k]) for k in obs}
+    result.counters["tolerance"] = {
+        "requested": tol, "observables": list(obs), "achieved": achieved,
+        "prediction": budget.as_dict(), "model": model.as_dict(),
+        "pilot": {"particles": min_n, "replicas": pilot.settings["replicas"],
+                  "measure_time": pilot_time, "wall_seconds": pilot.counters["wall_seconds"],
+                  "transient_reduced_time": pilot.counters["transient_reduced_time"]},
+        "time_step_bias": {k: floors[k] * step for k in obs}, "extensions": extensions,
+        "seconds": result.counters["wall_seconds"] + pilot.counters["wall_seconds"]}
+    result.settings["tolerance"] = tol
+    return result

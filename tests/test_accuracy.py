@@ -1,0 +1,107 @@
+"""What accuracy costs (granf.accuracy): the statistical error falls as
+work^-1/2 on a seeded ladder, runs sized to a tolerance meet it and their
+predicted time, the time-step bias fit recovers a bias put in on purpose,
+and the CLI of `granf cost` and `granf dsmc --tolerance`."""
+
+import json
+import math
+import subprocess
+import sys
+
+import pytest
+
+from granf import Mixture, dsmc
+from granf.accuracy import TIME_STEP_BIAS, run_to_tolerance
+from granf.accuracy.cost import fit_linear, fit_power_law
+
+MIXTURE = Mixture(10, 1, 1, 0.75, 0.75, 0.75)     # the paper's mixture
+
+
+def granf(*args):
+    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_statistical_error_falls_as_the_inverse_square_root_of_work():
+    work, errors = [], []
+    for n, T in ((1000, 25), (2000, 50), (4000, 100), (8000, 200)):     # four times the work per rung
+        for seed in (1, 2):
+            r = dsmc.run(MIXTURE, particles=n, replicas=4, measure_time=T, seed=seed,
+                         measure={"tensor": True, "energy": False})
+            work.append(n * 4 * r.counters["measured_reduced_time"])
+            errors.append(r.errors["P_xy"] / abs(r.values["P_xy"]))
+    fit = fit_power_law(work, errors)
+    assert fit["exponent_err"] < 0.1                                  # resolved well enough to tell
+    assert abs(fit["exponent"] + 0.5) < 2.5 * fit["exponent_err"], fit  # -1/2 within its uncertainty
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3, 4])
+def test_a_run_sized_to_a_tolerance_meets_it_and_its_predicted_time(seed):
+    tol = 0.0015
+    predictions = []
+    r = run_to_tolerance(MIXTURE, tol, ("P_xy", "gamma"), seed=seed, on_prediction=predictions.append)
+    t = r.counters["tolerance"]
+    worst = max(t["achieved"].values())
+    assert tol / 1.5 <= worst <= 1.5 * tol, t["achieved"]
+    (budget,) = predictions                       # announced once, before the long run
+    assert budget.particles == r.settings["particles"] and budget.replicas == r.settings["replicas"]
+    measured = r.counters["wall_seconds"]
+    assert 0.5 <= budget.predicted_seconds / measured <= 2.0, (budget.predicted_seconds, measured)
+
+
+def test_the_time_step_bias_fit_recovers_a_bias_put_in_on_purpose():
+    """Deliberately large steps (0.1 ... 0.4 of a mean free time) bias gamma
+    low by about 3% per unit step: the fit finds the sign and the size."""
+    steps, values, weights = [], [], []
+    for step in (0.4, 0.2, 0.1):
+        r = dsmc.run(MIXTURE, particles=4000, replicas=4, measure_time=200, seed=7, collision_step=step,
+                     shear_step=0.99, measure={"tensor": False, "energy": False})
+        steps.append(step)
+        values.append(r.values["gamma"])
+        weights.append(1 / r.errors["gamma"] ** 2)
+    a, b, sa, sb = fit_linear(steps, values, weights)
+    c, c_err = b / a, sb / a
+    assert c < 0 and abs(c) > 3 * c_err                         # the sign, resolved
+    assert 0.5 < abs(c) / TIME_STEP_BIAS["gamma"] < 2.0, c      # and the order of the stored constant
+
+
+def test_a_tolerance_below_the_time_step_bias_is_refused():
+    out = granf("dsmc", "--tolerance", "0.0005", "--observables", "gamma", "--collision-step", "0.05")
+    assert out.returncode == 2 and out.stdout == ""
+    assert out.stderr == ("granf dsmc: error: --tolerance 0.0005 is below the time-step bias of gamma at "
+                          "--collision-step 0.05 (about 0.0016): reduce --collision-step to 0.0054 or less, or "
+                          "leave it out to have it chosen\n")
+
+
+def test_granf_dsmc_tolerance_prints_its_prediction_on_stderr_and_keeps_json_clean():
+    out = granf("dsmc", "--tolerance", "0.003", "--observables", "P_xy,gamma", "--json")
+    assert out.returncode == 0, out.stderr
+    (line,) = out.stderr.splitlines()
+    assert line.startswith("granf dsmc: tolerance 0.003: ") and "predicted relative errors P_xy" in line
+    d = json.loads(out.stdout)
+    t = d["counters"]["tolerance"]
+    assert t["requested"] == 0.003 and set(t["achieved"]) == {"P_xy", "gamma"}
+    assert d["settings"]["particles"] == t["prediction"]["particles"]
+    assert all(abs(d[k + "_err"] / d[k]) == pytest.approx(t["achieved"][k]) for k in ("P_xy", "gamma"))
+
+
+def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
+    fig = tmp_path / "cost.png"
+    out = granf("cost", "--quick", "--json", "--figure", str(fig))
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    names = {(m["name"], m["observable"]) for m in d["methods"]}
+    assert {("dsmc", "P_xy"), ("dsmc", "gamma"), ("series", "gamma"), ("pade", "gamma"),
+            ("theory", "P_xy")} <= names
+    for m in d["methods"]:
+        assert m["points"] and all({"seconds", "error"} <= set(p) for p in m["points"])
+        if m["name"] == "dsmc":
+            f = m["fit"]
+            assert set(f) == {"law", "constant", "exponent", "exponent_err"}
+            assert -1.0 < f["exponent"] < 0.0          # more seconds, smaller errors
+            assert all("particles" in p and "replicas" in p and "measure_time" in p for p in m["points"])
+        if m["name"] == "theory":
+            assert m["points"][0]["error"] < 1e-13     # the solver against its 50-digit reference
+    floor = d["first_sonine_model_error"]["gamma"]
+    assert floor["relative"] > 3 * floor["relative_err"]   # the first-Sonine gamma is measurably off at alpha = 0.75
+    assert fig.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert d["transient"]["reduced_time_median"] > 0 and math.isfinite(d["seconds"])
