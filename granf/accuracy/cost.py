@@ -88,7 +88,8 @@ def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, c
     from .sized import _measure_for
     r = dsmc.run(mixture, "shear", particles=particles, replicas=replicas, seed=seed, measure_time=measure_time,
                  collision_step=collision_step, measure=_measure_for(observables),
-                 max_time=max(5000.0, 3 * measure_time))
+                 max_time=max(5000.0, 3 * measure_time),
+                 chunk_time=max(5.0, measure_time / 100))   # the driver's per-chunk work grows with the run
     return r
 
 

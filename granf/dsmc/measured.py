@@ -25,6 +25,7 @@ from .statistics import batch_means, mser_truncation, optimal_block_level
 __all__ = ["DSMCResult", "run", "resume"]
 
 _COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
+DEFAULT_COLLISION_STEP = {"shear": 0.01, "cooling": 0.05, "free": 0.05}
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
 
 
@@ -324,7 +325,7 @@ def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: 
 
 
 def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
-        *, collision_step: float = 0.01, shear_step: float = 0.02, measure_time: float = 100.0,
+        *, collision_step: float | None = None, shear_step: float = 0.02, measure_time: float = 100.0,
         max_time: float = 5000.0, sample_interval: float = 0.25, chunk_time: float = 5.0,
         initial_temperature: float = 1.0, engine: str = "fortran",
         threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
@@ -372,7 +373,10 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     """
     import time
     wall_start = time.perf_counter()
-    collision_step = fraction("collision_step", collision_step)
+    # 0.01 in shear keeps the first-order time-step bias near 1e-4 (granf cost); in
+    # cooling the thermostat is an O(N) pass every step, so 0.05 there.
+    collision_step = fraction("collision_step", DEFAULT_COLLISION_STEP.get(flow, 0.05) if collision_step is None
+                              else collision_step)
     shear_step = fraction("shear_step", shear_step)
     measure_time = positive_finite("measure_time", measure_time)
     max_time = positive_finite("max_time", max_time)

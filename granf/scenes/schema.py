@@ -85,7 +85,7 @@ _DEFAULTS = {
 _METHOD_DEFAULTS = {
     "theory": {"approximations": ["two-temperature"], "same_a_star": False},
     "series": {"order": 4, "pade": False},
-    "dsmc": {"particles": 5000, "replicas": 2, "seed": 1, "measure_time": 60.0, "collision_step": 0.01,
+    "dsmc": {"particles": 5000, "replicas": 2, "seed": 1, "measure_time": 60.0, "collision_step": None,
              "initial_temperature": 1.0, "threads": 0, "allow_coarse": False, "tolerance": 0.0},
 }
 _FIGURE_DEFAULTS = {"format": "png", "x": None, "panels": [], "log_x": False, "title": ""}
@@ -312,7 +312,8 @@ class Scene:
         self._number("methods.dsmc.replicas", t["replicas"], 1, 1024, integer=True)
         self._number("methods.dsmc.seed", t["seed"], 0, 2**64 - 1, integer=True)
         self._number("methods.dsmc.measure_time", t["measure_time"], 0, 1e5, open_lo=True)
-        self._number("methods.dsmc.collision_step", t["collision_step"], 0, 0.5, open_lo=True)
+        if t["collision_step"] is not None:    # None: the flow's default (granf.dsmc.run)
+            self._number("methods.dsmc.collision_step", t["collision_step"], 0, 0.5, open_lo=True)
         self._number("methods.dsmc.threads", t["threads"], 0, 1024, integer=True)   # 0: all cores
         if t["tolerance"] != 0:     # 0: off; else a run sized to it (granf.accuracy.run_to_tolerance)
             self._number("methods.dsmc.tolerance", t["tolerance"], 1e-5, 0.5)
