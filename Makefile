@@ -25,6 +25,7 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_series.py
 	$(BIN)/python benchmarks/bench_effects.py
 	$(BIN)/python benchmarks/bench_distributed.py
+	$(BIN)/python benchmarks/bench_accuracy.py
 
 derive: $(STAMP)
 	$(BIN)/granf derive

@@ -56,18 +56,24 @@ def cli_seconds(args, repeats):
     return statistics.median(times), last
 
 
-def per_candidate(n, engine="fortran", threads=1, replicas=1, steps=None):
+def per_candidate(n, engine="fortran", threads=1, replicas=1, candidates=3e6):
+    """Kernel seconds per candidate pair at the default step (0.01), sampling
+    every 0.25 reduced times as dsmc.run does; each call long enough
+    (`candidates`) that the Python side of a call does not count."""
     from granf import theory
     t0 = theory.solve(MIXTURE).T_star * MIXTURE.mu12 * MIXTURE.mu21 / (2 * 3.141592653589793)   # steady T
     sim = dsmc.Simulation(MIXTURE, "shear", n, replicas, seed=3, initial_temperature=t0, engine=engine,
                           threads=threads)
     dt = sim.time_step(0.01, 0.02)
-    steps = steps or max(20, int(4e7 / n / 30))
-    sim.advance(steps // 4, dt, 25)       # settle the bounds
+    every = max(1, round(0.25 / (sim.units.collision_frequency(sim.temperatures()) * dt)))
+    c0 = sim.counters.copy()
+    sim.advance(4 * every, dt, every)       # settle the bounds, and count candidates per step
+    per_step = (sim.counters - c0)[0].sum() / (4 * every)
+    steps = every * max(1, round(candidates / per_step / every))
     rates = []
     for _ in range(3):
         c0, k0 = sim.counters.copy(), sim.kernel_seconds
-        sim.advance(steps, dt, 25)
+        sim.advance(steps, dt, every)
         rates.append((sim.kernel_seconds - k0) / (sim.counters - c0)[0].sum())
     return statistics.median(rates)
 
@@ -89,7 +95,7 @@ def main():
     for n in (10_000, 100_000, 1_000_000):
         cost[f"fortran 1 thread N={n}"] = per_candidate(n)
         cost[f"fortran 2 threads, 4 replicas N={n}"] = per_candidate(n, threads=2, replicas=4)
-    cost["numpy N=100000"] = per_candidate(100_000, engine="numpy", steps=40)
+    cost["numpy N=100000"] = per_candidate(100_000, engine="numpy", candidates=3e5)
     rows = []
     for k in ("P_xy", "gamma"):
         f = fits[k]

@@ -43,6 +43,7 @@ __all__ = ["ErrorModel", "Budget", "prior_variance", "TIME_STEP_BIAS", "time_ste
 TIME_STEP_BIAS = {"gamma": 0.031, "T_star": 0.018, "a_star": 0.009, "P_xy": 0.0075, "P_yy": 0.010,
                   "P_xx": 0.010, "P_zz": 0.010, "zeta_star": 0.02}
 _DEFAULT_BIAS = 0.031   # an observable not in the table: the largest measured
+_MIN_MEASURE_TIME = 100.0
 
 
 def time_step_bias_floor(observable: str, collision_step: float) -> float:
@@ -161,15 +162,16 @@ class ErrorModel:
         """The cheapest of the budgets this model considers for relative
         error `tolerance` on every observable: replicas to keep the cores
         busy (at least 4, so that an error from replica means has 3 degrees of
-        freedom), then the averaging time
-        at least 50 reduced times and 40 tau of the slowest observable (so the
-        reblocking reaches its plateau), N from the required work N R T."""
+        freedom), then the averaging time at least 100 reduced times (the
+        transient, about 20, is paid per particle: long runs of fewer
+        particles waste less of it) and 40 tau of the slowest observable (so
+        the reblocking reaches its plateau), N from the required work N R T."""
         work = max(self.K[k] for k in observables) / tolerance ** 2       # N R T
         slowest = max((self.tau_int[k] for k in observables if math.isfinite(self.tau_int[k])), default=1.0)
         t_tr = self.transient if transient is None else transient
         best = None
         for replicas in sorted({2 * max(2, cores), 4 * max(2, cores)}):   # >= 4: error bars of >= 3 dof
-            t_min = max(50.0, 40 * slowest)
+            t_min = max(_MIN_MEASURE_TIME, 40 * slowest)
             n = max(min_particles, math.ceil(work / (replicas * t_min)))
             t = max(t_min, work / (n * replicas))
             sec = self.seconds(n, replicas, t, t_tr, cores)

@@ -22,7 +22,7 @@ _SLOW = ("T_star", "a_star", "gamma", "zeta_star")
 # The main run starts from the pilot's steady temperature, so its transient is
 # shorter than the pilot's (measured over the tolerance tests: about 20 reduced times).
 _TRANSIENT_AFTER_PILOT = 20.0
-_FIRST_SHARE = 0.8        # of the predicted averaging time, before extending
+_FIRST_SHARE = 0.9        # of the predicted averaging time, before extending
 _MAX_EXTENSIONS = 3
 
 
@@ -103,7 +103,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables=("P_xy",), 
         if worst_ratio <= 1.0:
             break
         measured = result.counters["measured_reduced_time"]
-        result = dsmc.extend(kept, round(measured * min(worst_ratio ** 2 * 1.05, 4.0), 1), progress=progress)
+        result = dsmc.extend(kept, round(measured * min(worst_ratio ** 2, 4.0), 1), progress=progress)
         wall += result.counters["wall_seconds"]
         extensions += 1
     result.counters["wall_seconds"] = wall
