@@ -105,3 +105,34 @@ def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
     assert floor["relative"] > 3 * floor["relative_err"]   # the first-Sonine gamma is measurably off at alpha = 0.75
     assert fig.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert d["transient"]["reduced_time_median"] > 0 and math.isfinite(d["seconds"])
+
+
+SCENE = """
+description = "one DSMC point sized to a tolerance"
+[mixture]
+mass_ratio = 10
+alpha = 0.75
+[flow]
+kind = "shear"
+[observe]
+quantities = QUANTITIES
+[methods.dsmc]
+tolerance = 0.004
+[output]
+folder = "OUT"
+"""
+
+
+def test_a_scene_with_a_tolerance_sizes_its_runs(tmp_path):
+    from granf import scenes
+    from granf.scenes.schema import Scene
+    text = SCENE.replace("OUT", str(tmp_path)).replace("QUANTITIES", '["P_xy", "gamma"]')
+    result = scenes.run_scene(Scene.from_text(text, "sized", "sized.toml"), progress=False)
+    (r,) = result.dsmc_results.values()
+    t = r.counters["tolerance"]
+    assert t["requested"] == 0.004 and set(t["observables"]) == {"P_xy", "gamma"}
+    assert 0.004 / 1.5 <= max(t["achieved"].values()) <= 1.5 * 0.004
+    (row,) = [x for x in result.rows if x["method"] == "dsmc"]
+    assert row["P_xy_err"] / abs(row["P_xy"]) == pytest.approx(t["achieved"]["P_xy"])
+    with pytest.raises(scenes.SceneError, match="methods.dsmc.tolerance: needs one of"):
+        Scene.from_text(text.replace('["P_xy", "gamma"]', '["species.T_over_T"]'), "s", "s.toml")

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..dsmc.measured import DEFAULT_COLLISION_STEP
 from ..mixture import Mixture
 
 __all__ = ["CostReport", "measure_cost", "fit_power_law", "fit_linear"]
@@ -83,11 +84,11 @@ class CostReport:
                 "seconds": self.seconds}
 
 
-def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, collision_step=0.01):
+def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, collision_step=None, **kw):
     from .. import dsmc
-    from .sized import _measure_for
+    from .sized import measure_for
     r = dsmc.run(mixture, "shear", particles=particles, replicas=replicas, seed=seed, measure_time=measure_time,
-                 collision_step=collision_step, measure=_measure_for(observables),
+                 collision_step=collision_step, measure=measure_for(observables), **kw,
                  max_time=max(5000.0, 3 * measure_time),
                  chunk_time=max(5.0, measure_time / 100))   # the driver's per-chunk work grows with the run
     return r
@@ -149,10 +150,9 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     step_runs = []
     for step in (QUICK_STEPS if quick else STEPS):
         say(f"time-step ladder: collision_step = {step:g}")
-        from .. import dsmc
-        from .sized import _measure_for
-        r = dsmc.run(mixture, "shear", particles=n_b, replicas=R_b, seed=derived_seed(seed, f"step/{step}"),
-                     measure_time=T_b, collision_step=step, shear_step=0.99, measure=_measure_for(obs))
+        # shear_step 0.99: the collision step alone sets dt
+        r = _dsmc_point(mixture, obs, n_b, R_b, T_b, derived_seed(seed, f"step/{step}"), collision_step=step,
+                        shear_step=0.99)
         step_runs.append((step, r))
     size_runs = []
     for n in (n * scale for n in (QUICK_SIZES if quick else SIZES)):
@@ -172,7 +172,7 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
         a2, b2, sa2, sb2 = fit_linear(xs, ys, ws)
         biases[k] = {
             "time_step": {"law": "X = X0 (1 + c collision_step)", "X0": a, "c": b / a, "c_err": sb / abs(a),
-                          "at_default_step": b / a * 0.01,
+                          "at_default_step": b / a * DEFAULT_COLLISION_STEP["shear"],
                           "points": [{"collision_step": s, "value": r.values[k], "error": r.errors[k]}
                                      for s, r in step_runs]},
             "particles": {"law": "X = X_inf (1 + b / N)", "X_inf": a2, "b": b2 / a2, "b_err": sb2 / abs(a2),

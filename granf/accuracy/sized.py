@@ -10,7 +10,7 @@ from ..mixture import Mixture, particles_for_composition
 from ..seeds import derived_seed
 from .model import ErrorModel, time_step_bias_floor
 
-__all__ = ["run_to_tolerance", "OBSERVABLES", "check_observables"]
+__all__ = ["run_to_tolerance", "OBSERVABLES", "check_observables", "measure_for"]
 
 OBSERVABLES = {"shear": ("P_xy", "P_xx", "P_yy", "P_zz", "gamma", "T_star", "a_star", "zeta_star"),
                "cooling": ("gamma", "zeta_star")}
@@ -38,7 +38,8 @@ def check_observables(observables, flow: str) -> tuple[str, ...]:
     return obs
 
 
-def _measure_for(observables) -> dict:
+def measure_for(observables) -> dict:
+    """The effects (dsmc.run's `measure`) these observables need."""
     return {"tensor": any(o.startswith("P") for o in observables) or "zeta_star" in observables,
             "energy": "zeta_star" in observables}
 
@@ -71,7 +72,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables=("P_xy",), 
                              f"{tol / (3 * floors[worst]):.2g} or less, or leave it out to have it chosen")
     cores = threads or max_threads()
     min_n = max(_PILOT["particles"], particles_for_composition(mixture))
-    measure = _measure_for(obs)
+    measure = measure_for(obs)
     pilot_time = _PILOT["slow_measure_time"] if any(o in _SLOW for o in obs) else _PILOT["measure_time"]
     pilot = dsmc.run(mixture, flow, particles=min_n, replicas=max(4, cores), seed=derived_seed(seed, "pilot"),
                      measure_time=pilot_time, collision_step=step, measure=measure, threads=threads,
