@@ -58,7 +58,7 @@ contains
                                restitution, rate, dt, strain, g_max, carry, candidates, collisions, &
                                exceeded, de_i, de_j, account, accounted)
     integer(i8), intent(inout) :: s(4)
-    real(dp), intent(inout) :: v(:, :)
+    real(dp), intent(inout), contiguous :: v(:, :)
     integer, intent(in) :: first_i, n_i, first_j, n_j
     logical, intent(in) :: same_species
     real(dp), intent(in) :: mass_i, mass_j, restitution, rate, dt, strain
@@ -67,7 +67,8 @@ contains
     real(dp), intent(inout) :: de_i, de_j    ! energy gained by species i, j
     logical, intent(in) :: account           ! accumulate the collisional energy (only for zeta)
     integer(i8), intent(inout) :: accounted  ! particle updates whose energy was accumulated
-    real(dp) :: expected, u, g(3), g2, vk(3), vl(3), dek, del, h(3), w
+    real(dp) :: expected, u, g(3), g2, vk(3), vl(3), dek, del, h(3), w, bound2
+    integer(i8) :: st(4)
     logical :: energy
     integer(i8) :: c, count, bits, hi, lo
     integer(i8), parameter :: mask31 = 2147483647_i8
@@ -86,11 +87,15 @@ contains
     ! An elastic pair conserves energy exactly: no accounting to do.
     energy = account .and. restitution < 1.0_dp
     w = (1.0_dp + restitution) / (mass_i + mass_j)
+    ! The generator state and the squared bound in locals for the loop: the
+    ! compiler keeps them in registers instead of in the caller's memory.
+    st = s
+    bound2 = g_max * g_max
 
     do c = 1, count
       ! One 64-bit draw picks both particles: two 31-bit fractions scaled by
       ! multiply-shift (Lemire), bias below n / 2**31.
-      call rng_next(s, bits)
+      call rng_next(st, bits)
       hi = shiftr(bits, 33)
       lo = iand(shiftr(bits, 2), mask31)
       k = first_i + int(shiftr(hi * int(n_i, i8), 31))
@@ -103,18 +108,19 @@ contains
       g = v(:, k) - v(:, l)
       g(1) = g(1) - strain * g(2)
       g2 = g(1) * g(1) + g(2) * g(2) + g(3) * g(3)
-      call rng_uniform(s, u)
-      if (g2 > g_max * g_max) then
+      call rng_uniform(st, u)
+      if (g2 > bound2) then
         exceeded = exceeded + 1
         g_max = sqrt(g2)      ! accepted with probability 1, bound raised
-      else if (u * u * (g_max * g_max) >= g2) then
+        bound2 = g_max * g_max
+      else if (u * u * bound2 >= g2) then
         cycle                 ! rejected: probability 1 - |g|/g_max, no square root taken
       end if
       collisions = collisions + 1
       ! Rule (4.3)-(4.4) in V; the stored u change by the impulse mapped
       ! through the strain. One path with and without the energy accounting,
       ! so measuring never changes a trajectory.
-      call scatter_impulse(s, g, h)
+      call scatter_impulse(st, g, h)
       if (energy) then
         vk = v(:, k)
         vl = v(:, l)
@@ -134,6 +140,7 @@ contains
       v(:, k) = v(:, k) - (w * mass_j) * h
       v(:, l) = v(:, l) + (w * mass_i) * h
     end do
+    s = st
   end subroutine collide_pair
 
 end module granf_collide

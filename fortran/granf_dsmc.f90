@@ -40,7 +40,7 @@ contains
                                   nsteps, sample_every, flow, measure, g_max, carry, moments, &
                                   energy_change, counters, effects)
     integer(i8), intent(inout) :: s(4)
-    real(dp), intent(inout) :: v(:, :)
+    real(dp), intent(inout), contiguous :: v(:, :)
     integer, intent(in) :: n1, n2, nsteps, sample_every, flow, measure
     real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
     real(dp), intent(inout) :: g_max(3), carry(3)

@@ -9,7 +9,7 @@ contains
 
   !> m <V_k V_l> over the particles, ordered xx, yy, zz, xy, xz, yz.
   pure subroutine second_moments(v, mass, out)
-    real(dp), intent(in) :: v(:, :)
+    real(dp), intent(in), contiguous :: v(:, :)
     real(dp), intent(in) :: mass
     real(dp), intent(out) :: out(6)
     integer :: k
@@ -29,7 +29,7 @@ contains
   !> Only the temperature: m <V.V>/3 in each diagonal slot, zero off it
   !> (when no pressure component is observed).
   pure subroutine trace_moments(v, mass, out)
-    real(dp), intent(in) :: v(:, :)
+    real(dp), intent(in), contiguous :: v(:, :)
     real(dp), intent(in) :: mass
     real(dp), intent(out) :: out(6)
     integer :: k
@@ -43,7 +43,7 @@ contains
   end subroutine trace_moments
 
   pure function kinetic_energy(v, mass) result(e)
-    real(dp), intent(in) :: v(:, :)
+    real(dp), intent(in), contiguous :: v(:, :)
     real(dp), intent(in) :: mass
     real(dp) :: e
     e = 0.5_dp * mass * sum(v**2)

@@ -10,7 +10,7 @@ module granf_stream
 contains
 
   pure subroutine shear_stream(v, shear_dt)
-    real(dp), intent(inout) :: v(:, :)
+    real(dp), intent(inout), contiguous :: v(:, :)
     real(dp), intent(in) :: shear_dt      ! a dt
     v(1, :) = v(1, :) - shear_dt * v(2, :)
   end subroutine shear_stream
@@ -24,7 +24,7 @@ contains
   !> species' kinetic energies after the rescaling come out in `e_species`,
   !> so a temperature sample costs no further pass.
   pure subroutine rescale_peculiar(v, n1, mass, target, e_species)
-    real(dp), intent(inout) :: v(:, :)
+    real(dp), intent(inout), contiguous :: v(:, :)
     integer, intent(in) :: n1
     real(dp), intent(in) :: mass(2), target
     real(dp), intent(out) :: e_species(2)
