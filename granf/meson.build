@@ -46,8 +46,10 @@ py.install_sources(
   'dsmc/distribution.py',
   'dsmc/measured.py',
   'dsmc/numpy_engine.py',
+  'dsmc/reduced.py',
   'dsmc/state.py',
   'dsmc/statistics.py',
+  'dsmc/stepping.py',
   subdir: 'granf/dsmc',
 )
 

@@ -7,6 +7,10 @@ The rooms of this package:
   state the kernel advances (velocities, generator states, bounds, carries);
 * :mod:`.measured`: `run`, the measured run (to the steady state, the
   transient detected, the steady part averaged) and its `DSMCResult`;
+* :mod:`.stepping`: stepping in chunks to the steady state, the record of
+  the samples and the loop state a checkpoint keeps;
+* :mod:`.reduced`: the reduced observables of the samples and their
+  standard errors by reblocking;
 * :mod:`.statistics`: the end of the transient (MSER) and batch means;
 * :mod:`.distribution`: velocity histograms and fourth cumulants;
 * :mod:`.checkpoint`: the whole state of a run in one file, to resume it;

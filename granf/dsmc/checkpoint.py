@@ -67,7 +67,7 @@ def save(path, sim, loop=None, run_settings: dict | None = None) -> None:
 
 def load(path):
     """(Simulation, loop or None, run settings or None) from a checkpoint."""
-    from .measured import _Loop, _Record
+    from .stepping import _Loop, _Record
     from .state import Simulation, SimulationUnits
     try:
         with np.load(path, allow_pickle=False) as z:

@@ -3,8 +3,8 @@
 standard errors, and the result packaged.
 
 `run` is four steps, each its own function: the starting state
-(:func:`_starting_state`), stepping until steady (:func:`_run_to_steady`),
-the statistics of the steady part (:func:`_steady_statistics`) and the
+(:func:`_starting_state`), stepping until steady (:func:`.stepping._run_to_steady`),
+the statistics of the steady part (:func:`.reduced._steady_statistics`) and the
 packaging (:func:`_package`).
 """
 
@@ -17,14 +17,13 @@ import numpy as np
 
 from ..errors import InputError, fraction, positive_finite, positive_int
 from ..mixture import Mixture
-from .distribution import distribution as _distribution, velocity_histograms
-from .state import (MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, SimulationUnits, _collision_frequency,
-                    check_composition)
-from .statistics import batch_means, mser_truncation, optimal_block_level
+from .distribution import distribution as _distribution
+from .reduced import _steady_statistics
+from .state import MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, SimulationUnits, check_composition
+from .stepping import _Loop, _run_to_steady
 
 __all__ = ["DSMCResult", "run", "resume"]
 
-_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 DEFAULT_COLLISION_STEP = {"shear": 0.01, "cooling": 0.05, "free": 0.05}
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
 
@@ -64,105 +63,6 @@ class DSMCResult:
         return out
 
 
-def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarray,
-             rate_temperatures: np.ndarray | None = None) -> dict[str, np.ndarray]:
-    """Reduced quantities from (..., 2, 6) averaged moments and (..., 2)
-    collisional energy change per particle per unit time. rate_temperatures:
-    the partial temperatures the energy was lost at (default: the sampled ones)."""
-    x = np.array(units.densities)
-    Ti = moments[..., :3].sum(axis=-1) / 3                      # (..., 2)
-    T = (x * Ti).sum(axis=-1)
-    P = (x[:, None] * moments).sum(axis=-2) / T[..., None]      # (..., 6): P/p
-    Tr = Ti if rate_temperatures is None else rate_temperatures
-    Tr_mix = (x * Tr).sum(axis=-1)
-    nu_r = _collision_frequency(Tr_mix, units.masses)
-    nu = _collision_frequency(T, units.masses)
-    zeta_i = -(2.0 / 3.0) * energy_rate / Tr / nu_r[..., None]  # (2.8.1), reduced
-    gam_i = Ti / T[..., None]
-    out = {f"P_{c}": P[..., k] for k, c in enumerate(_COMPONENTS)}
-    out["gamma"] = Ti[..., 0] / Ti[..., 1]
-    out["zeta_star"] = (x * gam_i * zeta_i).sum(axis=-1)
-    if units.shear_rate > 0:
-        out["a_star"] = units.shear_rate / nu
-        out["T_star"] = (nu / units.shear_rate) ** 2
-        # Energy balance (2.14): a* P_xy* + (3/2) zeta* = 0 in the steady state.
-        out["energy_balance"] = out["a_star"] * out["P_xy"] + 1.5 * out["zeta_star"]
-    for i in range(2):
-        out[f"T{i + 1}_over_T"] = gam_i[..., i]
-        out[f"zeta_{i + 1}"] = zeta_i[..., i]
-        for k, c in enumerate(_COMPONENTS):
-            out[f"P{i + 1}_{c}"] = moments[..., i, k] / T          # P_i* = P_i/(x_i p)
-        if units.shear_rate > 0:  # partial balance (2.19): a* P_i,xy* + (3/2) gamma_i zeta_i* = 0
-            out[f"energy_balance_{i + 1}"] = out["a_star"] * out[f"P{i + 1}_xy"] + 1.5 * gam_i[..., i] * zeta_i[..., i]
-    return out
-
-
-def _rate_temperatures(flow: str, moments: np.ndarray, energy: np.ndarray, steps: np.ndarray) -> np.ndarray:
-    """Partial temperatures at which the sampled collisional energy was lost,
-    to second order in dt (midpoint rule; Delta T_i = (2/3) Delta e_i).
-    cooling: every step starts at the sampled (rescaled) T_i and loses
-    energy/steps; free: T_i falls through the whole interval to the sample;
-    shear: heating and cooling balance within the Strang-split step."""
-    Ti = moments[..., :3].sum(axis=-1) / 3          # (R, S, 2)
-    if flow == "cooling":
-        return Ti + energy / steps[None, :, None] / 3
-    if flow == "free":
-        return Ti - energy / 3
-    return Ti
-
-
-class _Record:
-    """The samples of a run, chunk by chunk. Arrays grow by doubling, so
-    appending a chunk costs O(chunk) however long the run (no re-concatenation
-    of everything after every chunk)."""
-
-    def __init__(self):
-        self._m = self._e = None
-        self.n = 0
-        self._dt, self._steps, self._rt, self._t = [], [], [], []
-
-    def append(self, m, e, interval, every, reduced_times, times):
-        S = m.shape[1]
-        if self._m is None:
-            self._m = np.empty((m.shape[0], max(64, 2 * S)) + m.shape[2:])
-            self._e = np.empty((e.shape[0], max(64, 2 * S)) + e.shape[2:])
-        if self.n + S > self._m.shape[1]:
-            cap = 2 * (self.n + S)
-            self._m = np.concatenate([self._m[:, : self.n], np.empty((m.shape[0], cap - self.n) + m.shape[2:])], 1)
-            self._e = np.concatenate([self._e[:, : self.n], np.empty((e.shape[0], cap - self.n) + e.shape[2:])], 1)
-        self._m[:, self.n: self.n + S] = m
-        self._e[:, self.n: self.n + S] = e
-        self.n += S
-        self._dt.extend([interval] * S)
-        self._steps.extend([every] * S)
-        self._rt.extend(reduced_times)
-        self._t.extend(times)
-
-    @property
-    def moments(self):          # (R, S, 2, 6)
-        return self._m[:, : self.n]
-
-    @property
-    def energy(self):           # (R, S, 2)
-        return self._e[:, : self.n]
-
-    @property
-    def intervals(self):
-        return np.asarray(self._dt)
-
-    @property
-    def steps(self):
-        return np.asarray(self._steps)
-
-    @property
-    def reduced_times(self):
-        return np.asarray(self._rt)
-
-    @property
-    def times(self):
-        return np.asarray(self._t)
-
-
 def _starting_state(mixture: Mixture, flow: str, initial_temperature: float):
     """T(0) in simulation units and the partial pressure tensors to start
     from. In shear: relative to the theory's steady temperature, each species
@@ -181,119 +81,6 @@ def _starting_state(mixture: Mixture, flow: str, initial_temperature: float):
     pressures = [np.array([[s.P_xx, s.P_xy, 0.0], [s.P_xy, s.P_yy, 0.0], [0.0, 0.0, s.P_zz]])
                  for s in state.species]
     return t_init, pressures
-
-
-class _Loop:
-    """Where stepping to the steady state stands: with the Simulation, all a
-    checkpoint needs to continue the run to exactly the uninterrupted result."""
-
-    def __init__(self, record=None, reduced_time=0.0, t_ref=None, histograms=None):
-        self.record = record if record is not None else _Record()
-        self.reduced_time = reduced_time
-        self.t_ref = t_ref
-        self.histograms = histograms if histograms is not None else []
-
-
-def _run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, shear_step, sample_interval,
-                   chunk_time, measure_time, max_time, progress, distribution, loop: _Loop | None = None,
-                   after_chunk=None):
-    """Advance in chunks until MSER finds the end of the transient and
-    `measure_time` has been averaged after it. Returns the record, the index
-    of the first steady sample, the reduced series and the histograms.
-    after_chunk(loop) runs at every chunk boundary (checkpoints, stops)."""
-    units = sim.units
-    loop = loop or _Loop()
-    if loop.t_ref is None:
-        loop.t_ref = float(sim.temperatures().max())
-    record = loop.record
-    energy_on = bool(bits & MEASURE_ENERGY)
-    while True:
-        if record.n:
-            rate_t = _rate_temperatures(flow, record.moments, record.energy, record.steps)
-            series = _reduced(units, record.moments.mean(axis=0),
-                              (record.energy / record.intervals[None, :, None]).mean(axis=0), rate_t.mean(axis=0))
-            watch = [series["T_star"]] if flow == "shear" else \
-                ([series["gamma"], series["zeta_star"]] if energy_on else [series["gamma"]])
-            cuts = [mser_truncation(w) for w in watch]
-            if all(c is not None for c in cuts):
-                transient = max(cuts)
-                rt = record.reduced_times
-                if rt[-1] - rt[transient] >= measure_time:
-                    return record, transient, series, loop.histograms
-            if loop.reduced_time > max_time:
-                raise InputError(f"no steady state detected within max_time = {max_time:g} reduced times; "
-                                 "raise max_time or check the parameters")
-        nu = units.collision_frequency(sim.temperatures())
-        dt = sim.time_step(collision_step, shear_step)
-        every = max(1, int(round(sample_interval / (nu * dt))))
-        nsteps = every * max(1, int(math.ceil(chunk_time / (nu * dt * every))))
-        m, e = sim.advance(nsteps, dt, every, bits)
-        # Bounds follow the thermal speed through a transient, so they (and the
-        # rejection rate) do not stay at their initial height; within 25% of
-        # the last reference they are left to the kernel's own raising.
-        t_now = float(sim.temperatures().max())
-        if not 0.8 < t_now / loop.t_ref < 1.25:
-            sim.g_max *= math.sqrt(t_now / loop.t_ref)
-            loop.t_ref = t_now
-        S = m.shape[1]
-        back = np.arange(S)[::-1]
-        loop.reduced_time += nsteps * dt * nu
-        record.append(m, e, every * dt, every, loop.reduced_time - back * every * dt * nu,
-                      sim.time - back * every * dt)
-        if progress is not None:
-            progress(loop.reduced_time)
-        if distribution:
-            loop.histograms.append((loop.reduced_time, *velocity_histograms(sim)))
-        if after_chunk is not None:
-            after_chunk(loop)
-
-
-def _steady_statistics(units: SimulationUnits, flow: str, record: _Record, transient: int):
-    """Averages over the steady part and standard errors that follow each
-    observable's correlation time, by reblocking.
-
-    The steady samples of every replica are averaged in blocks of 2**l
-    samples, l = 0, 1, ... while a replica holds two blocks, each observable
-    is computed per block, and its standard error is the spread of the
-    R x blocks values (statistics.optimal_block_level picks the plateau).
-    Without a plateau, and with R >= 2 replicas, the last level is the whole
-    replica: R independent means, an unbiased estimate however long the
-    correlation time (with R - 1 degrees of freedom); with one replica the
-    largest blocks give a lower bound. Returns the values, the errors, the
-    smallest block count and per observable (block samples, plateau found,
-    the error the samples would have if uncorrelated: level 0)."""
-    post_m = record.moments[:, transient:]          # (R, S, 2, 6)
-    post_e = record.energy[:, transient:]           # (R, S, 2)
-    post_dt = record.intervals[transient:]
-    post_tr = _rate_temperatures(flow, record.moments, record.energy, record.steps)[:, transient:]
-    R, S = post_m.shape[:2]
-    whole = _reduced(units, post_m.mean(axis=(0, 1)), (post_e / post_dt[None, :, None]).mean(axis=(0, 1)),
-                     post_tr.mean(axis=(0, 1)))
-    counts = []
-    nb = S
-    while nb >= 2:
-        counts.append(nb)
-        nb = S // (2 ** len(counts))
-    if R >= 2:
-        counts.append(1)                            # the whole replica as one block
-    levels = []
-    for nb in counts:
-        bm = batch_means(np.moveaxis(post_m, 1, -1), nb)                  # (R, 2, 6, nb)
-        be = batch_means(np.moveaxis(post_e, 1, -1), nb)                  # (R, 2, nb)
-        bdt = batch_means(post_dt, nb)                                    # (nb,)
-        btr = batch_means(np.moveaxis(post_tr, 1, -1), nb)                # (R, 2, nb)
-        block = _reduced(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1), np.moveaxis(btr, -1, 1))
-        levels.append({k: float(np.std(arr, ddof=1) / math.sqrt(arr.size)) for k, arr in block.items()})
-    values = {k: float(whole[k]) for k in whole}
-    errors, estimate = {}, {}
-    for k in values:
-        se = [lv[k] for lv in levels]
-        level, found = optimal_block_level(se[: len(counts) - (1 if R >= 2 else 0)] or se, R * S)
-        if not found and R >= 2:
-            level = len(se) - 1
-        errors[k] = se[level]
-        estimate[k] = (S // counts[level], found, se[0])
-    return values, errors, min(counts) * R, estimate
 
 
 def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: bool, energy_on: bool):
