@@ -11,7 +11,6 @@ py.extension_module('_kernel',
 py.install_sources(
   '__init__.py',
   '__main__.py',
-  'cli.py',
   'errors.py',
   'mixture.py',
   'reference.py',
@@ -19,6 +18,13 @@ py.install_sources(
   'seeds.py',
   'series.py',
   subdir: 'granf',
+)
+
+py.install_sources(
+  'cli/__init__.py',
+  'cli/commands.py',
+  'cli/parser.py',
+  subdir: 'granf/cli',
 )
 
 py.install_sources(

@@ -1,0 +1,85 @@
+"""The `granf` command line. Subcommands import what they need lazily, so
+`granf --version` never loads SciPy, SymPy or matplotlib.
+
+:mod:`.parser` builds the parser, :mod:`.commands` runs the subcommands;
+here is `main`: the error contract (one line, the flag as typed, status 2;
+broken pipes and Ctrl-C ended quietly)."""
+
+from __future__ import annotations
+
+import re
+import sys
+
+from ..errors import ClusterLost, InputError
+from .parser import build_parser
+
+__all__ = ["main", "build_parser"]
+
+# Library parameter names -> the flags a CLI user typed.
+_FLAG_NAMES = {
+    "mass_ratio": "--mass-ratio", "concentration_ratio": "--concentration-ratio",
+    "size_ratio": "--size-ratio", "alpha_11": "--alpha-11", "alpha_22": "--alpha-22",
+    "alpha_12": "--alpha-12", "alpha": "--alpha", "a_star": "--a-star", "particles": "--particles",
+    "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
+    "digits": "--digits", "arithmetic": "--arithmetic", "measure_time": "--measure-time",
+    "allow a coarse composition": "--allow-coarse", "checkpoint_every": "--checkpoint-every",
+    "figure": "NAME", "output": "--out", "tolerance": "--tolerance", "collision_step": "--collision-step",
+    "observables": "--observables",
+}
+# a library name not already part of a flag ("--figure" stays itself)
+_FLAG_RE = re.compile(r"(?<![-\w])(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
+
+
+_NEGATIVE_WORD = re.compile(r"-(inf|infinity|nan)", re.IGNORECASE)
+
+
+def _join_negative_words(argv: list[str]) -> list[str]:
+    """argparse takes "-inf" after a flag for another flag ("expected one
+    argument"); glue it to its flag so the value reaches the checks, which
+    then name the flag (e.g. "--mass-ratio must be finite")."""
+    out: list[str] = []
+    for token in argv:
+        if out and out[-1].startswith("--") and "=" not in out[-1] and _NEGATIVE_WORD.fullmatch(token):
+            out[-1] = f"{out[-1]}={token}"
+        else:
+            out.append(token)
+    return out
+
+
+def _one_line_warnings(command: str):
+    """granf's own warnings as one line on stderr, named after the command."""
+    import warnings
+
+    def show(message, category, filename, lineno, file=None, line=None):
+        print(f"granf {command}: warning: {message}", file=sys.stderr)
+
+    warnings.showwarning = show
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(_join_negative_words(sys.argv[1:] if argv is None else list(argv)))
+    if args.command is None:
+        parser.print_help()
+        return 0
+    _one_line_warnings(args.command)
+    try:
+        return args.run(args)
+    except ClusterLost as exc:
+        print(f"granf {args.command}: error: {exc}", file=sys.stderr)
+        return 1
+    except InputError as exc:
+        from_scene = type(exc).__name__ == "SceneError" or args.command in ("run", "plan")
+        message = str(exc) if from_scene else _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))
+        print(f"granf {args.command}: error: {message}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:
+        # The reader (e.g. `head`) closed the pipe: stop quietly, and keep the
+        # interpreter's final flush of stdout from raising again.
+        import os
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
+    except KeyboardInterrupt as exc:
+        detail = f"; {exc}" if str(exc) else ""
+        print(f"granf {args.command}: interrupted{detail}", file=sys.stderr)
+        return 130

@@ -1,0 +1,323 @@
+"""The handlers of the `granf` subcommands: each checks its flags (so an
+error names the flag), imports what it needs lazily and prints or emits
+JSON."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import sys
+
+from ..errors import InputError
+
+
+def _mixture(args):
+    from ..mixture import Mixture
+    from ..errors import restitution
+    a = restitution("alpha", args.alpha)
+    return Mixture(args.mass_ratio, args.concentration_ratio, args.size_ratio,
+                   a if args.alpha_11 is None else args.alpha_11,
+                   a if args.alpha_22 is None else args.alpha_22,
+                   a if args.alpha_12 is None else args.alpha_12)
+
+
+def _json_default(x):
+    if isinstance(x, float) and not math.isfinite(x):
+        return str(x)
+    raise TypeError(type(x))
+
+
+def emit_json(obj) -> None:
+    print(json.dumps(obj, indent=2, default=_json_default, allow_nan=False))
+
+
+# --- granf theory -------------------------------------------------------------------
+
+def _cmd_theory(args) -> int:
+    from .. import theory
+    state = theory.solve(_mixture(args), approximation=args.approximation, a_star=args.a_star)
+    precision = None
+    if args.check_precision:
+        if state.approximation != "two-temperature" or state.prescribed_a_star:
+            raise InputError("--check-precision checks the two-temperature steady state (no --a-star, "
+                             "no --approximation single-temperature)")
+        from .. import reference
+        precision = reference.relative_errors(state)
+    if args.json:
+        out = state.as_dict()
+        if precision is not None:
+            out["relative_error"] = precision
+            out["reference_digits"] = 50
+        emit_json(out)
+        return 0
+    from ..report import theory_table, precision_table
+    print(theory_table(state))
+    if precision is not None:
+        print(precision_table(precision))
+    return 0
+
+
+# --- granf dsmc ---------------------------------------------------------------------
+
+MAX_MEASURE_TIME = 1e5   # reduced times; a run to it takes hours here
+
+
+def _dsmc_run(args):
+    from .. import dsmc
+    from ..errors import bounded_positive, fraction, positive_int, seed64
+    every = bounded_positive("checkpoint_every", getattr(args, "checkpoint_every", 5.0), (1e-3, 1e6))
+    if getattr(args, "resume", None):
+        return dsmc.resume(args.resume, checkpoint=args.checkpoint, checkpoint_every=every)
+    if getattr(args, "checkpoint", None):
+        _check_writable_file("--checkpoint", args.checkpoint)
+    mixture = _mixture(args)
+    step = None if args.collision_step is None else fraction("collision_step", args.collision_step)
+    if getattr(args, "tolerance", None) is not None:
+        from ..accuracy import run_to_tolerance
+        if args.checkpoint or args.time_series:
+            raise InputError("--tolerance sizes its own runs: not with --checkpoint or --time-series")
+        obs = [o.strip() for o in ("P_xy" if args.observables is None else args.observables).split(",")
+               if o.strip()]
+        seed64("seed", args.seed)
+        if args.threads is not None:
+            positive_int("threads", args.threads, maximum=1024)
+
+        def announce(budget):   # before the long run, on stderr: --json stays clean
+            print(f"granf dsmc: tolerance {args.tolerance:g}: {budget.line()}", file=sys.stderr, flush=True)
+
+        return run_to_tolerance(mixture, args.tolerance, obs, flow=args.flow, seed=args.seed,
+                                collision_step=step, threads=args.threads, on_prediction=announce,
+                                allow_coarse=args.allow_coarse)
+    if args.observables is not None:
+        raise InputError("--observables: only with --tolerance (which sizes the run for them)")
+    measure_time = bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
+    return dsmc.run(mixture, flow=args.flow, particles=args.particles, replicas=args.replicas,
+                    seed=args.seed, measure_time=measure_time, threads=args.threads,
+                    max_time=max(5000.0, 3 * measure_time), time_series=getattr(args, "time_series", False),
+                    allow_coarse=args.allow_coarse, checkpoint=getattr(args, "checkpoint", None),
+                    checkpoint_every=every, **({} if step is None else {"collision_step": step}))
+
+
+def _check_writable_file(flag: str, path: str) -> None:
+    """A file we may write atomically: its folder exists and is writable, and
+    it is not a folder itself."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if os.path.isdir(path):
+        raise InputError(f"{flag} {path}: is a folder")
+    if not os.path.isdir(folder):
+        raise InputError(f"{flag} {path}: folder {folder} does not exist")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise InputError(f"{flag} {path}: folder {folder} is not writable")
+
+
+def _cmd_dsmc(args) -> int:
+    result = _dsmc_run(args)
+    if args.json:
+        emit_json(result.as_dict())
+        return 0
+    from ..report import dsmc_table
+    print(dsmc_table(result))
+    return 0
+
+
+# --- granf compare (the main job) ---------------------------------------------------
+
+def _cmd_compare(args) -> int:
+    """The paper's Discussion: a thin front-end of the built-in scene `discussion`."""
+    from .. import scenes
+    from ..errors import bounded_positive, positive_int, seed64
+    m = _mixture(args)   # the flags are checked here, so an error names the flag
+    positive_int("particles", args.particles, minimum=8)
+    positive_int("replicas", args.replicas, maximum=1024)
+    seed64("seed", args.seed)
+    bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
+    if args.threads is not None:
+        positive_int("threads", args.threads, maximum=1024)
+    overrides = [(f"mixture.{k}", v) for k, v in m.as_dict().items()] + [("mixture.alpha", m.alpha_12)]
+    overrides += [("methods.dsmc.particles", args.particles), ("methods.dsmc.replicas", args.replicas),
+                  ("methods.dsmc.seed", args.seed), ("methods.dsmc.measure_time", float(args.measure_time)),
+                  ("methods.dsmc.threads", args.threads or 0)]
+    result = scenes.run_scene(scenes.load("discussion", overrides=overrides), progress=False, write=False)
+    (dsmc_result,) = result.dsmc_results.values()
+    two = next(r for r in result.rows if r["method"] == "theory:two-temperature")
+    one = next(r for r in result.rows if r["method"] == "theory:single-temperature")
+    keys = ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
+    if args.json:
+        emit_json({"dsmc": dsmc_result.as_dict(), "two_temperature": {k: two[k] for k in keys},
+                   "single_temperature": {k: one[k] for k in keys}})
+        return 0
+    from ..report import compare_table
+    print(compare_table(dsmc_result, two, one))
+    return 0
+
+
+# --- granf cost ------------------------------------------------------------------------
+
+def _cmd_cost(args) -> int:
+    from ..accuracy import cost
+    from ..accuracy.sized import OBSERVABLES
+    from ..errors import seed64
+    seed64("seed", args.seed)
+    if args.figure:
+        ext = os.path.splitext(args.figure)[1].lower().lstrip(".")
+        if ext not in ("png", "pdf", "svg"):
+            raise InputError(f"--figure must end in .png, .pdf or .svg, got {args.figure!r}")
+        _check_writable_file("--figure", args.figure)
+    if args.scene:
+        from .. import scenes
+        from ..scenes.planner import mixture_of
+        sc = scenes.load(args.scene)
+        p = scenes.plan(sc, quick=True)
+        if sc.flow != "shear":
+            raise InputError(f"{args.scene}: granf cost measures steady shear flow, the scene is {sc.flow}")
+        mixture = mixture_of(p.points[0])
+        default = [q for q in sc.data["observe"]["quantities"] if q in OBSERVABLES["shear"]] or ["P_xy", "gamma"]
+    else:
+        mixture, default = _mixture(args), ["P_xy", "gamma"]
+    obs = [o.strip() for o in args.observables.split(",")] if args.observables else default
+    report = cost.measure_cost(mixture, obs, quick=args.quick, seed=args.seed,
+                               progress=lambda m: print(f"granf cost: {m}", file=sys.stderr, flush=True))
+    if args.figure:
+        from ..accuracy.figure import draw
+        from ..scenes.run import write_atomic
+        from pathlib import Path
+        write_atomic(Path(args.figure), draw(report, os.path.splitext(args.figure)[1].lstrip(".").lower()))
+    if args.json:
+        from ..scenes.run import json_ready
+        emit_json(json_ready(report.as_dict()))
+    else:
+        from ..report import cost_table
+        print(cost_table(report))
+    if args.figure:
+        print(f"wrote {args.figure}", file=sys.stderr if args.json else sys.stdout)
+    return 0
+
+
+# --- granf series / granf derive ---------------------------------------------------------
+
+def _cmd_series(args) -> int:
+    from .. import series
+    s = series.expand(args.mass_ratio, args.concentration_ratio, args.size_ratio, args.order, exact=args.exact,
+                      arithmetic=args.arithmetic, digits=args.digits)
+    if args.json:
+        emit_json(s.as_dict(exact=args.exact))
+        return 0
+    from ..report import series_table
+    print(series_table(s, exact=args.exact))
+    return 0
+
+
+def _cmd_derive(args) -> int:
+    """--out DIR works from any install (the derivation ships as
+    granf.derivation); --check and rewriting in place need a source checkout."""
+    import time
+    from ..derivation import codegen
+    if args.out:
+        from ..errors import writable_folder
+        out = writable_folder("--out", args.out)
+    else:
+        try:
+            out = codegen.source_root()
+        except FileNotFoundError as exc:
+            raise InputError(f"{exc}; from an installed granf, give --out DIR") from None
+    if args.check:
+        problems = codegen.check(out if not args.out else codegen.source_root())
+        for p in problems:
+            print(p, file=sys.stderr)
+        print("generated files up to date" if not problems else f"{len(problems)} generated file(s) out of date")
+        return 1 if problems else 0
+    t0 = time.perf_counter()
+
+    def progress(rel):
+        print(f"deriving {rel} ({time.perf_counter() - t0:.0f} s so far)", file=sys.stderr, flush=True)
+
+    try:
+        for p in codegen.generate(out, progress=progress):
+            print(f"wrote {p}", flush=True)
+    except OSError as exc:
+        raise InputError(f"--out {out}: cannot write ({exc.strerror})") from None
+    return 0
+
+
+# --- scenes: granf scenes / plan / run / figure ------------------------------------------
+
+def _scene(args):
+    from .. import scenes
+    return scenes.load(args.scene, overrides=args.set or ())
+
+
+def _cmd_scenes(args) -> int:
+    from .. import scenes
+    if args.show:
+        print(scenes.builtin_text(args.show), end="")
+        return 0
+    names = scenes.builtin_names()
+    width = max(map(len, names))
+    for n in names:
+        print(f"{n.ljust(width)}  {scenes.describe(n)}")
+    return 0
+
+
+def _cmd_plan(args) -> int:
+    from .. import scenes
+    p = scenes.plan(_scene(args), quick=args.quick)
+    if args.json:
+        emit_json(p.as_dict())
+        return 0
+    from ..report import format_table
+    def effects(t):
+        return ", ".join((v if k == "streaming" else k) for k, v in t.effects.items() if v) or "-"
+
+    rows = [[t.kind, str(len(t.points)), effects(t),
+             f"{t.predicted_seconds:.3g}", t.key[:70]] for t in p.tasks]
+    print(f"scene {p.scene.name}: {len(p.tasks)} tasks, {len(p.points)} points, "
+          f"predicted {p.predicted_seconds:.3g} s")
+    print(format_table(["task", "points", "effects", "seconds", "computes"], rows))
+    return 0
+
+
+def _cmd_run(args) -> int:
+    from .. import scenes
+    scene = _scene(args)
+    if args.workers is None and args.scheduler is None:   # as always: no Dask
+        result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet, fresh=args.fresh)
+    else:
+        from ..scenes.distributed import connect
+        scenes.plan(scene, quick=args.quick)   # a bad scene is refused before a cluster starts
+        from ..scenes.distributed import cluster_failures, cluster_lost
+        try:
+            with connect(workers=args.workers, scheduler=args.scheduler) as client:
+                result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet,
+                                          client=client, fresh=args.fresh)
+        except cluster_failures() as exc:
+            raise cluster_lost(exc, args.out or scene.data["output"]["folder"]) from None
+    if args.json:
+        from ..scenes.run import json_ready
+        emit_json(json_ready(result.as_dict()))
+    for path in result.outputs:
+        print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
+    return 0
+
+
+def _cmd_figure(args) -> int:
+    """The paper's Fig. N: a thin front-end of the built-in scene figN."""
+    import os
+    from .. import scenes
+    ext = os.path.splitext(args.out)[1].lower().lstrip(".")
+    if ext not in ("png", "pdf", "svg"):
+        raise InputError(f"--out must end in .png, .pdf or .svg, got {args.out!r}")
+    _check_writable_file("--out", args.out)
+    folder = os.path.dirname(os.path.abspath(args.out))
+    overrides = [f"output.figure.format={ext}"]
+    scene = scenes.load(args.name, overrides=overrides)
+    if not args.dsmc and args.name != "fig1":
+        del scene.data["methods"]["dsmc"]
+    result = scenes.run_scene(scene, quick=args.quick, out=folder, progress=False, write=False)
+    from ..scenes.figures import draw
+    from ..scenes.run import write_atomic
+    from pathlib import Path
+    write_atomic(Path(args.out), draw(result))
+    write_atomic(Path(args.out).with_suffix(".csv"), result.table_csv())
+    print(args.out)
+    return 0

@@ -1,0 +1,184 @@
+"""The `granf` argument parser: every subcommand and its flags."""
+
+from __future__ import annotations
+
+import argparse
+
+from .. import __version__
+from .commands import (_cmd_compare, _cmd_cost, _cmd_derive, _cmd_dsmc, _cmd_figure, _cmd_plan, _cmd_run,
+                       _cmd_scenes, _cmd_series, _cmd_theory)
+
+__all__ = ["build_parser"]
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line on stderr and exit status 2, and
+    no abbreviated flags: an error names the flag exactly as it was typed."""
+
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("allow_abbrev", False)
+        super().__init__(*args, **kwargs)
+
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group("mixture (defaults: the paper's Discussion example; ratios within [1e-6, 1e6], "
+                             "the range checked against 50-digit arithmetic)")
+    g.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 (default 10)")
+    g.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA", help="n1/n2 (default 1)")
+    g.add_argument("--size-ratio", type=float, default=1.0, metavar="W", help="sigma11/sigma22 (default 1)")
+    g.add_argument("--alpha", type=float, default=0.75, metavar="A",
+                   help="restitution coefficient of every pair (default 0.75)")
+    for pair in ("11", "22", "12"):
+        g.add_argument(f"--alpha-{pair}", type=float, default=None, metavar=f"A{pair}",
+                       help=f"restitution coefficient alpha_{pair} (overrides --alpha)")
+
+
+def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> None:
+    g = p.add_argument_group("simulation")
+    if flow:
+        g.add_argument("--flow", choices=("shear", "cooling"), default="shear")
+    g.add_argument("--particles", type=int, default=10_000, metavar="N", help="N1 + N2 (default 10000)")
+    g.add_argument("--replicas", type=int, default=4, metavar="R", help="independent replicas (default 4)")
+    g.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
+    g.add_argument("--measure-time", type=float, default=100.0, metavar="T",
+                   help="reduced time nu t averaged after the transient (default 100)")
+    g.add_argument("--threads", type=int, default=None, metavar="K", help="OpenMP threads (default: all cores)")
+    g.add_argument("--allow-coarse", action="store_true",
+                   help="run a composition N1/N2 more than 1%% off the concentration ratio (too few particles), "
+                        "with a warning, instead of refusing it")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="granf", description="Kinetic theory and DSMC of low-density granular mixtures.")
+    parser.add_argument("--version", action="version", version=f"granf {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+
+    p = sub.add_parser("theory", help="first-Sonine steady shear state (Sec. III)",
+                       description="Steady simple shear flow of the mixture in the first-Sonine approximation.")
+    _add_mixture_arguments(p)
+    p.add_argument("--approximation", choices=("two-temperature", "single-temperature"), default="two-temperature")
+    p.add_argument("--a-star", type=float, default=None, metavar="X",
+                   help="evaluate the pressure tensor at this reduced shear rate a* = a/nu, in [1e-100, 1e100]")
+    p.add_argument("--check-precision", action="store_true",
+                   help="also solve at 50 digits (mpmath) and report the relative error of every quantity")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_theory)
+
+    p = sub.add_parser("dsmc", help="Direct Simulation Monte Carlo (Sec. IV)",
+                       description="DSMC of the mixture in simple shear flow or homogeneous cooling, "
+                                   "with standard errors.")
+    _add_mixture_arguments(p)
+    _add_dsmc_arguments(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--time-series", action="store_true", help="include T*(t), gamma(t), P*(t) in --json")
+    p.add_argument("--checkpoint", metavar="FILE",
+                   help="write the whole state to FILE (atomically) every --checkpoint-every seconds and on Ctrl-C")
+    p.add_argument("--checkpoint-every", type=float, default=5.0, metavar="S",
+                   help="seconds of wall time between checkpoints (default 5)")
+    p.add_argument("--resume", metavar="FILE",
+                   help="continue the run saved in FILE (its settings come from the file; the mixture and "
+                        "simulation flags are ignored) to exactly the uninterrupted result")
+    p.add_argument("--collision-step", type=float, default=None, metavar="F",
+                   help="dt as a fraction of the fastest pair's mean free time, in (0, 1) (default 0.01; "
+                        "its bias is first order: granf cost measures it)")
+    g = p.add_argument_group("sized to a tolerance")
+    g.add_argument("--tolerance", type=float, default=None, metavar="TOL",
+                   help="relative standard error to reach on every --observables, in [1e-5, 0.5]: a short pilot "
+                        "predicts the particles, replicas and averaging time (printed on stderr), then the run "
+                        "reports the achieved error (overrides --particles, --replicas, --measure-time)")
+    g.add_argument("--observables", metavar="LIST",
+                   help="comma-separated, for --tolerance (default P_xy; shear: P_xy, P_xx, P_yy, P_zz, gamma, "
+                        "T_star, a_star, zeta_star; cooling: gamma, zeta_star)")
+    p.set_defaults(run=_cmd_dsmc)
+
+    p = sub.add_parser("cost", help="what accuracy costs in time: error against seconds for every method",
+                       description="For one mixture (or a scene's first point): DSMC statistical error over a "
+                                   "ladder of budgets with its fit, the time-step and finite-N biases, the "
+                                   "transient, the series and Pade against the exact first-Sonine solution, and "
+                                   "the first-Sonine model error against DSMC. Default ladder a few minutes, "
+                                   "--quick about 10 s.")
+    p.add_argument("scene", nargs="?", metavar="SCENE", help="take the mixture and observables from this scene")
+    _add_mixture_arguments(p)
+    p.add_argument("--observables", metavar="LIST", default=None,
+                   help="comma-separated (default P_xy,gamma; or the scene's quantities)")
+    p.add_argument("--figure", metavar="FILE", help="write the log-log figure of error against seconds (.png, .pdf, .svg)")
+    p.add_argument("--quick", action="store_true", help="a short ladder (about 10 s here)")
+    p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_cost)
+
+    p = sub.add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
+                       description="The paper's Discussion comparison: DSMC with error bars beside the "
+                                   "two-temperature and single-temperature (same a*) first-Sonine theories.")
+    _add_mixture_arguments(p)
+    _add_dsmc_arguments(p, flow=False)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_compare)
+
+    p = sub.add_parser("series", help="low-dissipation series to any order (Appendix C)",
+                       description="Coefficients of the steady shear state in powers of a* = a/nu near the "
+                                   "elastic limit, common alpha, computed exactly (decimal inputs are read as "
+                                   "the rationals they spell).")
+    p.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 in [1e-6, 1e6] (default 10)")
+    p.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA",
+                   help="n1/n2 in [1e-6, 1e6] (default 1)")
+    p.add_argument("--size-ratio", type=float, default=1.0, metavar="W",
+                   help="sigma11/sigma22 in [1e-6, 1e6] (default 1)")
+    p.add_argument("--order", type=int, default=4, metavar="K", help="orders k = 0..K (default 4, at most 12)")
+    p.add_argument("--arithmetic", choices=("auto", "exact", "float"), default="auto",
+                   help="exact (number field), float (--digits digits, correct digits measured) or auto: "
+                        "exact while cheap (order <= 4, short ratios), float otherwise (default)")
+    p.add_argument("--digits", type=int, default=50, metavar="D", help="digits of the float arithmetic (default 50)")
+    p.add_argument("--exact", action="store_true", help="also print the exact coefficients (exact arithmetic)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_cmd_series)
+
+    p = sub.add_parser("derive", help="regenerate everything SymPy produces (code, appendix formulas)",
+                       description="Rerun the derivations in theory/ and rewrite the generated code and "
+                                   "docs/formulas/; --check only reports stale files.")
+    p.add_argument("--check", action="store_true", help="exit 1 when a committed generated file is out of date")
+    p.add_argument("--out", metavar="DIR", help="write under DIR instead of the source tree")
+    p.set_defaults(run=_cmd_derive)
+
+    p = sub.add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7; the built-in scenes)",
+                       description="The paper's Figs. 1-7 (the built-in scenes fig1-fig7): first-Sonine curves, "
+                                   "DSMC symbols with --dsmc (fig1 is DSMC only). The data go next to FILE as CSV.")
+    p.add_argument("name", choices=("fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"))
+    p.add_argument("--out", required=True, metavar="FILE", help="output file (.png, .pdf or .svg)")
+    p.add_argument("--dsmc", action="store_true", help="add the scene's DSMC points")
+    p.add_argument("--quick", action="store_true", help="a smoke version: small, short DSMC runs")
+    p.set_defaults(run=_cmd_figure)
+
+    p = sub.add_parser("scenes", help="list the built-in scenes (the paper's figures and its Discussion)",
+                       description="List the built-in scenes with a one-line description; --show NAME prints "
+                                   "one as TOML, to copy and edit.")
+    p.add_argument("--show", metavar="NAME", help="print this built-in scene's TOML")
+    p.set_defaults(run=_cmd_scenes)
+
+    for name, helptext in (("plan", "print what a scene would run, with its predicted cost"),
+                           ("run", "run a scene: tables (CSV, JSON) and its figure")):
+        p = sub.add_parser(name, help=helptext, description=helptext[0].upper() + helptext[1:] +
+                           ". SCENE is a built-in scene's name (granf scenes) or a TOML file.")
+        p.add_argument("scene", metavar="SCENE")
+        p.add_argument("--set", action="append", metavar="KEY=VALUE",
+                       help="override a scene key (e.g. methods.dsmc.particles=2000); repeatable")
+        p.add_argument("--quick", action="store_true", help="a smoke version: small, short DSMC runs")
+        p.add_argument("--json", action="store_true", help="print one JSON object")
+        if name == "run":
+            p.add_argument("--out", metavar="DIR", help="output folder (default: the scene's output.folder)")
+            p.add_argument("--quiet", action="store_true", help="no progress bars")
+            p.add_argument("--fresh", action="store_true",
+                           help="recompute every DSMC task instead of reusing the results cached in DIR/.granf-cache")
+            g = p.add_argument_group("on Dask distributed (pip install 'granf[distributed]')")
+            g.add_argument("--workers", type=int, metavar="N",
+                           help="run the DSMC tasks on a local cluster of N worker processes")
+            g.add_argument("--scheduler", metavar="ADDRESS", nargs="?", const="",
+                           help="submit to a running Dask scheduler, tcp://HOST:PORT "
+                                "(without ADDRESS: $DASK_SCHEDULER_ADDRESS)")
+            p.set_defaults(run=_cmd_run)
+        else:
+            p.set_defaults(run=_cmd_plan)
+    return parser
