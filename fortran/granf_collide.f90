@@ -22,7 +22,7 @@ contains
     real(dp), intent(out) :: h(3)
     real(dp) :: e(3)
     call rng_unit_vector(s, e)
-    h = 0.5_dp * (g - norm2(g) * e)
+    h = 0.5_dp * (g - sqrt(g(1) * g(1) + g(2) * g(2) + g(3) * g(3)) * e)
   end subroutine scatter_impulse
 
   !> The inelastic collision of an accepted pair, Eqs. (4.3)-(4.4):
