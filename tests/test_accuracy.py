@@ -143,3 +143,13 @@ def test_a_scene_with_a_tolerance_sizes_its_runs(tmp_path):
     assert row["P_xy_err"] / abs(row["P_xy"]) == pytest.approx(t["achieved"]["P_xy"])
     with pytest.raises(scenes.SceneError, match="methods.dsmc.tolerance: needs one of"):
         Scene.from_text(text.replace('["P_xy", "gamma"]', '["species.T_over_T"]'), "s", "s.toml")
+
+
+def test_granf_cost_takes_a_scene_first_point_and_its_quantities():
+    out = granf("cost", "fig4", "--quick", "--json")
+    assert out.returncode == 0, out.stderr
+    d = json.loads(out.stdout)
+    assert d["observables"] == ["P_xy", "P_xx", "P_yy", "P_zz"]          # fig4's quantities
+    m = d["mixture"]
+    assert (m["mass_ratio"], m["alpha_12"]) == (10.0, 0.4)              # the first point of its sweep
+    assert {x["observable"] for x in d["methods"] if x["name"] == "dsmc"} == set(d["observables"])
