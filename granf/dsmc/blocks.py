@@ -92,8 +92,6 @@ class ReplicaBlocks:
                                          allow_other_workers=False, pure=False))
         self.actors = [f.result() for f in futures]
         self._futures = futures            # keep the actors alive
-        self.sizes = sizes
-        self.client = client
         self.mixture, self.flow, self.engine, self.seed = mixture, flow, "fortran", seed
         self.units = simulation_units(mixture, flow, particles)
         self.replicas = replicas

@@ -186,28 +186,23 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         positive_int("replicas", replicas)
         sim = ReplicaBlocks(client, mixture, flow, particles, replicas, seed, t_start, pressures,
                             blocks=None if blocks is None else positive_int("blocks", blocks))
-        try:
-            result = _measure(sim, _settings(sim, collision_step, shear_step, sample_interval, chunk_time,
-                                             measure_time, max_time, bits, tensor, energy_on, distribution,
-                                             time_series, initial_temperature),
-                              None, progress=progress, keep_velocities=keep_velocities, checkpoint=None,
-                              checkpoint_every=checkpoint_every)
-        finally:
-            sim.close()
-        result.counters["wall_seconds"] = time.perf_counter() - wall_start
-        return result
-    sim = Simulation(mixture, flow, particles, replicas, seed, t_start, engine, threads,
-                     initial_pressures=pressures)
+    else:
+        if checkpoint is not None and engine != "fortran":
+            raise InputError("checkpoints need the Fortran engine")
+        sim = Simulation(mixture, flow, particles, replicas, seed, t_start, engine, threads,
+                         initial_pressures=pressures)
     settings = _settings(sim, collision_step, shear_step, sample_interval, chunk_time, measure_time, max_time,
                          bits, tensor, energy_on, distribution, time_series, initial_temperature)
-    if checkpoint is not None and engine != "fortran":
-        raise InputError("checkpoints need the Fortran engine")
     loop = None
-    if _keep is not None:   # what extend() needs to continue this run
+    if _keep is not None and client is None:   # what extend() needs to continue this run
         loop = _Loop()
         _keep.update(sim=sim, settings=settings, loop=loop)
-    result = _measure(sim, settings, loop, progress=progress, keep_velocities=keep_velocities,
-                      checkpoint=checkpoint, checkpoint_every=checkpoint_every)
+    try:
+        result = _measure(sim, settings, loop, progress=progress, keep_velocities=keep_velocities,
+                          checkpoint=checkpoint, checkpoint_every=checkpoint_every)
+    finally:
+        if client is not None:
+            sim.close()     # the blocks' actors
     result.counters["wall_seconds"] = time.perf_counter() - wall_start   # of dsmc.run, start-up included
     return result
 

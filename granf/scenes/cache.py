@@ -67,6 +67,3 @@ class TaskCache:
         finally:
             if tmp.exists():
                 tmp.unlink()
-
-    def __len__(self) -> int:
-        return len(list(self.root.glob("*.json"))) if self.root.is_dir() else 0

@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from .planner import Task, _resolve
+from .planner import Task, _resolve, mixture_of
 
 __all__ = ["dsmc_spec", "compute_dsmc", "dsmc_result"]
 
@@ -65,11 +65,9 @@ def compute_dsmc(spec: dict, progress=None, client=None, threads: int | None = N
     counters, settings, the time series and distribution if asked, the
     seconds it took and where it ran."""
     from .. import dsmc
-    from ..mixture import Mixture
     t0 = time.perf_counter()
-    m, st = spec["mixture"], spec["settings"]
-    mixture = Mixture(m["mass_ratio"], m["concentration_ratio"], m["size_ratio"], m["alpha_11"], m["alpha_22"],
-                      m["alpha_12"])
+    st = spec["settings"]
+    mixture = mixture_of(spec["mixture"])
     effects = spec["effects"]
     if st.get("tolerance"):     # sized by a pilot: particles, replicas, measure_time and the step chosen
         from ..accuracy import run_to_tolerance
@@ -96,10 +94,7 @@ def _payload(r, t0: float, client) -> dict:
 def dsmc_result(spec: dict, payload: dict):
     """The payload as a granf.dsmc.DSMCResult."""
     from ..dsmc import DSMCResult
-    from ..mixture import Mixture
-    m = spec["mixture"]
-    mixture = Mixture(m["mass_ratio"], m["concentration_ratio"], m["size_ratio"], m["alpha_11"], m["alpha_22"],
-                      m["alpha_12"])
+    mixture = mixture_of(spec["mixture"])
     ts = None if payload["time_series"] is None else {k: np.asarray(v) for k, v in payload["time_series"].items()}
     settings = dict(payload["settings"], scene_seed=spec["settings"]["scene_seed"])
     return DSMCResult(mixture, spec["flow"], dict(payload["values"]), dict(payload["errors"]),
