@@ -27,7 +27,11 @@ fortranobject_dep = declare_dependency(link_with: fortranobject_lib, include_dir
 
 fc = meson.get_compiler('fortran')
 # xoshiro256** and SplitMix64 need wrap-around int64 arithmetic.
-fortran_args = fc.get_supported_arguments(['-fwrapv', '-fno-range-check', '-funroll-loops'])
+# -fno-semantic-interposition: the kernel's module procedures are exported
+# from the extension, and without it they may not be inlined across modules
+# (every random draw of the collision loop was a call through the PLT).
+fortran_args = fc.get_supported_arguments(['-fwrapv', '-fno-range-check', '-funroll-loops',
+                                           '-fno-semantic-interposition'])
 omp = dependency('openmp', language: 'fortran', required: false)
 
 subdir('fortran')

@@ -5,7 +5,7 @@
 !> 2 bad mass, 3 bad temperature, 4 bad parameter.
 module granf_api
   use granf_kinds, only: dp, i4, i8
-  use granf_rng, only: rng_seed, rng_jump, rng_uniform, rng_unit_vector
+  use granf_rng, only: rng_seed, rng_jump, rng_uniform, rng_unit_vectors
   use granf_maxwell, only: maxwellian_velocities
   use granf_collide, only: scatter_impulse, binary_collision
   use granf_dsmc, only: advance_replica, flow_free, flow_cooling
@@ -45,10 +45,7 @@ contains
     integer(i8), intent(inout) :: state(4)
     integer(i4), intent(in) :: n
     real(dp), intent(out) :: e(3, n)
-    integer :: k
-    do k = 1, n
-      call rng_unit_vector(state, e(:, k))
-    end do
+    call rng_unit_vectors(state, e)
   end subroutine unit_vector_draws
 
   subroutine maxwellian_init(state, n, mass, temperature, v, ierr)

@@ -8,21 +8,29 @@
 !> rule (tested in tests/test_dsmc_kernel.py), with four times fewer rejections.
 module granf_collide
   use granf_kinds, only: dp, i8
-  use granf_rng, only: rng_next, rng_uniform, rng_unit_vector
+  use granf_rng, only: rng_next, rng_unit_vectors
   implicit none
   private
-  public :: collide_pair, scatter_impulse, binary_collision
+  public :: collide_pair, scatter_impulse, binary_collision, impulse
 
 contains
+
+  !> (g.s) s = (g - |g| n) / 2 of an accepted collision with relative
+  !> velocity g and the unit vector n; the collision stage's rule.
+  pure function impulse(g, n) result(h)
+    real(dp), intent(in) :: g(3), n(3)
+    real(dp) :: h(3)
+    h = 0.5_dp * (g - sqrt(g(1) * g(1) + g(2) * g(2) + g(3) * g(3)) * n)
+  end function impulse
 
   !> (g.s) s for one accepted collision with relative velocity g.
   pure subroutine scatter_impulse(s, g, h)
     integer(i8), intent(inout) :: s(4)
     real(dp), intent(in) :: g(3)
     real(dp), intent(out) :: h(3)
-    real(dp) :: e(3)
-    call rng_unit_vector(s, e)
-    h = 0.5_dp * (g - sqrt(g(1) * g(1) + g(2) * g(2) + g(3) * g(3)) * e)
+    real(dp) :: e(3, 1)
+    call rng_unit_vectors(s, e)
+    h = impulse(g, e(:, 1))
   end subroutine scatter_impulse
 
   !> The inelastic collision of an accepted pair, Eqs. (4.3)-(4.4):
@@ -67,12 +75,20 @@ contains
     real(dp), intent(inout) :: de_i, de_j    ! energy gained by species i, j
     logical, intent(in) :: account           ! accumulate the collisional energy (only for zeta)
     integer(i8), intent(inout) :: accounted  ! particle updates whose energy was accumulated
-    real(dp) :: expected, u, g(3), g2, vk(3), vl(3), dek, del, h(3), w, bound2
+    ! Candidates are drawn and gathered `batch` at a time (pass 1 below);
+    ! the unit vectors of the impulses `unit_batch` at a time, as needed
+    ! (those left over at the end of a call are not used). The trajectory is
+    ! that of deciding the candidates one at a time from the same draws.
+    integer, parameter :: batch = 64, unit_batch = 32
+    real(dp) :: units(3, unit_batch)
+    integer :: next_unit
+    real(dp) :: expected, g(3), g2, vk(3), vl(3), dek, del, hh, h(3), w, bound2, ub(batch), g2b(batch), sum_i, sum_j
     integer(i8) :: st(4)
-    logical :: energy
-    integer(i8) :: c, count, bits, hi, lo
-    integer(i8), parameter :: mask31 = 2147483647_i8
-    integer :: k, l
+    logical :: energy, changed
+    integer(i8) :: c0, count, bits, hi, lo, done
+    integer(i8), parameter :: mask31 = 2147483647_i8, mask32 = 4294967295_i8
+    real(dp), parameter :: two_m32 = 1.0_dp / 4294967296.0_dp
+    integer :: k, l, b, nb, pick(2, batch)
 
     if (same_species) then
       if (n_i < 2) return
@@ -91,56 +107,108 @@ contains
     ! compiler keeps them in registers instead of in the caller's memory.
     st = s
     bound2 = g_max * g_max
+    ! The counts and the energy sums in locals too (de_i and de_j are the
+    ! same variable for a like pair).
+    done = 0
+    sum_i = 0.0_dp
+    sum_j = 0.0_dp
+    next_unit = unit_batch + 1
 
-    do c = 1, count
-      ! One 64-bit draw picks both particles: two 31-bit fractions scaled by
-      ! multiply-shift (Lemire), bias below n / 2**31.
-      call rng_next(st, bits)
-      hi = shiftr(bits, 33)
-      lo = iand(shiftr(bits, 2), mask31)
-      k = first_i + int(shiftr(hi * int(n_i, i8), 31))
-      if (same_species) then
-        l = first_i + int(shiftr(lo * int(n_i - 1, i8), 31))
-        if (l >= k) l = l + 1
-      else
-        l = first_j + int(shiftr(lo * int(n_j, i8), 31))
-      end if
-      g = v(:, k) - v(:, l)
-      g(1) = g(1) - strain * g(2)
-      g2 = g(1) * g(1) + g(2) * g(2) + g(3) * g(3)
-      call rng_uniform(st, u)
-      if (g2 > bound2) then
-        exceeded = exceeded + 1
-        g_max = sqrt(g2)      ! accepted with probability 1, bound raised
-        bound2 = g_max * g_max
-      else if (u * u * bound2 >= g2) then
-        cycle                 ! rejected: probability 1 - |g|/g_max, no square root taken
-      end if
-      collisions = collisions + 1
-      ! Rule (4.3)-(4.4) in V; the stored u change by the impulse mapped
-      ! through the strain. One path with and without the energy accounting,
-      ! so measuring never changes a trajectory.
-      call scatter_impulse(st, g, h)
-      if (energy) then
-        vk = v(:, k)
-        vl = v(:, l)
-        vk(1) = vk(1) - strain * vk(2)          ! V before the collision
-        vl(1) = vl(1) - strain * vl(2)
-        dek = 0.5_dp * mass_i * (sum((vk - (w * mass_j) * h)**2) - sum(vk**2))
-        del = 0.5_dp * mass_j * (sum((vl + (w * mass_i) * h)**2) - sum(vl**2))
-        de_i = de_i + dek
+    do c0 = 0, count - 1, batch
+      nb = int(min(int(batch, i8), count - c0))
+      ! Pass 1: draw the batch's candidates, then gather their relative
+      ! speeds in a loop of loads alone: the loads are independent of each
+      ! other, so their cache misses overlap instead of each stalling the
+      ! accept-reject branch of pass 2.
+      do b = 1, nb
+        ! One 64-bit draw picks both particles: two 31-bit fractions scaled by
+        ! multiply-shift (Lemire), bias below n / 2**31.
+        call rng_next(st, bits)
+        hi = shiftr(bits, 33)
+        lo = iand(shiftr(bits, 2), mask31)
+        k = first_i + int(shiftr(hi * int(n_i, i8), 31))
         if (same_species) then
-          de_i = de_i + del
+          l = first_i + int(shiftr(lo * int(n_i - 1, i8), 31))
+          if (l >= k) l = l + 1
         else
-          de_j = de_j + del
+          l = first_j + int(shiftr(lo * int(n_j, i8), 31))
         end if
-        accounted = accounted + 2
-      end if
-      h(1) = h(1) + strain * h(2)
-      v(:, k) = v(:, k) - (w * mass_j) * h
-      v(:, l) = v(:, l) + (w * mass_i) * h
+        pick(1, b) = k
+        pick(2, b) = l
+      end do
+      ! The acceptance uniforms, two 32-bit fractions from each draw.
+      do b = 1, nb, 2
+        call rng_next(st, bits)
+        ub(b) = real(shiftr(bits, 32), dp) * two_m32
+        ub(b + 1) = real(iand(bits, mask32), dp) * two_m32
+      end do
+      do b = 1, nb
+        g = v(:, pick(1, b)) - v(:, pick(2, b))
+        g(1) = g(1) - strain * g(2)
+        g2b(b) = g(1) * g(1) + g(2) * g(2) + g(3) * g(3)
+      end do
+      ! Pass 2: the candidates in order, as if drawn one at a time. Until the
+      ! batch's first collision the gathered speeds are the current ones;
+      ! after it a candidate may share a particle with a collided pair, so
+      ! its speed is taken again (from cache).
+      changed = .false.
+      do b = 1, nb
+        k = pick(1, b)
+        l = pick(2, b)
+        if (changed) then
+          g = v(:, k) - v(:, l)
+          g(1) = g(1) - strain * g(2)
+          g2 = g(1) * g(1) + g(2) * g(2) + g(3) * g(3)
+        else
+          g2 = g2b(b)
+        end if
+        if (g2 > bound2) then
+          exceeded = exceeded + 1
+          g_max = sqrt(g2)      ! accepted with probability 1, bound raised
+          bound2 = g_max * g_max
+        else if (ub(b) * ub(b) * bound2 >= g2) then
+          cycle                 ! rejected: probability 1 - |g|/g_max, no square root taken
+        end if
+        done = done + 1
+        changed = .true.
+        g = v(:, k) - v(:, l)
+        g(1) = g(1) - strain * g(2)
+        ! Rule (4.3)-(4.4) in V; the stored u change by the impulse mapped
+        ! through the strain. One path with and without the energy accounting,
+        ! so measuring never changes a trajectory.
+        if (next_unit > unit_batch) then
+          call rng_unit_vectors(st, units)
+          next_unit = 1
+        end if
+        h = impulse(g, units(:, next_unit))
+        next_unit = next_unit + 1
+        if (energy) then
+          ! |V - c h|^2 - |V|^2 = c^2 h.h - 2 c V.h, with V before the
+          ! collision: no difference of two large energies is formed.
+          vk = v(:, k)
+          vl = v(:, l)
+          vk(1) = vk(1) - strain * vk(2)
+          vl(1) = vl(1) - strain * vl(2)
+          hh = h(1) * h(1) + h(2) * h(2) + h(3) * h(3)
+          dek = 0.5_dp * mass_i * (w * mass_j) * ((w * mass_j) * hh - 2.0_dp * (vk(1) * h(1) + vk(2) * h(2) + vk(3) * h(3)))
+          del = 0.5_dp * mass_j * (w * mass_i) * ((w * mass_i) * hh + 2.0_dp * (vl(1) * h(1) + vl(2) * h(2) + vl(3) * h(3)))
+          sum_i = sum_i + dek
+          if (same_species) then
+            sum_i = sum_i + del
+          else
+            sum_j = sum_j + del
+          end if
+        end if
+        h(1) = h(1) + strain * h(2)
+        v(:, k) = v(:, k) - (w * mass_j) * h
+        v(:, l) = v(:, l) + (w * mass_i) * h
+      end do
     end do
     s = st
+    collisions = collisions + done
+    de_i = de_i + sum_i
+    if (.not. same_species) de_j = de_j + sum_j
+    if (energy) accounted = accounted + 2 * done
   end subroutine collide_pair
 
 end module granf_collide

@@ -50,7 +50,7 @@ contains
     integer(i8), intent(inout) :: effects(5)
     integer :: step, sample, f1, f2, n
     real(dp) :: de(2), de_step(2), energy_target, e_species(2), strain
-    logical :: at_whole_step, tensor, account
+    logical :: tensor, account
 
     tensor = iand(measure, measure_tensor) /= 0
     account = iand(measure, measure_energy) /= 0
@@ -63,7 +63,6 @@ contains
     if (flow == flow_cooling) then
       energy_target = kinetic_energy(v(:, 1:n1), mass(1)) + kinetic_energy(v(:, f2:n1 + n2), mass(2))
     end if
-    at_whole_step = .true.
     strain = 0.0_dp
     do step = 1, nsteps
       if (flow == flow_shear) strain = strain + 0.5_dp * shear_rate * dt   ! the leading half-stream
@@ -82,20 +81,13 @@ contains
         call rescale_peculiar(v, n1, mass, energy_target, e_species)
         effects(2) = effects(2) + n
       end if
-      at_whole_step = mod(step, sample_every) == 0 .or. step == nsteps
-      if (flow == flow_shear) then
-        strain = strain + 0.5_dp * shear_rate * dt                        ! the trailing half-stream
-        if (at_whole_step) then                                           ! anchor: V itself again
-          call shear_stream(v, strain)
-          effects(1) = effects(1) + n
-          strain = 0.0_dp
-        end if
-      end if
+      if (flow == flow_shear) strain = strain + 0.5_dp * shear_rate * dt  ! the trailing half-stream
       if (mod(step, sample_every) == 0) then
+        ! A sample is an anchor too: the moments' pass applies the strain.
         sample = sample + 1
         if (tensor) then
-          call second_moments(v(:, 1:n1), mass(1), moments(:, 1, sample))
-          call second_moments(v(:, f2:n1 + n2), mass(2), moments(:, 2, sample))
+          call second_moments(v(:, 1:n1), strain, mass(1), moments(:, 1, sample))
+          call second_moments(v(:, f2:n1 + n2), strain, mass(2), moments(:, 2, sample))
           effects(4) = effects(4) + n
         else if (flow == flow_cooling) then
           ! the thermostat has just summed the species' energies: m <V.V>/3 = (2/3) e_i / N_i
@@ -103,13 +95,21 @@ contains
           moments(1:3, 2, sample) = 2.0_dp * e_species(2) / (3.0_dp * n2)
           moments(4:6, :, sample) = 0.0_dp
         else
-          call trace_moments(v(:, 1:n1), mass(1), moments(:, 1, sample))
-          call trace_moments(v(:, f2:n1 + n2), mass(2), moments(:, 2, sample))
+          call trace_moments(v(:, 1:n1), strain, mass(1), moments(:, 1, sample))
+          call trace_moments(v(:, f2:n1 + n2), strain, mass(2), moments(:, 2, sample))
+        end if
+        if (flow == flow_shear) then
+          effects(1) = effects(1) + n
+          strain = 0.0_dp
         end if
         effects(3) = effects(3) + n
         energy_change(1, sample) = de(1) / real(n1, dp)
         energy_change(2, sample) = de(2) / real(n2, dp)
         de = 0.0_dp
+      else if (step == nsteps .and. flow == flow_shear) then    ! the end of the call: V itself again
+        call shear_stream(v, strain)
+        effects(1) = effects(1) + n
+        strain = 0.0_dp
       end if
     end do
   end subroutine advance_replica

@@ -9,7 +9,7 @@ module granf_rng
   use granf_kinds, only: dp, i8, pi
   implicit none
   private
-  public :: rng_seed, rng_next, rng_uniform, rng_normal_pair, rng_unit_vector, rng_jump
+  public :: rng_seed, rng_next, rng_uniform, rng_normal_pair, rng_unit_vectors, rng_jump
 
   ! Hexadecimal constants of the reference implementation, as signed int64.
   integer(i8), parameter :: golden = -7046029254386353131_i8   ! 0x9e3779b97f4a7c15
@@ -19,6 +19,8 @@ module granf_rng
        -3051731464161248980_i8, -6244198995065845334_i8, &             ! 0xd5a61266f0c9392c, 0xa9582618e03fc9aa
        4155657270789760540_i8]                                         ! 0x39abdc4529b1661c
   real(dp), parameter :: two_m53 = 1.0_dp / 9007199254740992.0_dp   ! 2**-53
+  real(dp), parameter :: two_m31 = 1.0_dp / 2147483648.0_dp          ! 2**-31
+  integer(i8), parameter :: mask32 = 4294967295_i8
 
 contains
 
@@ -85,26 +87,40 @@ contains
     z2 = r * sin(2.0_dp * pi * u2)
   end subroutine rng_normal_pair
 
-  !> Unit vector uniform on the sphere (Marsaglia 1972): (a, b) uniform in the
-  !> unit disc by rejection (acceptance pi/4), then
+  !> size(e, 2) unit vectors uniform on the sphere (Marsaglia 1972): (a, b)
+  !> uniform in the unit disc by rejection (acceptance pi/4), then
   !> (2a sqrt(1-q), 2b sqrt(1-q), 1-2q) with q = a^2 + b^2; no trigonometry.
-  pure subroutine rng_unit_vector(s, e)
+  !> No data-dependent jump either: every trial point is stored and the write
+  !> position moves on only when it lies in the disc, so the rejection costs
+  !> no mispredicted branch; the square roots then run in a loop of their own.
+  pure subroutine rng_unit_vectors(s, e)
     integer(i8), intent(inout) :: s(4)
-    real(dp), intent(out) :: e(3)
+    real(dp), intent(out) :: e(:, :)      ! (3, m)
     real(dp) :: a, b, q, root
-    do
-      call rng_uniform(s, a)
-      call rng_uniform(s, b)
-      a = 2.0_dp * a - 1.0_dp
-      b = 2.0_dp * b - 1.0_dp
+    integer(i8) :: x
+    integer :: j, m
+    m = size(e, 2)
+    j = 1
+    do while (j <= m)
+      ! (a, b) from the two 32-bit halves of one draw: an angular
+      ! resolution of 2**-31 is far below anything a collision resolves.
+      call rng_next(s, x)
+      a = real(shiftr(x, 32), dp) * two_m31 - 1.0_dp
+      b = real(iand(x, mask32), dp) * two_m31 - 1.0_dp
       q = a * a + b * b
-      if (q < 1.0_dp .and. q > 0.0_dp) exit
+      e(1, j) = a
+      e(2, j) = b
+      e(3, j) = q
+      j = j + merge(1, 0, q < 1.0_dp .and. q > 0.0_dp)
     end do
-    root = 2.0_dp * sqrt(1.0_dp - q)
-    e(1) = a * root
-    e(2) = b * root
-    e(3) = 1.0_dp - 2.0_dp * q
-  end subroutine rng_unit_vector
+    do j = 1, m
+      q = e(3, j)
+      root = 2.0_dp * sqrt(1.0_dp - q)
+      e(1, j) = e(1, j) * root
+      e(2, j) = e(2, j) * root
+      e(3, j) = 1.0_dp - 2.0_dp * q
+    end do
+  end subroutine rng_unit_vectors
 
   !> Advance the state by 2**128 draws.
   pure subroutine rng_jump(s)

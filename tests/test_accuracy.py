@@ -104,7 +104,11 @@ def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
         if m["name"] == "dsmc":
             f = m["fit"]
             assert set(f) == {"law", "constant", "exponent", "exponent_err"}
-            assert -1.0 < f["exponent"] < 0.0          # more seconds, smaller errors
+            assert f["exponent"] < 0.0                  # more seconds, smaller errors
+            # Against work the law is the statistical one, N R T^(-1/2); against
+            # seconds the quick rungs are steeper, as their fixed cost is amortised.
+            w = m["fit_work"]
+            assert abs(w["exponent"] + 0.5) < max(3 * w["exponent_err"], 0.1), w
             assert all("particles" in p and "replicas" in p and "measure_time" in p for p in m["points"])
         if m["name"] == "theory":
             assert m["points"][0]["error"] < 1e-13     # the solver against its 50-digit reference

@@ -2,6 +2,7 @@
 errors (sigma) of the measured quantity unless stated otherwise."""
 
 import math
+import statistics
 
 import numpy as np
 import pytest
@@ -101,13 +102,20 @@ def test_papers_simulation_values_for_mu_10():
 
 
 def test_fortran_and_numpy_engines_agree_statistically():
+    """The kernel against the plain NumPy engine (another implementation of
+    the same rules). The kernel's side is the mean of 16 seeds, its error the
+    scatter between them: a run this short (60 reduced times) estimates the
+    error of the slow T* and a* from few blocks, and one run's estimate can
+    be well below the truth."""
     m = Mixture(3, 1, 1.2, 0.7, 0.8, 0.75)
     kw = dict(particles=1500, replicas=4, measure_time=60)
-    f = dsmc.run(m, seed=31, engine="fortran", **kw)
+    fs = [dsmc.run(m, seed=31 + s, engine="fortran", **kw) for s in range(16)]
     n = dsmc.run(m, seed=32, engine="numpy", **kw)
     for k in ("gamma", "a_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star"):
-        d, e = f[k] - n[k], math.hypot(f.errors[k], n.errors[k])
-        assert abs(d) < 4 * e, (k, f[k], n[k], e)
+        values = [f[k] for f in fs]
+        mean, se = statistics.mean(values), statistics.stdev(values) / math.sqrt(len(values))
+        d, e = mean - n[k], math.hypot(se, n.errors[k])
+        assert abs(d) < 4 * e, (k, mean, n[k], e)
 
 
 def test_run_reproducible_whatever_the_thread_count():

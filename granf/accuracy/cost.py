@@ -34,7 +34,9 @@ __all__ = ["CostReport", "measure_cost", "fit_power_law", "fit_linear"]
 # (particles, replicas, measure_time): each rung four times the work of the last
 LADDER = [(1000, 4, 25.0), (2000, 4, 50.0), (4000, 4, 100.0), (8000, 4, 200.0), (16000, 4, 400.0),
           (32000, 4, 800.0)]
-QUICK_LADDER = [(1000, 4, 20.0), (2000, 4, 40.0), (4000, 4, 80.0)]
+# quick: each rung eight times the work, two seeds, so that three rungs still
+# span enough of the law to fit its exponent
+QUICK_LADDER = [(1000, 4, 20.0), (2000, 4, 80.0), (8000, 4, 160.0)]
 STEPS = [0.2, 0.1, 0.05, 0.025]
 QUICK_STEPS = [0.2, 0.05]
 SIZES = [250, 500, 1000, 2000, 4000]
@@ -109,7 +111,7 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     # a scarce species needs more particles: every rung scaled by the same factor
     scale = max(1, math.ceil(particles_for_composition(mixture) / 250))
     ladder = [(n * scale, R, T) for n, R, T in (QUICK_LADDER if quick else LADDER)]
-    seeds = (1,) if quick else (1, 2, 3)
+    seeds = (1, 2) if quick else (1, 2, 3)
     methods = []
     # --- DSMC statistical error ------------------------------------------------------------
     runs = []
