@@ -73,8 +73,9 @@ def _steady_statistics(units: SimulationUnits, flow: str, record, transient: int
     R x blocks values (statistics.optimal_block_level picks the plateau).
     Without a plateau, and with R >= 2 replicas, the last level is the whole
     replica: R independent means, an unbiased estimate however long the
-    correlation time (with R - 1 degrees of freedom); with one replica the
-    largest blocks give a lower bound. Returns the values, the errors, the
+    correlation time (with R - 1 degrees of freedom), but never less than
+    the largest blocks' error, itself a lower bound there (as the largest
+    blocks give with one replica). Returns the values, the errors, the
     smallest block count and per observable (block samples, plateau found,
     the error the samples would have if uncorrelated: level 0)."""
     post_m = record.moments[:, transient:]          # (R, S, 2, 6)
@@ -104,8 +105,13 @@ def _steady_statistics(units: SimulationUnits, flow: str, record, transient: int
     for k in values:
         se = [lv[k] for lv in levels]
         level, found = optimal_block_level(se[: len(counts) - (1 if R >= 2 else 0)] or se, R * S)
-        if not found and R >= 2:
-            level = len(se) - 1
         errors[k] = se[level]
+        if not found and R >= 2:
+            # The R replica means have only R - 1 degrees of freedom: by
+            # chance their spread can fall below what the largest blocks
+            # already show, itself a lower bound without a plateau; the
+            # larger of the two is kept.
+            level = len(se) - 1
+            errors[k] = max(se)
         estimate[k] = (S // counts[level], found, se[0])
     return values, errors, min(counts) * R, estimate
