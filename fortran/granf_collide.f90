@@ -11,7 +11,7 @@ module granf_collide
   use granf_rng, only: rng_next, rng_unit_vectors
   implicit none
   private
-  public :: collide_pair, scatter_impulse, binary_collision, impulse
+  public :: collide_pair, scatter_impulse, binary_collision
 
 contains
 
@@ -41,16 +41,26 @@ contains
     real(dp), intent(inout) :: vk(3), vl(3)
     real(dp), intent(in) :: mass_k, mass_l, restitution
     real(dp), intent(out) :: de_k, de_l
-    real(dp) :: h(3), old_k(3), old_l(3), w
-    old_k = vk
-    old_l = vl
+    real(dp) :: h(3), w
     call scatter_impulse(s, vk - vl, h)
     w = (1.0_dp + restitution) / (mass_k + mass_l)
-    vk = old_k - (w * mass_l) * h
-    vl = old_l + (w * mass_k) * h
-    de_k = 0.5_dp * mass_k * (sum(vk**2) - sum(old_k**2))
-    de_l = 0.5_dp * mass_l * (sum(vl**2) - sum(old_l**2))
+    call energy_gains(vk, vl, h, mass_k, mass_l, w, de_k, de_l)
+    vk = vk - (w * mass_l) * h
+    vl = vl + (w * mass_k) * h
   end subroutine binary_collision
+
+  !> The energies particles k and l gain when V_k -> V_k - w m_l h and
+  !> V_l -> V_l + w m_k h (V before the collision), from
+  !> |V - c h|^2 - |V|^2 = c^2 h.h - 2 c V.h: no difference of two large
+  !> energies is formed.
+  pure subroutine energy_gains(vk, vl, h, mass_k, mass_l, w, de_k, de_l)
+    real(dp), intent(in) :: vk(3), vl(3), h(3), mass_k, mass_l, w
+    real(dp), intent(out) :: de_k, de_l
+    real(dp) :: hh
+    hh = h(1) * h(1) + h(2) * h(2) + h(3) * h(3)
+    de_k = 0.5_dp * mass_k * (w * mass_l) * ((w * mass_l) * hh - 2.0_dp * (vk(1) * h(1) + vk(2) * h(2) + vk(3) * h(3)))
+    de_l = 0.5_dp * mass_l * (w * mass_k) * ((w * mass_k) * hh + 2.0_dp * (vl(1) * h(1) + vl(2) * h(2) + vl(3) * h(3)))
+  end subroutine energy_gains
 
   !> Collisions between the particles v(:, first_i : first_i + n_i - 1) of
   !> species i and v(:, first_j : first_j + n_j - 1) of species j during dt.
@@ -82,7 +92,7 @@ contains
     integer, parameter :: batch = 64, unit_batch = 32
     real(dp) :: units(3, unit_batch)
     integer :: next_unit
-    real(dp) :: expected, g(3), g2, vk(3), vl(3), dek, del, hh, h(3), w, bound2, ub(batch), g2b(batch), sum_i, sum_j
+    real(dp) :: expected, g(3), g2, vk(3), vl(3), dek, del, h(3), w, bound2, ub(batch), g2b(batch), sum_i, sum_j
     integer(i8) :: st(4)
     logical :: energy, changed
     integer(i8) :: c0, count, bits, hi, lo, done
@@ -183,15 +193,11 @@ contains
         h = impulse(g, units(:, next_unit))
         next_unit = next_unit + 1
         if (energy) then
-          ! |V - c h|^2 - |V|^2 = c^2 h.h - 2 c V.h, with V before the
-          ! collision: no difference of two large energies is formed.
-          vk = v(:, k)
+          vk = v(:, k)                            ! V before the collision
           vl = v(:, l)
           vk(1) = vk(1) - strain * vk(2)
           vl(1) = vl(1) - strain * vl(2)
-          hh = h(1) * h(1) + h(2) * h(2) + h(3) * h(3)
-          dek = 0.5_dp * mass_i * (w * mass_j) * ((w * mass_j) * hh - 2.0_dp * (vk(1) * h(1) + vk(2) * h(2) + vk(3) * h(3)))
-          del = 0.5_dp * mass_j * (w * mass_i) * ((w * mass_i) * hh + 2.0_dp * (vl(1) * h(1) + vl(2) * h(2) + vl(3) * h(3)))
+          call energy_gains(vk, vl, h, mass_i, mass_j, w, dek, del)
           sum_i = sum_i + dek
           if (same_species) then
             sum_i = sum_i + del
