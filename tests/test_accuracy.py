@@ -34,11 +34,13 @@ def test_statistical_error_falls_as_the_inverse_square_root_of_work():
     assert abs(fit["exponent"] + 0.5) < 2.5 * fit["exponent_err"], fit  # -1/2 within its uncertainty
 
 
-def test_runs_sized_to_a_tolerance_meet_it_and_their_predicted_time():
+def test_runs_sized_to_a_tolerance_meet_it_and_their_predicted_work():
     """Over four seeds: each run's worst error within 1.5 x of the tolerance,
-    and the predicted seconds within 2 x of the measured ones (the median
-    over the seeds: a run here can take twice as long when the shared
-    machine is busy, which is not the model's error)."""
+    and the predicted work (reduced time, transient included, at the
+    predicted particles and replicas) within 2 x of what the run used (the
+    median over the seeds). Work, not seconds: the seconds are this work
+    times a rate measured on a shared machine, which is no property of the
+    model (speed lives in benchmarks/bench_accuracy.py)."""
     tol = 0.0015
     ratios = []
     for seed in (1, 2, 3, 4):
@@ -49,7 +51,8 @@ def test_runs_sized_to_a_tolerance_meet_it_and_their_predicted_time():
         assert tol / 1.5 <= worst <= 1.5 * tol, (seed, t["achieved"])
         (budget,) = predictions                       # announced once, before the long run
         assert budget.particles == r.settings["particles"] and budget.replicas == r.settings["replicas"]
-        ratios.append(budget.predicted_seconds / r.counters["wall_seconds"])
+        used = r.counters["measured_reduced_time"] + r.counters["transient_reduced_time"]
+        ratios.append((budget.measure_time + budget.transient) / used)
     ratios.sort()
     median = (ratios[1] * ratios[2]) ** 0.5
     assert 0.5 <= median <= 2.0, ratios
