@@ -11,7 +11,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # meson and ninja live in the venv; the editable rebuild looks for them on PATH.
 export PATH := $(BIN):$(PATH)
 
-.PHONY: demo test bench derive check-generated clean setup
+.PHONY: demo test bench derive check-generated clean setup wheel sdist check-install
 
 demo: $(STAMP)
 	$(BIN)/granf compare
@@ -44,5 +44,28 @@ $(STAMP): pyproject.toml meson.build fortran/meson.build granf/meson.build
 	$(BIN)/python -m pip install -q --disable-pip-version-check --no-build-isolation -e '.[test,distributed]'
 	@touch $@
 
+# A self-contained manylinux wheel in dist/: meson-python builds it with the
+# flags of meson.build (-O3, LTO, the kernel's speed flags), auditwheel copies
+# the compiler runtimes it links (libgomp; libgfortran and libquadmath when
+# referenced) into granf.libs and retags it.
+RELEASE_TOOLS := "auditwheel>=6.8" "patchelf>=0.17" "build>=1.3"
+
+wheel: $(STAMP)
+	$(BIN)/python -m pip install -q --disable-pip-version-check $(RELEASE_TOOLS)
+	rm -rf build/wheel dist/granf-*.whl
+	$(BIN)/python -m pip wheel -q --disable-pip-version-check --no-build-isolation --no-deps -w build/wheel .
+	$(BIN)/auditwheel repair -w dist build/wheel/granf-*.whl
+	$(BIN)/auditwheel show dist/granf-*.whl
+
+sdist: $(STAMP)
+	$(BIN)/python -m pip install -q --disable-pip-version-check $(RELEASE_TOOLS)
+	rm -f dist/granf-*.tar.gz
+	$(BIN)/python -m build --sdist --no-isolation --outdir dist .
+
+# The wheel in a fresh environment with no Fortran or OpenMP runtime reachable,
+# and the sdist built and installed (CI runs this after the suite).
+check-install: wheel sdist
+	bash .ci/check-install
+
 clean:
-	rm -rf build $(VENV)
+	rm -rf build dist $(VENV)

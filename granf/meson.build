@@ -13,6 +13,7 @@ py.install_sources(
   '__main__.py',
   'errors.py',
   'mixture.py',
+  'py.typed',
   'reference.py',
   'report.py',
   'seeds.py',
