@@ -17,11 +17,18 @@ def run(*args):
     return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300)
 
 
-def test_version_is_the_package_version():
+def test_version_is_the_one_in_meson_build():
+    """One place for the version: meson.build's project(); the installed
+    metadata, granf.__version__ and `granf --version` all read it."""
+    import re
+    from importlib.metadata import version
+    from pathlib import Path
+    meson = (Path(__file__).resolve().parents[1] / "meson.build").read_text()
+    (declared,) = re.findall(r"^project\(.*?version:\s*'([^']+)'", meson, flags=re.S | re.M)
     out = run("--version")
     assert out.returncode == 0
-    assert out.stdout.strip() == f"granf {granf.__version__}"
-    assert granf.__version__ == "0.1.0"
+    assert out.stdout.strip() == f"granf {declared}"
+    assert granf.__version__ == version("granf") == declared
 
 
 def test_help_lists_usage():
