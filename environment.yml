@@ -23,6 +23,7 @@ dependencies:
   - numpy>=2.4
   - scipy>=1.17
   - sympy>=1.14,<1.15
+  - mpmath>=1.3
   - matplotlib-base>=3.11
   - tqdm>=4.67
   # tests and granf run --workers

@@ -19,9 +19,9 @@ def main():
     args = ap.parse_args()
     t0 = time.perf_counter()
     from granf import series
-    series.expand(10, 1, 1, order=0)  # loads SymPy and the series engine
+    series.expand(10, 1, 1, order=0)  # loads the series engine (no SymPy)
     startup = time.perf_counter() - t0
-    rows, payload = [("first call (imports SymPy)", f"{startup:.2f} s")], {"startup_s": startup, "orders": {}}
+    rows, payload = [("first call (imports the engine)", f"{startup:.2f} s")], {"startup_s": startup, "orders": {}}
     for K in (2, 4, args.max_order):
         t = time.perf_counter()
         series.expand(10, 1, 1, order=K, arithmetic="exact")

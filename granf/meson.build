@@ -17,8 +17,16 @@ py.install_sources(
   'reference.py',
   'report.py',
   'seeds.py',
-  'series.py',
   subdir: 'granf',
+)
+
+py.install_sources(
+  'series/__init__.py',
+  'series/expansion.py',
+  'series/field.py',
+  'series/power.py',
+  'series/solve.py',
+  subdir: 'granf/series',
 )
 
 py.install_sources(

@@ -4,6 +4,8 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 import granf
 
 
@@ -47,6 +49,50 @@ def test_import_granf_loads_neither_sympy_nor_matplotlib():
     code = "import granf, granf.dsmc, sys; print(any(m.split('.')[0] in ('sympy', 'matplotlib') for m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert out.stdout.strip() == "False", out.stderr
+
+
+SERIES_SCENE = """
+description = "series without SymPy"
+[mixture]
+mass_ratio = 4
+concentration_ratio = 1
+size_ratio = 1
+alpha = [0.9, 0.95]
+[flow]
+kind = "shear"
+[observe]
+quantities = ["gamma", "P_xy"]
+[methods.series]
+order = 3
+pade = true
+[output]
+table = true
+"""
+
+NO_SYMPY = """
+import sys
+from granf.cli import main
+status = main(sys.argv[1:])
+loaded = sorted({m.split('.')[0] for m in sys.modules} & {'sympy', 'theory'} | {m for m in sys.modules if 'derivation' in m})
+print('LOADED', loaded, status)
+"""
+
+
+@pytest.mark.parametrize("argv", [
+    ["series", "--order", "3", "--exact"],                       # exact arithmetic in the radical field
+    ["series", "--order", "8", "--mass-ratio", "0.3"],           # auto: floating point (mpmath)
+    ["cost", "--quick", "--json"],                               # series, Pade, theory and DSMC points
+    ["run", "SCENE", "--quiet", "--out", "OUT"],                 # a scene with a series task
+])
+def test_runtime_commands_never_import_sympy(argv, tmp_path):
+    """The series engine runs on granf's own field (granf.series), so only
+    `granf derive` loads SymPy or the derivation package."""
+    scene = tmp_path / "series-scene.toml"
+    scene.write_text(SERIES_SCENE)
+    argv = [str(scene) if a == "SCENE" else str(tmp_path / "out") if a == "OUT" else a for a in argv]
+    out = subprocess.run([sys.executable, "-c", NO_SYMPY, *argv], capture_output=True, text=True, timeout=300,
+                         cwd=tmp_path)
+    assert out.stdout.splitlines()[-1] == "LOADED [] 0", (out.stdout[-500:], out.stderr[-2000:])
 
 
 def test_theory_json_has_the_stable_keys_and_values():

@@ -102,7 +102,7 @@ def test_mechanically_equivalent_particles_reproduce_the_closed_forms_exactly():
     order = 4
     alpha_k, Pyy_k, Pxy_k = _closed_form_series(order)
     for delta in (sp.Rational(37, 100), 3):
-        s = series.expand(1, float(delta), 1, order=order, exact=True).exact
+        s = _to_sympy(series.expand(1, float(delta), 1, order=order, exact=True).exact)
         assert s["alpha"] == alpha_k
         assert s["gamma"] == [0] * (order + 1)
         for i in range(2):
@@ -138,10 +138,20 @@ def test_pade_resummation_extends_the_series_away_from_the_elastic_limit():
     assert amap["pade"][0] < 1e-8
 
 
-def test_exact_series_through_generated_code_equals_the_derivation_tree():
+def _to_sympy(coefficients):
+    return {k: [x.to_sympy() for x in v] if k in ("alpha", "gamma") else [[x.to_sympy() for x in s] for s in v]
+            for k, v in coefficients.items()}
+
+
+@pytest.mark.parametrize("mix", [(3, 0.5, 1.5), (10, 1, 1), (1, 2, 1), (8, 0.25, 3)])
+def test_exact_series_through_generated_code_equals_the_derivation_tree(mix):
+    """The run-time path (generated code on granf's own radical field, no
+    SymPy) against the derivation's (the derived expression trees on SymPy's
+    algebraic field), exactly. mu = 1 and 8 make sqrt(1 + mu) or sqrt mu
+    rational or a multiple of sqrt 2, so the field has fewer generators."""
     from granf.derivation import series as S
-    via_tree = S.exact_series(3, sp.Rational(1, 2), sp.Rational(3, 2), 2).as_sympy()
-    via_code = series.expand(3, 0.5, 1.5, order=2, exact=True).exact
+    via_tree = S.as_sympy(S.exact_series(*(sp.Rational(str(v)) for v in mix), 2))
+    via_code = _to_sympy(series.expand(*mix, order=2, exact=True).exact)
     assert via_tree == via_code
 
 
@@ -217,8 +227,9 @@ def _digits_agreement(a, b):
 @pytest.mark.parametrize("mix,order", [((10.0, 1.0, 1.0), 4), ((2.0, 0.5, 1.5), 3)])
 def test_float_arithmetic_agrees_with_the_exact_path_to_its_stated_digits(mix, order):
     from granf.derivation import series as S
-    ex = S.exact_series(*mix, order, series._generated_coefficients(S))
-    fl, digits = S.float_series(*mix, order, series._generated_coefficients(S), digits=50)
+    from granf.series.solve import float_series, generated_coefficients
+    ex = S.exact_series(*mix, order, generated_coefficients)          # SymPy's field
+    fl, digits = float_series(*mix, order, digits=50)
     assert digits > 40
     for name in ("alpha", "gamma"):
         for e, f in zip(getattr(ex, name), getattr(fl, name)):
@@ -249,9 +260,9 @@ def test_every_order_of_the_reexpansion_matches_50_digit_root_finding(mix):
     3 |c_(k+1)| e (the truncation), asserted smaller than |c_k| itself."""
     import mpmath
     from granf import reference
-    from granf.derivation import series as S
+    from granf.series.solve import float_series
     K = 4
-    sol, _ = S.float_series(*mix, K + 1, series._generated_coefficients(S), digits=60)
+    sol, _ = float_series(*mix, K + 1, digits=60)
     diss = sol.in_dissipation()
     with mpmath.workdps(60):
         mp = lambda x: mpmath.mpf(str(x))  # noqa: E731

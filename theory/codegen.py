@@ -177,7 +177,7 @@ def _latex_sections():
                         r"\gamma_0=\frac{2}{3}\frac{A_2P^{(1)}_{1,xy}-A_1P^{(1)}_{2,xy}}{A_1B_2-A_2B_1},\quad "
                         r"P^{(1)}=-K_0^{-2}F_0,\quad P^{(2)}_{yy}=-K_0^{-1}(\delta K\,P^{(0)}_{yy}+\delta F)")]
     sol = series.exact_series(10, 1, 1, 1)
-    ex = sol.as_sympy()
+    ex = series.as_sympy(sol)
     per = []
     for k in range(2):
         per.append((f"k = {k}: alpha_{k}", tex(ex["alpha"][k])))

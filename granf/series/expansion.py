@@ -5,10 +5,9 @@ Two routes:
 * :func:`leading` evaluates the general closed forms of the order-0
   coefficients (alpha_0, gamma_0, a_0, P^(1), P^(2)), generated from
   theory/series.py into granf/_series.py: NumPy only, any mixture.
-* :func:`expand` computes orders 0..K exactly for rational ratios, with the
-  series engine of theory/series.py (installed as granf.derivation.series)
-  running the generated coefficient formulas on exact truncated power
-  series. It needs SymPy, and imports it only when called.
+* :func:`expand` computes orders 0..K exactly for rational ratios (or in
+  floating point with measured digits), running the generated coefficient
+  formulas on truncated power series (granf.series.solve): no SymPy.
 
 Order k holds the coefficients of a*^(2k+2) in alpha, gamma, P_i,yy*, P_i,xx*
 and of a*^(2k+1) in P_i,xy* (alpha = 1 + alpha_0 a*^2 + alpha_1 a*^4 + ...).
@@ -23,9 +22,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import _sonine
-from .errors import InputError, bounded_positive, positive_finite, positive_int
-from .mixture import RATIO_RANGE, Mixture
+from ..errors import InputError, bounded_positive, positive_finite, positive_int
+from ..mixture import RATIO_RANGE, Mixture
+from .field import rational
+from .solve import exact_series, float_series
 
 __all__ = ["LeadingCoefficients", "SeriesExpansion", "leading", "expand", "evaluate", "pade", "accuracy_map"]
 
@@ -51,7 +51,7 @@ class LeadingCoefficients:
 
 def leading(mass_ratio: float, concentration_ratio: float, size_ratio: float) -> LeadingCoefficients:
     """The general closed forms (generated code), for any positive ratios."""
-    from . import _series
+    from .. import _series
     mu = positive_finite("mass_ratio", mass_ratio)
     delta = positive_finite("concentration_ratio", concentration_ratio)
     w = positive_finite("size_ratio", size_ratio)
@@ -62,8 +62,9 @@ def leading(mass_ratio: float, concentration_ratio: float, size_ratio: float) ->
 
 @dataclass
 class SeriesExpansion:
-    """Coefficients per order k = 0..order (floats), exact ones as SymPy
-    expressions in `exact` when requested. arithmetic: "exact" or "float";
+    """Coefficients per order k = 0..order (floats), exact ones in `exact`
+    when requested (elements of granf.series.field.RadicalField: str() prints
+    them, .to_sympy() converts them). arithmetic: "exact" or "float";
     correct_digits: significant digits every coefficient is known to (inf
     for exact arithmetic)."""
 
@@ -107,22 +108,8 @@ class SeriesExpansion:
         return out
 
 
-def _generated_coefficients(series_module):
-    """The generated generic formulas, run on exact series."""
-    S = series_module
-
-    def coefficients(th1, th2, alpha, params, n, dom):
-        ops = S.SeriesOps(dom, n)
-        const = [S.Series.constant(p, n, dom) for p in params]
-        values = _sonine.collision_coefficients_generic(th1, th2, *const, alpha, alpha, alpha, ops)
-        return dict(zip(_sonine.COEFFICIENT_NAMES, values))
-
-    return coefficients
-
-
 def _bits(x) -> int:
-    from fractions import Fraction
-    f = Fraction(str(x))
+    f = rational(x)
     return f.numerator.bit_length() + f.denominator.bit_length()
 
 
@@ -148,15 +135,12 @@ def expand(mass_ratio, concentration_ratio, size_ratio, order: int = 4, exact: b
         small = order <= _EXACT_MAX_ORDER and sum(_bits(v) for v in (mass_ratio, concentration_ratio, size_ratio)) \
             <= _EXACT_MAX_BITS
         arithmetic = "exact" if (small or exact) else "float"
-    from .derivation import series as S   # SymPy: only here
-    coefficients = _generated_coefficients(S)
     if arithmetic == "exact":
-        sol = S.exact_series(mass_ratio, concentration_ratio, size_ratio, order, coefficients)
+        sol = exact_series(mass_ratio, concentration_ratio, size_ratio, order)
         correct = math.inf
-        to_f = lambda x: float(sol.dom.to_sympy(x))  # noqa: E731
     else:
-        sol, correct = S.float_series(mass_ratio, concentration_ratio, size_ratio, order, coefficients, digits)
-        to_f = float
+        sol, correct = float_series(mass_ratio, concentration_ratio, size_ratio, order, digits=digits)
+    to_f = sol.dom.to_float
     diss = sol.in_dissipation()
     dissipation = {"a_star_squared": [to_f(x) for x in diss["a_star_squared"]],
                    "gamma": [to_f(x) for x in diss["gamma"]],
@@ -169,7 +153,7 @@ def expand(mass_ratio, concentration_ratio, size_ratio, order: int = 4, exact: b
         P_xy=np.array([[to_f(x) for x in s] for s in sol.P_xy]),
         P_yy=np.array([[to_f(x) for x in s] for s in sol.P_yy]),
         P_xx=np.array([[to_f(x) for x in s] for s in sol.P_xx]),
-        dissipation=dissipation, exact=sol.as_sympy() if exact else None, arithmetic=arithmetic,
+        dissipation=dissipation, exact=sol.coefficients() if exact else None, arithmetic=arithmetic,
         correct_digits=correct)
     values = np.concatenate([out.alpha, out.gamma, out.P_xy.ravel(), out.P_yy.ravel(), out.P_xx.ravel()])
     if not np.all(np.isfinite(values)):
@@ -214,7 +198,7 @@ def accuracy_map(mass_ratio, concentration_ratio, size_ratio, alphas, order: int
     and from a Pade approximant, against the numeric two-temperature solver,
     over common restitution coefficients `alphas`: how far from the elastic
     limit each is useful."""
-    from . import theory
+    from .. import theory
     s = expand(mass_ratio, concentration_ratio, size_ratio, order)
     m = Mixture.common_alpha(mass_ratio, concentration_ratio, size_ratio, 0.5)
     curve = theory.solve_curve(m, np.asarray(alphas, dtype=float))
