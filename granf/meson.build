@@ -61,10 +61,12 @@ py.install_sources(
   'dsmc/distribution.py',
   'dsmc/measured.py',
   'dsmc/numpy_engine.py',
+  'dsmc/record.py',
   'dsmc/reduced.py',
   'dsmc/state.py',
   'dsmc/statistics.py',
   'dsmc/stepping.py',
+  'dsmc/units.py',
   subdir: 'granf/dsmc',
 )
 

@@ -34,7 +34,7 @@ def emit_json(obj) -> None:
 
 # --- granf theory -------------------------------------------------------------------
 
-def _cmd_theory(args) -> int:
+def cmd_theory(args) -> int:
     from .. import theory
     state = theory.solve(_mixture(args), approximation=args.approximation, a_star=args.a_star)
     precision = None
@@ -111,7 +111,7 @@ def _check_writable_file(flag: str, path: str) -> None:
         raise InputError(f"{flag} {path}: folder {folder} is not writable")
 
 
-def _cmd_dsmc(args) -> int:
+def cmd_dsmc(args) -> int:
     result = _dsmc_run(args)
     if args.json:
         emit_json(result.as_dict())
@@ -123,7 +123,7 @@ def _cmd_dsmc(args) -> int:
 
 # --- granf compare (the main job) ---------------------------------------------------
 
-def _cmd_compare(args) -> int:
+def cmd_compare(args) -> int:
     """The paper's Discussion: a thin front-end of the built-in scene `discussion`."""
     from .. import scenes
     from ..errors import bounded_positive, positive_int, seed64
@@ -154,7 +154,7 @@ def _cmd_compare(args) -> int:
 
 # --- granf cost ------------------------------------------------------------------------
 
-def _cmd_cost(args) -> int:
+def cmd_cost(args) -> int:
     from ..accuracy import cost
     from ..accuracy.sized import OBSERVABLES
     from ..errors import seed64
@@ -196,7 +196,7 @@ def _cmd_cost(args) -> int:
 
 # --- granf series / granf derive ---------------------------------------------------------
 
-def _cmd_series(args) -> int:
+def cmd_series(args) -> int:
     from .. import series
     s = series.expand(args.mass_ratio, args.concentration_ratio, args.size_ratio, args.order, exact=args.exact,
                       arithmetic=args.arithmetic, digits=args.digits)
@@ -208,7 +208,7 @@ def _cmd_series(args) -> int:
     return 0
 
 
-def _cmd_derive(args) -> int:
+def cmd_derive(args) -> int:
     """--out DIR works from any install (the derivation ships as
     granf.derivation); --check and rewriting in place need a source checkout."""
     import time
@@ -247,7 +247,7 @@ def _scene(args):
     return scenes.load(args.scene, overrides=args.set or ())
 
 
-def _cmd_scenes(args) -> int:
+def cmd_scenes(args) -> int:
     from .. import scenes
     if args.show:
         print(scenes.builtin_text(args.show), end="")
@@ -259,7 +259,7 @@ def _cmd_scenes(args) -> int:
     return 0
 
 
-def _cmd_plan(args) -> int:
+def cmd_plan(args) -> int:
     from .. import scenes
     p = scenes.plan(_scene(args), quick=args.quick)
     if args.json:
@@ -277,7 +277,7 @@ def _cmd_plan(args) -> int:
     return 0
 
 
-def _cmd_run(args) -> int:
+def cmd_run(args) -> int:
     from .. import scenes
     scene = _scene(args)
     if args.workers is None and args.scheduler is None:   # as always: no Dask
@@ -300,7 +300,7 @@ def _cmd_run(args) -> int:
     return 0
 
 
-def _cmd_figure(args) -> int:
+def cmd_figure(args) -> int:
     """The paper's Fig. N: a thin front-end of the built-in scene figN."""
     import os
     from .. import scenes

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 
 from .. import __version__
-from .commands import (_cmd_compare, _cmd_cost, _cmd_derive, _cmd_dsmc, _cmd_figure, _cmd_plan, _cmd_run,
-                       _cmd_scenes, _cmd_series, _cmd_theory)
+from .commands import (cmd_compare, cmd_cost, cmd_derive, cmd_dsmc, cmd_figure, cmd_plan, cmd_run,
+                       cmd_scenes, cmd_series, cmd_theory)
 
 __all__ = ["build_parser"]
 
@@ -65,7 +65,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--check-precision", action="store_true",
                    help="also solve at 50 digits (mpmath) and report the relative error of every quantity")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(run=_cmd_theory)
+    p.set_defaults(run=cmd_theory)
 
     p = sub.add_parser("dsmc", help="Direct Simulation Monte Carlo (Sec. IV)",
                        description="DSMC of the mixture in simple shear flow or homogeneous cooling, "
@@ -92,7 +92,7 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--observables", metavar="LIST",
                    help="comma-separated, for --tolerance (default P_xy; shear: P_xy, P_xx, P_yy, P_zz, gamma, "
                         "T_star, a_star, zeta_star; cooling: gamma, zeta_star)")
-    p.set_defaults(run=_cmd_dsmc)
+    p.set_defaults(run=cmd_dsmc)
 
     p = sub.add_parser("cost", help="what accuracy costs in time: error against seconds for every method",
                        description="For one mixture (or a scene's first point): DSMC statistical error over a "
@@ -108,7 +108,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="a short ladder (about 10 s here)")
     p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(run=_cmd_cost)
+    p.set_defaults(run=cmd_cost)
 
     p = sub.add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
                        description="The paper's Discussion comparison: DSMC with error bars beside the "
@@ -116,7 +116,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_mixture_arguments(p)
     _add_dsmc_arguments(p, flow=False)
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(run=_cmd_compare)
+    p.set_defaults(run=cmd_compare)
 
     p = sub.add_parser("series", help="low-dissipation series to any order (Appendix C)",
                        description="Coefficients of the steady shear state in powers of a* = a/nu near the "
@@ -134,14 +134,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--digits", type=int, default=50, metavar="D", help="digits of the float arithmetic (default 50)")
     p.add_argument("--exact", action="store_true", help="also print the exact coefficients (exact arithmetic)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
-    p.set_defaults(run=_cmd_series)
+    p.set_defaults(run=cmd_series)
 
     p = sub.add_parser("derive", help="regenerate everything SymPy produces (code, appendix formulas)",
                        description="Rerun the derivations in theory/ and rewrite the generated code and "
                                    "docs/formulas/; --check only reports stale files.")
     p.add_argument("--check", action="store_true", help="exit 1 when a committed generated file is out of date")
     p.add_argument("--out", metavar="DIR", help="write under DIR instead of the source tree")
-    p.set_defaults(run=_cmd_derive)
+    p.set_defaults(run=cmd_derive)
 
     p = sub.add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7; the built-in scenes)",
                        description="The paper's Figs. 1-7 (the built-in scenes fig1-fig7): first-Sonine curves, "
@@ -150,13 +150,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, metavar="FILE", help="output file (.png, .pdf or .svg)")
     p.add_argument("--dsmc", action="store_true", help="add the scene's DSMC points")
     p.add_argument("--quick", action="store_true", help="a smoke version: small, short DSMC runs")
-    p.set_defaults(run=_cmd_figure)
+    p.set_defaults(run=cmd_figure)
 
     p = sub.add_parser("scenes", help="list the built-in scenes (the paper's figures and its Discussion)",
                        description="List the built-in scenes with a one-line description; --show NAME prints "
                                    "one as TOML, to copy and edit.")
     p.add_argument("--show", metavar="NAME", help="print this built-in scene's TOML")
-    p.set_defaults(run=_cmd_scenes)
+    p.set_defaults(run=cmd_scenes)
 
     for name, helptext in (("plan", "print what a scene would run, with its predicted cost"),
                            ("run", "run a scene: tables (CSV, JSON) and its figure")):
@@ -178,7 +178,7 @@ def build_parser() -> argparse.ArgumentParser:
             g.add_argument("--scheduler", metavar="ADDRESS", nargs="?", const="",
                            help="submit to a running Dask scheduler, tcp://HOST:PORT "
                                 "(without ADDRESS: $DASK_SCHEDULER_ADDRESS)")
-            p.set_defaults(run=_cmd_run)
+            p.set_defaults(run=cmd_run)
         else:
-            p.set_defaults(run=_cmd_plan)
+            p.set_defaults(run=cmd_plan)
     return parser

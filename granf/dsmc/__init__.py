@@ -3,17 +3,20 @@ granular mixture (Sec. IV of the paper), driving the Fortran kernel.
 
 The rooms of this package:
 
-* :mod:`.state`: random streams, simulation units and `Simulation`, the
-  state the kernel advances (velocities, generator states, bounds, carries);
+* :mod:`.units`: the units of a simulation and its collision frequency
+  (no kernel);
+* :mod:`.state`: random streams and `Simulation`, the state the kernel
+  advances (velocities, generator states, bounds, carries), with
+  `snapshot()` and `restore()` for checkpoints;
 * :mod:`.measured`: `run`, the measured run (to the steady state, the
   transient detected, the steady part averaged) and its `DSMCResult`;
-* :mod:`.stepping`: stepping in chunks to the steady state, the record of
-  the samples and the loop state a checkpoint keeps;
+* :mod:`.stepping`: stepping in chunks to the steady state;
+* :mod:`.record`: the samples of a run and where its loop stands;
 * :mod:`.reduced`: the reduced observables of the samples and their
   standard errors by reblocking;
 * :mod:`.statistics`: the end of the transient (MSER) and batch means;
 * :mod:`.distribution`: velocity histograms and fourth cumulants;
-* :mod:`.checkpoint`: the whole state of a run in one file, to resume it;
+* :mod:`.checkpoint`: checkpoint files (a header and arrays, atomic);
 * :mod:`.blocks`: one run's replicas in blocks over a Dask cluster;
 * :mod:`.numpy_engine`: the same algorithm in plain NumPy (the cross-check).
 
@@ -26,7 +29,8 @@ unit is about two collisions per particle.
 
 from .measured import DSMCResult, extend, resume, run
 from .state import (ENGINES, FLOWS, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, GranfWarning, RandomStreams,
-                    Simulation, SimulationUnits, check_composition, max_threads, species_counts)
+                    Simulation, check_composition, max_threads, species_counts)
+from .units import SimulationUnits
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "run", "extend", "resume", "FLOWS", "ENGINES", "PAIRS",
            "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition",

@@ -3,8 +3,8 @@
 standard errors, and the result packaged.
 
 `run` is four steps, each its own function: the starting state
-(:func:`_starting_state`), stepping until steady (:func:`.stepping._run_to_steady`),
-the statistics of the steady part (:func:`.reduced._steady_statistics`) and the
+(:func:`_starting_state`), stepping until steady (:func:`.stepping.run_to_steady`),
+the statistics of the steady part (:func:`.reduced.steady_statistics`) and the
 packaging (:func:`_package`).
 """
 
@@ -17,10 +17,13 @@ import numpy as np
 
 from ..errors import InputError, fraction, positive_finite, positive_int
 from ..mixture import Mixture
-from .distribution import distribution as _distribution
-from .reduced import _steady_statistics
-from .state import MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, SimulationUnits, check_composition
-from .stepping import _Loop, _run_to_steady
+from .checkpoint import read as read_checkpoint, write as write_checkpoint
+from .distribution import distribution as velocity_distribution
+from .record import LoopState
+from .reduced import steady_statistics
+from .state import MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, check_composition
+from .stepping import run_to_steady
+from .units import SimulationUnits
 
 __all__ = ["DSMCResult", "run", "resume"]
 
@@ -195,7 +198,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
                          bits, tensor, energy_on, distribution, time_series, initial_temperature)
     loop = None
     if _keep is not None and client is None:   # what extend() needs to continue this run
-        loop = _Loop()
+        loop = LoopState()
         _keep.update(sim=sim, settings=settings, loop=loop)
     try:
         result = _measure(sim, settings, loop, progress=progress, keep_velocities=keep_velocities,
@@ -239,12 +242,24 @@ def resume(path, *, progress=None, checkpoint=None, checkpoint_every: float = 5.
     """Continue the measured run saved in `path` (by run(..., checkpoint=path))
     to exactly the values and errors the uninterrupted run gives. It keeps
     checkpointing to `checkpoint` (default: the same file)."""
-    from .checkpoint import load
-    sim, loop, settings = load(path)
-    if settings is None or loop is None:
+    header, arrays = read_checkpoint(path)
+    if header.get("run") is None or header.get("loop") is None:
         raise InputError(f"checkpoint {path}: holds a Simulation, not a measured run (use Simulation.load)")
+    try:
+        sim, loop = Simulation.restore(header, arrays), LoopState.restore(header["loop"], arrays)
+    except (KeyError, ValueError, TypeError, InputError):
+        raise InputError(f"checkpoint {path}: incomplete or inconsistent (damaged?)") from None
+    settings = header["run"]
     return _measure(sim, settings, loop, progress=progress, keep_velocities=keep_velocities,
                     checkpoint=checkpoint or path, checkpoint_every=checkpoint_every)
+
+
+def save_run(path, sim: Simulation, loop: LoopState, settings: dict) -> None:
+    """A measured run's checkpoint: the Simulation, where the loop stands and
+    the run's settings, in one file (resume(path) continues it)."""
+    header, arrays = sim.snapshot()
+    loop_header, loop_arrays = loop.snapshot()
+    write_checkpoint(path, dict(header, run=settings, loop=loop_header), {**arrays, **loop_arrays})
 
 
 def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, checkpoint, checkpoint_every):
@@ -253,14 +268,13 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
     import signal
     import threading
     import time
-    from . import checkpoint as ck
     flow, units, mixture = sim.flow, sim.units, sim.mixture
     stop = {"asked": False, "saved": time.monotonic()}
     after_chunk = previous = None
     if checkpoint is not None:
         def save_or_stop(lp):
             if stop["asked"] or time.monotonic() - stop["saved"] >= checkpoint_every:
-                ck.save(checkpoint, sim, lp, st)
+                save_run(checkpoint, sim, lp, st)
                 stop["saved"] = time.monotonic()
             if stop["asked"]:
                 raise KeyboardInterrupt(f"checkpoint written to {checkpoint}")
@@ -276,7 +290,7 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
                 stop["asked"] = True
             previous = signal.signal(signal.SIGINT, ask)
     try:
-        record, transient, series, histograms = _run_to_steady(
+        record, transient, series, histograms = run_to_steady(
             sim, flow, st["bits"], collision_step=st["collision_step"], shear_step=st["shear_step"],
             sample_interval=st["sample_interval"], chunk_time=st["chunk_time"], measure_time=st["measure_time"],
             max_time=st["max_time"], progress=progress, distribution=st["distribution"], loop=loop,
@@ -284,7 +298,7 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
     finally:
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
-    values, errors, nblocks, estimate = _steady_statistics(units, flow, record, transient)
+    values, errors, nblocks, estimate = steady_statistics(units, flow, record, transient)
     top_values, top_errors, species = _package(sim, flow, values, errors, tensor=st["tensor"],
                                                energy_on=st["energy_on"])
     rt = record.reduced_times
@@ -323,4 +337,4 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
         ts.update({k: v for k, v in series.items() if k in _TIME_SERIES_KEYS})
     return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
                       sim.velocities.copy() if keep_velocities else None, units,
-                      _distribution(kept) if st["distribution"] else None)
+                      velocity_distribution(kept) if st["distribution"] else None)

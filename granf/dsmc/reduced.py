@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from .state import SimulationUnits, _collision_frequency
+from .units import SimulationUnits, collision_frequency
 from .statistics import batch_means, optimal_block_level
 
 __all__: list[str] = []     # package-private: granf.dsmc.measured and .stepping use these
@@ -16,7 +16,7 @@ __all__: list[str] = []     # package-private: granf.dsmc.measured and .stepping
 _COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 
 
-def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarray,
+def reduced_observables(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarray,
              rate_temperatures: np.ndarray | None = None) -> dict[str, np.ndarray]:
     """Reduced quantities from (..., 2, 6) averaged moments and (..., 2)
     collisional energy change per particle per unit time. rate_temperatures:
@@ -27,8 +27,8 @@ def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarra
     P = (x[:, None] * moments).sum(axis=-2) / T[..., None]      # (..., 6): P/p
     Tr = Ti if rate_temperatures is None else rate_temperatures
     Tr_mix = (x * Tr).sum(axis=-1)
-    nu_r = _collision_frequency(Tr_mix, units.masses)
-    nu = _collision_frequency(T, units.masses)
+    nu_r = collision_frequency(Tr_mix, units.masses)
+    nu = collision_frequency(T, units.masses)
     zeta_i = -(2.0 / 3.0) * energy_rate / Tr / nu_r[..., None]  # (2.8.1), reduced
     gam_i = Ti / T[..., None]
     out = {f"P_{c}": P[..., k] for k, c in enumerate(_COMPONENTS)}
@@ -49,7 +49,7 @@ def _reduced(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarra
     return out
 
 
-def _rate_temperatures(flow: str, moments: np.ndarray, energy: np.ndarray, steps: np.ndarray) -> np.ndarray:
+def loss_temperatures(flow: str, moments: np.ndarray, energy: np.ndarray, steps: np.ndarray) -> np.ndarray:
     """Partial temperatures at which the sampled collisional energy was lost,
     to second order in dt (midpoint rule; Delta T_i = (2/3) Delta e_i).
     cooling: every step starts at the sampled (rescaled) T_i and loses
@@ -63,7 +63,7 @@ def _rate_temperatures(flow: str, moments: np.ndarray, energy: np.ndarray, steps
     return Ti
 
 
-def _steady_statistics(units: SimulationUnits, flow: str, record, transient: int):   # record: stepping._Record
+def steady_statistics(units: SimulationUnits, flow: str, record, transient: int):   # record: record.SampleRecord
     """Averages over the steady part and standard errors that follow each
     observable's correlation time, by reblocking.
 
@@ -81,9 +81,9 @@ def _steady_statistics(units: SimulationUnits, flow: str, record, transient: int
     post_m = record.moments[:, transient:]          # (R, S, 2, 6)
     post_e = record.energy[:, transient:]           # (R, S, 2)
     post_dt = record.intervals[transient:]
-    post_tr = _rate_temperatures(flow, record.moments, record.energy, record.steps)[:, transient:]
+    post_tr = loss_temperatures(flow, record.moments, record.energy, record.steps)[:, transient:]
     R, S = post_m.shape[:2]
-    whole = _reduced(units, post_m.mean(axis=(0, 1)), (post_e / post_dt[None, :, None]).mean(axis=(0, 1)),
+    whole = reduced_observables(units, post_m.mean(axis=(0, 1)), (post_e / post_dt[None, :, None]).mean(axis=(0, 1)),
                      post_tr.mean(axis=(0, 1)))
     counts = []
     nb = S
@@ -98,7 +98,7 @@ def _steady_statistics(units: SimulationUnits, flow: str, record, transient: int
         be = batch_means(np.moveaxis(post_e, 1, -1), nb)                  # (R, 2, nb)
         bdt = batch_means(post_dt, nb)                                    # (nb,)
         btr = batch_means(np.moveaxis(post_tr, 1, -1), nb)                # (R, 2, nb)
-        block = _reduced(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1), np.moveaxis(btr, -1, 1))
+        block = reduced_observables(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1), np.moveaxis(btr, -1, 1))
         levels.append({k: float(np.std(arr, ddof=1) / math.sqrt(arr.size)) for k, arr in block.items()})
     values = {k: float(whole[k]) for k in whole}
     errors, estimate = {}, {}

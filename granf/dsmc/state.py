@@ -13,13 +13,14 @@ from __future__ import annotations
 import math
 import os
 import time as _time
-from dataclasses import dataclass
 
 import numpy as np
 
 from .. import _kernel
 from ..errors import InputError, positive_finite, positive_int, restitution as _restitution, seed64
 from ..mixture import Mixture, check_composition, species_counts  # noqa: F401 (re-exported)
+from . import checkpoint
+from .units import SimulationUnits, simulation_units  # noqa: F401 (re-exported)
 from ..errors import GranfWarning  # noqa: F401 (re-exported)
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOWS", "ENGINES", "PAIRS", "MEASURE_TENSOR",
@@ -105,13 +106,6 @@ class RandomStreams:
         return np.ascontiguousarray(v.T)
 
 
-def _collision_frequency(T, masses):
-    """nu = sqrt(pi) n sigma_12^2 v0, v0 = sqrt(2T(m1+m2)/(m1 m2)), in simulation
-    units (n = sigma_12 = 1); T may be an array."""
-    m1, m2 = masses
-    return math.sqrt(math.pi) * np.sqrt(2 * T * (m1 + m2) / (m1 * m2))
-
-
 MAX_THREADS = 1024
 
 
@@ -130,48 +124,6 @@ def _check_memory(particles: int, replicas: int) -> None:
 
 def max_threads() -> int:
     return int(_api.max_threads())
-
-
-@dataclass(frozen=True)
-class SimulationUnits:
-    """The physical parameters of a simulation in its own units."""
-
-    n1: int
-    n2: int
-    masses: tuple[float, float]
-    densities: tuple[float, float]         # n_i = N_i / N
-    diameters: tuple[float, float, float]  # sigma_11, sigma_22, sigma_12
-    shear_rate: float
-
-    @property
-    def rates(self) -> np.ndarray:
-        """pi sigma_ij^2 n_j for pairs 11, 22, 12: collision frequency per unit relative speed."""
-        s11, s22, s12 = self.diameters
-        return np.array([math.pi * s11**2 * self.densities[0], math.pi * s22**2 * self.densities[1],
-                         math.pi * s12**2 * self.densities[1]])
-
-    def collision_frequency(self, temperatures) -> float:
-        """nu = sqrt(pi) n sigma_12^2 v0 at the mixture temperature."""
-        T = self.densities[0] * temperatures[0] + self.densities[1] * temperatures[1]
-        return float(_collision_frequency(T, self.masses))
-
-    def pair_frequencies(self, temperatures) -> np.ndarray:
-        """Mean collision frequency of one particle of i with species j,
-        pi sigma_ij^2 n_j <g_ij>, <g_ij> = sqrt(8/pi (T_i/m_i + T_j/m_j))."""
-        (T1, T2), (m1, m2) = temperatures, self.masses
-        speeds = np.sqrt(8 / math.pi * np.array([2 * T1 / m1, 2 * T2 / m2, T1 / m1 + T2 / m2]))
-        r = self.rates
-        # the unlike pair as seen from species 2 collides at pi sigma_12^2 n_1 <g>
-        return np.array([r[0] * speeds[0], r[1] * speeds[1], r[2] * speeds[2],
-                         r[2] * self.densities[0] / self.densities[1] * speeds[2]])
-
-
-def simulation_units(mixture: Mixture, flow: str, particles: int) -> SimulationUnits:
-    """The units of a simulation of `particles` particles (see the module docstring)."""
-    n1, n2 = species_counts(mixture, particles)
-    w = mixture.size_ratio
-    return SimulationUnits(n1, n2, (mixture.mu12, mixture.mu21), (n1 / particles, n2 / particles),
-                           (2 * w / (1 + w), 2 / (1 + w), 1.0), 1.0 if flow == "shear" else 0.0)
 
 
 class Simulation:
@@ -240,18 +192,58 @@ class Simulation:
             from .numpy_engine import NumpyEngine
             self._numpy = NumpyEngine(seed, self.replicas)
 
-    def save(self, path) -> None:
-        """Write the whole state to `path` atomically (see granf.dsmc.checkpoint)."""
+    def snapshot(self) -> tuple[dict, dict]:
+        """(header, arrays): the whole state, for a checkpoint
+        (granf.dsmc.checkpoint.write); Simulation.restore reverses it."""
         if self.engine != "fortran":
             raise InputError("only the Fortran engine's state can be saved")
-        from .checkpoint import save
-        save(path, self)
+        u = self.units
+        header = {"mixture": self.mixture.as_dict(), "flow": self.flow, "engine": self.engine,
+                  "seed": int(self.seed), "replicas": self.replicas, "threads": self.threads,
+                  "first_replica": self.first_replica, "steps": int(self.steps), "time": self.time,
+                  "kernel_seconds": self.kernel_seconds,
+                  "units": {"n1": u.n1, "n2": u.n2, "masses": list(u.masses), "densities": list(u.densities),
+                            "diameters": list(u.diameters), "shear_rate": u.shear_rate}}
+        arrays = {"velocities": self.velocities, "state": self.state, "g_max": self.g_max, "carry": self.carry,
+                  "counters": self.counters, "effects": self.effects}
+        return header, arrays
+
+    @classmethod
+    def restore(cls, header: dict, arrays: dict) -> "Simulation":
+        """The Simulation of a snapshot, continuing exactly where it stopped:
+        the one way back from a checkpoint (raises KeyError, ValueError or
+        TypeError when the snapshot is incomplete or inconsistent)."""
+        sim = cls.__new__(cls)
+        sim.mixture = Mixture(**header["mixture"])
+        sim.flow, sim.engine, sim.seed = header["flow"], header["engine"], header["seed"]
+        sim.replicas, sim.threads = header["replicas"], header["threads"]
+        sim.first_replica = header["first_replica"]
+        uu = header["units"]
+        sim.units = SimulationUnits(uu["n1"], uu["n2"], tuple(uu["masses"]), tuple(uu["densities"]),
+                                    tuple(uu["diameters"]), uu["shear_rate"])
+        sim.restitution = np.array(sim.mixture.alphas, dtype=float)
+        sim.velocities = np.asfortranarray(arrays["velocities"])
+        sim.state = np.asfortranarray(arrays["state"])
+        sim.g_max = np.asfortranarray(arrays["g_max"])
+        sim.carry = np.asfortranarray(arrays["carry"])
+        sim.counters, sim.effects = arrays["counters"].copy(), arrays["effects"].copy()
+        sim.steps, sim.time, sim.kernel_seconds = header["steps"], header["time"], header["kernel_seconds"]
+        if sim.velocities.shape != (3, uu["n1"] + uu["n2"], sim.replicas) or sim.state.shape != (4, sim.replicas):
+            raise ValueError("shapes")
+        return sim
+
+    def save(self, path) -> None:
+        """Write the whole state to `path` atomically (granf.dsmc.checkpoint)."""
+        checkpoint.write(path, *self.snapshot())
 
     @classmethod
     def load(cls, path) -> "Simulation":
         """The Simulation saved in `path`; it continues exactly where it stopped."""
-        from .checkpoint import load
-        return load(path)[0]
+        header, arrays = checkpoint.read(path)
+        try:
+            return cls.restore(header, arrays)
+        except (KeyError, ValueError, TypeError, InputError):
+            raise InputError(f"checkpoint {path}: incomplete or inconsistent (damaged?)") from None
 
     def as_dict(self) -> dict:
         """Where the run stands: its settings, composition, clock and counters."""

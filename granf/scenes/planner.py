@@ -112,7 +112,7 @@ def _mixture_values(mix: dict, override: dict | None = None) -> dict:
     return vals
 
 
-def _resolve(point: dict) -> dict:
+def resolve_point(point: dict) -> dict:
     """Mixture parameters of a point: alpha sets all three pairs, alpha_ij override."""
     a = point.get("alpha", 0.75)
     out = {"mass_ratio": point.get("mass_ratio", 10.0), "concentration_ratio": point.get("concentration_ratio", 1.0),
@@ -123,7 +123,7 @@ def _resolve(point: dict) -> dict:
 
 
 def mixture_of(point: dict) -> Mixture:
-    p = _resolve(point)
+    p = resolve_point(point)
     return Mixture(p["mass_ratio"], p["concentration_ratio"], p["size_ratio"], p["alpha_11"], p["alpha_22"],
                    p["alpha_12"])
 
@@ -199,7 +199,7 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
         seen: dict[str, Task] = {}
         for p in dpoints:
             for t0 in ds["initial_temperature"]:
-                resolved = _resolve(p)
+                resolved = resolve_point(p)
                 try:   # a composition the particle count cannot meet is refused before anything runs
                     with warnings.catch_warnings():   # warned once, when the run starts
                         warnings.simplefilter("ignore")

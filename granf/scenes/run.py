@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import writable_folder
-from .planner import Plan, Task, _resolve, mixture_of, plan
+from .planner import Plan, Task, resolve_point, mixture_of, plan
 from .schema import Scene
 
 __all__ = ["SceneResult", "run_scene", "write_atomic"]
@@ -107,7 +107,7 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
     approx = task.settings["approximation"]
     if task.settings["vectorised"]:
         base = mixture_of(task.points[0])
-        arrays = {k: np.array([_resolve(p)[k] for p in task.points]) for k in ("alpha_11", "alpha_22", "alpha_12")}
+        arrays = {k: np.array([resolve_point(p)[k] for p in task.points]) for k in ("alpha_11", "alpha_22", "alpha_12")}
         c = theory.solve_curve(base, approximation=approx, **arrays)
         return [_curve_values(c, k) for k in range(len(task.points))]
     out = []
@@ -125,7 +125,7 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
 
 def _run_series(task: Task) -> list[dict]:
     from .. import series
-    p0 = _resolve(task.points[0])
+    p0 = resolve_point(task.points[0])
     s = series.expand(p0["mass_ratio"], p0["concentration_ratio"], p0["size_ratio"], task.settings["order"])
     d = s.dissipation
     m = mixture_of(task.points[0])
@@ -141,7 +141,7 @@ def _run_series(task: Task) -> list[dict]:
 
     out = []
     for p in task.points:
-        alpha = _resolve(p)["alpha_12"]
+        alpha = resolve_point(p)["alpha_12"]
         e = 1.0 - alpha * alpha
         a2 = sum(c * e ** (k + 1) for k, c in enumerate(d["a_star_squared"]))
         v = {"gamma": one_plus(d["gamma"], e), "a_star": math.sqrt(a2), "T_star": 1.0 / a2}
@@ -320,7 +320,7 @@ def _manifest(p: Plan, hashes: dict, client, seconds: float) -> dict:
 
 
 def _row(method, point, values, errors, t0) -> dict:
-    row = {"method": method, **_resolve(point), "initial_temperature": t0}
+    row = {"method": method, **resolve_point(point), "initial_temperature": t0}
     for k, v in values.items():
         row[k] = v
         if k in errors:

@@ -15,7 +15,7 @@ import time
 
 import numpy as np
 
-from .planner import Task, _resolve, mixture_of
+from .planner import Task, resolve_point, mixture_of
 
 __all__ = ["dsmc_spec", "compute_dsmc", "dsmc_result"]
 
@@ -24,7 +24,7 @@ def dsmc_spec(task: Task, flow: str, allow_coarse: bool) -> dict:
     """Everything the result of a DSMC task depends on (threads excepted:
     results do not depend on them)."""
     st = task.settings
-    spec = {"kind": "dsmc", "key": task.key, "flow": flow, "mixture": _resolve(task.points[0]),
+    spec = {"kind": "dsmc", "key": task.key, "flow": flow, "mixture": resolve_point(task.points[0]),
             "settings": {k: st[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step",
                                             "initial_temperature", "scene_seed")},
             "effects": dict(task.effects), "allow_coarse": bool(allow_coarse)}

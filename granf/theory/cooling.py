@@ -7,16 +7,16 @@ from dataclasses import dataclass
 
 from ..errors import InputError
 from ..mixture import Mixture
-from .equations import _Lane, _cooling_rates, _terms
-from .roots import _brentq, _zeta_root
-from .shear import _LongNames
+from .equations import Lane, cooling_rates, steady_terms
+from .roots import brentq, zeta_root
+from .shear import LongNames
 
 __all__ = ["HomogeneousCooling", "cooling", "sonine_a2"]
 
 
 
 @dataclass(frozen=True)
-class HomogeneousCooling(_LongNames):
+class HomogeneousCooling(LongNames):
     """Homogeneous cooling state with Maxwellian reference distributions
     (Garzo & Dufty 1999): zeta_1* = zeta_2* fixes gamma. Aliases:
     temperature_ratio, cooling_rate, species_temperature_ratios."""
@@ -39,14 +39,14 @@ def cooling(mixture: Mixture) -> HomogeneousCooling:
     -zeta_2 < 0 where zeta_1 = 0 and zeta_1 > 0 where zeta_2 = 0."""
     if mixture.elastic:
         raise InputError("alpha = 1 for every pair: an elastic mixture does not cool")
-    lane = _Lane(mixture, *mixture.alphas)
+    lane = Lane(mixture, *mixture.alphas)
 
     def difference(lg):
-        z1, z2, _ = _cooling_rates(lane, lg, True)
+        z1, z2, _ = cooling_rates(lane, lg, True)
         return z1 - z2
 
-    lg = _brentq(difference, _zeta_root(lane, 0), _zeta_root(lane, 1))
-    g1, g2, z1, *_ = _terms(lane, lg, True)
+    lg = brentq(difference, zeta_root(lane, 0), zeta_root(lane, 1))
+    g1, g2, z1, *_ = steady_terms(lane, lg, True)
     return HomogeneousCooling(mixture, math.exp(lg), z1, (g1, g2))
 
 

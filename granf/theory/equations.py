@@ -12,7 +12,7 @@ from .. import _sonine
 from ..mixture import Mixture
 
 APPROXIMATIONS = ("two-temperature", "single-temperature")
-_LOG_GAMMA_LIMIT = 60.0  # |log gamma| beyond this is outside double precision work
+LOG_GAMMA_LIMIT = 60.0  # |log gamma| beyond this is outside double precision work
 A_STAR_RANGE = (1e-100, 1e100)  # a prescribed a*: T* = 1/a*^2 and P_xy = a* U stay in double range
 
 
@@ -27,7 +27,7 @@ def _parameters(m: Mixture, alpha_11=None, alpha_22=None, alpha_12=None):
 
 def coefficients(mixture: Mixture, gamma: float = 1.0) -> dict[str, float]:
     """zeta_i*, F_ij, G_ij, H_ij at temperature ratio gamma (Appendices A-B)."""
-    _, _, th1, th2, _, _ = _kinematics(_Lane(mixture, *mixture.alphas), math.log(gamma), True)
+    _, _, th1, th2, _, _ = _kinematics(Lane(mixture, *mixture.alphas), math.log(gamma), True)
     values = _sonine.collision_coefficients_scalar(th1, th2, *_parameters(mixture))
     return dict(zip(_sonine.COEFFICIENT_NAMES, values))
 
@@ -46,7 +46,7 @@ def _linear_solution(c):
 
 # --- the steady-state functions of log gamma -------------------------------------------
 #
-# Everything the solvers evaluate goes through _terms. Near alpha = 1 and
+# Everything the solvers evaluate goes through steady_terms. Near alpha = 1 and
 # gamma = 1 the cooling rates are small differences of O(1) terms; the
 # generated cooling_rates_small takes the small quantities themselves
 # (e_ij = 1 - alpha_ij, d_1 = 1 - 1/gamma = -expm1(-lg), d_2 = 1 - gamma =
@@ -54,7 +54,7 @@ def _linear_solution(c):
 # energy balance (2.28), a sum of positive terms: the partial balance (2.19)
 # of a scarce or light species is ill conditioned.
 
-class _Lane:
+class Lane:
     """Mixture parameters prepared once for the generated functions."""
 
     def __init__(self, m: Mixture, a11, a22, a12):
@@ -64,7 +64,7 @@ class _Lane:
                            1.0 - a11, 1.0 - a22, 1.0 - a12)
 
 
-def _kinematics(lane: _Lane, lg, scalar: bool):
+def _kinematics(lane: Lane, lg, scalar: bool):
     """gamma_1, gamma_2, theta_1, theta_2 and d_1 = 1 - 1/gamma, d_2 = 1 - gamma at lg."""
     m = lane.m
     xp = math if scalar else np
@@ -74,14 +74,14 @@ def _kinematics(lane: _Lane, lg, scalar: bool):
     return g1, g2, 1.0 / (g1 * m.mu21), 1.0 / (g2 * m.mu12), -ep, -em
 
 
-def _cooling_rates(lane: _Lane, lg, scalar: bool):
+def cooling_rates(lane: Lane, lg, scalar: bool):
     """(zeta_1*, zeta_2*, zeta*) at log gamma = lg, in their small quantities."""
     _, _, th1, th2, d1, d2 = _kinematics(lane, lg, scalar)
     rates = _sonine.cooling_rates_small_scalar if scalar else _sonine.cooling_rates_small
     return rates(th1, th2, *lane.small_args, d1, d2)
 
 
-def _terms(lane: _Lane, lg, scalar: bool):
+def steady_terms(lane: Lane, lg, scalar: bool):
     """(g1, g2, zeta_1, zeta_2, zeta, P_yy1, P_yy2, U1, U2) at log gamma = lg."""
     g1, g2, th1, th2, d1, d2 = _kinematics(lane, lg, scalar)
     if scalar:
@@ -93,10 +93,10 @@ def _terms(lane: _Lane, lg, scalar: bool):
     return g1, g2, z1, z2, zt, Pyy1, Pyy2, U1, U2
 
 
-def _residual(lane: _Lane, lg, scalar: bool):
+def residual(lane: Lane, lg, scalar: bool):
     """R = gamma_1 zeta_1 U_2 - gamma_2 zeta_2 U_1 of (2.29); R > 0 means that at
     the common a* species 1 gains energy relative to species 2, so gamma grows."""
-    g1, g2, z1, z2, _, _, _, U1, U2 = _terms(lane, lg, scalar)
+    g1, g2, z1, z2, _, _, _, U1, U2 = steady_terms(lane, lg, scalar)
     return g1 * z1 * U2 - g2 * z2 * U1
 
 

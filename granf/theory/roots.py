@@ -8,10 +8,10 @@ import numpy as np
 
 from ..errors import InputError
 from ..mixture import Mixture
-from .equations import _LOG_GAMMA_LIMIT, _Lane, _cooling_rates, _residual
+from .equations import LOG_GAMMA_LIMIT, Lane, cooling_rates, residual
 
 
-def _brentq(f, lo, hi):
+def brentq(f, lo, hi):
     """The root of f in [lo, hi] (opposite signs at the ends) to the last bits:
     the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11 (1971) 168),
     superlinear and never leaving the bracket, with a bisection step whenever
@@ -59,7 +59,7 @@ def _brentq(f, lo, hi):
     return 0.5 * (a + b)
 
 
-def _bisect(f, lo, hi, iterations=64, max_iterations=1100):
+def bisect(f, lo, hi, iterations=64, max_iterations=1100):
     """Vectorised bisection with f(lo) and f(hi) of opposite signs elementwise:
     at least `iterations` halvings, then on until every bracket is resolved to
     the last bit (a root near 0 in a wide bracket needs more than 64)."""
@@ -76,30 +76,30 @@ def _bisect(f, lo, hi, iterations=64, max_iterations=1100):
     return 0.5 * (lo + hi)
 
 
-def _zeta_root(lane: _Lane, which: int) -> float:
+def zeta_root(lane: Lane, which: int) -> float:
     """log gamma where zeta_which* = 0: zeta_1 < 0 as gamma -> 0 (species 1
     only gains energy) and > 0 as gamma -> infinity; zeta_2 the reverse."""
     def z(lg):
-        return _cooling_rates(lane, lg, True)[which]
+        return cooling_rates(lane, lg, True)[which]
 
     sign = 1.0 if which == 0 else -1.0
     L = 1.0
     while sign * z(-L) >= 0.0 or sign * z(L) <= 0.0:
         L *= 2.0
-        if L > _LOG_GAMMA_LIMIT:
+        if L > LOG_GAMMA_LIMIT:
             raise InputError(f"no temperature ratio balances the energy of species {which + 1}")
-    return _brentq(z, -L, L)
+    return brentq(z, -L, L)
 
 
-def _zeta_roots_vectorised(lane: _Lane, shape):
+def zeta_roots_vectorised(lane: Lane, shape):
     """The same roots for arrays of restitution coefficients (bisection)."""
-    L = np.full(shape, _LOG_GAMMA_LIMIT)
-    lo = _bisect(lambda lg: -_cooling_rates(lane, lg, False)[0], -L, L)   # zeta_1 = 0
-    hi = _bisect(lambda lg: _cooling_rates(lane, lg, False)[1], -L, L)    # zeta_2 = 0
+    L = np.full(shape, LOG_GAMMA_LIMIT)
+    lo = bisect(lambda lg: -cooling_rates(lane, lg, False)[0], -L, L)   # zeta_1 = 0
+    hi = bisect(lambda lg: cooling_rates(lane, lg, False)[1], -L, L)    # zeta_2 = 0
     return lo, hi
 
 
-def _no_steady_state(m: Mixture):
+def no_steady_state(m: Mixture):
     if m.elastic:
         raise InputError("alpha = 1 for every pair: an elastic mixture has no steady shear state "
                          "(viscous heating is never balanced); give alpha < 1, or --a-star to "
@@ -109,18 +109,18 @@ def _no_steady_state(m: Mixture):
 SCAN_POINTS = 128  # grid points in log gamma on which every steady state is sought
 
 
-def _scan(lane: _Lane, lo, hi):
+def scan(lane: Lane, lo, hi):
     """R on SCAN_POINTS points spaced evenly over the physical range [lo, hi]
     (zeta_1 >= 0 and zeta_2 >= 0, so a*^2 >= 0), grid shape (P,) + lo.shape."""
     lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
     t = np.linspace(0.0, 1.0, SCAN_POINTS).reshape((SCAN_POINTS,) + (1,) * lo.ndim)
     grid = lo + (hi - lo) * t
-    r = _residual(lane, grid, False)
+    r = residual(lane, grid, False)
     r[0], r[-1] = 1.0, -1.0   # the proven signs at the zeta roots
     return grid, r
 
 
-def _selected_bracket(lane: _Lane, grid, r):
+def selected_bracket(lane: Lane, grid, r):
     """The bracket (lo, hi) of the selected steady state: the one the mixture
     reaches from equipartition (gamma = 1, where a DSMC run starts). R > 0
     makes gamma grow, so from gamma = 1 (clipped to the physical range) the
@@ -129,7 +129,7 @@ def _selected_bracket(lane: _Lane, grid, r):
     relaxation of gamma). For an ordinary mixture it is the only root."""
     P = grid.shape[0]
     lg0 = np.clip(0.0, grid[0], grid[-1])
-    r0 = _residual(lane, lg0, False)
+    r0 = residual(lane, lg0, False)
     r0 = np.where(lg0 == grid[0], 1.0, np.where(lg0 == grid[-1], -1.0, r0))
     j0 = np.asarray((grid[1:-1] <= lg0).sum(axis=0))          # cell [j0, j0 + 1] holds lg0
     k = np.arange(P - 1).reshape((P - 1,) + (1,) * (grid.ndim - 1))
@@ -149,20 +149,20 @@ def _selected_bracket(lane: _Lane, grid, r):
     return np.where(exact, lg0, lo), np.where(exact, lg0, hi)
 
 
-def _physical_range(lane: _Lane):
-    lo, hi = _zeta_root(lane, 0), _zeta_root(lane, 1)
+def _physical_range(lane: Lane):
+    lo, hi = zeta_root(lane, 0), zeta_root(lane, 1)
     if not lo < hi:
         raise InputError("the Sonine solution has no steady shear state for this mixture "
                          "(no temperature ratio keeps both cooling rates positive)")
     return lo, hi
 
 
-def _all_roots(lane: _Lane) -> tuple[list[tuple[float, bool]], float]:
+def all_roots(lane: Lane) -> tuple[list[tuple[float, bool]], float]:
     """Every root of R in the physical range as (log gamma of the lane, stable),
     and the selected one."""
     lo, hi = _physical_range(lane)
-    grid, r = _scan(lane, lo, hi)
-    s_lo, s_hi = _selected_bracket(lane, grid, r)
+    grid, r = scan(lane, lo, hi)
+    s_lo, s_hi = selected_bracket(lane, grid, r)
     selected = float(s_lo) if s_lo == s_hi else _refine(lane, float(s_lo), float(s_hi))
     roots = [(_refine(lane, float(grid[k]), float(grid[k + 1])), bool(r[k] > 0))
              for k in range(len(grid) - 1) if (r[k] > 0) != (r[k + 1] > 0)]
@@ -173,13 +173,13 @@ def _all_roots(lane: _Lane) -> tuple[list[tuple[float, bool]], float]:
     return sorted(roots), selected
 
 
-def _refine(lane: _Lane, a: float, b: float) -> float:
+def _refine(lane: Lane, a: float, b: float) -> float:
     """The root of R in a bracket of the scan: Brent on the scalar residual; where
     its rounding differs in sign from the scan's at an end (R within a few ulps
     of zero), bisection on the scan's own (NumPy) residual."""
     try:
-        return _brentq(lambda lg: _residual(lane, lg, True), a, b)
+        return brentq(lambda lg: residual(lane, lg, True), a, b)
     except ValueError:
-        return float(_bisect(lambda lg: _residual(lane, lg, False), np.float64(a), np.float64(b)))
+        return float(bisect(lambda lg: residual(lane, lg, False), np.float64(a), np.float64(b)))
 
 

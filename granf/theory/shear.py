@@ -10,8 +10,8 @@ import numpy as np
 
 from ..errors import InputError, bounded_positive
 from ..mixture import Mixture
-from .equations import A_STAR_RANGE, APPROXIMATIONS, _Lane, _residual, _terms
-from .roots import _all_roots, _bisect, _no_steady_state, _scan, _selected_bracket, _zeta_roots_vectorised
+from .equations import A_STAR_RANGE, APPROXIMATIONS, Lane, residual, steady_terms
+from .roots import all_roots, bisect, no_steady_state, scan, selected_bracket, zeta_roots_vectorised
 
 __all__ = ["SteadyStateBranch", "SpeciesState", "SteadyShear", "ShearCurve", "solve", "solve_curve"]
 
@@ -35,7 +35,7 @@ class SteadyStateBranch:
 
 # --- the reported state ------------------------------------------------------------------
 
-class _LongNames:
+class LongNames:
     """The long names of earlier versions as read-only aliases of the
     --json names (e.g. temperature_ratio for gamma)."""
 
@@ -49,7 +49,7 @@ class _LongNames:
 
 
 @dataclass(frozen=True)
-class SpeciesState(_LongNames):
+class SpeciesState(LongNames):
     """Partial quantities of one species; pressures P_i* = P_i/(x_i p) (Sec. III).
     Aliases: temperature_ratio (T_over_T), cooling_rate (zeta)."""
 
@@ -63,7 +63,7 @@ class SpeciesState(_LongNames):
 
 
 @dataclass(frozen=True)
-class SteadyShear(_LongNames):
+class SteadyShear(LongNames):
     """Steady simple shear flow in the first-Sonine approximation.
 
     Attributes carry the --json names: gamma = T1/T2, a_star = a/nu,
@@ -104,11 +104,11 @@ class SteadyShear(_LongNames):
         return out
 
 
-def _state_arrays(lane: _Lane, lg, a_star=None, single_temperature=False, scalar=False):
+def _state_arrays(lane: Lane, lg, a_star=None, single_temperature=False, scalar=False):
     """Every reported quantity at log gamma `lg` of the lane (arrays or floats),
     mapped back to the user's labels. a*^2 from the total balance (2.28)
     unless a_star is prescribed."""
-    g1, g2, z1, z2, zt, Pyy1, Pyy2, U1, U2 = _terms(lane, lg, scalar)
+    g1, g2, z1, z2, zt, Pyy1, Pyy2, U1, U2 = steady_terms(lane, lg, scalar)
     m = lane.m
     if single_temperature:
         g1 = g2 = 1.0
@@ -140,7 +140,7 @@ def _check_physical(q, where: str):
                          "precision (a non-finite or unphysical value would result)")
 
 
-def _branch(lane: _Lane, lg: float, stable: bool, selected: bool) -> SteadyStateBranch:
+def _branch(lane: Lane, lg: float, stable: bool, selected: bool) -> SteadyStateBranch:
     q = _state_arrays(lane, lg, scalar=True)
     return SteadyStateBranch(gamma=q["gamma"], a_star=q["a_star"], T_star=1.0 / q["a2"], P_xx=q["Pxx"],
                              P_yy=q["Pyy"], P_xy=q["Pxy"], stable=stable, selected=selected)
@@ -160,7 +160,7 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
     delta = 1e-6, alpha = (0.1, 0.9999, 0.5) has three). All of them are
     found by scanning R(gamma) over the physical range and listed in
     `steady_states`; the one returned is the state reached from
-    equipartition T_1 = T_2 (see _selected_bracket), which for an ordinary
+    equipartition T_1 = T_2 (see selected_bracket), which for an ordinary
     mixture is the only one.
     """
     if approximation not in APPROXIMATIONS:
@@ -169,13 +169,13 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
     if prescribed:
         a_star = bounded_positive("a_star", a_star, A_STAR_RANGE)
     else:
-        _no_steady_state(mixture)
-    lane = _Lane(mixture, *mixture.alphas)
+        no_steady_state(mixture)
+    lane = Lane(mixture, *mixture.alphas)
     branches: tuple[SteadyStateBranch, ...] = ()
     if approximation == "single-temperature" or mixture.elastic:
         lg = 0.0   # elastic: zeta_1 = zeta_2 = 0 only at equipartition
     else:
-        roots, lg = _all_roots(lane)
+        roots, lg = all_roots(lane)
         branches = tuple(sorted((_branch(lane, x, stable, x == lg) for x, stable in roots), key=lambda b: b.gamma))
     q = _state_arrays(lane, lg, a_star, approximation == "single-temperature", scalar=True)
     _check_physical(q, "")
@@ -189,7 +189,7 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
 # --- vectorised path (curves over alpha) ------------------------------------------
 
 @dataclass(frozen=True)
-class ShearCurve(_LongNames):
+class ShearCurve(LongNames):
     """SteadyShear over an array of common restitution coefficients alpha (or
     of per-pair arrays); every field is an array of the broadcast shape.
     Aliases: temperature_ratio, shear_rate, reduced_temperature,
@@ -241,15 +241,15 @@ def solve_curve(mixture: Mixture, alpha=None, *, alpha_11=None, alpha_22=None, a
     if np.any((a11 == 1) & (a22 == 1) & (a12 == 1)):
         raise InputError("alpha = 1 for every pair has no steady shear state")
     shape = a11.shape
-    lane = _Lane(mixture, a11, a22, a12)
+    lane = Lane(mixture, a11, a22, a12)
     if approximation == "two-temperature":
-        lo, hi = _zeta_roots_vectorised(lane, shape)
+        lo, hi = zeta_roots_vectorised(lane, shape)
         if not np.all(lo < hi):
             bad = np.flatnonzero(~(lo < hi).ravel())[0]
             raise InputError(f"the Sonine solution has no steady shear state at point {bad} of the curve")
-        grid, r = _scan(lane, lo, hi)
-        s_lo, s_hi = _selected_bracket(lane, grid, r)
-        lg = _bisect(lambda x: _residual(lane, x, False), s_lo, s_hi)
+        grid, r = scan(lane, lo, hi)
+        s_lo, s_hi = selected_bracket(lane, grid, r)
+        lg = bisect(lambda x: residual(lane, x, False), s_lo, s_hi)
         lg = np.where(s_lo == s_hi, s_lo, lg)
     else:
         lg = np.zeros(shape)

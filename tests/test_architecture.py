@@ -1,0 +1,129 @@
+"""The layout of granf/ as the design fixes it, read from the source (every
+import statement, at module level or inside a function): imports run one
+way (no cycle between granf's modules) and a name another module needs is
+public (no underscore name imported or reached across modules)."""
+
+import ast
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1] / "granf"
+# Private *modules* are imported by name (the extension and the generated
+# code: granf._kernel, granf._sonine, granf._series); their names are not.
+PRIVATE_MODULES = {"granf._kernel", "granf._sonine", "granf._series", "granf.__main__"}
+
+
+def _module_name(path: Path) -> str:
+    rel = path.relative_to(ROOT.parent).with_suffix("")
+    parts = list(rel.parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+MODULES = {_module_name(p): p for p in ROOT.rglob("*.py") if "derivation" not in p.parts}
+
+
+def _resolve(module: str, is_package: bool, node: ast.ImportFrom) -> str:
+    if node.level == 0:
+        return node.module or ""
+    base = module.split(".")
+    if not is_package:
+        base = base[:-1]
+    base = base[: len(base) - (node.level - 1)]
+    return ".".join(base + ([node.module] if node.module else []))
+
+
+def _imports(name: str):
+    """(imported module, imported names) for every import in module `name`."""
+    path = MODULES[name]
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for a in node.names:
+                yield a.name, ()
+        elif isinstance(node, ast.ImportFrom):
+            target = _resolve(name, path.name == "__init__.py", node)
+            for a in node.names:
+                sub = f"{target}.{a.name}"
+                if sub in MODULES or sub in PRIVATE_MODULES:
+                    yield sub, ()                 # `from . import module`
+                else:
+                    yield target, (a.name,)
+
+
+def _graph():
+    graph = {m: set() for m in MODULES}
+    for m in MODULES:
+        for target, _ in _imports(m):
+            # importing granf.a.b runs granf.a's __init__ too; the edge that matters is to the module itself
+            if target in MODULES and target != m and not m.startswith(target + "."):
+                graph[m].add(target)
+    return graph
+
+
+def _cycles(graph):
+    """Strongly connected components with more than one module (Tarjan)."""
+    index, low, stack, on, out, counter = {}, {}, [], set(), [], [0]
+
+    def visit(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in sorted(graph[v]):
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                out.append(sorted(comp))
+
+    for v in sorted(graph):
+        if v not in index:
+            visit(v)
+    return out
+
+
+def test_the_source_tree_is_read():
+    assert {"granf.dsmc.state", "granf.series.solve", "granf.cli"} <= MODULES.keys()
+
+
+def test_no_import_cycle_in_granf():
+    """A package's __init__ may re-export its modules; no other module may
+    import, directly or through others, a module that imports it back."""
+    graph = _graph()
+    for m in graph:            # __init__ re-exports are the package's face, not a dependency of its rooms
+        graph[m] = {t for t in graph[m] if not (t in MODULES and MODULES[t].name == "__init__.py"
+                                                and m.startswith(t + "."))}
+    assert _cycles(graph) == []
+
+
+def test_no_underscore_name_crosses_a_module_boundary():
+    crossing = []
+    for m in MODULES:
+        for target, names in _imports(m):
+            if not target.startswith("granf") or target == m:
+                continue
+            for n in names:
+                if n.startswith("_") and not n.startswith("__"):
+                    crossing.append(f"{m} imports {target}.{n}")
+    assert crossing == []
+
+
+def test_the_checks_see_what_they_guard():
+    """The two checks above see a planted defect (a cycle, a private name)."""
+    fake = {"granf.a": {"granf.b"}, "granf.b": {"granf.c"}, "granf.c": {"granf.a"}, "granf.d": {"granf.a"}}
+    assert _cycles(fake) == [["granf.a", "granf.b", "granf.c"]]
+    tree = ast.parse("from .b import _hidden, shown")
+    node = tree.body[0]
+    assert _resolve("granf.x.a", False, node) == "granf.x.b"
+    assert [a.name for a in node.names if a.name.startswith("_")] == ["_hidden"]
