@@ -92,21 +92,24 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables=("P_xy",), 
     # The pilot's constants are uncertain (a short run; tau of T* is ~20 reduced
     # times), so the run is asked for a little less than predicted and then
     # extended, from its own better estimate, until the tolerance is met.
-    kept = {} if client is None else None
-    result = dsmc.run(mixture, flow, particles=budget.particles, replicas=budget.replicas, seed=seed,
-                      measure_time=round(_FIRST_SHARE * budget.measure_time, 1), collision_step=step,
-                      initial_temperature=start, measure=measure, threads=threads, allow_coarse=allow_coarse,
-                      progress=progress, client=client, _keep=kept)
-    wall = result.counters["wall_seconds"]
-    extensions = 0
-    while kept is not None and extensions < _MAX_EXTENSIONS:
-        worst_ratio = max(result.errors[k] / abs(result.values[k]) / tol for k in obs)
-        if worst_ratio <= 1.0:
-            break
-        measured = result.counters["measured_reduced_time"]
-        result = dsmc.extend(kept, round(measured * min(worst_ratio ** 2, 4.0), 1), progress=progress)
-        wall += result.counters["wall_seconds"]
-        extensions += 1
+    settings = dsmc.RunSettings.from_measure(measure, measure_time=round(_FIRST_SHARE * budget.measure_time, 1),
+                                             collision_step=step, initial_temperature=start)
+    measured = dsmc.MeasuredRun.start(mixture, flow, budget.particles, budget.replicas, seed, settings,
+                                      threads=threads, allow_coarse=allow_coarse, client=client)
+    try:
+        result = measured.measure(progress=progress)
+        wall = result.counters["wall_seconds"]
+        extensions = 0
+        while extensions < _MAX_EXTENSIONS:
+            worst_ratio = max(result.errors[k] / abs(result.values[k]) / tol for k in obs)
+            if worst_ratio <= 1.0:
+                break
+            measured_time = result.counters["measured_reduced_time"]
+            result = measured.extend(round(measured_time * min(worst_ratio ** 2, 4.0), 1), progress=progress)
+            wall += result.counters["wall_seconds"]
+            extensions += 1
+    finally:
+        measured.close()
     result.counters["wall_seconds"] = wall
     achieved = {k: result.errors[k] / abs(result.values[k]) for k in obs}
     result.counters["tolerance"] = {

@@ -8,8 +8,10 @@ The rooms of this package:
 * :mod:`.state`: random streams and `Simulation`, the state the kernel
   advances (velocities, generator states, bounds, carries), with
   `snapshot()` and `restore()` for checkpoints;
-* :mod:`.measured`: `run`, the measured run (to the steady state, the
-  transient detected, the steady part averaged) and its `DSMCResult`;
+* :mod:`.measured`: `RunSettings` (how a run steps, samples and averages),
+  `MeasuredRun` (start, measure, extend, save, load) and `run`, the
+  measured run in one call (to the steady state, the transient detected,
+  the steady part averaged), and its `DSMCResult`;
 * :mod:`.stepping`: stepping in chunks to the steady state;
 * :mod:`.record`: the samples of a run and where its loop stands;
 * :mod:`.reduced`: the reduced observables of the samples and their
@@ -27,11 +29,12 @@ v0 = sqrt(2 T (m1 + m2)/(m1 m2)). "Reduced time" s = integral of nu dt; one
 unit is about two collisions per particle.
 """
 
-from .measured import DSMCResult, extend, resume, run
+from .measured import DSMCResult, MeasuredRun, RunSettings, extend, resume, run
 from .state import (ENGINES, FLOWS, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, GranfWarning, RandomStreams,
                     Simulation, check_composition, max_threads, species_counts)
 from .units import SimulationUnits
 
-__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "run", "extend", "resume", "FLOWS", "ENGINES", "PAIRS",
+__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "RunSettings", "MeasuredRun", "run",
+           "extend", "resume", "FLOWS", "ENGINES", "PAIRS",
            "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition",
            "GranfWarning"]

@@ -23,7 +23,7 @@ from ..errors import InputError
 
 __all__ = ["write", "read", "FORMAT"]
 
-FORMAT = 1
+FORMAT = 2    # 2: the run settings as RunSettings fields, the paper time unit apart
 
 
 def _version() -> str:

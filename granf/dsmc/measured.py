@@ -11,7 +11,9 @@ packaging (:func:`_package`).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+import time
+from dataclasses import asdict, dataclass, field, replace
+from dataclasses import fields as dataclass_fields
 
 import numpy as np
 
@@ -25,7 +27,7 @@ from .state import MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, check_comp
 from .stepping import run_to_steady
 from .units import SimulationUnits
 
-__all__ = ["DSMCResult", "run", "resume"]
+__all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "extend", "resume"]
 
 DEFAULT_COLLISION_STEP = {"shear": 0.01, "cooling": 0.05, "free": 0.05}
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
@@ -114,38 +116,196 @@ def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: 
     return top_values, top_errors, species
 
 
+@dataclass(frozen=True)
+class RunSettings:
+    """How a measured run steps, samples and averages; validated on creation
+    (a bad value raises InputError naming the field, an unknown field
+    TypeError). Times are reduced times nu t (about two collisions per
+    particle per unit).
+
+    collision_step, shear_step: dt as fractions of the fastest pair's mean
+    free time and of 1/a (collision_step None: the flow's default,
+    DEFAULT_COLLISION_STEP). measure_time: reduced time averaged after the
+    transient; max_time: the most stepped in all before giving up;
+    sample_interval between samples, chunk_time per kernel call.
+    initial_temperature: T(0) relative to the theory's steady temperature in
+    shear (any value converges to the same state: Fig. 1), in simulation
+    units otherwise. time_series: keep the per-sample series.
+    tensor, energy, distribution: the effects to simulate and measure (the
+    pressure tensor; the collisional energy, hence the cooling rates;
+    velocity histograms and the fourth cumulants a2_i)."""
+
+    collision_step: float | None = None
+    shear_step: float = 0.02
+    measure_time: float = 100.0
+    max_time: float = 5000.0
+    sample_interval: float = 0.25
+    chunk_time: float = 5.0
+    initial_temperature: float = 1.0
+    time_series: bool = False
+    tensor: bool = True
+    energy: bool = True
+    distribution: bool = False
+
+    def __post_init__(self):
+        check = object.__setattr__
+        if self.collision_step is not None:
+            check(self, "collision_step", fraction("collision_step", self.collision_step))
+        check(self, "shear_step", fraction("shear_step", self.shear_step))
+        for name in ("measure_time", "max_time", "sample_interval", "chunk_time", "initial_temperature"):
+            check(self, name, positive_finite(name, getattr(self, name)))
+        for name in ("time_series", "tensor", "energy", "distribution"):
+            check(self, name, bool(getattr(self, name)))
+
+    @classmethod
+    def from_measure(cls, measure: dict | None, **fields) -> "RunSettings":
+        """With the effects as a scene's planner gives them ({"tensor": bool,
+        "energy": bool, "distribution": bool}; None: tensor and energy)."""
+        if measure is not None:
+            fields.update(tensor=bool(measure.get("tensor")), energy=bool(measure.get("energy")),
+                          distribution=bool(measure.get("distribution")))
+        return cls(**fields)
+
+    def for_flow(self, flow: str) -> "RunSettings":
+        """The same with the flow's default collision step filled in. 0.01 in
+        shear keeps the first-order time-step bias near 1e-4 (granf cost); in
+        cooling the thermostat is an O(N) pass every step, so 0.05 there."""
+        if self.collision_step is not None:
+            return self
+        return replace(self, collision_step=DEFAULT_COLLISION_STEP.get(flow, 0.05))
+
+    @property
+    def bits(self) -> int:
+        """The kernel's `measure` bits."""
+        return (MEASURE_TENSOR if self.tensor else 0) | (MEASURE_ENERGY if self.energy else 0)
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def paper_time_unit(sim) -> float:
+    """lambda_11 / V_01(0): the paper's unit of time (Fig. 1), in simulation units."""
+    units = sim.units
+    t0 = sim.temperatures()
+    lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
+    return lam11 / math.sqrt(2 * t0[0] / units.masses[0])
+
+
+class MeasuredRun:
+    """A measured run: a Simulation (or replica blocks on a cluster), its
+    RunSettings and where stepping stands. measure() steps it to the steady
+    state and measures it; extend(T) continues it until T reduced times have
+    been averaged and measures it again; save(path) checkpoints it and
+    MeasuredRun.load(path) takes it up again, to exactly the uninterrupted
+    result."""
+
+    def __init__(self, sim, settings: RunSettings, loop: LoopState | None = None, time_unit: float | None = None):
+        self.sim, self.settings = sim, settings.for_flow(sim.flow)
+        self.loop = loop if loop is not None else LoopState()
+        self.time_unit = paper_time_unit(sim) if time_unit is None else time_unit
+        self._started = time.perf_counter()
+
+    @classmethod
+    def start(cls, mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
+              settings: RunSettings | None = None, *, engine: str = "fortran", threads: int | None = None,
+              allow_coarse: bool = False, client=None, blocks: int | None = None) -> "MeasuredRun":
+        """A new run from its starting state (see run for the arguments)."""
+        settings = (settings or RunSettings()).for_flow(flow)
+        if flow == "shear" and mixture.elastic:
+            raise InputError("alpha = 1 for every pair: an elastic mixture has no steady shear state")
+        if flow == "cooling" and mixture.elastic:
+            raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
+        check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)
+        t_start, pressures = _starting_state(mixture, flow, settings.initial_temperature)
+        if client is not None:
+            if settings.distribution or engine != "fortran":
+                raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+            from .blocks import ReplicaBlocks
+            positive_int("replicas", replicas)
+            sim = ReplicaBlocks(client, mixture, flow, particles, replicas, seed, t_start, pressures,
+                                blocks=None if blocks is None else positive_int("blocks", blocks))
+        else:
+            sim = Simulation(mixture, flow, particles, replicas, seed, t_start, engine, threads,
+                             initial_pressures=pressures)
+        run = cls(sim, settings)
+        return run
+
+    @property
+    def distributed(self) -> bool:
+        return not isinstance(self.sim, Simulation)
+
+    def measure(self, *, progress=None, keep_velocities: bool = False, checkpoint=None,
+                checkpoint_every: float = 5.0) -> DSMCResult:
+        """Step to the steady state, measure it, and return the result
+        (counters["wall_seconds"]: since the run was started or last measured)."""
+        if checkpoint is not None and (self.distributed or self.sim.engine != "fortran"):
+            raise InputError("checkpoints need the Fortran engine in one process"
+                             if not self.distributed else
+                             "replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+        result = _measure(self, progress=progress, keep_velocities=keep_velocities, checkpoint=checkpoint,
+                          checkpoint_every=checkpoint_every)
+        result.counters["wall_seconds"] = time.perf_counter() - self._started
+        self._started = time.perf_counter()
+        return result
+
+    def extend(self, measure_time: float, *, progress=None) -> DSMCResult:
+        """Continue until `measure_time` reduced times have been averaged after
+        the transient, and measure again: the same result as a run asked for
+        that measure_time from the start, up to where the transient is detected."""
+        self.settings = replace(self.settings, measure_time=measure_time)
+        self._started = time.perf_counter()
+        return self.measure(progress=progress)
+
+    def save(self, path) -> None:
+        """The whole run in one checkpoint file, written atomically."""
+        if self.distributed:
+            raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+        header, arrays = self.sim.snapshot()
+        loop_header, loop_arrays = self.loop.snapshot()
+        write_checkpoint(path, dict(header, run=self.settings.as_dict(), time_unit=self.time_unit,
+                                    loop=loop_header), {**arrays, **loop_arrays})
+
+    @classmethod
+    def load(cls, path) -> "MeasuredRun":
+        """The measured run saved in `path`, ready to measure() on."""
+        header, arrays = read_checkpoint(path)
+        if header.get("run") is None or header.get("loop") is None:
+            raise InputError(f"checkpoint {path}: holds a Simulation, not a measured run (use Simulation.load)")
+        try:
+            sim, loop = Simulation.restore(header, arrays), LoopState.restore(header["loop"], arrays)
+            return cls(sim, RunSettings(**header["run"]), loop, float(header["time_unit"]))
+        except (KeyError, ValueError, TypeError, InputError):
+            raise InputError(f"checkpoint {path}: incomplete or inconsistent (damaged?)") from None
+
+    def close(self) -> None:
+        """Release a cluster's replica blocks (nothing to do in one process)."""
+        if self.distributed:
+            self.sim.close()
+
+
 def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
-        *, collision_step: float | None = None, shear_step: float = 0.02, measure_time: float = 100.0,
-        max_time: float = 5000.0, sample_interval: float = 0.25, chunk_time: float = 5.0,
-        initial_temperature: float = 1.0, engine: str = "fortran",
-        threads: int | None = None, time_series: bool = False, keep_velocities: bool = False,
-        progress=None, measure: dict | None = None, allow_coarse: bool = False, checkpoint=None,
-        checkpoint_every: float = 5.0, client=None, blocks: int | None = None, _keep: dict | None = None
-        ) -> DSMCResult:
+        *, settings: RunSettings | None = None, engine: str = "fortran", threads: int | None = None,
+        keep_velocities: bool = False, progress=None, measure: dict | None = None, allow_coarse: bool = False,
+        checkpoint=None, checkpoint_every: float = 5.0, client=None, blocks: int | None = None,
+        **fields) -> DSMCResult:
     """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
 
-    Times are reduced times nu t (about two collisions per particle per unit).
-    collision_step, shear_step: dt as fractions of the fastest pair's mean free
-    time and of 1/a. initial_temperature: T(0) relative to the theory's steady
-    temperature in shear (any value converges to the same state: Fig. 1), in
-    simulation units otherwise. The transient is detected by MSER-5 on the
-    replica-averaged T* (shear) or gamma and zeta* (cooling), then
-    `measure_time` is averaged. Standard errors follow each observable's own
-    correlation time: reblocking (Flyvbjerg-Petersen) up to whole replicas,
-    the level picked by the criterion of Lee, Needs and Drummond; without a
-    plateau, the spread of the R replica means (unbiased for R >= 2). With one
-    replica and no plateau the observable is listed in
-    counters["too_short_for"] and a GranfWarning says its error bar is a lower
-    bound. counters["error_estimate"] gives each block size.
-
-    measure: the effects to simulate and measure, as a scene's planner gives
-    them ({"tensor": bool, "energy": bool, "distribution": bool}); None
-    measures everything. Without "tensor" the kernel accumulates only the
-    temperatures and no P component is reported; without "energy" it skips
-    the collisional-energy accounting and no cooling rate is reported. With
-    "distribution" the result carries per-species marginal histograms of the
-    reduced peculiar velocity and the fourth cumulants a2_i. What the kernel
-    did is in counters: shear_updates, thermostat_rescales, accumulations.
+    settings: a RunSettings (how the run steps, samples and averages); its
+    fields may also be given here as keywords (measure_time=200, ...), and
+    `measure` as a scene's planner gives the effects. The transient is
+    detected by MSER-5 on the replica-averaged T* (shear) or gamma and zeta*
+    (cooling), then measure_time is averaged. Standard errors follow each
+    observable's own correlation time: reblocking (Flyvbjerg-Petersen) up to
+    whole replicas, the level picked by the criterion of Lee, Needs and
+    Drummond; without a plateau, the spread of the R replica means
+    (unbiased for R >= 2). With one replica and no plateau the observable is
+    listed in counters["too_short_for"] and a GranfWarning says its error bar
+    is a lower bound. counters["error_estimate"] gives each block size.
+    Without the tensor effect no P component is reported, without the
+    energy effect no cooling rate; with the distribution effect the result
+    carries per-species marginal histograms of the reduced peculiar
+    velocity and the fourth cumulants a2_i. What the kernel did is in
+    counters: shear_updates, thermostat_rescales, accumulations.
 
     The simulated composition is reported in settings (N1, N2, x1_simulated
     beside x1_requested); a particle count that cannot meet the concentration
@@ -160,81 +320,35 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     workers in `blocks` blocks (default: one per worker; see granf.dsmc.blocks)
     and the result is bit for bit the one-process result. Not with
     checkpoints or distributions.
+
+    MeasuredRun.start(...) and .measure() are the same in two steps, for a
+    run that is to be extended or saved afterwards.
     """
-    import time
-    wall_start = time.perf_counter()
-    # 0.01 in shear keeps the first-order time-step bias near 1e-4 (granf cost); in
-    # cooling the thermostat is an O(N) pass every step, so 0.05 there.
-    collision_step = fraction("collision_step", DEFAULT_COLLISION_STEP.get(flow, 0.05) if collision_step is None
-                              else collision_step)
-    shear_step = fraction("shear_step", shear_step)
-    measure_time = positive_finite("measure_time", measure_time)
-    max_time = positive_finite("max_time", max_time)
-    sample_interval = positive_finite("sample_interval", sample_interval)
-    chunk_time = positive_finite("chunk_time", chunk_time)
-    if flow == "shear" and mixture.elastic:
-        raise InputError("alpha = 1 for every pair: an elastic mixture has no steady shear state")
-    if flow == "cooling" and mixture.elastic:
-        raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
-    check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)
-    tensor = measure is None or bool(measure.get("tensor"))
-    energy_on = measure is None or bool(measure.get("energy"))
-    distribution = measure is not None and bool(measure.get("distribution"))
-    bits = (MEASURE_TENSOR if tensor else 0) | (MEASURE_ENERGY if energy_on else 0)
-    t_start, pressures = _starting_state(mixture, flow, initial_temperature)
-    if client is not None:
-        if checkpoint is not None or distribution or engine != "fortran":
-            raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
-        from .blocks import ReplicaBlocks
-        positive_int("replicas", replicas)
-        sim = ReplicaBlocks(client, mixture, flow, particles, replicas, seed, t_start, pressures,
-                            blocks=None if blocks is None else positive_int("blocks", blocks))
-    else:
-        if checkpoint is not None and engine != "fortran":
-            raise InputError("checkpoints need the Fortran engine")
-        sim = Simulation(mixture, flow, particles, replicas, seed, t_start, engine, threads,
-                         initial_pressures=pressures)
-    settings = _settings(sim, collision_step, shear_step, sample_interval, chunk_time, measure_time, max_time,
-                         bits, tensor, energy_on, distribution, time_series, initial_temperature)
-    loop = None
-    if _keep is not None and client is None:   # what extend() needs to continue this run
-        loop = LoopState()
-        _keep.update(sim=sim, settings=settings, loop=loop)
+    if settings is not None and (fields or measure is not None):
+        raise InputError("give the run's settings either as settings=RunSettings(...) or as keywords, not both")
+    if settings is None:
+        unknown = sorted(set(fields) - {f.name for f in dataclass_fields(RunSettings)})
+        if unknown:
+            raise TypeError(f"run() got unexpected keyword argument(s) {', '.join(map(repr, unknown))}")
+        settings = RunSettings.from_measure(measure, **fields)
+    if checkpoint is not None and (client is not None or engine != "fortran"):
+        raise InputError("checkpoints need the Fortran engine" if client is None else
+                         "replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+    measured = MeasuredRun.start(mixture, flow, particles, replicas, seed, settings, engine=engine, threads=threads,
+                                 allow_coarse=allow_coarse, client=client, blocks=blocks)
     try:
-        result = _measure(sim, settings, loop, progress=progress, keep_velocities=keep_velocities,
-                          checkpoint=checkpoint, checkpoint_every=checkpoint_every)
+        return measured.measure(progress=progress, keep_velocities=keep_velocities, checkpoint=checkpoint,
+                                checkpoint_every=checkpoint_every)
     finally:
-        if client is not None:
-            sim.close()     # the blocks' actors
-    result.counters["wall_seconds"] = time.perf_counter() - wall_start   # of dsmc.run, start-up included
-    return result
+        measured.close()
 
 
-def extend(kept: dict, measure_time: float, *, progress=None) -> DSMCResult:
-    """Continue a run made with run(..., _keep=kept) until `measure_time`
-    reduced times have been averaged after its transient, and measure it
-    again: the same result as a run asked for that measure_time from the
-    start, up to where the transient is detected."""
-    import time
-    t0 = time.perf_counter()
-    kept["settings"] = dict(kept["settings"], measure_time=positive_finite("measure_time", measure_time))
-    result = _measure(kept["sim"], kept["settings"], kept["loop"], progress=progress, keep_velocities=False,
-                      checkpoint=None, checkpoint_every=5.0)
-    result.counters["wall_seconds"] = time.perf_counter() - t0
-    return result
-
-
-def _settings(sim, collision_step, shear_step, sample_interval, chunk_time, measure_time, max_time, bits,
-              tensor, energy_on, distribution, time_series, initial_temperature) -> dict:
-    """The settings of a measured run (kept in checkpoints)."""
-    units = sim.units
-    t0 = sim.temperatures()
-    lam11 = 1 / (math.sqrt(2) * math.pi * units.densities[0] * units.diameters[0] ** 2)
-    return dict(collision_step=collision_step, shear_step=shear_step, sample_interval=sample_interval,
-                chunk_time=chunk_time, measure_time=measure_time, max_time=max_time, bits=bits,
-                tensor=tensor, energy_on=energy_on, distribution=distribution, time_series=time_series,
-                initial_temperature=initial_temperature,
-                paper_time_unit=lam11 / math.sqrt(2 * t0[0] / units.masses[0]))   # lambda_11 / V_01(0)
+def extend(kept: MeasuredRun, measure_time: float, *, progress=None) -> DSMCResult:
+    """Deprecated: MeasuredRun.extend."""
+    import warnings
+    warnings.warn("granf.dsmc.extend is deprecated: start the run with MeasuredRun.start and call its extend()",
+                  DeprecationWarning, stacklevel=2)
+    return kept.extend(measure_time, progress=progress)
 
 
 def resume(path, *, progress=None, checkpoint=None, checkpoint_every: float = 5.0,
@@ -242,39 +356,23 @@ def resume(path, *, progress=None, checkpoint=None, checkpoint_every: float = 5.
     """Continue the measured run saved in `path` (by run(..., checkpoint=path))
     to exactly the values and errors the uninterrupted run gives. It keeps
     checkpointing to `checkpoint` (default: the same file)."""
-    header, arrays = read_checkpoint(path)
-    if header.get("run") is None or header.get("loop") is None:
-        raise InputError(f"checkpoint {path}: holds a Simulation, not a measured run (use Simulation.load)")
-    try:
-        sim, loop = Simulation.restore(header, arrays), LoopState.restore(header["loop"], arrays)
-    except (KeyError, ValueError, TypeError, InputError):
-        raise InputError(f"checkpoint {path}: incomplete or inconsistent (damaged?)") from None
-    settings = header["run"]
-    return _measure(sim, settings, loop, progress=progress, keep_velocities=keep_velocities,
-                    checkpoint=checkpoint or path, checkpoint_every=checkpoint_every)
+    return MeasuredRun.load(path).measure(progress=progress, keep_velocities=keep_velocities,
+                                          checkpoint=checkpoint or path, checkpoint_every=checkpoint_every)
 
 
-def save_run(path, sim: Simulation, loop: LoopState, settings: dict) -> None:
-    """A measured run's checkpoint: the Simulation, where the loop stands and
-    the run's settings, in one file (resume(path) continues it)."""
-    header, arrays = sim.snapshot()
-    loop_header, loop_arrays = loop.snapshot()
-    write_checkpoint(path, dict(header, run=settings, loop=loop_header), {**arrays, **loop_arrays})
-
-
-def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, checkpoint, checkpoint_every):
+def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, checkpoint_every):
     """Step to the steady state (checkpointing if asked), then the statistics
     and the packaging: the part of a run a checkpoint can resume."""
     import signal
     import threading
-    import time
+    sim, st, loop = measured.sim, measured.settings, measured.loop
     flow, units, mixture = sim.flow, sim.units, sim.mixture
     stop = {"asked": False, "saved": time.monotonic()}
     after_chunk = previous = None
     if checkpoint is not None:
         def save_or_stop(lp):
             if stop["asked"] or time.monotonic() - stop["saved"] >= checkpoint_every:
-                save_run(checkpoint, sim, lp, st)
+                measured.save(checkpoint)
                 stop["saved"] = time.monotonic()
             if stop["asked"]:
                 raise KeyboardInterrupt(f"checkpoint written to {checkpoint}")
@@ -290,17 +388,13 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
                 stop["asked"] = True
             previous = signal.signal(signal.SIGINT, ask)
     try:
-        record, transient, series, histograms = run_to_steady(
-            sim, flow, st["bits"], collision_step=st["collision_step"], shear_step=st["shear_step"],
-            sample_interval=st["sample_interval"], chunk_time=st["chunk_time"], measure_time=st["measure_time"],
-            max_time=st["max_time"], progress=progress, distribution=st["distribution"], loop=loop,
-            after_chunk=after_chunk)
+        record, transient, series, histograms = run_to_steady(sim, st, loop, progress=progress,
+                                                              after_chunk=after_chunk)
     finally:
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
     values, errors, nblocks, estimate = steady_statistics(units, flow, record, transient)
-    top_values, top_errors, species = _package(sim, flow, values, errors, tensor=st["tensor"],
-                                               energy_on=st["energy_on"])
+    top_values, top_errors, species = _package(sim, flow, values, errors, tensor=st.tensor, energy_on=st.energy)
     rt = record.reduced_times
     kept = [h for h in histograms if h[0] >= rt[transient]]
     lower_bounds = sorted(k for k in top_values if k in estimate and not estimate[k][1]) if sim.replicas < 2 else []
@@ -324,17 +418,17 @@ def _measure(sim: Simulation, st: dict, loop, *, progress, keep_velocities, chec
                 "sample_interval": float(np.mean(np.diff(rt[transient:]))) if rt.size - transient > 1 else math.nan,
                 "too_short_for": lower_bounds,
                 "accumulations": {"temperature": fx[2], "tensor": fx[3], "energy": fx[4],
-                                  "time_series": n_total * sim.replicas * record.n if st["time_series"] else 0,
+                                  "time_series": n_total * sim.replicas * record.n if st.time_series else 0,
                                   "histogram": n_total * sim.replicas * len(kept)}}
     settings = {"particles": n_total, "N1": units.n1, "N2": units.n2, "x1_requested": mixture.x1,
                 "x1_simulated": units.n1 / n_total, "replicas": sim.replicas,
-                "seed": sim.seed, "engine": sim.engine, "collision_step": st["collision_step"],
-                "shear_step": st["shear_step"], "measure_time": st["measure_time"],
-                "initial_temperature": st["initial_temperature"]}
+                "seed": sim.seed, "engine": sim.engine, "collision_step": st.collision_step,
+                "shear_step": st.shear_step, "measure_time": st.measure_time,
+                "initial_temperature": st.initial_temperature}
     ts = None
-    if st["time_series"]:
-        ts = {"reduced_time": rt, "time_paper_units": record.times / st["paper_time_unit"]}
+    if st.time_series:
+        ts = {"reduced_time": rt, "time_paper_units": record.times / measured.time_unit}
         ts.update({k: v for k, v in series.items() if k in _TIME_SERIES_KEYS})
     return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
                       sim.velocities.copy() if keep_velocities else None, units,
-                      velocity_distribution(kept) if st["distribution"] else None)
+                      velocity_distribution(kept) if st.distribution else None)

@@ -18,15 +18,14 @@ from .statistics import mser_truncation
 __all__ = ["run_to_steady"]
 
 
-def run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, shear_step, sample_interval,
-                   chunk_time, measure_time, max_time, progress, distribution, loop: LoopState | None = None,
-                   after_chunk=None):
+def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, after_chunk=None):
     """Advance in chunks until MSER finds the end of the transient and
-    `measure_time` has been averaged after it. Returns the record, the index
-    of the first steady sample, the reduced series and the histograms.
-    after_chunk(loop) runs at every chunk boundary (checkpoints, stops)."""
-    units = sim.units
-    loop = loop or LoopState()
+    settings.measure_time (a measured.RunSettings) has been averaged after
+    it. Returns the record, the index of the first steady sample, the
+    reduced series and the histograms. after_chunk(loop) runs at every chunk
+    boundary (checkpoints, stops)."""
+    units, flow, bits = sim.units, sim.flow, settings.bits
+    measure_time, max_time = settings.measure_time, settings.max_time
     if loop.t_ref is None:
         loop.t_ref = float(sim.temperatures().max())
     record = loop.record
@@ -48,9 +47,9 @@ def run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, shea
                 raise InputError(f"no steady state detected within max_time = {max_time:g} reduced times; "
                                  "raise max_time or check the parameters")
         nu = units.collision_frequency(sim.temperatures())
-        dt = sim.time_step(collision_step, shear_step)
-        every = max(1, int(round(sample_interval / (nu * dt))))
-        nsteps = every * max(1, int(math.ceil(chunk_time / (nu * dt * every))))
+        dt = sim.time_step(settings.collision_step, settings.shear_step)
+        every = max(1, int(round(settings.sample_interval / (nu * dt))))
+        nsteps = every * max(1, int(math.ceil(settings.chunk_time / (nu * dt * every))))
         m, e = sim.advance(nsteps, dt, every, bits)
         # Bounds follow the thermal speed through a transient, so they (and the
         # rejection rate) do not stay at their initial height; within 25% of
@@ -66,7 +65,7 @@ def run_to_steady(sim: Simulation, flow: str, bits: int, *, collision_step, shea
                       sim.time - back * every * dt)
         if progress is not None:
             progress(loop.reduced_time)
-        if distribution:
+        if settings.distribution:
             loop.histograms.append((loop.reduced_time, *velocity_histograms(sim)))
         if after_chunk is not None:
             after_chunk(loop)

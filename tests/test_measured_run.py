@@ -1,0 +1,67 @@
+"""The measured run as an object: RunSettings validated on creation, and a
+MeasuredRun that extends and saves without any private argument."""
+
+import numpy as np
+import pytest
+
+from granf import InputError, Mixture, dsmc
+
+MIXTURE = Mixture.common_alpha(4, 1 / 3, 1, 0.75)
+
+
+def _start(**fields):
+    settings = dsmc.RunSettings(measure_time=20, **fields)
+    return dsmc.MeasuredRun.start(MIXTURE, "shear", 2000, 2, seed=5, settings=settings, threads=1)
+
+
+def test_an_extended_run_is_the_run_asked_for_the_longer_time():
+    """Extending from 20 to 60 reduced times gives, bit for bit, the run
+    asked for 60 from the start: the chunks are the same, and both stop at
+    the first chunk boundary where 60 have been averaged after the transient."""
+    run = _start()
+    short = run.measure()
+    longer = run.extend(60)
+    fresh = dsmc.run(MIXTURE, "shear", 2000, 2, seed=5, measure_time=60, threads=1)
+    assert short.counters["measured_reduced_time"] < 30 <= longer.counters["measured_reduced_time"]
+    assert longer.values == fresh.values and longer.errors == fresh.errors
+    assert longer.counters["steps"] == fresh.counters["steps"]
+
+
+def test_a_saved_run_taken_up_again_continues_exactly(tmp_path):
+    run = _start()
+    run.measure()
+    run.save(tmp_path / "run.ck")
+    again = dsmc.MeasuredRun.load(tmp_path / "run.ck")
+    assert again.settings == run.settings
+    a, b = run.extend(40), again.extend(40)
+    assert a.values == b.values and np.array_equal(run.sim.velocities, again.sim.velocities)
+
+
+def test_the_deprecated_extend_still_works_and_says_so():
+    run = _start()
+    run.measure()
+    with pytest.warns(DeprecationWarning, match="MeasuredRun"):
+        r = dsmc.extend(run, 30)
+    assert r.counters["measured_reduced_time"] >= 30
+
+
+@pytest.mark.parametrize("field,value", [("measure_time", -1.0), ("collision_step", 1.5), ("shear_step", 0.0),
+                                         ("chunk_time", float("nan")), ("initial_temperature", float("inf"))])
+def test_run_settings_name_the_bad_field(field, value):
+    with pytest.raises(InputError, match=field):
+        dsmc.RunSettings(**{field: value})
+
+
+def test_an_unknown_setting_is_refused_by_name():
+    with pytest.raises(TypeError, match="measure_tme"):
+        dsmc.run(MIXTURE, particles=2000, replicas=2, measure_tme=20)
+    with pytest.raises(InputError, match="either"):
+        dsmc.run(MIXTURE, particles=2000, settings=dsmc.RunSettings(), measure_time=20)
+
+
+def test_settings_are_frozen_and_fill_the_flow_default_step():
+    s = dsmc.RunSettings()
+    with pytest.raises(AttributeError):
+        s.measure_time = 5.0
+    assert s.for_flow("shear").collision_step == 0.01 and s.for_flow("cooling").collision_step == 0.05
+    assert dsmc.RunSettings(collision_step=0.02).for_flow("cooling").collision_step == 0.02
