@@ -1,10 +1,12 @@
 !> The f2py boundary: plain explicit-shape arrays and integer error codes.
 !>
 !> Nothing here holds state; every generator state and particle array is
-!> owned by the Python caller. Error codes (ierr): 0 ok, 1 bad size,
-!> 2 bad mass, 3 bad temperature, 4 bad parameter.
+!> owned by the Python caller. Error codes (ierr) are granf_codes' ierr_*.
 module granf_api
   use granf_kinds, only: dp, i4, i8
+  use granf_codes, only: ierr_ok, ierr_size, ierr_mass, ierr_temperature, ierr_parameter, &
+                         effect_shear_updates, effect_thermostat_rescales, effect_temperature, effect_tensor, &
+                         effect_energy, n_effects
   use granf_rng, only: rng_seed, rng_jump, rng_uniform, rng_unit_vectors
   use granf_maxwell, only: maxwellian_velocities
   use granf_collide, only: scatter_impulse, binary_collision
@@ -12,7 +14,7 @@ module granf_api
   implicit none
   private
   public :: seed_streams, uniform_draws, unit_vector_draws, maxwellian_init, scatter_draws, collide_pairs, &
-            dsmc_advance, max_threads
+            dsmc_advance, max_threads, kernel_codes
 
 contains
 
@@ -54,15 +56,15 @@ contains
     real(dp), intent(in) :: mass, temperature
     real(dp), intent(out) :: v(3, n)
     integer(i4), intent(out) :: ierr
-    ierr = 0
+    ierr = ierr_ok
     if (n < 1) then
-      ierr = 1
+      ierr = ierr_size
     else if (.not. (mass > 0.0_dp .and. mass < huge(mass))) then
-      ierr = 2
+      ierr = ierr_mass
     else if (.not. (temperature > 0.0_dp .and. temperature < huge(temperature))) then
-      ierr = 3
+      ierr = ierr_temperature
     end if
-    if (ierr /= 0) then
+    if (ierr /= ierr_ok) then
       v = 0.0_dp
       return
     end if
@@ -95,6 +97,19 @@ contains
     end do
   end subroutine collide_pairs
 
+  !> The named codes, for the Python mirror's test: the error codes in the
+  !> order ok, size, mass, temperature, parameter, and the positions of
+  !> shear updates, thermostat rescales, temperature, tensor and energy
+  !> accumulations in `effects`.
+  subroutine kernel_codes(error_codes, effect_positions)
+    ! f2py reads this file alone, so the shapes at the boundary are literals
+    ! (granf_codes' n_errors and n_effects; checked in dsmc_advance).
+    integer(i4), intent(out) :: error_codes(5), effect_positions(5)
+    error_codes = [ierr_ok, ierr_size, ierr_mass, ierr_temperature, ierr_parameter]
+    effect_positions = [effect_shear_updates, effect_thermostat_rescales, effect_temperature, effect_tensor, &
+                        effect_energy]
+  end subroutine kernel_codes
+
   !> Threads OpenMP would use (1 when built without OpenMP).
   subroutine max_threads(n)
     integer(i4), intent(out) :: n
@@ -107,10 +122,13 @@ contains
 
   !> Advance every replica by nsteps steps (see granf_dsmc). Replicas run in
   !> parallel on `threads` threads; each owns its stream and its slices of the
-  !> arrays, so results do not depend on the thread count.
+  !> arrays, so results do not depend on the thread count. The call releases
+  !> the GIL (f2py threadsafe): it touches no Python object, so other Python
+  !> threads (a second run, a Dask worker's event loop) go on meanwhile.
   subroutine dsmc_advance(n1, n2, ntot, nrep, v, state, g_max, carry, mass, restitution, rate, &
                           shear_rate, dt, nsteps, sample_every, flow, measure, nsamples, threads, &
                           moments, energy_change, counters, effects, ierr)
+    !f2py threadsafe
     integer(i4), intent(in) :: n1, n2, ntot, nrep, nsteps, sample_every, flow, measure, nsamples, threads
     real(dp), intent(inout) :: v(3, ntot, nrep)
     integer(i8), intent(inout) :: state(4, nrep)
@@ -119,46 +137,48 @@ contains
     real(dp), intent(out) :: moments(6, 2, nsamples, nrep)
     real(dp), intent(out) :: energy_change(2, nsamples, nrep)
     integer(i8), intent(out) :: counters(3, 3, nrep)
-    integer(i8), intent(out) :: effects(5, nrep)
+    integer(i8), intent(out) :: effects(5, nrep)      ! (n_effects, nrep): a literal for f2py
     integer(i4), intent(out) :: ierr
     integer :: r
-    integer(i8) :: s_own(4), counters_own(3, 3), effects_own(5)
+    integer(i8) :: stream_own(4), counters_own(3, 3), effects_own(n_effects)
     real(dp) :: g_own(3), carry_own(3)
 
-    ierr = 0
+    ierr = ierr_ok
     moments = 0.0_dp
     energy_change = 0.0_dp
     counters = 0_i8
     effects = 0_i8
-    if (n1 < 2 .or. n2 < 2 .or. ntot /= n1 + n2 .or. nrep < 1) then
-      ierr = 1
+    if (n1 < 2 .or. n2 < 2 .or. ntot /= n1 + n2 .or. nrep < 1 .or. size(effects, 1) /= n_effects) then
+      ierr = ierr_size
     else if (any(.not. (mass > 0.0_dp))) then
-      ierr = 2
+      ierr = ierr_mass
     else if (.not. (dt > 0.0_dp) .or. nsteps < 0 .or. sample_every < 1 .or. &
              nsamples /= nsteps / sample_every .or. flow < flow_free .or. flow > flow_cooling .or. &
              measure < 0 .or. measure > 3 .or. &
              any(.not. (restitution > 0.0_dp .and. restitution <= 1.0_dp)) .or. any(rate < 0.0_dp)) then
-      ierr = 4
+      ierr = ierr_parameter
     end if
-    if (ierr /= 0) return
+    if (ierr /= ierr_ok) return
 
     ! Each replica's generator state, bounds, carries and counters are copied
     ! to the thread's own variables for the call: in the shared arrays the
     ! columns of neighbouring replicas share cache lines, and every random
     ! draw writing to them would bounce the line between cores (measured:
     ! two threads slower than one).
-    !$omp parallel do schedule(static, 1) num_threads(max(threads, 1)) default(shared) &
-    !$omp   private(r, s_own, g_own, carry_own, counters_own, effects_own)
+    !$omp parallel do schedule(static, 1) num_threads(max(threads, 1)) default(none) &
+    !$omp   shared(nrep, state, g_max, carry, v, n1, n2, mass, restitution, rate, shear_rate, dt, nsteps, &
+    !$omp          sample_every, flow, measure, moments, energy_change, counters, effects) &
+    !$omp   private(r, stream_own, g_own, carry_own, counters_own, effects_own)
     do r = 1, nrep
-      s_own = state(:, r)
+      stream_own = state(:, r)
       g_own = g_max(:, r)
       carry_own = carry(:, r)
       counters_own = 0_i8
       effects_own = 0_i8
-      call advance_replica(s_own, v(:, :, r), n1, n2, mass, restitution, rate, shear_rate, dt, &
+      call advance_replica(stream_own, v(:, :, r), n1, n2, mass, restitution, rate, shear_rate, dt, &
                            nsteps, sample_every, flow, measure, g_own, carry_own, moments(:, :, :, r), &
                            energy_change(:, :, r), counters_own, effects_own)
-      state(:, r) = s_own
+      state(:, r) = stream_own
       g_max(:, r) = g_own
       carry(:, r) = carry_own
       counters(:, :, r) = counters_own

@@ -24,42 +24,45 @@ contains
   end function impulse
 
   !> (g.s) s for one accepted collision with relative velocity g.
-  pure subroutine scatter_impulse(s, g, h)
-    integer(i8), intent(inout) :: s(4)
+  pure subroutine scatter_impulse(stream, g, h)
+    integer(i8), intent(inout) :: stream(4)
     real(dp), intent(in) :: g(3)
     real(dp), intent(out) :: h(3)
     real(dp) :: e(3, 1)
-    call rng_unit_vectors(s, e)
+    call rng_unit_vectors(stream, e)
     h = impulse(g, e(:, 1))
   end subroutine scatter_impulse
 
   !> The inelastic collision of an accepted pair, Eqs. (4.3)-(4.4):
   !> V_k -> V_k - mu_ji (1 + alpha)(g.s) s,  V_l -> V_l + mu_ij (1 + alpha)(g.s) s,
   !> with the energies each particle gained.
-  pure subroutine binary_collision(s, vk, vl, mass_k, mass_l, restitution, de_k, de_l)
-    integer(i8), intent(inout) :: s(4)
+  pure subroutine binary_collision(stream, vk, vl, mass_k, mass_l, restitution, de_k, de_l)
+    integer(i8), intent(inout) :: stream(4)
     real(dp), intent(inout) :: vk(3), vl(3)
     real(dp), intent(in) :: mass_k, mass_l, restitution
     real(dp), intent(out) :: de_k, de_l
-    real(dp) :: h(3), w
-    call scatter_impulse(s, vk - vl, h)
-    w = (1.0_dp + restitution) / (mass_k + mass_l)
-    call energy_gains(vk, vl, h, mass_k, mass_l, w, de_k, de_l)
-    vk = vk - (w * mass_l) * h
-    vl = vl + (w * mass_k) * h
+    real(dp) :: h(3), impulse_scale
+    call scatter_impulse(stream, vk - vl, h)
+    impulse_scale = (1.0_dp + restitution) / (mass_k + mass_l)
+    call energy_gains(vk, vl, h, mass_k, mass_l, impulse_scale, de_k, de_l)
+    vk = vk - (impulse_scale * mass_l) * h
+    vl = vl + (impulse_scale * mass_k) * h
   end subroutine binary_collision
 
-  !> The energies particles k and l gain when V_k -> V_k - w m_l h and
-  !> V_l -> V_l + w m_k h (V before the collision), from
+  !> The energies particles k and l gain when V_k -> V_k - c m_l h and
+  !> V_l -> V_l + c m_k h, c = impulse_scale = (1 + alpha)/(m_k + m_l)
+  !> (V before the collision), from
   !> |V - c h|^2 - |V|^2 = c^2 h.h - 2 c V.h: no difference of two large
   !> energies is formed.
-  pure subroutine energy_gains(vk, vl, h, mass_k, mass_l, w, de_k, de_l)
-    real(dp), intent(in) :: vk(3), vl(3), h(3), mass_k, mass_l, w
+  pure subroutine energy_gains(vk, vl, h, mass_k, mass_l, impulse_scale, de_k, de_l)
+    real(dp), intent(in) :: vk(3), vl(3), h(3), mass_k, mass_l, impulse_scale
     real(dp), intent(out) :: de_k, de_l
     real(dp) :: hh
     hh = h(1) * h(1) + h(2) * h(2) + h(3) * h(3)
-    de_k = 0.5_dp * mass_k * (w * mass_l) * ((w * mass_l) * hh - 2.0_dp * (vk(1) * h(1) + vk(2) * h(2) + vk(3) * h(3)))
-    de_l = 0.5_dp * mass_l * (w * mass_k) * ((w * mass_k) * hh + 2.0_dp * (vl(1) * h(1) + vl(2) * h(2) + vl(3) * h(3)))
+    de_k = 0.5_dp * mass_k * (impulse_scale * mass_l) &
+           * ((impulse_scale * mass_l) * hh - 2.0_dp * (vk(1) * h(1) + vk(2) * h(2) + vk(3) * h(3)))
+    de_l = 0.5_dp * mass_l * (impulse_scale * mass_k) &
+           * ((impulse_scale * mass_k) * hh + 2.0_dp * (vl(1) * h(1) + vl(2) * h(2) + vl(3) * h(3)))
   end subroutine energy_gains
 
   !> Collisions between the particles v(:, first_i : first_i + n_i - 1) of
@@ -72,10 +75,10 @@ contains
   !> (the shear stream not yet applied, see granf_dsmc); a collision changes
   !> V by dV, so u by (dV_x + strain dV_y, dV_y, dV_z). Zero outside shear,
   !> where every operation below reduces exactly to the plain rule.
-  pure subroutine collide_pair(s, v, first_i, n_i, first_j, n_j, same_species, mass_i, mass_j, &
+  pure subroutine collide_pair(stream, v, first_i, n_i, first_j, n_j, same_species, mass_i, mass_j, &
                                restitution, rate, dt, strain, g_max, carry, candidates, collisions, &
                                exceeded, de_i, de_j, account, accounted)
-    integer(i8), intent(inout) :: s(4)
+    integer(i8), intent(inout) :: stream(4)   ! the replica's generator state
     real(dp), intent(inout), contiguous :: v(:, :)
     integer, intent(in) :: first_i, n_i, first_j, n_j
     logical, intent(in) :: same_species
@@ -92,7 +95,7 @@ contains
     integer, parameter :: batch = 64, unit_batch = 32
     real(dp) :: units(3, unit_batch)
     integer :: next_unit
-    real(dp) :: expected, g(3), g2, vk(3), vl(3), dek, del, h(3), w, bound2, ub(batch), g2b(batch), sum_i, sum_j
+    real(dp) :: expected, g(3), g2, vk(3), vl(3), dek, del, h(3), impulse_scale, bound2, ub(batch), g2b(batch), sum_i, sum_j
     integer(i8) :: st(4)
     logical :: energy, changed
     integer(i8) :: c0, count, bits, hi, lo, done
@@ -112,13 +115,13 @@ contains
     candidates = candidates + count
     ! An elastic pair conserves energy exactly: no accounting to do.
     energy = account .and. restitution < 1.0_dp
-    w = (1.0_dp + restitution) / (mass_i + mass_j)
+    impulse_scale = (1.0_dp + restitution) / (mass_i + mass_j)
     ! The generator state and the squared bound in locals for the loop: the
     ! compiler keeps them in registers instead of in the caller's memory.
-    st = s
+    st = stream
     bound2 = g_max * g_max
-    ! The counts and the energy sums in locals too (de_i and de_j are the
-    ! same variable for a like pair).
+    ! The counts and the energy sums in locals too (a like pair's energy
+    ! goes to de_i alone; de_j is then not touched).
     done = 0
     sum_i = 0.0_dp
     sum_j = 0.0_dp
@@ -197,7 +200,7 @@ contains
           vl = v(:, l)
           vk(1) = vk(1) - strain * vk(2)
           vl(1) = vl(1) - strain * vl(2)
-          call energy_gains(vk, vl, h, mass_i, mass_j, w, dek, del)
+          call energy_gains(vk, vl, h, mass_i, mass_j, impulse_scale, dek, del)
           sum_i = sum_i + dek
           if (same_species) then
             sum_i = sum_i + del
@@ -206,11 +209,11 @@ contains
           end if
         end if
         h(1) = h(1) + strain * h(2)
-        v(:, k) = v(:, k) - (w * mass_j) * h
-        v(:, l) = v(:, l) + (w * mass_i) * h
+        v(:, k) = v(:, k) - (impulse_scale * mass_j) * h
+        v(:, l) = v(:, l) + (impulse_scale * mass_i) * h
       end do
     end do
-    s = st
+    stream = st
     collisions = collisions + done
     de_i = de_i + sum_i
     if (.not. same_species) de_j = de_j + sum_j

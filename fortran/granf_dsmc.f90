@@ -4,8 +4,11 @@
 !> numbered 1 = (1,1), 2 = (2,2), 3 = (1,2). Flows: 0 free cooling,
 !> 1 simple shear, 2 homogeneous cooling rescaled to constant temperature.
 !>
-!> Streaming and collisions are Strang-split (stream dt/2, collide, stream
-!> dt/2), so samples taken at whole steps are second order in dt.
+!> Streaming and collisions are split symmetrically (stream dt/2, collide,
+!> stream dt/2). The collision stage itself, candidates drawn at the start
+!> of the step with the bound of that moment, is first order in dt, and so
+!> are the samples: the time-step bias of the measured observables is
+!> linear in dt (granf.accuracy.model.TIME_STEP_BIAS, measured by granf cost).
 !>
 !> The shear stream V_x -> V_x - a dt V_y is linear and the same for every
 !> particle, so it is not applied step by step: between anchors the stored
@@ -16,6 +19,8 @@
 !> one O(N) pass per sample instead of one per step.
 module granf_dsmc
   use granf_kinds, only: dp, i8
+  use granf_codes, only: effect_shear_updates, effect_thermostat_rescales, effect_temperature, effect_tensor, &
+                         effect_energy, n_effects
   use granf_collide, only: collide_pair
   use granf_stream, only: shear_stream, rescale_peculiar
   use granf_measure, only: second_moments, trace_moments, kinetic_energy
@@ -33,13 +38,12 @@ contains
   !> Advance `nsteps` steps of length dt; every `sample_every` steps store the
   !> species' second moments and the energy each species gained in collisions
   !> since the previous sample (per particle).
-  !> `effects` counts what was done: (1) particle updates by the shear stage,
-  !> (2) particle rescales by the thermostat, particle-sample accumulations of
-  !> (3) temperatures and (4) the full tensor, (5) collisional-energy updates.
-  pure subroutine advance_replica(s, v, n1, n2, mass, restitution, rate, shear_rate, dt, &
+  !> `effects` counts what was done (positions: granf_codes' effect_*).
+  !> `stream` is the replica's generator state (xoshiro256**).
+  pure subroutine advance_replica(stream, v, n1, n2, mass, restitution, rate, shear_rate, dt, &
                                   nsteps, sample_every, flow, measure, g_max, carry, moments, &
                                   energy_change, counters, effects)
-    integer(i8), intent(inout) :: s(4)
+    integer(i8), intent(inout) :: stream(4)
     real(dp), intent(inout), contiguous :: v(:, :)
     integer, intent(in) :: n1, n2, nsteps, sample_every, flow, measure
     real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
@@ -47,9 +51,11 @@ contains
     real(dp), intent(out) :: moments(:, :, :)        ! (6, 2, nsamples)
     real(dp), intent(out) :: energy_change(:, :)     ! (2, nsamples)
     integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
-    integer(i8), intent(inout) :: effects(5)
+    integer(i8), intent(inout) :: effects(n_effects)
     integer :: step, sample, f1, f2, n
-    real(dp) :: de(2), de_step(2), energy_target, e_species(2), strain
+    ! de_unused: a like pair gains energy in one species; its second tally
+    ! is a variable of its own (never the same actual twice).
+    real(dp) :: de(2), de_step(2), de_unused, energy_target, e_species(2), strain
     logical :: tensor, account
 
     tensor = iand(measure, measure_tensor) /= 0
@@ -59,6 +65,7 @@ contains
     f1 = 1
     f2 = n1 + 1
     de = 0.0_dp
+    de_unused = 0.0_dp
     sample = 0
     if (flow == flow_cooling) then
       energy_target = kinetic_energy(v(:, 1:n1), mass(1)) + kinetic_energy(v(:, f2:n1 + n2), mass(2))
@@ -67,19 +74,19 @@ contains
     do step = 1, nsteps
       if (flow == flow_shear) strain = strain + 0.5_dp * shear_rate * dt   ! the leading half-stream
       de_step = 0.0_dp
-      call collide_pair(s, v, f1, n1, f1, n1, .true., mass(1), mass(1), restitution(1), rate(1), dt, strain, &
-                        g_max(1), carry(1), counters(1, 1), counters(2, 1), counters(3, 1), de_step(1), de_step(1), &
-                        account, effects(5))
-      call collide_pair(s, v, f2, n2, f2, n2, .true., mass(2), mass(2), restitution(2), rate(2), dt, strain, &
-                        g_max(2), carry(2), counters(1, 2), counters(2, 2), counters(3, 2), de_step(2), de_step(2), &
-                        account, effects(5))
-      call collide_pair(s, v, f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3), dt, strain, &
+      call collide_pair(stream, v, f1, n1, f1, n1, .true., mass(1), mass(1), restitution(1), rate(1), dt, strain, &
+                        g_max(1), carry(1), counters(1, 1), counters(2, 1), counters(3, 1), de_step(1), de_unused, &
+                        account, effects(effect_energy))
+      call collide_pair(stream, v, f2, n2, f2, n2, .true., mass(2), mass(2), restitution(2), rate(2), dt, strain, &
+                        g_max(2), carry(2), counters(1, 2), counters(2, 2), counters(3, 2), de_step(2), de_unused, &
+                        account, effects(effect_energy))
+      call collide_pair(stream, v, f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3), dt, strain, &
                         g_max(3), carry(3), counters(1, 3), counters(2, 3), counters(3, 3), de_step(1), de_step(2), &
-                        account, effects(5))
+                        account, effects(effect_energy))
       de = de + de_step
       if (flow == flow_cooling) then
         call rescale_peculiar(v, n1, mass, energy_target, e_species)
-        effects(2) = effects(2) + n
+        effects(effect_thermostat_rescales) = effects(effect_thermostat_rescales) + n
       end if
       if (flow == flow_shear) strain = strain + 0.5_dp * shear_rate * dt  ! the trailing half-stream
       if (mod(step, sample_every) == 0) then
@@ -88,7 +95,7 @@ contains
         if (tensor) then
           call second_moments(v(:, 1:n1), strain, mass(1), moments(:, 1, sample))
           call second_moments(v(:, f2:n1 + n2), strain, mass(2), moments(:, 2, sample))
-          effects(4) = effects(4) + n
+          effects(effect_tensor) = effects(effect_tensor) + n
         else if (flow == flow_cooling) then
           ! the thermostat has just summed the species' energies: m <V.V>/3 = (2/3) e_i / N_i
           moments(1:3, 1, sample) = 2.0_dp * e_species(1) / (3.0_dp * n1)
@@ -99,16 +106,16 @@ contains
           call trace_moments(v(:, f2:n1 + n2), strain, mass(2), moments(:, 2, sample))
         end if
         if (flow == flow_shear) then
-          effects(1) = effects(1) + n
+          effects(effect_shear_updates) = effects(effect_shear_updates) + n
           strain = 0.0_dp
         end if
-        effects(3) = effects(3) + n
+        effects(effect_temperature) = effects(effect_temperature) + n
         energy_change(1, sample) = de(1) / real(n1, dp)
         energy_change(2, sample) = de(2) / real(n2, dp)
         de = 0.0_dp
       else if (step == nsteps .and. flow == flow_shear) then    ! the end of the call: V itself again
         call shear_stream(v, strain)
-        effects(1) = effects(1) + n
+        effects(effect_shear_updates) = effects(effect_shear_updates) + n
         strain = 0.0_dp
       end if
     end do

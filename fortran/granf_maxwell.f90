@@ -16,7 +16,7 @@ contains
     real(dp), intent(in) :: mass, temperature
     real(dp), intent(out) :: v(:, :)
     real(dp) :: width, z1, z2, mean(3)
-    integer :: k, n, c, flat
+    integer :: k, n, c, flat, next_flat
 
     n = size(v, 2)
     if (n == 0) return
@@ -25,7 +25,8 @@ contains
     do flat = 0, 3 * n - 1, 2
       call rng_normal_pair(s, z1, z2)
       v(mod(flat, 3) + 1, flat / 3 + 1) = width * z1
-      if (flat + 1 < 3 * n) v(mod(flat + 1, 3) + 1, (flat + 1) / 3 + 1) = width * z2
+      next_flat = flat + 1
+      if (next_flat < 3 * n) v(mod(next_flat, 3) + 1, next_flat / 3 + 1) = width * z2
     end do
     do c = 1, 3
       mean(c) = sum(v(c, :)) / real(n, dp)

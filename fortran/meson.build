@@ -1,6 +1,7 @@
 # The kernel: one module per file, the f2py boundary in granf_api.f90.
 kernel_fortran = files(
   'granf_kinds.f90',
+  'granf_codes.f90',
   'granf_rng.f90',
   'granf_maxwell.f90',
   'granf_collide.f90',

@@ -119,3 +119,45 @@ def test_simulation_has_a_readable_repr_and_as_dict():
                          f"replicas=2, seed=9, steps=5, time={sim.time:.4g})")
     d = sim.as_dict()
     assert (d["N1"], d["N2"], d["steps"], d["replicas"]) == (100, 300, 5, 2) and sum(d["collisions"].values()) > 0
+
+
+def test_the_python_mirror_of_the_kernel_codes_agrees_with_the_kernel():
+    """granf_codes' error codes and effect positions (fortran/granf_codes.f90)
+    against their Python mirror in granf.dsmc.state, by name."""
+    from granf import _kernel
+    from granf.dsmc.state import EFFECTS, KERNEL_ERRORS
+    codes, positions = _kernel.granf_api.kernel_codes()
+    assert list(codes) == [0, *sorted(KERNEL_ERRORS)]
+    assert [KERNEL_ERRORS[c] for c in codes[1:]] == ["particle count", "mass", "temperature", "parameter"]
+    order = ("shear_updates", "thermostat_rescales", "temperature", "tensor", "energy")   # kernel_codes' order
+    assert [EFFECTS[p - 1] for p in positions] == list(order)
+
+
+def test_the_kernel_call_releases_the_gil():
+    """While one thread is inside the kernel, another Python thread runs: its
+    ticks fall inside the kernel call's interval (with the GIL held there
+    would be none until the call returned). No timing threshold: only
+    whether the other thread ran at all during the call."""
+    import threading
+    import time
+    sim = dsmc.Simulation(Mixture.common_alpha(10, 1, 1, 0.75), "shear", 20_000, 1, seed=2, threads=1)
+    dt = sim.time_step(0.2, 0.2)                       # coarse steps: a call of about 0.3 s
+    sim.advance(20, dt, 20)                            # warm: bounds settled, code paged in
+    window = {}
+
+    def kernel():
+        window["start"] = time.perf_counter()
+        sim.advance(2500, dt, 2500)
+        window["end"] = time.perf_counter()
+
+    ticks = []
+    t = threading.Thread(target=kernel)
+    t.start()
+    while t.is_alive():
+        ticks.append(time.perf_counter())
+    t.join()
+    start, end = window["start"], window["end"]
+    margin = 0.1 * (end - start)
+    inside = [x for x in ticks if start + margin < x < end - margin]
+    assert end - start > 0.05, "the call was too short to tell"
+    assert len(inside) > 100, (len(inside), end - start)

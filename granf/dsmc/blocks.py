@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import InputError
-from .state import Simulation, replica_mean, simulation_units
+from .state import EFFECTS, Simulation, replica_mean, simulation_units
 
 __all__ = ["ReplicaBlocks", "block_sizes"]
 
@@ -97,7 +97,7 @@ class ReplicaBlocks:
         self.replicas = replicas
         self.threads = sum(int(workers[addresses[k % len(addresses)]]["nthreads"]) for k in range(blocks))
         self.counters = np.zeros((3, 3), dtype=np.int64)
-        self.effects = np.zeros(5, dtype=np.int64)
+        self.effects = np.zeros(len(EFFECTS), dtype=np.int64)
         self.steps, self.time, self.kernel_seconds = 0, 0.0, 0.0
         self._temperatures = np.concatenate([a.replica_temperatures().result() for a in self.actors])
 

@@ -23,7 +23,7 @@ from .checkpoint import read as read_checkpoint, write as write_checkpoint
 from .distribution import distribution as velocity_distribution
 from .record import LoopState
 from .reduced import steady_statistics
-from .state import MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, check_composition
+from .state import EFFECTS, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, check_composition
 from .stepping import run_to_steady
 from .units import SimulationUnits
 
@@ -404,20 +404,21 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
         warnings.warn(f"one replica and a run too short for its correlation times: the error bars of "
                       f"{', '.join(lower_bounds)} are lower bounds (use two or more replicas, or measure longer)",
                       GranfWarning, stacklevel=3)
-    c, fx = sim.counters, [int(x) for x in sim.effects]
+    c, fx = sim.counters, dict(zip(EFFECTS, (int(x) for x in sim.effects)))
     n_total = units.n1 + units.n2
     counters = {"steps": int(sim.steps), "candidates": {p: int(c[0, k]) for k, p in enumerate(PAIRS)},
                 "collisions": {p: int(c[1, k]) for k, p in enumerate(PAIRS)},
                 "bound_exceeded": {p: int(c[2, k]) for k, p in enumerate(PAIRS)},
                 "kernel_seconds": sim.kernel_seconds, "threads": sim.threads,
                 "transient_reduced_time": float(rt[transient]), "measured_reduced_time": float(rt[-1] - rt[transient]),
-                "blocks": nblocks, "shear_updates": fx[0], "thermostat_rescales": fx[1],
+                "blocks": nblocks, "shear_updates": fx["shear_updates"],
+                "thermostat_rescales": fx["thermostat_rescales"],
                 "error_estimate": {k: {"block_samples": estimate[k][0], "plateau": estimate[k][1],
                                        "uncorrelated_error": estimate[k][2]}
                                    for k in top_values if k in estimate},
                 "sample_interval": float(np.mean(np.diff(rt[transient:]))) if rt.size - transient > 1 else math.nan,
                 "too_short_for": lower_bounds,
-                "accumulations": {"temperature": fx[2], "tensor": fx[3], "energy": fx[4],
+                "accumulations": {"temperature": fx["temperature"], "tensor": fx["tensor"], "energy": fx["energy"],
                                   "time_series": n_total * sim.replicas * record.n if st.time_series else 0,
                                   "histogram": n_total * sim.replicas * len(kept)}}
     settings = {"particles": n_total, "N1": units.n1, "N2": units.n2, "x1_requested": mixture.x1,

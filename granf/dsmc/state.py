@@ -24,10 +24,14 @@ from .units import SimulationUnits, simulation_units  # noqa: F401 (re-exported)
 from ..errors import GranfWarning  # noqa: F401 (re-exported)
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOWS", "ENGINES", "PAIRS", "MEASURE_TENSOR",
-           "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition", "GranfWarning"]
+           "MEASURE_ENERGY", "MEASURE_ALL", "EFFECTS", "KERNEL_ERRORS", "max_threads", "species_counts", "check_composition", "GranfWarning"]
 
 _api = _kernel.granf_api
-_KERNEL_ERRORS = {1: "particle count", 2: "mass", 3: "temperature", 4: "parameter"}
+# Mirrors of fortran/granf_codes.f90 (tests/test_dsmc_kernel.py checks them
+# against the kernel's kernel_codes): ierr values, and the names of the
+# `effects` counters by position.
+KERNEL_ERRORS = {1: "particle count", 2: "mass", 3: "temperature", 4: "parameter"}
+EFFECTS = ("shear_updates", "thermostat_rescales", "temperature", "tensor", "energy")
 FLOWS = {"free": 0, "shear": 1, "cooling": 2}
 MEASURE_TENSOR, MEASURE_ENERGY = 1, 2           # bits of the kernel's `measure` (granf_dsmc.f90)
 MEASURE_ALL = MEASURE_TENSOR | MEASURE_ENERGY
@@ -38,7 +42,7 @@ _COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 
 def _check_ierr(ierr: int, where: str) -> None:
     if ierr != 0:  # the Python checks should make this unreachable
-        raise InputError(f"{where}: kernel rejected the {_KERNEL_ERRORS.get(int(ierr), 'input')}")
+        raise InputError(f"{where}: kernel rejected the {KERNEL_ERRORS.get(int(ierr), 'input')}")
 
 
 def replica_mean(per_replica: np.ndarray) -> np.ndarray:
@@ -184,7 +188,7 @@ class Simulation:
         self.carry = np.zeros((3, self.replicas), order="F")
         self.counters = np.zeros((3, 3), dtype=np.int64)  # (candidates, collisions, exceeded) x pair
         # shear updates, thermostat rescales, accumulations: temperature, tensor, energy (see granf_dsmc.f90)
-        self.effects = np.zeros(5, dtype=np.int64)
+        self.effects = np.zeros(len(EFFECTS), dtype=np.int64)
         self.steps = 0
         self.time = 0.0           # in simulation units
         self.kernel_seconds = 0.0
