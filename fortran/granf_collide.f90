@@ -11,7 +11,24 @@ module granf_collide
   use granf_rng, only: rng_next, rng_unit_vectors
   implicit none
   private
-  public :: collide_pair, scatter_impulse, binary_collision
+  public :: collide_pair, scatter_impulse, binary_collision, pair_t, tally_t
+
+  !> A species pair's collision stage: the particles v(:, first_i : first_i
+  !> + n_i - 1) of species i against those of species j (the same range for a
+  !> like pair), the masses, alpha_ij and rate = pi sigma_ij^2 n_j.
+  type :: pair_t
+    integer :: first_i, n_i, first_j, n_j
+    logical :: same_species
+    real(dp) :: mass_i, mass_j, restitution, rate
+  end type pair_t
+
+  !> What a pair's collision stage did: counts added up over the steps, and
+  !> the energy each species gained (de_j stays 0 for a like pair).
+  type :: tally_t
+    integer(i8) :: candidates = 0_i8, collisions = 0_i8, exceeded = 0_i8
+    integer(i8) :: accounted = 0_i8   ! particle updates whose energy was accumulated
+    real(dp) :: de_i = 0.0_dp, de_j = 0.0_dp
+  end type tally_t
 
 contains
 
@@ -65,29 +82,23 @@ contains
            * ((impulse_scale * mass_k) * hh + 2.0_dp * (vl(1) * h(1) + vl(2) * h(2) + vl(3) * h(3)))
   end subroutine energy_gains
 
-  !> Collisions between the particles v(:, first_i : first_i + n_i - 1) of
-  !> species i and v(:, first_j : first_j + n_j - 1) of species j during dt.
+  !> Collisions of the pair's particles during dt, counted in `tally`.
   !> A like pair (same_species) draws 0.5 n_i rate g_max dt candidates, an
   !> unlike pair n_i rate g_max dt (the paper's (i,j) and (j,i) stages merged,
   !> since N_i n_j = N_j n_i); `carry` keeps the fractional part between steps.
-  !> rate = pi sigma_ij^2 n_j. Post-collision rules (4.3)-(4.4).
+  !> Post-collision rules (4.3)-(4.4).
   !> strain: the stored velocities are u with V = (u_x - strain u_y, u_y, u_z)
   !> (the shear stream not yet applied, see granf_dsmc); a collision changes
   !> V by dV, so u by (dV_x + strain dV_y, dV_y, dV_z). Zero outside shear,
   !> where every operation below reduces exactly to the plain rule.
-  pure subroutine collide_pair(stream, v, first_i, n_i, first_j, n_j, same_species, mass_i, mass_j, &
-                               restitution, rate, dt, strain, g_max, carry, candidates, collisions, &
-                               exceeded, de_i, de_j, account, accounted)
+  pure subroutine collide_pair(stream, v, pair, dt, strain, g_max, carry, account, tally)
     integer(i8), intent(inout) :: stream(4)   ! the replica's generator state
     real(dp), intent(inout), contiguous :: v(:, :)
-    integer, intent(in) :: first_i, n_i, first_j, n_j
-    logical, intent(in) :: same_species
-    real(dp), intent(in) :: mass_i, mass_j, restitution, rate, dt, strain
-    real(dp), intent(inout) :: g_max, carry
-    integer(i8), intent(inout) :: candidates, collisions, exceeded
-    real(dp), intent(inout) :: de_i, de_j    ! energy gained by species i, j
-    logical, intent(in) :: account           ! accumulate the collisional energy (only for zeta)
-    integer(i8), intent(inout) :: accounted  ! particle updates whose energy was accumulated
+    type(pair_t), intent(in) :: pair
+    real(dp), intent(in) :: dt, strain
+    real(dp), intent(inout) :: g_max, carry   ! the pair's bound on |g|, the fractional candidate
+    logical, intent(in) :: account            ! accumulate the collisional energy (only for zeta)
+    type(tally_t), intent(inout) :: tally
     ! Candidates are drawn and gathered `batch` at a time (pass 1 below);
     ! the unit vectors of the impulses `unit_batch` at a time, as needed
     ! (those left over at the end of a call are not used). The trajectory is
@@ -98,11 +109,24 @@ contains
     real(dp) :: expected, g(3), g2, vk(3), vl(3), dek, del, h(3), impulse_scale, bound2, ub(batch), g2b(batch), sum_i, sum_j
     integer(i8) :: st(4)
     logical :: energy, changed
-    integer(i8) :: c0, count, bits, hi, lo, done
+    integer(i8) :: c0, count, bits, hi, lo, done, exceeded
+    ! The pair's data in locals: the loop below reads them on every candidate.
+    integer :: first_i, n_i, first_j, n_j
+    logical :: same_species
+    real(dp) :: mass_i, mass_j, restitution, rate
     integer(i8), parameter :: mask31 = 2147483647_i8, mask32 = 4294967295_i8
     real(dp), parameter :: two_m32 = 1.0_dp / 4294967296.0_dp
     integer :: k, l, b, nb, pick(2, batch)
 
+    first_i = pair%first_i
+    n_i = pair%n_i
+    first_j = pair%first_j
+    n_j = pair%n_j
+    same_species = pair%same_species
+    mass_i = pair%mass_i
+    mass_j = pair%mass_j
+    restitution = pair%restitution
+    rate = pair%rate
     if (same_species) then
       if (n_i < 2) return
       expected = 0.5_dp * n_i * rate * g_max * dt + carry
@@ -112,7 +136,7 @@ contains
     end if
     count = int(expected, i8)
     carry = expected - real(count, dp)
-    candidates = candidates + count
+    tally%candidates = tally%candidates + count
     ! An elastic pair conserves energy exactly: no accounting to do.
     energy = account .and. restitution < 1.0_dp
     impulse_scale = (1.0_dp + restitution) / (mass_i + mass_j)
@@ -121,8 +145,9 @@ contains
     st = stream
     bound2 = g_max * g_max
     ! The counts and the energy sums in locals too (a like pair's energy
-    ! goes to de_i alone; de_j is then not touched).
+    ! goes to de_i alone).
     done = 0
+    exceeded = 0
     sum_i = 0.0_dp
     sum_j = 0.0_dp
     next_unit = unit_batch + 1
@@ -214,10 +239,11 @@ contains
       end do
     end do
     stream = st
-    collisions = collisions + done
-    de_i = de_i + sum_i
-    if (.not. same_species) de_j = de_j + sum_j
-    if (energy) accounted = accounted + 2 * done
+    tally%collisions = tally%collisions + done
+    tally%exceeded = tally%exceeded + exceeded
+    tally%de_i = tally%de_i + sum_i
+    if (.not. same_species) tally%de_j = tally%de_j + sum_j
+    if (energy) tally%accounted = tally%accounted + 2 * done
   end subroutine collide_pair
 
 end module granf_collide

@@ -21,7 +21,7 @@ module granf_dsmc
   use granf_kinds, only: dp, i8
   use granf_codes, only: effect_shear_updates, effect_thermostat_rescales, effect_temperature, effect_tensor, &
                          effect_energy, n_effects
-  use granf_collide, only: collide_pair
+  use granf_collide, only: collide_pair, pair_t, tally_t
   use granf_stream, only: shear_stream, rescale_peculiar
   use granf_measure, only: second_moments, trace_moments, kinetic_energy
   implicit none
@@ -52,11 +52,11 @@ contains
     real(dp), intent(out) :: energy_change(:, :)     ! (2, nsamples)
     integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
     integer(i8), intent(inout) :: effects(n_effects)
-    integer :: step, sample, f1, f2, n
-    ! de_unused: a like pair gains energy in one species; its second tally
-    ! is a variable of its own (never the same actual twice).
-    real(dp) :: de(2), de_step(2), de_unused, energy_target, e_species(2), strain
+    integer :: step, sample, f1, f2, n, p
+    real(dp) :: de(2), de_step(2), energy_target, e_species(2), strain
     logical :: tensor, account
+    type(pair_t) :: pairs(3)       ! (1,1), (2,2), (1,2)
+    type(tally_t) :: tally(3)
 
     tensor = iand(measure, measure_tensor) /= 0
     account = iand(measure, measure_energy) /= 0
@@ -64,8 +64,15 @@ contains
 
     f1 = 1
     f2 = n1 + 1
+    pairs(1) = pair_t(f1, n1, f1, n1, .true., mass(1), mass(1), restitution(1), rate(1))
+    pairs(2) = pair_t(f2, n2, f2, n2, .true., mass(2), mass(2), restitution(2), rate(2))
+    pairs(3) = pair_t(f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3))
+    do p = 1, 3
+      tally(p)%candidates = counters(1, p)
+      tally(p)%collisions = counters(2, p)
+      tally(p)%exceeded = counters(3, p)
+    end do
     de = 0.0_dp
-    de_unused = 0.0_dp
     sample = 0
     if (flow == flow_cooling) then
       energy_target = kinetic_energy(v(:, 1:n1), mass(1)) + kinetic_energy(v(:, f2:n1 + n2), mass(2))
@@ -73,16 +80,14 @@ contains
     strain = 0.0_dp
     do step = 1, nsteps
       if (flow == flow_shear) strain = strain + 0.5_dp * shear_rate * dt   ! the leading half-stream
-      de_step = 0.0_dp
-      call collide_pair(stream, v, f1, n1, f1, n1, .true., mass(1), mass(1), restitution(1), rate(1), dt, strain, &
-                        g_max(1), carry(1), counters(1, 1), counters(2, 1), counters(3, 1), de_step(1), de_unused, &
-                        account, effects(effect_energy))
-      call collide_pair(stream, v, f2, n2, f2, n2, .true., mass(2), mass(2), restitution(2), rate(2), dt, strain, &
-                        g_max(2), carry(2), counters(1, 2), counters(2, 2), counters(3, 2), de_step(2), de_unused, &
-                        account, effects(effect_energy))
-      call collide_pair(stream, v, f1, n1, f2, n2, .false., mass(1), mass(2), restitution(3), rate(3), dt, strain, &
-                        g_max(3), carry(3), counters(1, 3), counters(2, 3), counters(3, 3), de_step(1), de_step(2), &
-                        account, effects(effect_energy))
+      do p = 1, 3
+        tally(p)%de_i = 0.0_dp
+        tally(p)%de_j = 0.0_dp
+        call collide_pair(stream, v, pairs(p), dt, strain, g_max(p), carry(p), account, tally(p))
+      end do
+      ! The species' gains in the order they were always summed: (1,1) then (1,2), (2,2) then (1,2).
+      de_step(1) = tally(1)%de_i + tally(3)%de_i
+      de_step(2) = tally(2)%de_i + tally(3)%de_j
       de = de + de_step
       if (flow == flow_cooling) then
         call rescale_peculiar(v, n1, mass, energy_target, e_species)
@@ -119,6 +124,10 @@ contains
         strain = 0.0_dp
       end if
     end do
+    do p = 1, 3
+      counters(:, p) = [tally(p)%candidates, tally(p)%collisions, tally(p)%exceeded]
+    end do
+    effects(effect_energy) = effects(effect_energy) + sum(tally%accounted)
   end subroutine advance_replica
 
 end module granf_dsmc

@@ -51,10 +51,31 @@ def test_stopped_run_resumes_to_the_uninterrupted_result(tmp_path, uninterrupted
         assert err == f"granf dsmc: interrupted; checkpoint written to {ck}\n"
     else:
         assert p.returncode == -signal.SIGKILL
-    assert not list(tmp_path.glob(".*.tmp"))      # atomic: no half-written file left behind
+    # Atomic: the checkpoint is whole whenever the process stopped. Ctrl-C also
+    # leaves no temporary file; SIGKILL during a write may leave one, which the
+    # next successful write removes (test_a_later_write_removes_what_a_kill_left).
+    if sig == signal.SIGINT:
+        assert not list(tmp_path.glob(".*.tmp"))
+    dsmc.MeasuredRun.load(ck)
     resumed = granf("dsmc", "--resume", str(ck), "--json")
     assert resumed.returncode == 0, resumed.stderr
     _same_result(json.loads(resumed.stdout), uninterrupted)
+
+
+def test_a_later_write_removes_what_a_kill_left(tmp_path):
+    """A temporary file of a writer that died (SIGKILL mid-write) goes with the
+    next successful write; one of a writer still alive stays."""
+    import os
+    from granf.dsmc import checkpoint
+    dead = subprocess.Popen([sys.executable, "-c", "pass"])
+    dead.wait()
+    stale = tmp_path / f".run.ck.{dead.pid}.tmp"
+    live = tmp_path / f".run.ck.{os.getppid()}.tmp"
+    stale.write_bytes(b"half")
+    live.write_bytes(b"busy")
+    checkpoint.write(tmp_path / "run.ck", {"x": 1}, {"a": np.zeros(3)})
+    assert not stale.exists() and live.exists()
+    assert checkpoint.read(tmp_path / "run.ck")[0]["x"] == 1
 
 
 def test_simulation_save_and_load_continue_bit_for_bit(tmp_path):

@@ -49,6 +49,23 @@ def write(path, header: dict, arrays: dict) -> None:
     finally:
         if tmp.exists():
             tmp.unlink()
+    _remove_stale(path)
+
+
+def _remove_stale(path: Path) -> None:
+    """Temporary files of writers of `path` that were killed mid-write
+    (SIGKILL leaves them; the checkpoint itself is whole): removed once a
+    later write succeeds. A writer that is still alive keeps its own."""
+    for old in path.parent.glob(f".{path.name}.*.tmp"):
+        try:
+            pid = int(old.name[len(path.name) + 2:-4])
+            os.kill(pid, 0)
+        except ValueError:
+            continue
+        except ProcessLookupError:
+            old.unlink(missing_ok=True)
+        except PermissionError:
+            continue
 
 
 def read(path) -> tuple[dict, dict]:
