@@ -4,9 +4,12 @@ low-density granular mixture").
 
 Importing granf is cheap: SymPy and matplotlib are loaded only by the
 commands that need them (derivations, figures), Dask only when a cluster is
-asked for. ``granf.run_scene`` and ``granf.load_scene`` are
-:func:`granf.scenes.run_scene` and :func:`granf.scenes.load`, imported on
-first use.
+asked for. The subpackages (``granf.theory``, ``granf.dsmc``,
+``granf.series``, ``granf.scenes``, ``granf.accuracy``, ``granf.reference``)
+are imported on first attribute access, so ``import granf`` then
+``granf.theory.solve(...)`` works. ``granf.run_scene`` and
+``granf.load_scene`` are :func:`granf.scenes.run_scene` and
+:func:`granf.scenes.load`.
 """
 
 from importlib.metadata import PackageNotFoundError, version as _version
@@ -19,11 +22,20 @@ try:
 except PackageNotFoundError:  # running from a source tree that is not installed
     __version__ = "0+unknown"
 
-__all__ = ["InputError", "Mixture", "__version__", "run_scene", "load_scene"]
+SUBMODULES = ("theory", "dsmc", "series", "scenes", "accuracy", "reference", "report", "errors", "mixture")
+
+__all__ = ["InputError", "Mixture", "__version__", "run_scene", "load_scene", *SUBMODULES]
 
 
 def __getattr__(name):
+    import importlib
+    if name in SUBMODULES:
+        return importlib.import_module(f".{name}", __name__)
     if name in ("run_scene", "load_scene"):
-        from . import scenes
+        scenes = importlib.import_module(".scenes", __name__)
         return scenes.run_scene if name == "run_scene" else scenes.load
     raise AttributeError(f"module 'granf' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -45,6 +45,19 @@ def test_unknown_flag_is_one_line_exit_2():
     assert "Traceback" not in out.stderr
 
 
+def test_subpackages_load_on_first_use():
+    """`import granf` then granf.theory, granf.dsmc, ...: each loads when first
+    reached, and not before."""
+    code = ("import sys, granf; before = 'granf.theory' in sys.modules; "
+            "s = granf.theory.solve(granf.Mixture.common_alpha(10, 1, 1, 0.75)); "
+            "print(before, round(s.gamma, 4), callable(granf.dsmc.run), callable(granf.series.expand), "
+            "callable(granf.run_scene))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert out.stdout.split() == ["False", "2.9452", "True", "True", "True"], out.stderr
+    with pytest.raises(AttributeError, match="no_such"):
+        granf.no_such
+
+
 def test_import_granf_loads_neither_sympy_nor_matplotlib():
     code = "import granf, granf.dsmc, sys; print(any(m.split('.')[0] in ('sympy', 'matplotlib') for m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
