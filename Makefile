@@ -11,7 +11,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # meson and ninja live in the venv; the editable rebuild looks for them on PATH.
 export PATH := $(BIN):$(PATH)
 
-.PHONY: demo test bench derive check-generated clean setup wheel sdist check-install
+.PHONY: demo test bench derive check-generated clean setup wheel sdist check-install golden check-golden
 
 demo: $(STAMP)
 	$(BIN)/granf compare
@@ -29,6 +29,15 @@ bench: $(STAMP)
 
 derive: $(STAMP)
 	$(BIN)/granf derive
+
+# The stability grid's 50-digit reference states (tests/golden/reference.json):
+# regenerate after changing granf/reference.py or the grid; check all of them
+# (the suite checks a sample).
+golden: $(STAMP)
+	$(BIN)/python tests/golden.py --write
+
+check-golden: $(STAMP)
+	$(BIN)/python tests/golden.py --check
 
 setup: $(STAMP)
 

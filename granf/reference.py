@@ -73,6 +73,24 @@ class ReferenceState:
         out["species"] = [{k: float(v) for k, v in s.items()} for s in self.species]
         return out
 
+    def as_strings(self, digits: int) -> dict:
+        """Every quantity to `digits` significant digits (for a stored reference)."""
+        out = {k: mpmath.nstr(getattr(self, k), digits, min_fixed=1, max_fixed=0) for k in _TOTALS}
+        out["species"] = [{k: mpmath.nstr(v, digits, min_fixed=1, max_fixed=0) for k, v in s.items()}
+                          for s in self.species]
+        return out
+
+    @classmethod
+    def from_strings(cls, d: dict) -> "ReferenceState":
+        """The state of as_strings (stable and selected: what solve returns)."""
+        with mpmath.workdps(DIGITS + _GUARD):
+            totals = {k: mpmath.mpf(d[k]) for k in _TOTALS}
+            species = tuple({k: mpmath.mpf(v) for k, v in s.items()} for s in d["species"])
+        return cls(**totals, species=species, stable=True, selected=True)
+
+
+_TOTALS = ("gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_xy")
+
 
 class _Problem:
     def __init__(self, m: Mixture):
@@ -206,10 +224,11 @@ def cooling_gamma(mixture: Mixture, digits: int = DIGITS) -> mpmath.mpf:
         return +mpmath.exp(lg)
 
 
-def relative_errors(state, digits: int = DIGITS) -> dict[str, float]:
+def relative_errors(state, digits: int = DIGITS, reference: ReferenceState | None = None) -> dict[str, float]:
     """|double / reference - 1| for every reported quantity of a
-    granf.theory.SteadyShear (two-temperature, steady a*)."""
-    ref = solve(state.mixture, digits)
+    granf.theory.SteadyShear (two-temperature, steady a*). reference: the
+    reference state if it is at hand (a stored one), else solved here."""
+    ref = solve(state.mixture, digits) if reference is None else reference
     mine = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star,
             "zeta_star": state.zeta_star, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_xy": state.P_xy}
     out = {}

@@ -1,5 +1,7 @@
 """Hard cases stay numerically stable: the first-Sonine solver over the whole
-parameter space, against the 50-digit reference (granf.reference).
+parameter space, against the 50-digit reference (granf.reference), stored
+for the grid in tests/golden/reference.json (tests/golden.py) and computed
+live for the random mixtures and a sample of the grid.
 
 The stated accuracy (README, "Numerical range"): every reported quantity to
 1e-13 relative over mass, concentration and size ratios in [1e-6, 1e6] and
@@ -17,21 +19,23 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
+import golden
+from golden import ALPHAS, DELTAS, MUS, PATTERNS, WS
 from granf import InputError, Mixture, reference, theory
 
 TOL = 1e-13
-ALPHAS = [1e-6, 0.01, 0.1, 0.5, 0.9, 0.99, 1 - 1e-6, 1 - 1e-10, 1 - 1e-12]
-MUS = [1e-3, 0.01, 0.1, 1, 10, 100, 1e3]
-DELTAS = [1e-6, 1e-3, 1, 1e3, 1e6]
-WS = [0.1, 1, 10]
-# Unequal alpha_ij with one or two pairs elastic.
-PATTERNS = [lambda a: (a, 1, 1), lambda a: (1, a, 1), lambda a: (1, 1, a),
-            lambda a: (a, a, 1), lambda a: (a, 1, a), lambda a: (1, a, a), lambda a: (a, 0.5, 1)]
+GOLDEN = golden.load()
 
 
-def assert_matches_reference(m: Mixture):
+def assert_matches_reference(m: Mixture, stored: bool = True):
+    """The solver against the reference: the stored golden state for a grid
+    point (stored=True), a fresh 50-digit solve otherwise."""
     s = theory.solve(m)
-    errors = reference.relative_errors(s)
+    ref = None
+    if stored:
+        point = (m.mass_ratio, m.concentration_ratio, m.size_ratio, *m.alphas)
+        ref = reference.ReferenceState.from_strings(GOLDEN[golden.key(point)])
+    errors = reference.relative_errors(s, reference=ref)
     bad = {k: v for k, v in errors.items() if not v <= TOL}
     assert not bad, (m, bad)
     return s
@@ -61,24 +65,34 @@ def assert_relabelling_invariant(s):
         assert getattr(t.species[0], k) == pytest.approx(getattr(s.species[1], k), rel=1e-12), k
 
 
+def test_the_golden_file_is_the_reference():
+    """Every 40th stored state (34 of the 1347, the corners of alpha included)
+    solved again at 50 digits equals the file to its 25 stored digits: a
+    stale file or a changed reference fails here (`python tests/golden.py
+    --check` compares them all)."""
+    mixtures = golden.all_mixtures()
+    assert sorted(GOLDEN) == sorted(golden.key(m) for m in mixtures)
+    sample = mixtures[::40]
+    assert golden.compute(sample) == {golden.key(m): GOLDEN[golden.key(m)] for m in sample}
+
+
 @pytest.mark.parametrize("alpha", ALPHAS)
 def test_common_alpha_grid_matches_50_digits(alpha):
-    for mu, delta, w in itertools.product(MUS, DELTAS, WS):
-        s = assert_matches_reference(Mixture.common_alpha(mu, delta, w, alpha))
+    for m in golden.common_alpha_grid(alpha):
+        s = assert_matches_reference(Mixture(*m))
         assert_invariants(s)
         assert_relabelling_invariant(s)
 
 
 @pytest.mark.parametrize("pattern", range(len(PATTERNS)))
 def test_unequal_alphas_with_elastic_pairs_match_50_digits(pattern):
-    for a, mu, delta, w in itertools.product((0.1, 0.9, 1 - 1e-12), (1e-3, 1, 1e3), (1e-6, 1, 1e6), (0.1, 10)):
-        s = assert_matches_reference(Mixture(mu, delta, w, *PATTERNS[pattern](a)))
-        assert_invariants(s)
+    for m in golden.elastic_pairs_grid(pattern):
+        assert_invariants(assert_matches_reference(Mixture(*m)))
 
 
 def test_corners_of_the_documented_range_match_50_digits():
-    for mu, delta, w, a in itertools.product((1e-6, 1e6), (1e-6, 1e6), (1e-6, 1e6), (1e-6, 0.5, 1 - 1e-12)):
-        assert_invariants(assert_matches_reference(Mixture.common_alpha(mu, delta, w, a)))
+    for m in golden.corners():
+        assert_invariants(assert_matches_reference(Mixture(*m)))
 
 
 log_ratio = st.floats(min_value=-6, max_value=6)
@@ -91,7 +105,7 @@ restitution = st.one_of(st.floats(min_value=1e-6, max_value=1.0),
 def test_random_mixtures_match_50_digits(lmu, ldelta, lw, a11, a22, a12):
     if a11 == a22 == a12 == 1.0:
         return
-    assert_invariants(assert_matches_reference(Mixture(10**lmu, 10**ldelta, 10**lw, a11, a22, a12)))
+    assert_invariants(assert_matches_reference(Mixture(10**lmu, 10**ldelta, 10**lw, a11, a22, a12), stored=False))
 
 
 def _assert_curve_matches_solve(c, mixtures):
