@@ -11,12 +11,14 @@ py.extension_module('_kernel',
 py.install_sources(
   '__init__.py',
   '__main__.py',
+  'atomic.py',
   'errors.py',
   'mixture.py',
   'py.typed',
   'reference.py',
   'report.py',
   'seeds.py',
+  'vocabulary.py',
   subdir: 'granf',
 )
 

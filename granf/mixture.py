@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 import math
 
 from .errors import GranfWarning, InputError, bounded_positive, restitution
+from .vocabulary import RATIO_RANGE
 
 __all__ = ["Mixture", "RATIO_RANGE", "species_counts", "check_composition"]
 
@@ -20,7 +21,6 @@ __all__ = ["Mixture", "RATIO_RANGE", "species_counts", "check_composition"]
 # quantity to 1e-13 relative, corners included). Beyond it the temperature
 # ratio of a light, abundant species leaves |log gamma| < 60 and the reduced
 # quantities the digits double precision resolves.
-RATIO_RANGE = (1e-6, 1e6)
 
 
 @dataclass(frozen=True)

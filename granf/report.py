@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+from .vocabulary import DISCUSSION_MIXTURE
+
 __all__ = ["theory_table", "precision_table", "dsmc_table", "compare_table", "series_table", "format_table",
            "with_error"]
 
@@ -146,7 +148,9 @@ def compare_table(result, two: dict, one: dict) -> str:
 
 
 def _is_discussion(m) -> bool:
-    return (m.mass_ratio, m.concentration_ratio, m.size_ratio, m.alphas) == (10.0, 1.0, 1.0, (0.75,) * 3)
+    d = DISCUSSION_MIXTURE
+    return (m.mass_ratio, m.concentration_ratio, m.size_ratio, m.alphas) == \
+        (d["mass_ratio"], d["concentration_ratio"], d["size_ratio"], (d["alpha"],) * 3)
 
 
 def series_table(s, exact: bool = False) -> str:

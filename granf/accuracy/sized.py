@@ -8,12 +8,12 @@ from __future__ import annotations
 from ..errors import InputError, bounded_positive, fraction
 from ..mixture import Mixture, particles_for_composition
 from ..seeds import derived_seed
+from ..vocabulary import FLOWS
 from .model import ErrorModel, time_step_bias_floor
 
 __all__ = ["run_to_tolerance", "OBSERVABLES", "check_observables", "measure_for"]
 
-OBSERVABLES = {"shear": ("P_xy", "P_xx", "P_yy", "P_zz", "gamma", "T_star", "a_star", "zeta_star"),
-               "cooling": ("gamma", "zeta_star")}
+OBSERVABLES = {name: flow.sizable for name, flow in FLOWS.items()}   # what a run can be sized for
 TOLERANCE_RANGE = (1e-5, 0.5)
 # The pilot: long enough for the slow observables' correlation times (T*,
 # a*, gamma: 2-20 reduced times at mu = 10) when they are asked for.

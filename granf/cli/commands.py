@@ -10,6 +10,7 @@ import os
 import sys
 
 from ..errors import InputError
+from ..vocabulary import MAX_REPLICAS, MAX_THREADS
 
 
 def _mixture(args):
@@ -81,7 +82,7 @@ def _dsmc_run(args):
                if o.strip()]
         seed64("seed", args.seed)
         if args.threads is not None:
-            positive_int("threads", args.threads, maximum=1024)
+            positive_int("threads", args.threads, maximum=MAX_THREADS)
 
         def announce(budget):   # before the long run, on stderr: --json stays clean
             print(f"granf dsmc: tolerance {args.tolerance:g}: {budget.line()}", file=sys.stderr, flush=True)
@@ -129,11 +130,11 @@ def cmd_compare(args) -> int:
     from ..errors import bounded_positive, positive_int, seed64
     m = _mixture(args)   # the flags are checked here, so an error names the flag
     positive_int("particles", args.particles, minimum=8)
-    positive_int("replicas", args.replicas, maximum=1024)
+    positive_int("replicas", args.replicas, maximum=MAX_REPLICAS)
     seed64("seed", args.seed)
     bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
     if args.threads is not None:
-        positive_int("threads", args.threads, maximum=1024)
+        positive_int("threads", args.threads, maximum=MAX_THREADS)
     overrides = [(f"mixture.{k}", v) for k, v in m.as_dict().items()] + [("mixture.alpha", m.alpha_12)]
     overrides += [("methods.dsmc.particles", args.particles), ("methods.dsmc.replicas", args.replicas),
                   ("methods.dsmc.seed", args.seed), ("methods.dsmc.measure_time", float(args.measure_time)),
@@ -180,7 +181,7 @@ def cmd_cost(args) -> int:
                                progress=lambda m: print(f"granf cost: {m}", file=sys.stderr, flush=True))
     if args.figure:
         from ..accuracy.figure import draw
-        from ..scenes.run import write_atomic
+        from ..atomic import write_atomic
         from pathlib import Path
         write_atomic(Path(args.figure), draw(report, os.path.splitext(args.figure)[1].lstrip(".").lower()))
     if args.json:
@@ -315,7 +316,7 @@ def cmd_figure(args) -> int:
         del scene.data["methods"]["dsmc"]
     result = scenes.run_scene(scene, quick=args.quick, out=folder, progress=False, write=False)
     from ..scenes.figures import draw
-    from ..scenes.run import write_atomic
+    from ..atomic import write_atomic
     from pathlib import Path
     write_atomic(Path(args.out), draw(result))
     write_atomic(Path(args.out).with_suffix(".csv"), result.table_csv())

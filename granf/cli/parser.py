@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 
+from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS
 from .. import __version__
 from .commands import (cmd_compare, cmd_cost, cmd_derive, cmd_dsmc, cmd_figure, cmd_plan, cmd_run,
                        cmd_scenes, cmd_series, cmd_theory)
@@ -26,11 +27,15 @@ class _Parser(argparse.ArgumentParser):
 def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group("mixture (defaults: the paper's Discussion example; ratios within [1e-6, 1e6], "
                              "the range checked against 50-digit arithmetic)")
-    g.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 (default 10)")
-    g.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA", help="n1/n2 (default 1)")
-    g.add_argument("--size-ratio", type=float, default=1.0, metavar="W", help="sigma11/sigma22 (default 1)")
-    g.add_argument("--alpha", type=float, default=0.75, metavar="A",
-                   help="restitution coefficient of every pair (default 0.75)")
+    d = DISCUSSION_MIXTURE
+    g.add_argument("--mass-ratio", type=float, default=d["mass_ratio"], metavar="MU",
+                   help=f"m1/m2 (default {d['mass_ratio']:g})")
+    g.add_argument("--concentration-ratio", type=float, default=d["concentration_ratio"], metavar="DELTA",
+                   help=f"n1/n2 (default {d['concentration_ratio']:g})")
+    g.add_argument("--size-ratio", type=float, default=d["size_ratio"], metavar="W",
+                   help=f"sigma11/sigma22 (default {d['size_ratio']:g})")
+    g.add_argument("--alpha", type=float, default=d["alpha"], metavar="A",
+                   help=f"restitution coefficient of every pair (default {d['alpha']:g})")
     for pair in ("11", "22", "12"):
         g.add_argument(f"--alpha-{pair}", type=float, default=None, metavar=f"A{pair}",
                        help=f"restitution coefficient alpha_{pair} (overrides --alpha)")
@@ -39,7 +44,7 @@ def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
 def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> None:
     g = p.add_argument_group("simulation")
     if flow:
-        g.add_argument("--flow", choices=("shear", "cooling"), default="shear")
+        g.add_argument("--flow", choices=tuple(FLOWS), default="shear")
     g.add_argument("--particles", type=int, default=10_000, metavar="N", help="N1 + N2 (default 10000)")
     g.add_argument("--replicas", type=int, default=4, metavar="R", help="independent replicas (default 4)")
     g.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
@@ -59,7 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("theory", help="first-Sonine steady shear state (Sec. III)",
                        description="Steady simple shear flow of the mixture in the first-Sonine approximation.")
     _add_mixture_arguments(p)
-    p.add_argument("--approximation", choices=("two-temperature", "single-temperature"), default="two-temperature")
+    p.add_argument("--approximation", choices=APPROXIMATIONS, default=APPROXIMATIONS[0])
     p.add_argument("--a-star", type=float, default=None, metavar="X",
                    help="evaluate the pressure tensor at this reduced shear rate a* = a/nu, in [1e-100, 1e100]")
     p.add_argument("--check-precision", action="store_true",
@@ -122,11 +127,13 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Coefficients of the steady shear state in powers of a* = a/nu near the "
                                    "elastic limit, common alpha, computed exactly (decimal inputs are read as "
                                    "the rationals they spell).")
-    p.add_argument("--mass-ratio", type=float, default=10.0, metavar="MU", help="m1/m2 in [1e-6, 1e6] (default 10)")
-    p.add_argument("--concentration-ratio", type=float, default=1.0, metavar="DELTA",
-                   help="n1/n2 in [1e-6, 1e6] (default 1)")
-    p.add_argument("--size-ratio", type=float, default=1.0, metavar="W",
-                   help="sigma11/sigma22 in [1e-6, 1e6] (default 1)")
+    d = DISCUSSION_MIXTURE
+    p.add_argument("--mass-ratio", type=float, default=d["mass_ratio"], metavar="MU",
+                   help=f"m1/m2 in [1e-6, 1e6] (default {d['mass_ratio']:g})")
+    p.add_argument("--concentration-ratio", type=float, default=d["concentration_ratio"], metavar="DELTA",
+                   help=f"n1/n2 in [1e-6, 1e6] (default {d['concentration_ratio']:g})")
+    p.add_argument("--size-ratio", type=float, default=d["size_ratio"], metavar="W",
+                   help=f"sigma11/sigma22 in [1e-6, 1e6] (default {d['size_ratio']:g})")
     p.add_argument("--order", type=int, default=4, metavar="K", help="orders k = 0..K (default 4, at most 12)")
     p.add_argument("--arithmetic", choices=("auto", "exact", "float"), default="auto",
                    help="exact (number field), float (--digits digits, correct digits measured) or auto: "

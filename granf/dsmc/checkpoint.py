@@ -19,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..atomic import atomic_open
 from ..errors import InputError
 
 __all__ = ["write", "read", "FORMAT"]
@@ -41,14 +42,8 @@ def write(path, header: dict, arrays: dict) -> None:
     header = dict(header, format=FORMAT, granf=_version())
     payload = dict(arrays, header=np.frombuffer(json.dumps(header).encode(), dtype=np.uint8))
     path = Path(path)
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        with open(tmp, "wb") as fh:
-            np.savez(fh, **payload)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    with atomic_open(path, "wb") as fh:
+        np.savez(fh, **payload)
     _remove_stale(path)
 
 

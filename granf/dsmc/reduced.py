@@ -8,12 +8,12 @@ import math
 
 import numpy as np
 
+from ..vocabulary import TENSOR_COMPONENTS
 from .units import SimulationUnits, collision_frequency
 from .statistics import batch_means, optimal_block_level
 
 __all__: list[str] = []     # package-private: granf.dsmc.measured and .stepping use these
 
-_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 
 
 def reduced_observables(units: SimulationUnits, moments: np.ndarray, energy_rate: np.ndarray,
@@ -31,7 +31,7 @@ def reduced_observables(units: SimulationUnits, moments: np.ndarray, energy_rate
     nu = collision_frequency(T, units.masses)
     zeta_i = -(2.0 / 3.0) * energy_rate / Tr / nu_r[..., None]  # (2.8.1), reduced
     gam_i = Ti / T[..., None]
-    out = {f"P_{c}": P[..., k] for k, c in enumerate(_COMPONENTS)}
+    out = {f"P_{c}": P[..., k] for k, c in enumerate(TENSOR_COMPONENTS)}
     out["gamma"] = Ti[..., 0] / Ti[..., 1]
     out["zeta_star"] = (x * gam_i * zeta_i).sum(axis=-1)
     if units.shear_rate > 0:
@@ -42,7 +42,7 @@ def reduced_observables(units: SimulationUnits, moments: np.ndarray, energy_rate
     for i in range(2):
         out[f"T{i + 1}_over_T"] = gam_i[..., i]
         out[f"zeta_{i + 1}"] = zeta_i[..., i]
-        for k, c in enumerate(_COMPONENTS):
+        for k, c in enumerate(TENSOR_COMPONENTS):
             out[f"P{i + 1}_{c}"] = moments[..., i, k] / T          # P_i* = P_i/(x_i p)
         if units.shear_rate > 0:  # partial balance (2.19): a* P_i,xy* + (3/2) gamma_i zeta_i* = 0
             out[f"energy_balance_{i + 1}"] = out["a_star"] * out[f"P{i + 1}_xy"] + 1.5 * gam_i[..., i] * zeta_i[..., i]

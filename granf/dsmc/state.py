@@ -19,6 +19,7 @@ import numpy as np
 from .. import _kernel
 from ..errors import InputError, positive_finite, positive_int, restitution as _restitution, seed64
 from ..mixture import Mixture, check_composition, species_counts  # noqa: F401 (re-exported)
+from ..vocabulary import MAX_THREADS
 from . import checkpoint
 from .units import SimulationUnits, simulation_units  # noqa: F401 (re-exported)
 from ..errors import GranfWarning  # noqa: F401 (re-exported)
@@ -37,7 +38,6 @@ MEASURE_TENSOR, MEASURE_ENERGY = 1, 2           # bits of the kernel's `measure`
 MEASURE_ALL = MEASURE_TENSOR | MEASURE_ENERGY
 ENGINES = ("fortran", "numpy")
 PAIRS = ("11", "22", "12")
-_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 
 
 def _check_ierr(ierr: int, where: str) -> None:
@@ -110,7 +110,6 @@ class RandomStreams:
         return np.ascontiguousarray(v.T)
 
 
-MAX_THREADS = 1024
 
 
 def _check_memory(particles: int, replicas: int) -> None:

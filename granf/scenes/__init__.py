@@ -23,7 +23,8 @@ from pathlib import Path
 
 from .planner import Plan, Task, dsmc_effects, plan
 from .run import SceneResult, run_scene
-from .schema import FLOWS, Scene, SceneError
+from ..vocabulary import FLOWS
+from .schema import Scene, SceneError
 
 __all__ = ["Scene", "SceneError", "Plan", "Task", "SceneResult", "FLOWS", "load", "plan", "run_scene",
            "builtin_names", "builtin_text", "dsmc_effects"]

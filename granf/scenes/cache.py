@@ -15,8 +15,9 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from pathlib import Path
+
+from ..atomic import atomic_open
 
 from ..seeds import derived_seed
 
@@ -58,12 +59,5 @@ class TaskCache:
 
     def put(self, h: str, payload: dict) -> None:
         self.root.mkdir(parents=True, exist_ok=True)
-        path = self._path(h)
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        try:
-            with open(tmp, "w", encoding="utf-8") as fh:
-                json.dump({"hash": h, **payload}, fh)
-            os.replace(tmp, path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
+        with atomic_open(self._path(h), "w", encoding="utf-8") as fh:
+            json.dump({"hash": h, **payload}, fh)

@@ -26,7 +26,8 @@ from dataclasses import dataclass, field
 from ..errors import InputError
 from ..mixture import Mixture, check_composition
 from .cache import task_seed
-from .schema import SWEEPABLE, FLOWS, Scene
+from ..vocabulary import DISCUSSION_MIXTURE, FLOWS
+from .schema import SWEEPABLE, Scene
 
 __all__ = ["Task", "Plan", "plan", "dsmc_effects"]
 
@@ -114,9 +115,11 @@ def _mixture_values(mix: dict, override: dict | None = None) -> dict:
 
 def resolve_point(point: dict) -> dict:
     """Mixture parameters of a point: alpha sets all three pairs, alpha_ij override."""
-    a = point.get("alpha", 0.75)
-    out = {"mass_ratio": point.get("mass_ratio", 10.0), "concentration_ratio": point.get("concentration_ratio", 1.0),
-           "size_ratio": point.get("size_ratio", 1.0)}
+    d = DISCUSSION_MIXTURE
+    a = point.get("alpha", d["alpha"])
+    out = {"mass_ratio": point.get("mass_ratio", d["mass_ratio"]),
+           "concentration_ratio": point.get("concentration_ratio", d["concentration_ratio"]),
+           "size_ratio": point.get("size_ratio", d["size_ratio"])}
     for k in _ALPHAS:
         out[k] = point.get(k, a)
     return out
@@ -208,9 +211,8 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
                     raise InputError(f"{scene.source}: methods.dsmc.particles: {exc}") from None
                 settings = {k: ds[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step")}
                 if ds["tolerance"]:     # the run is sized for these; they are part of what it computes
-                    from ..accuracy.sized import OBSERVABLES
                     settings["tolerance"] = ds["tolerance"]
-                    settings["observables"] = [q for q in quantities if q in OBSERVABLES[flow]]
+                    settings["observables"] = [q for q in quantities if q in FLOWS[flow].sizable]
                 settings["initial_temperature"] = t0
                 threads = ds["threads"] or None   # not part of the key: results do not depend on it
                 key = "dsmc/" + "/".join(f"{k}={resolved[k]!r}" for k in sorted(resolved)) + \

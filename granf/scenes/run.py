@@ -6,7 +6,6 @@ import csv
 import io
 import json
 import math
-import os
 import sys
 import time
 from dataclasses import dataclass, field
@@ -14,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..atomic import write_atomic
 from ..errors import writable_folder
 from .planner import Plan, Task, resolve_point, mixture_of, plan
 from .schema import Scene
@@ -181,20 +181,6 @@ def _dsmc_rows_values(payload: dict) -> tuple[dict, dict]:
             else:
                 values[f"species{i}.{k}"] = v
     return values, errors
-
-
-def write_atomic(path: Path, data: str | bytes) -> None:
-    """Write next to the target, then rename: never a half-written file; the
-    file gets the user's normal permissions (umask), unlike mkstemp's 0600."""
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    mode = "wb" if isinstance(data, bytes) else "w"
-    try:
-        with open(tmp, mode, **({} if isinstance(data, bytes) else {"encoding": "utf-8", "newline": ""})) as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
 
 
 def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, progress: bool = True,

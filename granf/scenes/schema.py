@@ -44,6 +44,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import InputError
+from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
 
 __all__ = ["SceneError", "Scene", "FLOWS", "SWEEPABLE", "quantities_of", "parse_set"]
 
@@ -52,31 +53,10 @@ _MIXTURE_KEYS = set(SWEEPABLE) | {"zip"}
 _SPECIES_FIELDS = ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "P_xz", "P_yz")
 
 
-@dataclass(frozen=True)
-class Flow:
-    """What one flow offers: the quantities a scene may observe and the
-    sweepable DSMC settings it accepts. A later flow is one more entry."""
-
-    name: str
-    quantities: tuple[str, ...]
-    theory: tuple[str, ...]          # the subset the first-Sonine theory gives
-    series: tuple[str, ...]          # the subset the low-dissipation series gives
-
-
-_P = ("P_xx", "P_yy", "P_zz", "P_xy", "P_xz", "P_yz")
-FLOWS = {
-    "shear": Flow("shear", ("gamma", "a_star", "T_star", *_P, "zeta_star", "zeta_1", "zeta_2"),
-                  ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star", "zeta_1", "zeta_2"),
-                  ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy")),
-    "cooling": Flow("cooling", ("gamma", *_P, "zeta_star", "zeta_1", "zeta_2"),
-                    ("gamma", "zeta_star", "zeta_1", "zeta_2"), ()),
-}
-TIME_SERIES = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
-APPROXIMATIONS = ("two-temperature", "single-temperature")
 
 _DEFAULTS = {
     "description": "",
-    "mixture": {"mass_ratio": 10.0, "concentration_ratio": 1.0, "size_ratio": 1.0, "alpha": 0.75, "zip": False},
+    "mixture": {**DISCUSSION_MIXTURE, "zip": False},
     "flow": {"kind": "shear"},
     "observe": {"quantities": ["gamma"], "time_series": [], "distribution": False},
     "methods": {},
@@ -309,19 +289,18 @@ class Scene:
 
     def _validate_dsmc(self, t):
         self._number("methods.dsmc.particles", t["particles"], 8, 10_000_000, integer=True)
-        self._number("methods.dsmc.replicas", t["replicas"], 1, 1024, integer=True)
+        self._number("methods.dsmc.replicas", t["replicas"], 1, MAX_REPLICAS, integer=True)
         self._number("methods.dsmc.seed", t["seed"], 0, 2**64 - 1, integer=True)
         self._number("methods.dsmc.measure_time", t["measure_time"], 0, 1e5, open_lo=True)
         if t["collision_step"] is not None:    # None: the flow's default (granf.dsmc.run)
             self._number("methods.dsmc.collision_step", t["collision_step"], 0, 0.5, open_lo=True)
-        self._number("methods.dsmc.threads", t["threads"], 0, 1024, integer=True)   # 0: all cores
+        self._number("methods.dsmc.threads", t["threads"], 0, MAX_THREADS, integer=True)   # 0: all cores
         if t["tolerance"] != 0:     # 0: off; else a run sized to it (granf.accuracy.run_to_tolerance)
             self._number("methods.dsmc.tolerance", t["tolerance"], 1e-5, 0.5)
-            from ..accuracy.sized import OBSERVABLES
             flow = self.data["flow"]["kind"]
-            sizable = [q for q in self.data["observe"]["quantities"] if q in OBSERVABLES.get(flow, ())]
+            sizable = [q for q in self.data["observe"]["quantities"] if q in FLOWS[flow].sizable]
             if not sizable:
-                self._fail("methods.dsmc.tolerance", f"needs one of {', '.join(OBSERVABLES.get(flow, ()))} "
+                self._fail("methods.dsmc.tolerance", f"needs one of {', '.join(FLOWS[flow].sizable)} "
                                                      "among observe.quantities to size the runs for")
         if not isinstance(t["allow_coarse"], bool):
             self._fail("methods.dsmc.allow_coarse", "must be true or false")

@@ -27,7 +27,8 @@ of it at 50 digits.
 """
 
 from .cooling import HomogeneousCooling, cooling, sonine_a2
-from .equations import A_STAR_RANGE, APPROXIMATIONS, coefficients
+from ..vocabulary import APPROXIMATIONS
+from .equations import A_STAR_RANGE, coefficients
 from .roots import SCAN_POINTS
 from .shear import ShearCurve, SpeciesState, SteadyShear, SteadyStateBranch, solve, solve_curve
 

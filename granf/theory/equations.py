@@ -11,7 +11,6 @@ import numpy as np
 from .. import _sonine
 from ..mixture import Mixture
 
-APPROXIMATIONS = ("two-temperature", "single-temperature")
 LOG_GAMMA_LIMIT = 60.0  # |log gamma| beyond this is outside double precision work
 A_STAR_RANGE = (1e-100, 1e100)  # a prescribed a*: T* = 1/a*^2 and P_xy = a* U stay in double range
 

@@ -10,7 +10,8 @@ import numpy as np
 
 from ..errors import InputError, bounded_positive
 from ..mixture import Mixture
-from .equations import A_STAR_RANGE, APPROXIMATIONS, Lane, residual, steady_terms
+from ..vocabulary import APPROXIMATIONS
+from .equations import A_STAR_RANGE, Lane, residual, steady_terms
 from .roots import all_roots, bisect, no_steady_state, scan, selected_bracket, zeta_roots_vectorised
 
 __all__ = ["SteadyStateBranch", "SpeciesState", "SteadyShear", "ShearCurve", "solve", "solve_curve"]
