@@ -83,6 +83,7 @@ def connect(workers: int | None = None, scheduler: str | None = None):
     address = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
     if not address:
         raise InputError("--scheduler: give an address (tcp://HOST:PORT) or set DASK_SCHEDULER_ADDRESS")
+    _probe(address)
     try:
         client = distributed.Client(address, timeout="10s")
     except (OSError, TimeoutError) as exc:
@@ -91,6 +92,28 @@ def connect(workers: int | None = None, scheduler: str | None = None):
         raise InputError(f"--scheduler: {exc}") from None
     with client:
         yield client
+
+
+def _probe(address: str) -> None:
+    """A refused connection to a tcp:// scheduler, reported at once (Dask
+    would retry it until its 10 s timeout). Other schemes go to Dask as given."""
+    import socket
+    from urllib.parse import urlsplit
+    if not address.startswith("tcp://"):
+        return
+    try:
+        parts = urlsplit(address)
+        host, port = parts.hostname, parts.port
+    except ValueError:
+        return                                   # Dask's own message names what is wrong
+    if host is None or port is None:
+        return
+    try:
+        socket.create_connection((host, port), timeout=2.0).close()
+    except ConnectionRefusedError:
+        raise InputError(f"--scheduler: nobody listens at {address} (connection refused)") from None
+    except OSError:
+        return                                   # unreachable or slow: Dask's timeout decides
 
 
 def worker_count(client) -> int:
