@@ -16,8 +16,10 @@ export PATH := $(BIN):$(PATH)
 demo: $(STAMP)
 	$(BIN)/granf compare
 
+# One worker per core; a test file stays on one worker, so a module's
+# fixtures (the 30-second SymPy derivation) are built once.
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -p no:cacheprovider
+	$(BIN)/python -m pytest -q -p no:cacheprovider -n auto --dist loadfile
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_theory.py

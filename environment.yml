@@ -30,5 +30,6 @@ dependencies:
   - pytest>=9.0
   - hypothesis>=6.170
   - pytest-timeout>=2.3
+  - pytest-xdist>=3.6
   - dask-core>=2026.11
   - distributed>=2026.11

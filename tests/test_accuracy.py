@@ -5,20 +5,17 @@ and the CLI of `granf cost` and `granf dsmc --tolerance`."""
 
 import json
 import math
-import subprocess
-import sys
 
 import pytest
 
 from granf import Mixture, dsmc
 from granf.accuracy import TIME_STEP_BIAS, run_to_tolerance
 from granf.accuracy.cost import fit_linear, fit_power_law
+from granf_cli import granf
 
 MIXTURE = Mixture(10, 1, 1, 0.75, 0.75, 0.75)     # the paper's mixture
 
 
-def granf(*args):
-    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300)
 
 
 def test_statistical_error_falls_as_the_inverse_square_root_of_work():

@@ -12,12 +12,11 @@ import numpy as np
 import pytest
 
 from granf import Mixture, dsmc
+from granf_cli import granf
 
 ARGS = ["dsmc", "--particles", "20000", "--replicas", "2", "--seed", "7", "--measure-time", "500", "--json"]
 
 
-def granf(*args):
-    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300)
 
 
 @pytest.fixture(scope="module")

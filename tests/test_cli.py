@@ -15,8 +15,8 @@ def _names(flag: str, line: str) -> bool:
     return re.search(rf"(?<![\w-]){re.escape(flag)}(?![\w-])", line) is not None
 
 
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300)
+from granf_cli import granf as run  # noqa: E402  (a fresh interpreter: version, help, exit status)
+from granf_cli import granf_in_process  # noqa: E402
 
 
 def test_version_is_the_one_in_meson_build():
@@ -108,9 +108,9 @@ def test_runtime_commands_never_import_sympy(argv, tmp_path):
     assert out.stdout.splitlines()[-1] == "LOADED [] 0", (out.stdout[-500:], out.stderr[-2000:])
 
 
-def test_theory_json_has_the_stable_keys_and_values():
+def test_theory_json_has_the_stable_keys_and_values(capsys):
     import json
-    out = run("theory", "--mass-ratio", "10", "--concentration-ratio", "1", "--size-ratio", "1",
+    out = granf_in_process(capsys, "theory", "--mass-ratio", "10", "--concentration-ratio", "1", "--size-ratio", "1",
               "--alpha", "0.75", "--json")
     assert out.returncode == 0, out.stderr
     d = json.loads(out.stdout)
@@ -128,17 +128,17 @@ def test_theory_json_has_the_stable_keys_and_values():
             assert abs(d["species"][i][k] / ref["species"][i][k] - 1) < 1e-13, (i, k)
 
 
-def test_theory_per_pair_flags_override_alpha():
+def test_theory_per_pair_flags_override_alpha(capsys):
     import json
-    a = json.loads(run("theory", "--alpha", "0.75", "--alpha-12", "0.9", "--json").stdout)
-    b = json.loads(run("theory", "--alpha-11", "0.75", "--alpha-22", "0.75", "--alpha-12", "0.9",
+    a = json.loads(granf_in_process(capsys, "theory", "--alpha", "0.75", "--alpha-12", "0.9", "--json").stdout)
+    b = json.loads(granf_in_process(capsys, "theory", "--alpha-11", "0.75", "--alpha-22", "0.75", "--alpha-12", "0.9",
                        "--alpha", "0.3", "--json").stdout)
     assert a["mixture"]["alpha_12"] == 0.9 and a["gamma"] == b["gamma"]
 
 
-def test_theory_single_temperature_at_prescribed_a_star():
+def test_theory_single_temperature_at_prescribed_a_star(capsys):
     import json
-    d = json.loads(run("theory", "--approximation", "single-temperature", "--a-star", "0.4798063643821987",
+    d = json.loads(granf_in_process(capsys, "theory", "--approximation", "single-temperature", "--a-star", "0.4798063643821987",
                        "--json").stdout)
     assert round(-d["P_xy"], 3) == 0.456 and round(d["P_yy"], 3) == 0.815
 
@@ -153,22 +153,22 @@ import pytest  # noqa: E402
     (("--alpha", "1"), "--alpha"), (("--approximation", "bogus"), "--approximation"),
     (("--frobnicate",), "--frobnicate"),
 ])
-def test_theory_bad_input_is_one_line_exit_2(args, flag):
-    out = run("theory", *args)
+def test_theory_bad_input_is_one_line_exit_2(args, flag, capsys):
+    out = granf_in_process(capsys, "theory", *args)
     assert out.returncode == 2
     assert out.stdout == ""
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and _names(flag, lines[0]) and "Traceback" not in out.stderr, out.stderr
 
 
-def test_elastic_mixture_says_there_is_no_steady_state():
-    out = run("theory", "--alpha", "1")
+def test_elastic_mixture_says_there_is_no_steady_state(capsys):
+    out = granf_in_process(capsys, "theory", "--alpha", "1")
     assert out.returncode == 2 and "no steady shear state" in out.stderr
 
 
-def test_dsmc_json_pairs_every_value_with_its_error():
+def test_dsmc_json_pairs_every_value_with_its_error(capsys):
     import json
-    out = run("dsmc", "--particles", "2000", "--replicas", "2", "--measure-time", "20", "--json", "--time-series")
+    out = granf_in_process(capsys, "dsmc", "--particles", "2000", "--replicas", "2", "--measure-time", "20", "--json", "--time-series")
     assert out.returncode == 0, out.stderr
     d = json.loads(out.stdout)
     for k in ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy"):
@@ -179,9 +179,9 @@ def test_dsmc_json_pairs_every_value_with_its_error():
     assert len(d["time_series"]["T_star"]) == len(d["time_series"]["reduced_time"]) > 10
 
 
-def test_dsmc_cooling_json_has_zeta_star():
+def test_dsmc_cooling_json_has_zeta_star(capsys):
     import json
-    d = json.loads(run("dsmc", "--flow", "cooling", "--alpha", "0.8", "--particles", "2000", "--replicas", "2",
+    d = json.loads(granf_in_process(capsys, "dsmc", "--flow", "cooling", "--alpha", "0.8", "--particles", "2000", "--replicas", "2",
                        "--measure-time", "20", "--json").stdout)
     assert d["zeta_star"] > 0 and d["zeta_star_err"] > 0 and "a_star" not in d
 
@@ -191,15 +191,15 @@ def test_dsmc_cooling_json_has_zeta_star():
     (("--alpha", "0"), "--alpha"), (("--flow", "sideways"), "--flow"), (("--threads", "0"), "--threads"),
     (("--particles", "ten"), "--particles"), (("--alpha", "1"), "--alpha"),
 ])
-def test_dsmc_bad_input_is_one_line_exit_2(args, flag):
-    out = run("dsmc", *args)
+def test_dsmc_bad_input_is_one_line_exit_2(args, flag, capsys):
+    out = granf_in_process(capsys, "dsmc", *args)
     assert out.returncode == 2 and out.stdout == ""
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and _names(flag, lines[0]), out.stderr
 
 
-def test_compare_table_shows_all_three_columns():
-    out = run("compare", "--particles", "2000", "--replicas", "2", "--measure-time", "20")
+def test_compare_table_shows_all_three_columns(capsys):
+    out = granf_in_process(capsys, "compare", "--particles", "2000", "--replicas", "2", "--measure-time", "20")
     assert out.returncode == 0, out.stderr
     assert "two-temperature" in out.stdout and "single-temperature" in out.stdout and "DSMC" in out.stdout
     row = next(line for line in out.stdout.splitlines() if line.startswith("-P_xy*"))
@@ -208,9 +208,9 @@ def test_compare_table_shows_all_three_columns():
     assert row.split()[2] == "0.4984" and row.split()[3] == "0.4564"
 
 
-def test_figure_is_written_atomically_as_a_png(tmp_path):
+def test_figure_is_written_atomically_as_a_png(tmp_path, capsys):
     out = tmp_path / "fig3.png"
-    r = run("figure", "fig3", "--out", str(out))
+    r = granf_in_process(capsys, "figure", "fig3", "--out", str(out))
     assert r.returncode == 0, r.stderr
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
@@ -223,8 +223,8 @@ def test_figure_is_written_atomically_as_a_png(tmp_path):
     (("fig9", "--out", "x.png"), "fig9"), (("fig3", "--out", "x.jpg"), ".png"),
     (("fig3", "--out", "/nonexistent/dir/x.png"), "--out"),
 ])
-def test_figure_bad_input_is_one_line_exit_2(args, needle):
-    r = run("figure", *args)
+def test_figure_bad_input_is_one_line_exit_2(args, needle, capsys):
+    r = granf_in_process(capsys, "figure", *args)
     assert r.returncode == 2 and r.stderr.count("\n") == 1 and needle in r.stderr, r.stderr
 
 
@@ -244,8 +244,8 @@ def test_output_piped_into_a_closed_reader_ends_quietly():
     (["dsmc", "--measure-time", "1e12"], "--measure-time"), (["compare", "--measure-time", "1e12"], "--measure-time"),
     (["theory", "--a-star", "-Infinity"], "--a-star"),
 ])
-def test_negative_words_and_out_of_range_times_name_the_flag(argv, flag):
-    out = run(*argv)
+def test_negative_words_and_out_of_range_times_name_the_flag(argv, flag, capsys):
+    out = granf_in_process(capsys, *argv)
     assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
     assert out.stderr.startswith(f"granf {argv[0]}: error: {flag} "), out.stderr
 

@@ -11,6 +11,7 @@ import pytest
 
 from granf import Mixture, dsmc, scenes
 from granf.scenes import Scene
+from granf_cli import granf
 
 BUILTIN = ["discussion", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
 
@@ -36,11 +37,6 @@ folder = "OUT"
 x = "alpha"
 panels = [{ y = "gamma" }]
 """
-
-
-def granf(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=300,
-                          cwd=cwd)
 
 
 def scene_file(tmp_path, text, name="user"):

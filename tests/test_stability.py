@@ -12,8 +12,6 @@ case on this grid: 6e-15.
 import itertools
 import json
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -22,6 +20,7 @@ from hypothesis import given, settings, strategies as st
 import golden
 from golden import ALPHAS, DELTAS, MUS, PATTERNS, WS
 from granf import InputError, Mixture, reference, theory
+from granf_cli import granf
 
 TOL = 1e-13
 GOLDEN = golden.load()
@@ -185,8 +184,6 @@ EXAMPLES = [  # (flags, mixture): a* lost most of its digits, or solve failed, b
 ]
 
 
-def granf(*args):
-    return subprocess.run([sys.executable, "-m", "granf", *args], capture_output=True, text=True, timeout=120)
 
 
 @pytest.mark.parametrize("flags,mixture", EXAMPLES)
