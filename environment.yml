@@ -31,5 +31,6 @@ dependencies:
   - hypothesis>=6.170
   - pytest-timeout>=2.3
   - pytest-xdist>=3.6
+  - mypy>=1.18
   - dask-core>=2026.11
   - distributed>=2026.11

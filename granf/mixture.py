@@ -39,7 +39,8 @@ class Mixture:
             object.__setattr__(self, name, restitution(name, getattr(self, name)))
 
     @classmethod
-    def common_alpha(cls, mass_ratio=1.0, concentration_ratio=1.0, size_ratio=1.0, alpha=1.0) -> "Mixture":
+    def common_alpha(cls, mass_ratio: float = 1.0, concentration_ratio: float = 1.0, size_ratio: float = 1.0,
+                     alpha: float = 1.0) -> "Mixture":
         """All three coefficients equal to `alpha` (the paper's Sec. V choice)."""
         a = restitution("alpha", alpha)
         return cls(mass_ratio, concentration_ratio, size_ratio, a, a, a)

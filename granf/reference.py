@@ -24,12 +24,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import mpmath
 
 from . import _sonine
 from .errors import InputError
 from .mixture import Mixture
+
+if TYPE_CHECKING:
+    from .theory import SteadyShear
 
 __all__ = ["ReferenceState", "steady_states", "solve", "cooling_gamma", "relative_errors", "DIGITS"]
 
@@ -69,13 +73,13 @@ class ReferenceState:
     selected: bool
 
     def as_floats(self) -> dict:
-        out = {k: float(getattr(self, k)) for k in ("gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_xy")}
+        out: dict[str, object] = {k: float(getattr(self, k)) for k in _TOTALS}
         out["species"] = [{k: float(v) for k, v in s.items()} for s in self.species]
         return out
 
     def as_strings(self, digits: int) -> dict:
         """Every quantity to `digits` significant digits (for a stored reference)."""
-        out = {k: mpmath.nstr(getattr(self, k), digits, min_fixed=1, max_fixed=0) for k in _TOTALS}
+        out: dict[str, object] = {k: mpmath.nstr(getattr(self, k), digits, min_fixed=1, max_fixed=0) for k in _TOTALS}
         out["species"] = [{k: mpmath.nstr(v, digits, min_fixed=1, max_fixed=0) for k, v in s.items()}
                           for s in self.species]
         return out
@@ -85,8 +89,8 @@ class ReferenceState:
         """The state of as_strings (stable and selected: what solve returns)."""
         with mpmath.workdps(DIGITS + _GUARD):
             totals = {k: mpmath.mpf(d[k]) for k in _TOTALS}
-            species = tuple({k: mpmath.mpf(v) for k, v in s.items()} for s in d["species"])
-        return cls(**totals, species=species, stable=True, selected=True)
+            s1, s2 = ({k: mpmath.mpf(v) for k, v in s.items()} for s in d["species"])
+        return cls(**totals, species=(s1, s2), stable=True, selected=True)
 
 
 _TOTALS = ("gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_xy")
@@ -224,7 +228,8 @@ def cooling_gamma(mixture: Mixture, digits: int = DIGITS) -> mpmath.mpf:
         return +mpmath.exp(lg)
 
 
-def relative_errors(state, digits: int = DIGITS, reference: ReferenceState | None = None) -> dict[str, float]:
+def relative_errors(state: SteadyShear, digits: int = DIGITS,
+                    reference: ReferenceState | None = None) -> dict[str, float]:
     """|double / reference - 1| for every reported quantity of a
     granf.theory.SteadyShear (two-temperature, steady a*). reference: the
     reference state if it is at hand (a stored one), else solved here."""

@@ -112,7 +112,7 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     scale = max(1, math.ceil(particles_for_composition(mixture) / 250))
     ladder = [(n * scale, R, T) for n, R, T in (QUICK_LADDER if quick else LADDER)]
     seeds = (1, 2) if quick else (1, 2, 3)
-    methods = []
+    methods: list[dict] = []
     # --- DSMC statistical error ------------------------------------------------------------
     runs = []
     for n, R, T in ladder:
@@ -196,7 +196,7 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     K = series_order if series_order is not None else (4 if quick else 8)
     common_alpha = len(set(mixture.alphas)) == 1   # the series is in 1 - alpha^2 of a common alpha
     t0 = time.perf_counter()
-    s = series.expand(mixture.mass_ratio, mixture.concentration_ratio, mixture.size_ratio, K)
+    expansion = series.expand(mixture.mass_ratio, mixture.concentration_ratio, mixture.size_ratio, K)
     t_expand = time.perf_counter() - t0
     e = 1 - mixture.alpha_12 ** 2
     dsmc_best = {k: (statistics.mean(r.values[k] for r in best),
@@ -207,12 +207,12 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
         x_ref = float(getattr(ref, k)) if hasattr(ref, k) else None
         series_pts, pade_pts = [], []
         for order in range(K + 1 if common_alpha else 0):
-            val, sec = _series_value(s, k, order, e, pade=False, mixture=mixture)
+            val, sec = _series_value(expansion, k, order, e, pade=False, mixture=mixture)
             if val is not None:
                 series_pts.append({"order": order, "value": val, "seconds": sec,
                                    "error": abs(val / x_exact - 1)})
             if order >= 2:
-                val, sec = _series_value(s, k, order, e, pade=True, mixture=mixture)
+                val, sec = _series_value(expansion, k, order, e, pade=True, mixture=mixture)
                 if val is not None and math.isfinite(val):
                     pade_pts.append({"order": order, "value": val, "seconds": sec, "error": abs(val / x_exact - 1)})
         for name, pts in (("series", series_pts), ("pade", pade_pts)):

@@ -5,10 +5,11 @@ floors (the first-Sonine model error, the DSMC time-step bias)."""
 from __future__ import annotations
 
 import io
+from typing import Any
 
 __all__ = ["draw"]
 
-_STYLE = {"dsmc": dict(marker="o", linestyle="none", color="black", mfc="none", label="DSMC (budget ladder)"),
+_STYLE: dict[str, dict[str, Any]] = {"dsmc": dict(marker="o", linestyle="none", color="black", mfc="none", label="DSMC (budget ladder)"),
           "series": dict(marker="s", linestyle="--", color="black", mfc="none", label="series, orders 0..K (vs first Sonine)"),
           "pade": dict(marker="^", linestyle=":", color="black", mfc="none", label="Padé (vs first Sonine)"),
           "theory": dict(marker="*", linestyle="none", color="black", ms=10, label="first Sonine (vs 50 digits)")}

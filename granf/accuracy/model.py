@@ -32,7 +32,12 @@ coefficients for the paper's mu = 10, alpha = 0.75 mixture.
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:                  # the DSMC package loads only where a run is made
+    from ..dsmc import DSMCResult
 
 __all__ = ["ErrorModel", "Budget", "prior_variance", "TIME_STEP_BIAS", "time_step_bias_floor"]
 
@@ -51,7 +56,7 @@ def time_step_bias_floor(observable: str, collision_step: float) -> float:
     return TIME_STEP_BIAS.get(observable.split(".")[-1], _DEFAULT_BIAS) * collision_step
 
 
-def prior_variance(observable: str, result) -> float | None:
+def prior_variance(observable: str, result: DSMCResult) -> float | None:
     """sigma_X^2 / X^2 per particle of the equilibrium-fluctuation estimate
     (Hadjiconstantinou et al. 2003), with each species a Gaussian of its
     own pressure tensor P_i* (the run's); None where it gives none."""
@@ -124,7 +129,7 @@ class ErrorModel:
     plateau: dict[str, bool] = field(default_factory=dict)
 
     @classmethod
-    def from_run(cls, result, observables) -> "ErrorModel":
+    def from_run(cls, result: DSMCResult, observables: Iterable[str]) -> "ErrorModel":
         c, st = result.counters, result.settings
         N, R = st["particles"], st["replicas"]
         T = c["measured_reduced_time"]
@@ -157,7 +162,7 @@ class ErrorModel:
             max(1, min(replicas, cores))
         return kernel * (1 + self.driver_fraction)
 
-    def budget(self, tolerance: float, observables, *, cores: int, collision_step: float,
+    def budget(self, tolerance: float, observables: Iterable[str], *, cores: int, collision_step: float,
                min_particles: int = 2000, transient: float | None = None) -> Budget:
         """The cheapest of the budgets this model considers for relative
         error `tolerance` on every observable: replicas to keep the cores
@@ -169,7 +174,7 @@ class ErrorModel:
         work = max(self.K[k] for k in observables) / tolerance ** 2       # N R T
         slowest = max((self.tau_int[k] for k in observables if math.isfinite(self.tau_int[k])), default=1.0)
         t_tr = self.transient if transient is None else transient
-        best = None
+        best: tuple[float, int, int, float] | None = None
         for replicas in sorted({2 * max(2, cores), 4 * max(2, cores)}):   # >= 4: error bars of >= 3 dof
             t_min = max(_MIN_MEASURE_TIME, 40 * slowest)
             n = max(min_particles, math.ceil(work / (replicas * t_min)))
@@ -177,6 +182,7 @@ class ErrorModel:
             sec = self.seconds(n, replicas, t, t_tr, cores)
             if best is None or sec < best[0]:
                 best = (sec, n, replicas, t)
+        assert best is not None                # the loop above ran at least once
         sec, n, replicas, t = best
         errs = {k: self.relative_error(k, n, replicas, t) for k in observables}
         return Budget(n, replicas, round(t, 1), collision_step, errs, sec, t_tr)

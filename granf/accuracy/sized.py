@@ -5,11 +5,17 @@ error beside the requested one."""
 
 from __future__ import annotations
 
+from collections.abc import Callable, Iterable
+from typing import TYPE_CHECKING, Any
+
 from ..errors import InputError, bounded_positive, fraction
 from ..mixture import Mixture, particles_for_composition
 from ..seeds import derived_seed
 from ..vocabulary import FLOWS
-from .model import ErrorModel, time_step_bias_floor
+from .model import Budget, ErrorModel, time_step_bias_floor
+
+if TYPE_CHECKING:                  # the DSMC package loads only where a run is made
+    from ..dsmc import DSMCResult
 
 __all__ = ["run_to_tolerance", "OBSERVABLES", "check_observables", "measure_for"]
 
@@ -44,9 +50,11 @@ def measure_for(observables) -> dict:
             "energy": "zeta_star" in observables}
 
 
-def run_to_tolerance(mixture: Mixture, tolerance: float, observables=("P_xy",), *, flow: str = "shear",
-                     seed: int = 1, collision_step: float | None = None, threads: int | None = None,
-                     on_prediction=None, allow_coarse: bool = False, progress=None, client=None):
+def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[str] = ("P_xy",), *,
+                     flow: str = "shear", seed: int = 1, collision_step: float | None = None,
+                     threads: int | None = None, on_prediction: Callable[[Budget], None] | None = None,
+                     allow_coarse: bool = False, progress: Callable[[float], None] | None = None,
+                     client: Any = None) -> DSMCResult:
     """Run DSMC until the relative standard error of every observable is
     about `tolerance`, and return the DSMCResult with
     counters["tolerance"]: requested, achieved, the prediction, the pilot.
@@ -60,7 +68,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables=("P_xy",), 
     tol = bounded_positive("tolerance", tolerance, TOLERANCE_RANGE)
     obs = check_observables(observables, flow)
     floors = {k: time_step_bias_floor(k, 1.0) for k in obs}
-    worst = max(floors, key=floors.get)
+    worst = max(floors, key=lambda k: floors[k])
     if collision_step is None:
         step = min(0.01, tol / (3 * floors[worst]))
     else:
@@ -71,7 +79,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables=("P_xy",), 
                              f"{step:g} (about {floor:.2g}): reduce collision_step to "
                              f"{tol / (3 * floors[worst]):.2g} or less, or leave it out to have it chosen")
     cores = threads or max_threads()
-    min_n = max(_PILOT["particles"], particles_for_composition(mixture))
+    min_n = int(max(_PILOT["particles"], particles_for_composition(mixture)))
     measure = measure_for(obs)
     pilot_time = _PILOT["slow_measure_time"] if any(o in _SLOW for o in obs) else _PILOT["measure_time"]
     pilot = dsmc.run(mixture, flow, particles=min_n, replicas=max(4, cores), seed=derived_seed(seed, "pilot"),

@@ -11,15 +11,19 @@ packaging (:func:`_package`).
 from __future__ import annotations
 
 import math
+import os
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
 from dataclasses import fields as dataclass_fields
+from typing import Any
 
 import numpy as np
 
 from ..errors import InputError, fraction, positive_finite, positive_int
 from ..mixture import Mixture
-from .checkpoint import read as read_checkpoint, write as write_checkpoint
+from .checkpoint import read as read_checkpoint
+from .checkpoint import write as write_checkpoint
 from .distribution import distribution as velocity_distribution
 from .record import LoopState
 from .reduced import steady_statistics
@@ -29,6 +33,8 @@ from .units import SimulationUnits
 
 __all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "extend", "resume"]
 
+# progress(reduced_time) after every chunk
+Progress = Callable[[float], None] | None
 DEFAULT_COLLISION_STEP = {"shear": 0.01, "cooling": 0.05, "free": 0.05}
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
 
@@ -54,7 +60,7 @@ class DSMCResult:
 
     def as_dict(self) -> dict:
         """The JSON form: every value X with its standard error X_err."""
-        out = {"flow": self.flow, "mixture": self.mixture.as_dict()}
+        out: dict[str, object] = {"flow": self.flow, "mixture": self.mixture.as_dict()}
         for k, v in self.values.items():
             out[k] = v
             out[k + "_err"] = self.errors[k]
@@ -208,7 +214,7 @@ class MeasuredRun:
     @classmethod
     def start(cls, mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
               settings: RunSettings | None = None, *, engine: str = "fortran", threads: int | None = None,
-              allow_coarse: bool = False, client=None, blocks: int | None = None) -> "MeasuredRun":
+              allow_coarse: bool = False, client: Any = None, blocks: int | None = None) -> "MeasuredRun":
         """A new run from its starting state (see run for the arguments)."""
         settings = (settings or RunSettings()).for_flow(flow)
         if flow == "shear" and mixture.elastic:
@@ -217,6 +223,7 @@ class MeasuredRun:
             raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
         check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)
         t_start, pressures = _starting_state(mixture, flow, settings.initial_temperature)
+        sim: Any
         if client is not None:
             if settings.distribution or engine != "fortran":
                 raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
@@ -234,8 +241,8 @@ class MeasuredRun:
     def distributed(self) -> bool:
         return not isinstance(self.sim, Simulation)
 
-    def measure(self, *, progress=None, keep_velocities: bool = False, checkpoint=None,
-                checkpoint_every: float = 5.0) -> DSMCResult:
+    def measure(self, *, progress: Progress = None, keep_velocities: bool = False,
+                checkpoint: str | os.PathLike | None = None, checkpoint_every: float = 5.0) -> DSMCResult:
         """Step to the steady state, measure it, and return the result
         (counters["wall_seconds"]: since the run was started or last measured)."""
         if checkpoint is not None and (self.distributed or self.sim.engine != "fortran"):
@@ -248,7 +255,7 @@ class MeasuredRun:
         self._started = time.perf_counter()
         return result
 
-    def extend(self, measure_time: float, *, progress=None) -> DSMCResult:
+    def extend(self, measure_time: float, *, progress: Progress = None) -> DSMCResult:
         """Continue until `measure_time` reduced times have been averaged after
         the transient, and measure again: the same result as a run asked for
         that measure_time from the start, up to where the transient is detected."""
@@ -256,7 +263,7 @@ class MeasuredRun:
         self._started = time.perf_counter()
         return self.measure(progress=progress)
 
-    def save(self, path) -> None:
+    def save(self, path: str | os.PathLike) -> None:
         """The whole run in one checkpoint file, written atomically."""
         if self.distributed:
             raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
@@ -266,7 +273,7 @@ class MeasuredRun:
                                     loop=loop_header), {**arrays, **loop_arrays})
 
     @classmethod
-    def load(cls, path) -> "MeasuredRun":
+    def load(cls, path: str | os.PathLike) -> "MeasuredRun":
         """The measured run saved in `path`, ready to measure() on."""
         header, arrays = read_checkpoint(path)
         if header.get("run") is None or header.get("loop") is None:
@@ -285,9 +292,9 @@ class MeasuredRun:
 
 def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas: int = 4, seed: int = 1,
         *, settings: RunSettings | None = None, engine: str = "fortran", threads: int | None = None,
-        keep_velocities: bool = False, progress=None, measure: dict | None = None, allow_coarse: bool = False,
-        checkpoint=None, checkpoint_every: float = 5.0, client=None, blocks: int | None = None,
-        **fields) -> DSMCResult:
+        keep_velocities: bool = False, progress: Progress = None, measure: dict | None = None,
+        allow_coarse: bool = False, checkpoint: str | os.PathLike | None = None, checkpoint_every: float = 5.0,
+        client: Any = None, blocks: int | None = None, **fields: Any) -> DSMCResult:
     """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
 
     settings: a RunSettings (how the run steps, samples and averages); its
@@ -343,7 +350,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         measured.close()
 
 
-def extend(kept: MeasuredRun, measure_time: float, *, progress=None) -> DSMCResult:
+def extend(kept: MeasuredRun, measure_time: float, *, progress: Progress = None) -> DSMCResult:
     """Deprecated: MeasuredRun.extend."""
     import warnings
     warnings.warn("granf.dsmc.extend is deprecated: start the run with MeasuredRun.start and call its extend()",
@@ -351,8 +358,8 @@ def extend(kept: MeasuredRun, measure_time: float, *, progress=None) -> DSMCResu
     return kept.extend(measure_time, progress=progress)
 
 
-def resume(path, *, progress=None, checkpoint=None, checkpoint_every: float = 5.0,
-           keep_velocities: bool = False) -> DSMCResult:
+def resume(path: str | os.PathLike, *, progress: Progress = None, checkpoint: str | os.PathLike | None = None,
+           checkpoint_every: float = 5.0, keep_velocities: bool = False) -> DSMCResult:
     """Continue the measured run saved in `path` (by run(..., checkpoint=path))
     to exactly the values and errors the uninterrupted run gives. It keeps
     checkpointing to `checkpoint` (default: the same file)."""
@@ -400,6 +407,7 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
     lower_bounds = sorted(k for k in top_values if k in estimate and not estimate[k][1]) if sim.replicas < 2 else []
     if lower_bounds:
         import warnings
+
         from ..errors import GranfWarning
         warnings.warn(f"one replica and a run too short for its correlation times: the error bars of "
                       f"{', '.join(lower_bounds)} are lower bounds (use two or more replicas, or measure longer)",

@@ -80,7 +80,7 @@ class LoopState:
         r = self.record
         header = {"reduced_time": self.reduced_time, "t_ref": self.t_ref, "samples": r.n,
                   "histograms": len(self.histograms)}
-        arrays = {}
+        arrays: dict[str, np.ndarray] = {}
         if r.n:
             arrays.update(moments=r.moments, energy=r.energy, intervals=r.intervals, sample_steps=r.steps,
                           reduced_times=r.reduced_times, times=r.times)

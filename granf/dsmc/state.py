@@ -15,14 +15,17 @@ import os
 import time as _time
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .. import _kernel
-from ..errors import InputError, positive_finite, positive_int, restitution as _restitution, seed64
+from ..errors import GranfWarning  # noqa: F401 (re-exported)
+from ..errors import InputError, positive_finite, positive_int
+from ..errors import restitution as _restitution
+from ..errors import seed64
 from ..mixture import Mixture, check_composition, species_counts  # noqa: F401 (re-exported)
 from ..vocabulary import MAX_THREADS
 from . import checkpoint
 from .units import SimulationUnits, simulation_units  # noqa: F401 (re-exported)
-from ..errors import GranfWarning  # noqa: F401 (re-exported)
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOWS", "ENGINES", "PAIRS", "MEASURE_TENSOR",
            "MEASURE_ENERGY", "MEASURE_ALL", "EFFECTS", "KERNEL_ERRORS", "max_threads", "species_counts", "check_composition", "GranfWarning"]
@@ -80,14 +83,15 @@ class RandomStreams:
         n = positive_int("n", n)
         return np.ascontiguousarray(_api.unit_vector_draws(self._column(replica), n).T)
 
-    def scatter_impulses(self, g, n: int, replica: int = 0) -> np.ndarray:
+    def scatter_impulses(self, g: ArrayLike, n: int, replica: int = 0) -> np.ndarray:
         """n impulses (g.s) s of accepted collisions at relative velocity g, (n, 3)."""
         g = np.ascontiguousarray(g, dtype=float)
         if g.shape != (3,) or not np.all(np.isfinite(g)):
             raise InputError("g must be a finite 3-vector")
         return np.ascontiguousarray(_api.scatter_draws(self._column(replica), g, positive_int("n", n)).T)
 
-    def collide(self, vk, vl, mass_k: float, mass_l: float, restitution: float, replica: int = 0):
+    def collide(self, vk: ArrayLike, vl: ArrayLike, mass_k: float, mass_l: float, restitution: float,
+                replica: int = 0) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Apply the kernel's post-collision rule (4.3)-(4.4) once to each pair of
         rows of vk, vl (n, 3). Returns the new velocities and the energies gained."""
         vk = np.asfortranarray(np.asarray(vk, dtype=float).T.copy())
@@ -235,12 +239,12 @@ class Simulation:
             raise ValueError("shapes")
         return sim
 
-    def save(self, path) -> None:
+    def save(self, path: str | os.PathLike) -> None:
         """Write the whole state to `path` atomically (granf.dsmc.checkpoint)."""
         checkpoint.write(path, *self.snapshot())
 
     @classmethod
-    def load(cls, path) -> "Simulation":
+    def load(cls, path: str | os.PathLike) -> "Simulation":
         """The Simulation saved in `path`; it continues exactly where it stopped."""
         header, arrays = checkpoint.read(path)
         try:
@@ -296,7 +300,8 @@ class Simulation:
 
     # -- evolution --------------------------------------------------------------------
 
-    def advance(self, nsteps: int, dt: float, sample_every: int = 1, measure: int = MEASURE_ALL):
+    def advance(self, nsteps: int, dt: float, sample_every: int = 1,
+                measure: int = MEASURE_ALL) -> tuple[np.ndarray, np.ndarray]:
         """Advance every replica by nsteps steps of dt. Returns the samples
         taken every `sample_every` steps: moments (R, S, 2, 6) of m V_k V_l per
         species and energy gained in collisions per particle (R, S, 2).

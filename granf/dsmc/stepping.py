@@ -39,7 +39,7 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
                 ([series["gamma"], series["zeta_star"]] if energy_on else [series["gamma"]])
             cuts = [mser_truncation(w) for w in watch]
             if all(c is not None for c in cuts):
-                transient = max(cuts)
+                transient = max(c for c in cuts if c is not None)
                 rt = record.reduced_times
                 if rt[-1] - rt[transient] >= measure_time:
                     return record, transient, series, loop.histograms

@@ -8,20 +8,22 @@ shear, a = 1 (see granf.dsmc).
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..mixture import Mixture, species_counts
 
 __all__ = ["SimulationUnits", "simulation_units", "collision_frequency"]
 
 
-def collision_frequency(T, masses):
+def collision_frequency(T: ArrayLike, masses: tuple[float, float]) -> np.ndarray:
     """nu = sqrt(pi) n sigma_12^2 v0, v0 = sqrt(2T(m1+m2)/(m1 m2)), in simulation
     units (n = sigma_12 = 1); T may be an array."""
     m1, m2 = masses
-    return math.sqrt(math.pi) * np.sqrt(2 * T * (m1 + m2) / (m1 * m2))
+    return math.sqrt(math.pi) * np.sqrt(2 * np.asarray(T, dtype=float) * (m1 + m2) / (m1 * m2))
 
 
 @dataclass(frozen=True)
@@ -42,12 +44,12 @@ class SimulationUnits:
         return np.array([math.pi * s11**2 * self.densities[0], math.pi * s22**2 * self.densities[1],
                          math.pi * s12**2 * self.densities[1]])
 
-    def collision_frequency(self, temperatures) -> float:
+    def collision_frequency(self, temperatures: Sequence[float] | np.ndarray) -> float:
         """nu = sqrt(pi) n sigma_12^2 v0 at the mixture temperature."""
         T = self.densities[0] * temperatures[0] + self.densities[1] * temperatures[1]
         return float(collision_frequency(T, self.masses))
 
-    def pair_frequencies(self, temperatures) -> np.ndarray:
+    def pair_frequencies(self, temperatures: Sequence[float] | np.ndarray) -> np.ndarray:
         """Mean collision frequency of one particle of i with species j,
         pi sigma_ij^2 n_j <g_ij>, <g_ij> = sqrt(8/pi (T_i/m_i + T_j/m_j))."""
         (T1, T2), (m1, m2) = temperatures, self.masses

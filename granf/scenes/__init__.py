@@ -19,12 +19,13 @@ a LocalCluster or a scheduler; imported only when asked for) and
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from .planner import Plan, Task, dsmc_effects, plan
 from .run import SceneResult, run_scene
 from ..vocabulary import FLOWS
-from .schema import Scene, SceneError
+from .schema import Overrides, Scene, SceneError
 
 __all__ = ["Scene", "SceneError", "Plan", "Task", "SceneResult", "FLOWS", "load", "plan", "run_scene",
            "builtin_names", "builtin_text", "dsmc_effects"]
@@ -50,7 +51,7 @@ def describe(name: str) -> str:
     return ""
 
 
-def load(name_or_path, overrides=()) -> Scene:
+def load(name_or_path: str | os.PathLike, overrides: Overrides = ()) -> Scene:
     """A built-in scene by name, or a scene file by path; `overrides` are
     --set style "key=value" strings (or (key, value) pairs), applied last."""
     s = str(name_or_path)

@@ -30,7 +30,7 @@ def cluster_lost(cause, folder) -> ClusterLost:
                        "run the same command again to continue")
 
 
-def cluster_failures() -> tuple[type, ...]:
+def cluster_failures() -> tuple[type[BaseException], ...]:
     """The exceptions by which a cluster fails (not granf's own errors);
     none without Dask (then connect has said so already)."""
     try:

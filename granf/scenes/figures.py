@@ -62,7 +62,9 @@ def _fixed_text(fixed: dict, skip=()) -> str:
             continue
         parts.append(f"${_SYMBOL[k]} = {_nice(v)}$")
     if len(a) == 1 and None not in a and not any(k.startswith("alpha") for k in skip):
-        parts.append(rf"$\alpha = {_nice(a.pop())}$")
+        (only,) = a                           # one common alpha (checked above)
+        assert only is not None
+        parts.append(rf"$\alpha = {_nice(only)}$")
     return ", ".join(parts)
 
 

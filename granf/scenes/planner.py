@@ -21,12 +21,13 @@ from __future__ import annotations
 import itertools
 import os
 import warnings
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from ..errors import InputError
 from ..mixture import Mixture, check_composition
-from .cache import task_seed
 from ..vocabulary import DISCUSSION_MIXTURE, FLOWS
+from .cache import task_seed
 from .schema import SWEEPABLE, Scene
 
 __all__ = ["Task", "Plan", "plan", "dsmc_effects"]
@@ -40,7 +41,7 @@ _TRANSIENT = 30.0
 _TOLERANCE_K = 25.0   # K of gamma at mu = 10 (granf cost): N R T ~ K / tolerance^2
 
 
-def dsmc_effects(flow: str, quantities, time_series, distribution) -> dict:
+def dsmc_effects(flow: str, quantities: Iterable[str], time_series: Iterable[str], distribution: bool) -> dict:
     """The effects a DSMC run needs for these observables (granf.dsmc.run's
     `measure`): the full pressure tensor only when a P component (total or
     partial) is asked, collisional energy only for cooling rates."""

@@ -7,6 +7,7 @@ import io
 import json
 import math
 import sys
+from typing import Any
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -113,6 +114,7 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
     out = []
     for p in task.points:
         m = mixture_of(p)
+        state: Any
         if flow == "cooling":
             state = theory.cooling(m)
         elif task.settings.get("at_two_temperature_a_star"):
@@ -184,7 +186,7 @@ def _dsmc_rows_values(payload: dict) -> tuple[dict, dict]:
 
 
 def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, progress: bool = True,
-              write: bool = True, client=None, fresh: bool = False) -> SceneResult:
+              write: bool = True, client: Any = None, fresh: bool = False) -> SceneResult:
     """Plan and run `scene`; write its table, JSON, manifest and figure under
     the output folder (or `out`). progress: tqdm bars on stderr.
 
@@ -271,8 +273,8 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     time_series, distributions, dsmc_results = [], [], {}
     for task in dsmc_tasks:
         payload = payloads[task.key]
-        values, errors = _dsmc_rows_values(payload)
-        rows_of[task.key] = [_row("dsmc", pt, values, errors, task.settings["initial_temperature"])
+        row_values, row_errors = _dsmc_rows_values(payload)
+        rows_of[task.key] = [_row("dsmc", pt, row_values, row_errors, task.settings["initial_temperature"])
                              for pt in task.points]
         task.counters, task.seconds, task.ran_on = payload["counters"], payload["seconds"], payload["ran_on"]
         dsmc_results[task.key] = dsmc_result(specs[task.key], payload)

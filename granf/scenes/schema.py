@@ -38,8 +38,10 @@ from __future__ import annotations
 
 import copy
 import math
+import os
 import re
 import tomllib
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -68,10 +70,14 @@ _METHOD_DEFAULTS = {
     "dsmc": {"particles": 5000, "replicas": 2, "seed": 1, "measure_time": 60.0, "collision_step": None,
              "initial_temperature": 1.0, "threads": 0, "allow_coarse": False, "tolerance": 0.0},
 }
-_FIGURE_DEFAULTS = {"format": "png", "x": None, "panels": [], "log_x": False, "title": ""}
+_FIGURE_DEFAULTS: dict[str, object] = {"format": "png", "x": None, "panels": [], "log_x": False, "title": ""}
 _PANEL_DEFAULTS = {"y": None, "log_y": False}
 FIGURE_X = ("alpha", "alpha_11", "alpha_22", "alpha_12", "mass_ratio", "concentration_ratio", "size_ratio",
             "dissipation_inverse", "time")
+
+
+# --set style "key=value" strings, or (key, value) pairs
+Overrides = Iterable["str | tuple[str, object]"]
 
 
 class SceneError(InputError):
@@ -125,7 +131,7 @@ class Scene:
 
     # -- construction ---------------------------------------------------------------------
     @classmethod
-    def from_text(cls, text: str, name: str, source: str, overrides=()) -> "Scene":
+    def from_text(cls, text: str, name: str, source: str, overrides: Overrides = ()) -> "Scene":
         try:
             raw = tomllib.loads(text)
         except tomllib.TOMLDecodeError as exc:
@@ -133,7 +139,7 @@ class Scene:
         return cls.from_dict(raw, name, source, overrides, text)
 
     @classmethod
-    def from_file(cls, path, overrides=()) -> "Scene":
+    def from_file(cls, path: str | os.PathLike, overrides: Overrides = ()) -> "Scene":
         p = Path(path)
         try:
             text = p.read_text(encoding="utf-8")
@@ -144,7 +150,7 @@ class Scene:
         return cls.from_text(text, p.stem, str(path), overrides)
 
     @classmethod
-    def from_dict(cls, raw: dict, name: str = "scene", source: str = "<scene>", overrides=(),
+    def from_dict(cls, raw: dict, name: str = "scene", source: str = "<scene>", overrides: Overrides = (),
                   text: str | None = None) -> "Scene":
         data = copy.deepcopy(_DEFAULTS)
         _merge(data, raw, source, text, "")
@@ -152,7 +158,7 @@ class Scene:
         for assignment in overrides:
             key, value = parse_set(assignment) if isinstance(assignment, str) else assignment
             overridden[key] = f"--set {assignment}" if isinstance(assignment, str) else f"--set {key}"
-            node = {}
+            node: dict = {}
             cur = node
             parts = key.split(".")
             for p in parts[:-1]:

@@ -12,6 +12,7 @@ import os
 import socket
 import sys
 import time
+from typing import Any
 
 import numpy as np
 
@@ -24,7 +25,7 @@ def dsmc_spec(task: Task, flow: str, allow_coarse: bool) -> dict:
     """Everything the result of a DSMC task depends on (threads excepted:
     results do not depend on them)."""
     st = task.settings
-    spec = {"kind": "dsmc", "key": task.key, "flow": flow, "mixture": resolve_point(task.points[0]),
+    spec: dict[str, Any] = {"kind": "dsmc", "key": task.key, "flow": flow, "mixture": resolve_point(task.points[0]),
             "settings": {k: st[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step",
                                             "initial_temperature", "scene_seed")},
             "effects": dict(task.effects), "allow_coarse": bool(allow_coarse)}

@@ -18,9 +18,11 @@ and resummed series against the numeric solver.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import InputError, bounded_positive, positive_finite, positive_int
 from ..mixture import RATIO_RANGE, Mixture
@@ -87,12 +89,13 @@ class SeriesExpansion:
         return 1.0 / math.sqrt(-2.0 * self.alpha[0])
 
     def as_dict(self, exact: bool = False) -> dict:
-        out = {"mixture": {"mass_ratio": self.mass_ratio, "concentration_ratio": self.concentration_ratio,
+        out: dict[str, object] = {"mixture": {"mass_ratio": self.mass_ratio, "concentration_ratio": self.concentration_ratio,
                            "size_ratio": self.size_ratio},
                "order": self.order, "arithmetic": self.arithmetic,
                "correct_digits": None if math.isinf(self.correct_digits) else round(self.correct_digits, 1),
                "a0": self.a0, "alpha0": float(self.alpha[0]), "gamma0": float(self.gamma[0]),
-               "orders": []}
+               }
+        orders = []
         for k in range(self.order + 1):
             entry = {"k": k, "alpha": float(self.alpha[k]), "gamma": float(self.gamma[k]),
                      "species": [{"P_xy": float(self.P_xy[i, k]), "P_yy": float(self.P_yy[i, k]),
@@ -102,7 +105,8 @@ class SeriesExpansion:
                 entry["exact"] = {"alpha": str(ex["alpha"][k]), "gamma": str(ex["gamma"][k]),
                                   "species": [{q: str(ex[q][i][k]) for q in ("P_xy", "P_yy", "P_xx")}
                                               for i in range(2)]}
-            out["orders"].append(entry)
+            orders.append(entry)
+        out["orders"] = orders
         if self.dissipation:
             out["in_dissipation"] = {k: np.asarray(v).tolist() for k, v in self.dissipation.items()}
         return out
@@ -113,7 +117,7 @@ def _bits(x) -> int:
     return f.numerator.bit_length() + f.denominator.bit_length()
 
 
-def expand(mass_ratio, concentration_ratio, size_ratio, order: int = 4, exact: bool = False,
+def expand(mass_ratio: float, concentration_ratio: float, size_ratio: float, order: int = 4, exact: bool = False,
            arithmetic: str = "auto", digits: int = 50) -> SeriesExpansion:
     """Orders 0..order. Decimal inputs are read as the rationals they spell
     (0.1 is 1/10). arithmetic: "exact" (the number field, exact coefficients),
@@ -162,7 +166,7 @@ def expand(mass_ratio, concentration_ratio, size_ratio, order: int = 4, exact: b
     return out
 
 
-def evaluate(s: SeriesExpansion, a_star, terms: int | None = None) -> dict[str, np.ndarray]:
+def evaluate(s: SeriesExpansion, a_star: ArrayLike, terms: int | None = None) -> dict[str, np.ndarray]:
     """The truncated series at reduced shear rates a_star, keeping orders
     0..terms-1 (all by default)."""
     a = np.asarray(a_star, dtype=float)
@@ -180,7 +184,7 @@ def evaluate(s: SeriesExpansion, a_star, terms: int | None = None) -> dict[str, 
             "P_xx": np.stack([1 + dot(s.P_xx[i], powers) for i in range(2)])}
 
 
-def pade(coefficients, numerator: int, denominator: int):
+def pade(coefficients: ArrayLike, numerator: int, denominator: int) -> Callable[[ArrayLike], np.ndarray]:
     """Pade approximant [numerator/denominator] in eps = a*^2 of
     1 + sum_k c_k eps^(k+1); returns a callable of eps."""
     from scipy.interpolate import pade as _pade
@@ -192,7 +196,7 @@ def pade(coefficients, numerator: int, denominator: int):
     return lambda eps: p(eps) / q(eps)
 
 
-def accuracy_map(mass_ratio, concentration_ratio, size_ratio, alphas, order: int = 4,
+def accuracy_map(mass_ratio: float, concentration_ratio: float, size_ratio: float, alphas: ArrayLike, order: int = 4,
                  pade_orders: tuple[int, int] = (2, 2)) -> dict:
     """Relative errors of gamma from the truncated series (1..order+1 terms)
     and from a Pade approximant, against the numeric two-temperature solver,
@@ -204,9 +208,9 @@ def accuracy_map(mass_ratio, concentration_ratio, size_ratio, alphas, order: int
     curve = theory.solve_curve(m, np.asarray(alphas, dtype=float))
     a = curve.a_star
     exact_gamma = curve.gamma
-    out = {"alpha": np.asarray(alphas, dtype=float), "a_star": a, "gamma": exact_gamma, "truncated": {}}
-    for terms in range(1, order + 2):
-        out["truncated"][terms] = np.abs(evaluate(s, a, terms)["gamma"] / exact_gamma - 1)
+    truncated = {terms: np.abs(evaluate(s, a, terms)["gamma"] / exact_gamma - 1) for terms in range(1, order + 2)}
+    out: dict[str, object] = {"alpha": np.asarray(alphas, dtype=float), "a_star": a, "gamma": exact_gamma,
+                              "truncated": truncated}
     L, Mq = pade_orders
     out["pade"] = np.abs(pade(s.gamma, L, Mq)(a**2) / exact_gamma - 1)
     out["pade_orders"] = pade_orders

@@ -231,6 +231,7 @@ class RadicalField:
         if found is None:   # independent of every product of the generators: a new one
             self.generators.append(Fraction(_split_square(q)[1]))
             found = self._class_of(q)
+            assert found is not None           # q is now a rational square times the new generator
         key, c = found
         return FieldElement(self, {key: c})
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import Any
 
 from .. import _sonine
 from .field import FloatDomain, RadicalField, rational
@@ -58,8 +59,8 @@ def generated_coefficients(th1, th2, alpha, params, n, dom) -> dict:
     """The twelve coefficients zeta_i, F, G, H of the generated generic code
     (granf/_sonine.py), run on series."""
     ops = SeriesOps(dom, n)
-    const = [Series.constant(p, n, dom) for p in params]
-    values = _sonine.collision_coefficients_generic(th1, th2, *const, alpha, alpha, alpha, ops)
+    mu12, x1, s11, s22 = (Series.constant(p, n, dom) for p in params)
+    values = _sonine.collision_coefficients_generic(th1, th2, mu12, x1, s11, s22, alpha, alpha, alpha, ops)
     return dict(zip(_sonine.COEFFICIENT_NAMES, values))
 
 
@@ -90,7 +91,7 @@ class SeriesSolution:
     """Coefficients per order k = 0..K (see the module docstring), in `dom`."""
 
     order: int
-    dom: object
+    dom: Any              # a coefficient domain (granf.series.field, or the derivation's SymPy ones)
     alpha: list           # alpha_k: coefficient of a*^(2k+2) in alpha
     gamma: list
     P_yy: list            # [species 1 list, species 2 list]
@@ -147,7 +148,8 @@ def solve_series(params, order: int, dom, coefficients=generated_coefficients) -
     zg = funcs([z], [one], 2)[0]
     J = [[three_halves * za[i].c[1], three_halves * zg[i].c[1]] for i in range(2)]
     det = dom.simplify(J[0][0] * J[1][1] - J[0][1] * J[1][0])
-    a_coeffs, g_coeffs = [], []
+    a_coeffs: list = []
+    g_coeffs: list = []
     for k in range(1, n):
         zeta, _, U, gi = funcs(a_coeffs + [z], g_coeffs + [z], k + 1)
         r = [(U[i].shift() + gi[i] * zeta[i] * three_halves).c[k] for i in range(2)]

@@ -7,6 +7,7 @@ import math
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ..errors import InputError, bounded_positive
 from ..mixture import Mixture
@@ -96,10 +97,9 @@ class SteadyShear(LongNames):
                "gamma": self.gamma, "a_star": self.a_star, "T_star": self.T_star, "P_xx": self.P_xx,
                "P_yy": self.P_yy, "P_zz": self.P_zz, "P_xy": self.P_xy, "zeta_star": self.zeta_star,
                "zeta_1": self.species[0].zeta, "zeta_2": self.species[1].zeta,
-               "prescribed_a_star": self.prescribed_a_star, "species": []}
-        for s in self.species:
-            out["species"].append({"T_over_T": s.T_over_T, "zeta": s.zeta,
-                                   "P_xx": s.P_xx, "P_yy": s.P_yy, "P_zz": s.P_zz, "P_xy": s.P_xy})
+               "prescribed_a_star": self.prescribed_a_star,
+               "species": [{"T_over_T": s.T_over_T, "zeta": s.zeta, "P_xx": s.P_xx, "P_yy": s.P_yy,
+                            "P_zz": s.P_zz, "P_xy": s.P_xy} for s in self.species]}
         if len(self.steady_states) > 1:
             out["steady_states"] = [b.as_dict() for b in self.steady_states]
         return out
@@ -223,7 +223,8 @@ class ShearCurve(LongNames):
         return out
 
 
-def solve_curve(mixture: Mixture, alpha=None, *, alpha_11=None, alpha_22=None, alpha_12=None,
+def solve_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, alpha_11: ArrayLike | None = None,
+                alpha_22: ArrayLike | None = None, alpha_12: ArrayLike | None = None,
                 approximation: str = "two-temperature") -> ShearCurve:
     """Vectorised `solve` over restitution coefficients. `alpha` sets all three
     (arrays broadcast); per-pair arrays override it; omitted ones come from
