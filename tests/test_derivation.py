@@ -1,9 +1,12 @@
 """The SymPy derivation (theory/sonine.py): against the printed appendices,
 the identity (b13), mechanically equivalent particles, and regeneration."""
 
+import random
+
 import sympy as sp
 import pytest
 
+from granf import series
 from granf.derivation import codegen, printed, sonine
 
 M = sonine.MIXTURE_SYMBOLS
@@ -103,3 +106,63 @@ def test_angular_integration_reproduces_the_integrands_of_a4_and_b2():
                 b2 = -(sp.pi / 2) * mu * (1 + a) * (r * (G[k] * g[l] + G[l] * g[k]) + mu / 2 * (3 - a) * r * g[k] * g[l]
                                                     - mu / 6 * (1 + a) * r**3 * (1 if k == l else 0))
                 assert zero(moment[k][l] - b2), (k, l)
+
+
+# --- the series of Appendix C against the derived expression trees ----------------------
+# (here, not in test_series.py: they need the derivation this file builds once per worker)
+
+@pytest.mark.parametrize("mix", [(3, 0.5, 1.5), (10, 1, 1), (1, 2, 1), (8, 0.25, 3)])
+def test_exact_series_through_generated_code_equals_the_derivation_tree(mix):
+    """The run-time path (generated code on granf's own radical field, no
+    SymPy) against the derivation's (the derived expression trees on SymPy's
+    algebraic field), exactly. mu = 1 and 8 make sqrt(1 + mu) or sqrt mu
+    rational or a multiple of sqrt 2, so the field has fewer generators."""
+    from granf.derivation import series as S
+    via_tree = S.as_sympy(S.exact_series(*(sp.Rational(str(v)) for v in mix), 2))
+    via_code = series.expand(*mix, order=2, exact=True).exact_as_sympy()
+    assert via_tree == via_code
+
+
+def test_appendix_c_as_printed_against_the_derivation():
+    """Eqs. (c7)-(c13): which printed expansions agree with the derived ones,
+    at random rational points (theory/ERRATA.md lists the others)."""
+    from granf.derivation import printed, series as S
+    a0, g0 = S.alpha_0_sym, S.gamma_0_sym
+    derived = S.coefficient_expansions()
+    pr = printed.printed_appendix_c(a0, g0)
+    M = S.M
+    rng = random.Random(7)
+    agree = set()
+    for name in pr:
+        ok = [True, True]
+        for _ in range(3):
+            point = {M["mu_12"]: sp.Rational(rng.randint(1, 98), 99), M["x_1"]: sp.Rational(rng.randint(1, 98), 99),
+                     M["s_11"]: sp.Rational(rng.randint(50, 150), 100), M["s_22"]: sp.Rational(rng.randint(50, 150), 100),
+                     a0: sp.Rational(-rng.randint(1, 99), 50), g0: sp.Rational(rng.randint(-99, 99), 50)}
+            for o in range(2):
+                d, p = (sp.N(x.subs(point), 40) for x in (derived[name][o], pr[name][o]))
+                ok[o] &= abs(d - p) < 1e-30 * max(1, abs(d))
+        if all(ok):
+            agree.add(name)
+    assert agree == {"F_12", "G_12", "F_21", "G_21", "G_11", "G_22", "zeta_1", "zeta_2"}
+    # (c7): the gamma_0 term of F_11 has the opposite sign in the derivation
+    f11 = derived["F_11"]
+    point = {M["mu_12"]: sp.Rational(1, 3), M["x_1"]: sp.Rational(1, 4), M["s_11"]: 1, a0: 0, g0: 1}
+    ratio = (f11[1] / f11[0]).subs(point)
+    assert sp.nsimplify(ratio) == sp.Rational(3, 2) * (1 - sp.Rational(1, 4))
+    # (c11): H_12 at the elastic point is (32/15) x_2 mu_12 mu_21, not (16/15) x_2 mu_12
+    h = derived["H_12"][0].subs({M["mu_12"]: sp.Rational(1, 3), M["x_1"]: sp.Rational(1, 4)})
+    assert sp.nsimplify(h) == sp.Rational(32, 15) * sp.Rational(3, 4) * sp.Rational(1, 3) * sp.Rational(2, 3)
+
+
+def test_c17_is_the_derived_shear_stress_coefficient():
+    from granf.derivation import printed, series as S
+    L = S.leading_closed_forms()
+    F = {k: L["F0" + k[1:]] for k in ("F_11", "F_12", "F_22", "F_21")}
+    G = {k: L["G0" + k[1:]] for k in ("G_11", "G_12", "G_22", "G_21")}
+    H = {k: L["H0" + k[1:]] for k in ("H_12", "H_21")}
+    p1, p2 = printed.printed_p1_xy(F, G, H)
+    point = {S.mass_ratio_sym: sp.Rational(7, 2), S.M["x_1"]: sp.Rational(2, 9), S.M["s_11"]: sp.Rational(5, 4),
+             S.M["s_22"]: sp.Rational(3, 4)}
+    for printed_p, derived_p in ((p1, L["P1_xy_1"]), (p2, L["P1_xy_2"])):
+        assert abs(sp.N((printed_p - derived_p).subs(point), 30)) < 1e-25

@@ -88,6 +88,15 @@ class SeriesExpansion:
     def a0(self) -> float:
         return 1.0 / math.sqrt(-2.0 * self.alpha[0])
 
+    def exact_as_sympy(self) -> dict:
+        """The exact coefficients (`exact`) as SymPy expressions, in the same
+        layout; imports SymPy, for the user who asks."""
+        if self.exact is None:
+            raise InputError("no exact coefficients: expand(..., exact=True)")
+        conv = {k: [x.to_sympy() for x in v] if k in ("alpha", "gamma") else [[x.to_sympy() for x in sp] for sp in v]
+                for k, v in self.exact.items()}
+        return conv
+
     def as_dict(self, exact: bool = False) -> dict:
         out: dict[str, object] = {"mixture": {"mass_ratio": self.mass_ratio, "concentration_ratio": self.concentration_ratio,
                            "size_ratio": self.size_ratio},
