@@ -271,3 +271,22 @@ def test_granf_theory_needs_no_scipy():
     code = "import sys; from granf import cli; cli.main(['theory']); print('scipy' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.stdout.strip().splitlines()[-1] == "False", out.stderr
+
+
+@pytest.mark.parametrize("argv", [
+    ["dsmc", "--tolerance", "0.05", "--observables", "P_xy", "--json"],      # the prediction line
+    ["cost", "--quick", "--json"],                                           # the ladder's progress lines
+])
+def test_quiet_silences_progress_and_nothing_else(argv, capsys):
+    loud = granf_in_process(capsys, *argv)
+    quiet = granf_in_process(capsys, *argv, "--quiet")
+    assert loud.returncode == quiet.returncode == 0, quiet.stderr
+    assert loud.stderr.strip() and quiet.stderr == ""
+    assert json.loads(quiet.stdout).keys() == json.loads(loud.stdout).keys()
+
+
+def test_every_command_that_reports_progress_takes_quiet():
+    from granf.cli.parser import build_parser
+    sub = next(a for a in build_parser()._actions if a.dest == "command").choices
+    for name in ("dsmc", "cost", "derive", "run"):
+        assert "--quiet" in sub[name]._option_string_actions, name

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from granf import Mixture, series, theory
+from granf import InputError, Mixture, series, theory
 
 MIXTURES = [  # mass ratios 0.1-100, concentration ratios 0.1-10, size ratios 0.5-2
     (0.1, 1.0, 1.0), (100.0, 0.5, 1.0), (4.0, 0.1, 2.0), (0.5, 10.0, 0.5), (10.0, 1.0, 1.0), (2.0, 3.0, 1.5),
@@ -222,3 +222,13 @@ def test_every_order_of_the_reexpansion_matches_50_digit_root_finding(mix):
                 assert tol < abs(c[k]), (name, k, "tolerance would exceed the coefficient")
                 assert abs(r_k - c[k]) < tol, (name, k, float(r_k), float(c[k]))
                 remainder -= c[k] * e ** (k + shift)
+
+
+def test_expand_takes_a_mixture_as_the_ratios_it_holds():
+    m = Mixture.common_alpha(4.0, 0.5, 2.0, 0.8)
+    a, b = series.expand(m, order=3), series.expand(4.0, 0.5, 2.0, order=3)
+    assert np.array_equal(a.gamma, b.gamma) and np.array_equal(a.P_xy, b.P_xy) and a.mass_ratio == 4.0
+    with pytest.raises(InputError, match="from the mixture"):
+        series.expand(m, 0.5)
+    with pytest.raises(InputError, match="give a Mixture"):
+        series.expand(4.0, order=3)

@@ -85,7 +85,8 @@ def _dsmc_run(args):
             positive_int("threads", args.threads, maximum=MAX_THREADS)
 
         def announce(budget):   # before the long run, on stderr: --json stays clean
-            print(f"granf dsmc: tolerance {args.tolerance:g}: {budget.line()}", file=sys.stderr, flush=True)
+            if not getattr(args, "quiet", False):
+                print(f"granf dsmc: tolerance {args.tolerance:g}: {budget.line()}", file=sys.stderr, flush=True)
 
         return run_to_tolerance(mixture, args.tolerance, obs, flow=args.flow, seed=args.seed,
                                 collision_step=step, threads=args.threads, on_prediction=announce,
@@ -178,7 +179,8 @@ def cmd_cost(args) -> int:
         mixture, default = _mixture(args), ["P_xy", "gamma"]
     obs = [o.strip() for o in args.observables.split(",")] if args.observables else default
     report = cost.measure_cost(mixture, obs, quick=args.quick, seed=args.seed,
-                               progress=lambda m: print(f"granf cost: {m}", file=sys.stderr, flush=True))
+                               progress=None if args.quiet else
+                               lambda m: print(f"granf cost: {m}", file=sys.stderr, flush=True))
     if args.figure:
         from ..accuracy.figure import draw
         from ..atomic import write_atomic
@@ -231,7 +233,8 @@ def cmd_derive(args) -> int:
     t0 = time.perf_counter()
 
     def progress(rel):
-        print(f"deriving {rel} ({time.perf_counter() - t0:.0f} s so far)", file=sys.stderr, flush=True)
+        if not args.quiet:
+            print(f"deriving {rel} ({time.perf_counter() - t0:.0f} s so far)", file=sys.stderr, flush=True)
 
     try:
         for p in codegen.generate(out, progress=progress):

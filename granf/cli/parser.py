@@ -41,6 +41,11 @@ def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
                        help=f"restitution coefficient alpha_{pair} (overrides --alpha)")
 
 
+def _add_quiet(p: argparse.ArgumentParser, what: str) -> None:
+    """--quiet: the same meaning on every command that has it (no progress on stderr)."""
+    p.add_argument("--quiet", action="store_true", help=f"no progress on stderr ({what}); results and errors as usual")
+
+
 def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> None:
     g = p.add_argument_group("simulation")
     if flow:
@@ -97,6 +102,7 @@ def build_parser() -> argparse.ArgumentParser:
     g.add_argument("--observables", metavar="LIST",
                    help="comma-separated, for --tolerance (default P_xy; shear: P_xy, P_xx, P_yy, P_zz, gamma, "
                         "T_star, a_star, zeta_star; cooling: gamma, zeta_star)")
+    _add_quiet(p, "the --tolerance prediction")
     p.set_defaults(run=cmd_dsmc)
 
     p = sub.add_parser("cost", help="what accuracy costs in time: error against seconds for every method",
@@ -113,6 +119,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--quick", action="store_true", help="a short ladder (about 10 s here)")
     p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    _add_quiet(p, "the ladder's progress lines")
     p.set_defaults(run=cmd_cost)
 
     p = sub.add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
@@ -148,6 +155,7 @@ def build_parser() -> argparse.ArgumentParser:
                                    "docs/formulas/; --check only reports stale files.")
     p.add_argument("--check", action="store_true", help="exit 1 when a committed generated file is out of date")
     p.add_argument("--out", metavar="DIR", help="write under DIR instead of the source tree")
+    _add_quiet(p, "the per-file progress")
     p.set_defaults(run=cmd_derive)
 
     p = sub.add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7; the built-in scenes)",
@@ -176,7 +184,7 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--json", action="store_true", help="print one JSON object")
         if name == "run":
             p.add_argument("--out", metavar="DIR", help="output folder (default: the scene's output.folder)")
-            p.add_argument("--quiet", action="store_true", help="no progress bars")
+            _add_quiet(p, "the progress bars")
             p.add_argument("--fresh", action="store_true",
                            help="recompute every DSMC task instead of reusing the results cached in DIR/.granf-cache")
             g = p.add_argument_group("on Dask distributed (pip install 'granf[distributed]')")

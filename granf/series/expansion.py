@@ -126,15 +126,25 @@ def _bits(x) -> int:
     return f.numerator.bit_length() + f.denominator.bit_length()
 
 
-def expand(mass_ratio: float, concentration_ratio: float, size_ratio: float, order: int = 4, exact: bool = False,
-           arithmetic: str = "auto", digits: int = 50) -> SeriesExpansion:
-    """Orders 0..order. Decimal inputs are read as the rationals they spell
+def expand(mass_ratio: float | Mixture, concentration_ratio: float | None = None, size_ratio: float | None = None,
+           order: int = 4, exact: bool = False, arithmetic: str = "auto", digits: int = 50) -> SeriesExpansion:
+    """Orders 0..order for a Mixture (expand(m, order=6): its mass,
+    concentration and size ratios; the coefficients do not depend on alpha)
+    or for the three ratios. Decimal inputs are read as the rationals they spell
     (0.1 is 1/10). arithmetic: "exact" (the number field, exact coefficients),
     "float" (`digits` significant digits, the correct ones measured), or
     "auto": exact while it stays cheap (order <= 4 and ratios of at most 40
     bits in all), floating point otherwise, so any order up to 12 takes
     about a second. exact=True also returns the exact expressions (and
     needs exact arithmetic)."""
+    if isinstance(mass_ratio, Mixture):
+        mixture = mass_ratio
+        if concentration_ratio is not None or size_ratio is not None:
+            raise InputError("expand(mixture, ...): the ratios come from the mixture; give no others")
+        mass_ratio, concentration_ratio, size_ratio = (mixture.mass_ratio, mixture.concentration_ratio,
+                                                       mixture.size_ratio)
+    if concentration_ratio is None or size_ratio is None:
+        raise InputError("expand: give a Mixture, or mass_ratio, concentration_ratio and size_ratio")
     mu = bounded_positive("mass_ratio", mass_ratio, RATIO_RANGE)
     delta = bounded_positive("concentration_ratio", concentration_ratio, RATIO_RANGE)
     w = bounded_positive("size_ratio", size_ratio, RATIO_RANGE)
