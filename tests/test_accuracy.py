@@ -157,3 +157,22 @@ def test_granf_cost_takes_a_scene_first_point_and_its_quantities():
     m = d["mixture"]
     assert (m["mass_ratio"], m["alpha_12"]) == (10.0, 0.4)              # the first point of its sweep
     assert {x["observable"] for x in d["methods"] if x["name"] == "dsmc"} == set(d["observables"])
+
+
+def test_a_sized_run_depends_only_on_its_inputs_not_the_core_count():
+    """The same tolerance, observables and seed on 1 and on 3 threads: the
+    same particles, replicas and averaging, so the same numbers to the bit
+    (the replica count used to come from the machine's cores)."""
+    a = run_to_tolerance(MIXTURE, 0.01, ("P_xy",), seed=3, threads=1)
+    b = run_to_tolerance(MIXTURE, 0.01, ("P_xy",), seed=3, threads=3)
+    assert a.settings["replicas"] == b.settings["replicas"] and a.settings["particles"] == b.settings["particles"]
+    assert a.values == b.values and a.errors == b.errors
+
+
+def test_the_budget_ignores_the_core_count_except_in_its_seconds():
+    from granf.accuracy import ErrorModel
+    pilot = dsmc.run(MIXTURE, particles=2000, replicas=4, seed=2, measure_time=40)
+    model = ErrorModel.from_run(pilot, ("P_xy",))
+    one, many = (model.budget(0.002, ("P_xy",), cores=c, collision_step=0.01) for c in (1, 64))
+    assert (one.particles, one.replicas, one.measure_time) == (many.particles, many.replicas, many.measure_time)
+    assert one.predicted_seconds > many.predicted_seconds

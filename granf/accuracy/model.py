@@ -48,6 +48,10 @@ __all__ = ["ErrorModel", "Budget", "prior_variance", "TIME_STEP_BIAS", "time_ste
 TIME_STEP_BIAS = {"gamma": 0.031, "T_star": 0.018, "a_star": 0.009, "P_xy": 0.0075, "P_yy": 0.010,
                   "P_xx": 0.010, "P_zz": 0.010, "zeta_star": 0.02}
 _DEFAULT_BIAS = 0.031   # an observable not in the table: the largest measured
+# A sized run's replicas: at least 4 (error bars from replica means with >= 3
+# degrees of freedom) and enough to keep 8 threads busy; fixed, never taken
+# from the machine, so the same inputs give the same run anywhere.
+SIZED_REPLICAS = 8
 _MIN_MEASURE_TIME = 100.0
 
 
@@ -163,27 +167,22 @@ class ErrorModel:
         return kernel * (1 + self.driver_fraction)
 
     def budget(self, tolerance: float, observables: Iterable[str], *, cores: int, collision_step: float,
-               min_particles: int = 2000, transient: float | None = None) -> Budget:
-        """The cheapest of the budgets this model considers for relative
-        error `tolerance` on every observable: replicas to keep the cores
-        busy (at least 4, so that an error from replica means has 3 degrees of
-        freedom), then the averaging time at least 100 reduced times (the
-        transient, about 20, is paid per particle: long runs of fewer
-        particles waste less of it) and 40 tau of the slowest observable (so
-        the reblocking reaches its plateau), N from the required work N R T."""
+               min_particles: int = 2000, transient: float | None = None, replicas: int = SIZED_REPLICAS) -> Budget:
+        """The budget this model gives for relative error `tolerance` on every
+        observable: `replicas` replicas (fixed, not chosen from the core
+        count, so that a sized run's result depends only on its inputs), the
+        averaging time at least 100 reduced times (the transient, about 20,
+        is paid per particle: long runs of fewer particles waste less of it)
+        and 40 tau of the slowest observable (so the reblocking reaches its
+        plateau), N from the required work N R T. `cores` enters the
+        predicted seconds only."""
         work = max(self.K[k] for k in observables) / tolerance ** 2       # N R T
         slowest = max((self.tau_int[k] for k in observables if math.isfinite(self.tau_int[k])), default=1.0)
         t_tr = self.transient if transient is None else transient
-        best: tuple[float, int, int, float] | None = None
-        for replicas in sorted({2 * max(2, cores), 4 * max(2, cores)}):   # >= 4: error bars of >= 3 dof
-            t_min = max(_MIN_MEASURE_TIME, 40 * slowest)
-            n = max(min_particles, math.ceil(work / (replicas * t_min)))
-            t = max(t_min, work / (n * replicas))
-            sec = self.seconds(n, replicas, t, t_tr, cores)
-            if best is None or sec < best[0]:
-                best = (sec, n, replicas, t)
-        assert best is not None                # the loop above ran at least once
-        sec, n, replicas, t = best
+        t_min = max(_MIN_MEASURE_TIME, 40 * slowest)
+        n = max(min_particles, math.ceil(work / (replicas * t_min)))
+        t = max(t_min, work / (n * replicas))
+        sec = self.seconds(n, replicas, t, t_tr, cores)
         errs = {k: self.relative_error(k, n, replicas, t) for k in observables}
         return Budget(n, replicas, round(t, 1), collision_step, errs, sec, t_tr)
 

@@ -6,6 +6,7 @@ error beside the requested one."""
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from ..errors import InputError, bounded_positive, fraction
@@ -23,7 +24,15 @@ OBSERVABLES = {name: flow.sizable for name, flow in FLOWS.items()}   # what a ru
 TOLERANCE_RANGE = (1e-5, 0.5)
 # The pilot: long enough for the slow observables' correlation times (T*,
 # a*, gamma: 2-20 reduced times at mu = 10) when they are asked for.
-_PILOT = {"particles": 2000, "measure_time": 60.0, "slow_measure_time": 240.0}
+@dataclass(frozen=True)
+class _Pilot:
+    particles: int = 2000
+    replicas: int = 4
+    measure_time: float = 60.0
+    slow_measure_time: float = 240.0
+
+
+_PILOT = _Pilot()
 _SLOW = ("T_star", "a_star", "gamma", "zeta_star")
 # The main run starts from the pilot's steady temperature, so its transient is
 # shorter than the pilot's (measured over the tolerance tests: about 20 reduced times).
@@ -78,11 +87,11 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
             raise InputError(f"tolerance {tol:g} is below the time-step bias of {worst} at collision_step "
                              f"{step:g} (about {floor:.2g}): reduce collision_step to "
                              f"{tol / (3 * floors[worst]):.2g} or less, or leave it out to have it chosen")
-    cores = threads or max_threads()
-    min_n = int(max(_PILOT["particles"], particles_for_composition(mixture)))
+    cores = threads or max_threads()          # for the predicted seconds only: never for what runs
+    min_n = int(max(_PILOT.particles, particles_for_composition(mixture)))
     measure = measure_for(obs)
-    pilot_time = _PILOT["slow_measure_time"] if any(o in _SLOW for o in obs) else _PILOT["measure_time"]
-    pilot = dsmc.run(mixture, flow, particles=min_n, replicas=max(4, cores), seed=derived_seed(seed, "pilot"),
+    pilot_time = _PILOT.slow_measure_time if any(o in _SLOW for o in obs) else _PILOT.measure_time
+    pilot = dsmc.run(mixture, flow, particles=min_n, replicas=_PILOT.replicas, seed=derived_seed(seed, "pilot"),
                      measure_time=pilot_time, collision_step=step, measure=measure, threads=threads,
                      allow_coarse=allow_coarse)
     model = ErrorModel.from_run(pilot, obs)

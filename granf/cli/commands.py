@@ -316,7 +316,7 @@ def cmd_figure(args) -> int:
     overrides = [f"output.figure.format={ext}"]
     scene = scenes.load(args.name, overrides=overrides)
     if not args.dsmc and args.name != "fig1":
-        del scene.data["methods"]["dsmc"]
+        scene = scene.without_method("dsmc")
     result = scenes.run_scene(scene, quick=args.quick, out=folder, progress=False, write=False)
     from ..scenes.figures import draw
     from ..atomic import write_atomic

@@ -169,6 +169,15 @@ class Scene:
         scene._validate()
         return scene
 
+    def without_method(self, method: str) -> "Scene":
+        """The same scene without [methods.<method>] (a new, validated Scene;
+        this one is left as it is)."""
+        data = copy.deepcopy(self.data)
+        data["methods"].pop(method, None)
+        scene = Scene(self.name, data, self.source, self.text, dict(self.overridden))
+        scene._validate()
+        return scene
+
     # -- validation -----------------------------------------------------------------------
     def _fail(self, key: str, message: str):
         """One line naming where the value came from: the --set that gave it,
