@@ -65,3 +65,9 @@ def test_settings_are_frozen_and_fill_the_flow_default_step():
         s.measure_time = 5.0
     assert s.for_flow("shear").collision_step == 0.01 and s.for_flow("cooling").collision_step == 0.05
     assert dsmc.RunSettings(collision_step=0.02).for_flow("cooling").collision_step == 0.02
+
+
+def test_the_old_name_of_the_kernel_flow_codes_still_works_and_says_so():
+    with pytest.warns(DeprecationWarning, match="FLOW_CODES"):
+        codes = dsmc.FLOWS
+    assert codes == dsmc.FLOW_CODES == {"free": 0, "shear": 1, "cooling": 2}

@@ -48,10 +48,11 @@ __all__ = ["ErrorModel", "Budget", "prior_variance", "TIME_STEP_BIAS", "time_ste
 TIME_STEP_BIAS = {"gamma": 0.031, "T_star": 0.018, "a_star": 0.009, "P_xy": 0.0075, "P_yy": 0.010,
                   "P_xx": 0.010, "P_zz": 0.010, "zeta_star": 0.02}
 _DEFAULT_BIAS = 0.031   # an observable not in the table: the largest measured
-# A sized run's replicas: at least 4 (error bars from replica means with >= 3
-# degrees of freedom) and enough to keep 8 threads busy; fixed, never taken
-# from the machine, so the same inputs give the same run anywhere.
-SIZED_REPLICAS = 8
+# A sized run's replicas: 4, for error bars from replica means with 3 degrees
+# of freedom; fixed, never taken from the machine, so the same inputs give the
+# same run anywhere. (8 was 30% slower on this 2-core machine for the same
+# N R T: the per-candidate cost grows with the replicas' total memory.)
+SIZED_REPLICAS = 4
 _MIN_MEASURE_TIME = 100.0
 
 

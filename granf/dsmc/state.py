@@ -27,7 +27,7 @@ from ..vocabulary import MAX_THREADS
 from . import checkpoint
 from .units import SimulationUnits, simulation_units  # noqa: F401 (re-exported)
 
-__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOWS", "ENGINES", "PAIRS", "MEASURE_TENSOR",
+__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOW_CODES", "ENGINES", "PAIRS", "MEASURE_TENSOR",
            "MEASURE_ENERGY", "MEASURE_ALL", "EFFECTS", "KERNEL_ERRORS", "max_threads", "species_counts", "check_composition", "GranfWarning"]
 
 _api = _kernel.granf_api
@@ -36,7 +36,9 @@ _api = _kernel.granf_api
 # `effects` counters by position.
 KERNEL_ERRORS = {1: "particle count", 2: "mass", 3: "temperature", 4: "parameter"}
 EFFECTS = ("shear_updates", "thermostat_rescales", "temperature", "tensor", "energy")
-FLOWS = {"free": 0, "shear": 1, "cooling": 2}
+# The kernel's flow codes (granf_dsmc.f90): the flows a Simulation can step,
+# "free" (unforced cooling) besides the scenes' flows (granf.vocabulary.FLOWS).
+FLOW_CODES = {"free": 0, "shear": 1, "cooling": 2}
 MEASURE_TENSOR, MEASURE_ENERGY = 1, 2           # bits of the kernel's `measure` (granf_dsmc.f90)
 MEASURE_ALL = MEASURE_TENSOR | MEASURE_ENERGY
 ENGINES = ("fortran", "numpy")
@@ -152,8 +154,8 @@ class Simulation:
         reduced partial pressure tensors P_i* = m_i <V V>_i / T of a state to
         start from, two 3x3 arrays (the theory's steady state: each species
         an anisotropic Gaussian, T = initial_temperature)."""
-        if flow not in FLOWS:
-            raise InputError(f"flow must be one of {', '.join(FLOWS)}, got {flow!r}")
+        if flow not in FLOW_CODES:
+            raise InputError(f"flow must be one of {', '.join(FLOW_CODES)}, got {flow!r}")
         if engine not in ENGINES:
             raise InputError(f"engine must be one of {', '.join(ENGINES)}, got {engine!r}")
         n = positive_int("particles", particles, minimum=4)
@@ -313,7 +315,7 @@ class Simulation:
         nsamples = nsteps // sample_every
         u = self.units
         args = (np.array(u.masses), self.restitution, u.rates, u.shear_rate, dt, nsteps, sample_every,
-                FLOWS[self.flow])
+                FLOW_CODES[self.flow])
         t0 = _time.perf_counter()
         if self.engine == "fortran":
             moments, energy, counters, effects, ierr = _api.dsmc_advance(
