@@ -1,18 +1,8 @@
 """The low-dissipation series of the steady shear state (Appendix C), to any
 order, from the *derived* equations of :mod:`.sonine` (never from the print).
 
-With a common restitution coefficient alpha and eps = a*^2, the steady state
-of Sec. III is two equations for two unknown series alpha(eps), gamma(eps):
-
-    E_i = eps U_i(gamma, alpha) + (3/2) gamma_i zeta_i(gamma, alpha) = 0,   i = 1, 2
-
-(U_i = P_i,xy*/a* = -(K^-2 F)_i, Eqs. 2.19 and 2.27), and then
-P_i,yy* = -(K^-1 F)_i, P_i,xy* = a* U_i, P_i,xx* = 3 gamma_i - 2 P_i,yy*. At
-eps = 0 the state is elastic (alpha = gamma = 1, zeta_i = 0). Writing
-alpha = 1 + sum_k alpha_k eps^(k+1), gamma = 1 + sum_k gamma_k eps^(k+1),
-order k of E_i is linear in (alpha_k, gamma_k) with the constant Jacobian
-(3/2) [d zeta_i/d alpha, d zeta_i/d gamma] at the elastic point, plus terms
-of lower orders: the series is solved order by order.
+The steady shear state in eps = a*^2, solved order by order (the equations
+and their numbers: granf.series.solve, which runs the same solve at run time).
 
 Coefficients live in a field: for rational mass, concentration and size
 ratios, Q(sqrt 2, sqrt(1 + mu), sqrt mu), where the square roots of the

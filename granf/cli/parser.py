@@ -24,16 +24,23 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
-def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
-    g = p.add_argument_group("mixture (defaults: the paper's Discussion example; ratios within [1e-6, 1e6], "
-                             "the range checked against 50-digit arithmetic)")
+_RATIOS_TITLE = ("mixture (defaults: the paper's Discussion example; ratios within [1e-6, 1e6], "
+                 "the range checked against 50-digit arithmetic)")
+
+
+def _add_ratio_arguments(g) -> None:
+    """--mass-ratio, --concentration-ratio, --size-ratio (defaults: the Discussion mixture)."""
     d = DISCUSSION_MIXTURE
-    g.add_argument("--mass-ratio", type=float, default=d["mass_ratio"], metavar="MU",
-                   help=f"m1/m2 (default {d['mass_ratio']:g})")
-    g.add_argument("--concentration-ratio", type=float, default=d["concentration_ratio"], metavar="DELTA",
-                   help=f"n1/n2 (default {d['concentration_ratio']:g})")
-    g.add_argument("--size-ratio", type=float, default=d["size_ratio"], metavar="W",
-                   help=f"sigma11/sigma22 (default {d['size_ratio']:g})")
+    for flag, key, metavar, what in (("--mass-ratio", "mass_ratio", "MU", "m1/m2"),
+                                     ("--concentration-ratio", "concentration_ratio", "DELTA", "n1/n2"),
+                                     ("--size-ratio", "size_ratio", "W", "sigma11/sigma22")):
+        g.add_argument(flag, type=float, default=d[key], metavar=metavar, help=f"{what} (default {d[key]:g})")
+
+
+def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
+    g = p.add_argument_group(_RATIOS_TITLE)
+    _add_ratio_arguments(g)
+    d = DISCUSSION_MIXTURE
     g.add_argument("--alpha", type=float, default=d["alpha"], metavar="A",
                    help=f"restitution coefficient of every pair (default {d['alpha']:g})")
     for pair in ("11", "22", "12"):
@@ -134,13 +141,7 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Coefficients of the steady shear state in powers of a* = a/nu near the "
                                    "elastic limit, common alpha, computed exactly (decimal inputs are read as "
                                    "the rationals they spell).")
-    d = DISCUSSION_MIXTURE
-    p.add_argument("--mass-ratio", type=float, default=d["mass_ratio"], metavar="MU",
-                   help=f"m1/m2 in [1e-6, 1e6] (default {d['mass_ratio']:g})")
-    p.add_argument("--concentration-ratio", type=float, default=d["concentration_ratio"], metavar="DELTA",
-                   help=f"n1/n2 in [1e-6, 1e6] (default {d['concentration_ratio']:g})")
-    p.add_argument("--size-ratio", type=float, default=d["size_ratio"], metavar="W",
-                   help=f"sigma11/sigma22 in [1e-6, 1e6] (default {d['size_ratio']:g})")
+    _add_ratio_arguments(p.add_argument_group(_RATIOS_TITLE))
     p.add_argument("--order", type=int, default=4, metavar="K", help="orders k = 0..K (default 4, at most 12)")
     p.add_argument("--arithmetic", choices=("auto", "exact", "float"), default="auto",
                    help="exact (number field), float (--digits digits, correct digits measured) or auto: "
