@@ -64,3 +64,21 @@ def test_bad_input_is_one_line_naming_the_flag(argv, flag, capsys, tmp_path, mon
     assert err.startswith(f"granf {argv[0]}: error: ") or err.startswith("granf: error: "), err
     assert re.search(rf"(?<![\w-]){re.escape(flag)}(?![\w-])", err), (flag, err)
     assert list(tmp_path.iterdir()) == []   # nothing written
+
+
+@pytest.mark.parametrize("value", ["abc", "1.5", "0", "-2", "2000", "1e3"])
+def test_a_bad_granf_threads_is_named_as_the_variable(value, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("GRANF_THREADS", value)
+    code, out, err = _call(["dsmc", "--particles", "2000", "--replicas", "2", "--measure-time", "5"], capsys)
+    assert code == 2 and out == "" and err.count("\n") == 1 and "Traceback" not in err, err
+    assert err.startswith("granf dsmc: error: GRANF_THREADS must be a whole number") and repr(value) in err, err
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_good_granf_threads_is_the_default_thread_count(monkeypatch):
+    from granf.dsmc.state import default_threads
+    monkeypatch.setenv("GRANF_THREADS", " 3 ")
+    assert default_threads() == 3
+    monkeypatch.delenv("GRANF_THREADS")
+    assert default_threads() >= 1

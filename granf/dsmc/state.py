@@ -28,7 +28,7 @@ from . import checkpoint
 from .units import SimulationUnits, simulation_units  # noqa: F401 (re-exported)
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOW_CODES", "ENGINES", "PAIRS", "MEASURE_TENSOR",
-           "MEASURE_ENERGY", "MEASURE_ALL", "EFFECTS", "KERNEL_ERRORS", "max_threads", "species_counts", "check_composition", "GranfWarning"]
+           "MEASURE_ENERGY", "MEASURE_ALL", "EFFECTS", "KERNEL_ERRORS", "max_threads", "default_threads", "species_counts", "check_composition", "GranfWarning"]
 
 _api = _kernel.granf_api
 # Mirrors of fortran/granf_codes.f90 (tests/test_dsmc_kernel.py checks them
@@ -135,6 +135,23 @@ def max_threads() -> int:
     return int(_api.max_threads())
 
 
+def default_threads() -> int:
+    """The threads of a run that names none: GRANF_THREADS when set (a whole
+    number in [1, MAX_THREADS]; anything else is refused naming the
+    variable), otherwise the threads OpenMP would use, at most MAX_THREADS
+    (OMP_NUM_THREADS=2000 asks for more: threads decide speed, never results)."""
+    raw = os.environ.get("GRANF_THREADS", "").strip()
+    if not raw:
+        return min(max_threads(), MAX_THREADS)
+    try:
+        n = int(raw)
+    except ValueError:
+        n = 0
+    if not 1 <= n <= MAX_THREADS:
+        raise InputError(f"GRANF_THREADS must be a whole number in [1, {MAX_THREADS}], got {raw!r}")
+    return n
+
+
 class Simulation:
     """The state of R replicas of one DSMC run, advanced in chunks of steps.
 
@@ -161,8 +178,9 @@ class Simulation:
         n = positive_int("particles", particles, minimum=4)
         self.replicas = positive_int("replicas", replicas)
         _check_memory(n, self.replicas)
-        self.threads = positive_int("threads", threads if threads is not None else
-                                    int(os.environ.get("GRANF_THREADS", max_threads())), maximum=MAX_THREADS)
+        # A replica is the unit of parallel work: more threads than replicas would idle.
+        self.threads = min(self.replicas, positive_int("threads", threads, maximum=MAX_THREADS)
+                           if threads is not None else default_threads())
         t0 = positive_finite("initial_temperature", initial_temperature)
         self.mixture, self.flow, self.engine, self.seed = mixture, flow, engine, seed
         self.units = simulation_units(mixture, flow, n)
