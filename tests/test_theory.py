@@ -164,3 +164,24 @@ def test_results_carry_the_json_names_and_keep_the_long_ones_as_aliases():
     with pytest.raises(AttributeError, match="no attribute 'gama'"):
         s.gama
     assert "gamma=2.945" in repr(s)
+
+
+def test_a_prescribed_a_star_beyond_realizability_is_refused():
+    """P_xy^2 <= P_xx P_yy for the mixture and each species (P is a second
+    moment). Just below the limit the state is given and one of the three
+    tensors is at equality; above it, one line naming --a-star and the limit."""
+    from granf import InputError
+    from granf.theory.shear import realizable_a_star_limit
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    s = theory.solve(m, "single-temperature", a_star=0.3)
+    q = {"a_star": 0.3, "Pxx": s.P_xx, "Pyy": s.P_yy, "Pxy": s.P_xy,
+         "species": [{"Pxx": p.P_xx, "Pyy": p.P_yy, "Pxy": p.P_xy} for p in s.species]}
+    limit = realizable_a_star_limit(q)
+    edge = theory.solve(m, "single-temperature", a_star=limit * (1 - 1e-12))
+    tensors = [(edge.P_xx, edge.P_yy, edge.P_xy)] + [(p.P_xx, p.P_yy, p.P_xy) for p in edge.species]
+    assert all(xy * xy <= xx * yy for xx, yy, xy in tensors)
+    assert min(xx * yy - xy * xy for xx, yy, xy in tensors) < 1e-9      # one of them at equality
+    with pytest.raises(InputError, match=f"at most {limit:.6g}"):
+        theory.solve(m, "single-temperature", a_star=limit * 1.001)
+    with pytest.raises(InputError, match="no distribution"):
+        theory.solve(m, a_star=1e100)

@@ -180,11 +180,30 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
         branches = tuple(sorted((_branch(lane, x, stable, x == lg) for x, stable in roots), key=lambda b: b.gamma))
     q = _state_arrays(lane, lg, a_star, approximation == "single-temperature", scalar=True)
     _check_physical(q, "")
+    if prescribed:
+        _check_realizable(q)
     s1, s2 = (SpeciesState(s["g"], s["z"], s["Pxx"], s["Pyy"], s["Pyy"], s["Pxy"]) for s in q["species"])
     return SteadyShear(
         mixture=mixture, approximation=approximation, gamma=q["gamma"], a_star=q["a_star"],
         T_star=1.0 / q["a2"], zeta_star=q["zeta"], P_xx=q["Pxx"], P_yy=q["Pyy"], P_zz=q["Pyy"],
         P_xy=q["Pxy"], species=(s1, s2), prescribed_a_star=prescribed, steady_states=branches)
+
+
+def realizable_a_star_limit(q) -> float:
+    """The largest prescribed a* whose pressure tensor some distribution has:
+    P = <m V V> is a second moment, so P_xy^2 <= P_xx P_yy (Cauchy-Schwarz),
+    for the mixture and for each species. P_xx and P_yy do not depend on a
+    prescribed a* and P_xy = a* U is linear in it, so the limit is
+    min sqrt(P_xx P_yy) / |U| over the three tensors."""
+    parts = [(q["Pxx"], q["Pyy"], q["Pxy"])] + [(s["Pxx"], s["Pyy"], s["Pxy"]) for s in q["species"]]
+    return min(math.sqrt(xx * yy) * q["a_star"] / abs(xy) for xx, yy, xy in parts if xy != 0)
+
+
+def _check_realizable(q) -> None:
+    limit = realizable_a_star_limit(q)
+    if q["a_star"] > limit:
+        raise InputError(f"a_star = {q['a_star']:.6g} gives a pressure tensor no distribution has "
+                         f"(P_xy*^2 > P_xx* P_yy*); for this mixture it must be at most {limit:.6g}")
 
 
 # --- vectorised path (curves over alpha) ------------------------------------------
