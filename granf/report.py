@@ -16,18 +16,35 @@ def format_table(header: list[str], rows: list[list[str]]) -> str:
     return "\n".join([line(header), line(["-" * w for w in widths]), *(line(r) for r in rows)])
 
 
+def num(x: float, places: int = 6) -> str:
+    """x with `places` decimals where that shows at least as many significant
+    digits (1e-3 <= |x| < 1e6, or 0), else `places` significant digits: a
+    small value is never printed as 0 nor a huge one as a 200-digit number."""
+    if not math.isfinite(x):
+        return str(x)
+    if x == 0 or 1e-3 <= abs(x) < 1e6:
+        return f"{x:.{places}f}"
+    return f"{x:.{places}g}"
+
+
+def exact(x: float) -> str:
+    """The shortest decimal that is the double x (1 - 1e-12 is 0.999999999999, not 1)."""
+    text = repr(float(x))
+    return text[:-2] if text.endswith(".0") else text
+
+
 def _mixture_line(m) -> str:
-    return (f"mu = {m.mass_ratio:g}, delta = {m.concentration_ratio:g}, w = {m.size_ratio:g}, "
-            f"alpha_11 = {m.alpha_11:g}, alpha_22 = {m.alpha_22:g}, alpha_12 = {m.alpha_12:g}")
+    return (f"mu = {exact(m.mass_ratio)}, delta = {exact(m.concentration_ratio)}, w = {exact(m.size_ratio)}, "
+            f"alpha_11 = {exact(m.alpha_11)}, alpha_22 = {exact(m.alpha_22)}, alpha_12 = {exact(m.alpha_12)}")
 
 
 def theory_table(state) -> str:
-    f = lambda x: f"{x:.6f}"  # noqa: E731
+    f = num
     head = [f"Steady simple shear, first-Sonine {state.approximation} theory",
             _mixture_line(state.mixture),
-            f"gamma = T1/T2 = {state.gamma:.6f}   a* = {state.a_star:.6f}"
+            f"gamma = T1/T2 = {num(state.gamma)}   a* = {num(state.a_star)}"
             + (" (prescribed)" if state.prescribed_a_star else "")
-            + f"   T* = {state.T_star:.6f}   zeta* = {state.zeta_star:.6f}", "", ""]
+            + f"   T* = {num(state.T_star)}   zeta* = {num(state.zeta_star)}", "", ""]
     s1, s2 = state.species
     rows = [["T_i/T", "1", f(s1.T_over_T), f(s2.T_over_T)],
             ["zeta_i*", f(state.zeta_star), f(s1.zeta), f(s2.zeta)],
@@ -58,7 +75,7 @@ def with_error(value: float, error: float) -> str:
     """value(error) with the error's two significant digits, e.g. 0.4951(5)."""
     import math
     if not (error > 0 and math.isfinite(error)):
-        return f"{value:.6f}"
+        return num(value)
     digits = max(0, 1 - int(math.floor(math.log10(error))))
     scaled = round(error * 10**digits)
     return f"{value:.{digits}f}({scaled})"
@@ -134,12 +151,12 @@ def compare_table(result, two: dict, one: dict) -> str:
     head = ["Steady simple shear flow: DSMC against the first-Sonine theories (the paper's Sec. VI)",
             _mixture_line(result.mixture),
             f"DSMC: {st['particles']} particles, {st['replicas']} replicas, scene seed {st['scene_seed']}; "
-            f"single-temperature theory at the two-temperature a* = {two['a_star']:.4f}", ""]
+            f"single-temperature theory at the two-temperature a* = {num(two['a_star'], 4)}", ""]
     rows = []
     for label, k in (("gamma = T1/T2", "gamma"), ("a*", "a_star"), ("T*", "T_star"), ("-P_xy*", "P_xy"),
                      ("P_xx*", "P_xx"), ("P_yy*", "P_yy"), ("P_zz*", "P_zz")):
         sign = -1 if k == "P_xy" else 1
-        rows.append([label, with_error(sign * v[k], e[k]), f"{sign * two[k]:.4f}", f"{sign * one[k]:.4f}"])
+        rows.append([label, with_error(sign * v[k], e[k]), num(sign * two[k], 4), num(sign * one[k], 4)])
     text = ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature"], rows)
             + "\n" + _counters_line(result.counters))
     if _is_discussion(result.mixture):

@@ -290,3 +290,15 @@ def test_every_command_that_reports_progress_takes_quiet():
     sub = next(a for a in build_parser()._actions if a.dest == "command").choices
     for name in ("dsmc", "cost", "derive", "run"):
         assert "--quiet" in sub[name]._option_string_actions, name
+
+
+def test_numbers_keep_their_significant_digits(capsys):
+    """Text tables never round a small value to 0, a huge one into hundreds
+    of digits, or 1 - 1e-12 to 1 (fixed decimals only where they show as many
+    significant digits)."""
+    from granf.report import exact, num
+    assert num(4.519e-6) == "4.519e-06" and num(0.5) == "0.500000" and num(0.0) == "0.000000"
+    assert num(1e200) == "1e+200" and num(1234567.0, 4) == "1.235e+06" and num(123456.7, 1) == "123456.7" and num(-0.0012, 4) == "-0.0012"
+    assert exact(1 - 1e-12) == "0.999999999999" and exact(10.0) == "10" and exact(1e-6) == "1e-06"
+    out = granf_in_process(capsys, "theory", "--a-star", "1e-100", "--alpha-12", "0.999999999999")
+    assert out.returncode == 0 and "T* = 1e+200" in out.stdout and "alpha_12 = 0.999999999999" in out.stdout
