@@ -272,3 +272,20 @@ def test_distribution_reports_histograms_and_a2():
     # alpha = 0.8 one-component-like mixture: a2 small and positive-ish, far from the Maxwellian's
     # sampling noise only in sign; its size is what the Sonine theory assumes small.
     assert all(abs(a) < 0.1 for a in d["a2"])
+
+
+def test_scenes_whose_names_hold_dots_write_their_own_files(tmp_path):
+    """v1.5.toml and v1.7.toml: each writes v1.5.csv / v1.7.csv (Path.with_suffix
+    would make both v1.csv, the second over the first)."""
+    text = """
+description = "dotted"
+[mixture]
+alpha = [0.8, 0.9]
+[methods.theory]
+[output]
+folder = "OUT"
+"""
+    for name in ("v1.5", "v1.7"):
+        scenes.run_scene(scenes.load(scene_file(tmp_path, text, name)), progress=False)
+    written = sorted(p.name for p in (tmp_path / "out").iterdir() if p.is_file())
+    assert {"v1.5.csv", "v1.7.csv", "v1.5.json", "v1.7.json"} <= set(written) and "v1.csv" not in written

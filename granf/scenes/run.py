@@ -319,11 +319,13 @@ def _row(method, point, values, errors, t0) -> dict:
 def _write_outputs(result: SceneResult, folder: Path) -> None:
     scene = result.scene
     folder.mkdir(parents=True, exist_ok=True)
-    base = folder / scene.name
+    def named(ext: str) -> Path:   # the scene's name plus the extension: v1.5 gives v1.5.csv, not v1.csv
+        return folder / f"{scene.name}.{ext}"
+
     out = []
     if scene.data["output"]["table"]:
-        write_atomic(base.with_suffix(".csv"), result.table_csv())
-        out.append(str(base.with_suffix(".csv")))
+        write_atomic(named("csv"), result.table_csv())
+        out.append(str(named("csv")))
     if result.time_series:
         keys = [k for k in result.time_series[0] if k not in ("task", "initial_temperature")]
         buf = io.StringIO()
@@ -338,14 +340,14 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
     fig = scene.data["output"].get("figure")
     if fig:
         from .figures import draw
-        path = base.with_suffix("." + fig["format"])
+        path = named(fig["format"])
         write_atomic(path, draw(result))
         out.append(str(path))
     manifest = folder / f"{scene.name}-manifest.json"
     write_atomic(manifest, json.dumps(json_ready(result.manifest), indent=1))
     out.append(str(manifest))
     result.outputs = out
-    json_path = base.with_suffix(".json")
+    json_path = named("json")
     result.outputs.append(str(json_path))
     write_atomic(json_path, json.dumps(json_ready(result.as_dict()), indent=1))
 
