@@ -302,3 +302,18 @@ def test_numbers_keep_their_significant_digits(capsys):
     assert exact(1 - 1e-12) == "0.999999999999" and exact(10.0) == "10" and exact(1e-6) == "1e-06"
     out = granf_in_process(capsys, "theory", "--a-star", "1e-100", "--alpha-12", "0.999999999999")
     assert out.returncode == 0 and "T* = 1e+200" in out.stdout and "alpha_12 = 0.999999999999" in out.stdout
+
+
+def test_a_stdout_that_cannot_be_written_is_one_line_exit_2():
+    """`granf theory > /dev/full` and `granf theory >&-`: one line naming
+    standard output, status 2, no traceback (a full disk was a traceback, a
+    closed stdout exit 0 with the result lost)."""
+    import os
+    with open("/dev/full", "w") as full:
+        p = subprocess.run([sys.executable, "-m", "granf", "theory", "--json"], stdout=full, stderr=subprocess.PIPE,
+                           text=True, timeout=120)
+    assert p.returncode == 2 and p.stderr == "granf theory: error: cannot write to standard output " \
+                                             "(No space left on device)\n", p.stderr
+    p = subprocess.run([sys.executable, "-m", "granf", "theory"], stderr=subprocess.PIPE, text=True, timeout=120,
+                       preexec_fn=lambda: os.close(1))
+    assert p.returncode == 2 and p.stderr == "granf theory: error: standard output is closed; nothing was run\n"

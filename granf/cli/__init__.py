@@ -63,8 +63,19 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     _one_line_warnings(args.command)
+    if sys.stdout is None:    # started with stdout closed (`granf theory >&-`): nowhere for the result
+        print(f"granf {args.command}: error: standard output is closed; nothing was run", file=sys.stderr)
+        return 2
+    real_stdout, sys.stdout = sys.stdout, _GuardedStdout(sys.stdout)
     try:
-        return args.run(args)
+        status = args.run(args)
+        sys.stdout.flush()    # a full disk or a dead terminal is reported here, not at exit
+        return status
+    except StdoutError as exc:
+        import os
+        print(f"granf {args.command}: error: cannot write to standard output ({exc})", file=sys.stderr)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), real_stdout.fileno())   # no second error at exit
+        return 2
     except ClusterLost as exc:
         print(f"granf {args.command}: error: {exc}", file=sys.stderr)
         return 1
@@ -83,3 +94,34 @@ def main(argv: list[str] | None = None) -> int:
         detail = f"; {exc}" if str(exc) else ""
         print(f"granf {args.command}: interrupted{detail}", file=sys.stderr)
         return 130
+    finally:
+        sys.stdout = real_stdout
+
+
+class StdoutError(Exception):
+    """Writing the result to standard output failed (a full disk, /dev/full, EIO)."""
+
+
+class _GuardedStdout:
+    """sys.stdout while a command runs: a failed write becomes StdoutError,
+    reported in one line (a closed pipe stays BrokenPipeError: quiet, 141)."""
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def _guard(self, call, *args):
+        try:
+            return call(*args)
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            raise StdoutError(exc.strerror or str(exc)) from None
+
+    def write(self, text):
+        return self._guard(self._stream.write, text)
+
+    def flush(self):
+        return self._guard(self._stream.flush)
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
