@@ -10,7 +10,15 @@ import os
 import sys
 
 from ..errors import InputError
-from ..vocabulary import MAX_REPLICAS, MAX_THREADS
+from ..vocabulary import DISCUSSION_MIXTURE, MAX_REPLICAS, MAX_THREADS
+
+
+_MIXTURE_KEYS = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha", "alpha_11", "alpha_22", "alpha_12")
+
+
+def _empty_out(args) -> None:
+    if getattr(args, "out", None) is not None and not str(args.out).strip():
+        raise InputError("--out: an empty path (give a folder)")
 
 
 def _mixture(args):
@@ -166,7 +174,11 @@ def cmd_cost(args) -> int:
         if ext not in ("png", "pdf", "svg"):
             raise InputError(f"--figure must end in .png, .pdf or .svg, got {args.figure!r}")
         _check_writable_file("--figure", args.figure)
+    typed = [f"--{k.replace('_', '-')}" for k in _MIXTURE_KEYS if getattr(args, k) is not None]
     if args.scene:
+        if typed:
+            raise InputError(f"{typed[0]}: the mixture comes from the scene {args.scene}; give a scene or mixture "
+                             "flags, not both")
         from .. import scenes
         from ..scenes.planner import mixture_of
         sc = scenes.load(args.scene)
@@ -176,7 +188,12 @@ def cmd_cost(args) -> int:
         mixture = mixture_of(p.points[0])
         default = [q for q in sc.data["observe"]["quantities"] if q in OBSERVABLES["shear"]] or ["P_xy", "gamma"]
     else:
+        for k, v in DISCUSSION_MIXTURE.items():
+            if getattr(args, k) is None:
+                setattr(args, k, v)
         mixture, default = _mixture(args), ["P_xy", "gamma"]
+    from .. import theory
+    theory.solve(mixture)     # a mixture with no steady state is refused before the ladder runs
     obs = [o.strip() for o in args.observables.split(",")] if args.observables else default
     report = cost.measure_cost(mixture, obs, quick=args.quick, seed=args.seed,
                                progress=None if args.quiet else
@@ -215,6 +232,7 @@ def cmd_derive(args) -> int:
     """--out DIR works from any install (the derivation ships as
     granf.derivation); --check and rewriting in place need a source checkout."""
     import time
+    _empty_out(args)
     from ..derivation import codegen
     if args.out:
         from ..errors import writable_folder
@@ -283,6 +301,7 @@ def cmd_plan(args) -> int:
 
 def cmd_run(args) -> int:
     from .. import scenes
+    _empty_out(args)
     scene = _scene(args)
     if args.workers is None and args.scheduler is None:   # as always: no Dask
         result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet, fresh=args.fresh)

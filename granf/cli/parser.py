@@ -120,6 +120,8 @@ def build_parser() -> argparse.ArgumentParser:
                                    "--quick about 10 s.")
     p.add_argument("scene", nargs="?", metavar="SCENE", help="take the mixture and observables from this scene")
     _add_mixture_arguments(p)
+    # None: not typed (a scene's mixture may not be mixed with flags; cmd_cost fills the defaults)
+    p.set_defaults(mass_ratio=None, concentration_ratio=None, size_ratio=None, alpha=None)
     p.add_argument("--observables", metavar="LIST", default=None,
                    help="comma-separated (default P_xy,gamma; or the scene's quantities)")
     p.add_argument("--figure", metavar="FILE", help="write the log-log figure of error against seconds (.png, .pdf, .svg)")
