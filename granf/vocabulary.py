@@ -41,7 +41,7 @@ FLOWS = {
     "shear": Flow("shear",
                   quantities=("gamma", "a_star", "T_star", *PRESSURES, "zeta_star", "zeta_1", "zeta_2"),
                   theory=("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star", "zeta_1", "zeta_2"),
-                  series=("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy"),
+                  series=("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star", "zeta_1", "zeta_2"),
                   sizable=("P_xy", "P_xx", "P_yy", "P_zz", "gamma", "T_star", "a_star", "zeta_star")),
     "cooling": Flow("cooling",
                     quantities=("gamma", *PRESSURES, "zeta_star", "zeta_1", "zeta_2"),

@@ -173,6 +173,19 @@ BAD = [
     ("shear-only quantity", COOLING_GAMMA.replace('["gamma"]', '["T_star"]'), "unknown quantity 'T_star'"),
     ("panel not observed", COOLING_GAMMA.replace('panels = [{ y = "gamma" }]', 'panels = [{ y = "P_xy" }]'),
      "is not observed"),
+    ("log_x as a word", COOLING_GAMMA.replace('x = "alpha"', 'x = "alpha"\nlog_x = "no"'),
+     "output.figure.log_x: must be true or false, got 'no'"),
+    ("log_y as a word", COOLING_GAMMA.replace('{ y = "gamma" }', '{ y = "gamma", log_y = "yes" }'),
+     "log_y: must be true or false"),
+    ("title a number", COOLING_GAMMA.replace('x = "alpha"', 'x = "alpha"\ntitle = 5'),
+     "output.figure.title: must be a string"),
+    ("title unbalanced math", COOLING_GAMMA.replace('x = "alpha"', 'x = "alpha"\ntitle = "$\\\\alpha"'),
+     "unbalanced $"),
+    ("title bad math", COOLING_GAMMA.replace('x = "alpha"', 'x = "alpha"\ntitle = "$\\\\frac{1}$"'),
+     "cannot typeset"),
+    ("description bad math", COOLING_GAMMA.replace('description = "gamma', 'description = "$x^$ gamma'),
+     "description: cannot typeset"),
+    ("quantity twice", COOLING_GAMMA.replace('["gamma"]', '["gamma", "gamma"]'), "gamma given more than once"),
 ]
 
 
@@ -289,3 +302,31 @@ folder = "OUT"
         scenes.run_scene(scenes.load(scene_file(tmp_path, text, name)), progress=False)
     written = sorted(p.name for p in (tmp_path / "out").iterdir() if p.is_file())
     assert {"v1.5.csv", "v1.7.csv", "v1.5.json", "v1.7.json"} <= set(written) and "v1.csv" not in written
+
+
+def test_the_series_gives_the_cooling_rates_from_the_steady_balances(tmp_path):
+    """zeta_star, zeta_1, zeta_2 of the series (from a* P_i,xy* + (3/2) gamma_i
+    zeta_i* = 0, Eq. 2.19) against the theory's own (from the collision
+    integrals) near the elastic limit, where the series converges; an empty
+    column before."""
+    text = """
+description = "series cooling rates"
+[mixture]
+mass_ratio = 4
+concentration_ratio = 0.5
+alpha = [0.99, 0.995]
+[observe]
+quantities = ["zeta_star", "zeta_1", "zeta_2", "species.zeta"]
+[methods.theory]
+[methods.series]
+order = 6
+[output]
+folder = "OUT"
+"""
+    result = scenes.run_scene(scenes.load(scene_file(tmp_path, text, "zeta")), progress=False, write=False)
+    rows = {(r["method"], r["alpha_12"]): r for r in result.rows}
+    for alpha in (0.99, 0.995):
+        th, se = rows[("theory:two-temperature", alpha)], rows[("series", alpha)]
+        for k in ("zeta_star", "zeta_1", "zeta_2"):
+            assert se[k] == pytest.approx(th[k], rel=1e-6), (alpha, k, se[k], th[k])
+        assert se["species1.zeta"] == se["zeta_1"]

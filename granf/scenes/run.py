@@ -154,6 +154,13 @@ def _run_series(task: Task) -> list[dict]:
             v[f"species{i + 1}.P_xy"] = s.a0 * sum(c * e ** (k + 0.5) for k, c in enumerate(d["P_xy_over_a0"][i]))
         for comp in ("P_xx", "P_yy", "P_zz", "P_xy"):
             v[comp] = x[0] * v[f"species1.{comp}"] + x[1] * v[f"species2.{comp}"]
+        # The cooling rates from the steady balances, exact wherever the series is:
+        # a* P_i,xy* + (3/2) gamma_i zeta_i* = 0 (2.19), gamma_i = T_i/T; their sum is (2.28).
+        T_over_T = (v["gamma"] / (x[0] * v["gamma"] + x[1]), 1.0 / (x[0] * v["gamma"] + x[1]))
+        for i in (1, 2):
+            v[f"species{i}.T_over_T"] = T_over_T[i - 1]
+            v[f"species{i}.zeta"] = v[f"zeta_{i}"] = -2.0 / 3.0 * v["a_star"] * v[f"species{i}.P_xy"] / T_over_T[i - 1]
+        v["zeta_star"] = -2.0 / 3.0 * v["a_star"] * v["P_xy"]
         out.append(v)
     return out
 

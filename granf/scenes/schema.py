@@ -217,6 +217,9 @@ class Scene:
             if x not in allowed:
                 self._fail("observe.quantities", f"unknown quantity {x!r} for {flow['kind']} flow "
                                                  f"(known: {', '.join(allowed)})")
+        repeated = sorted({x for x in q if q.count(x) > 1})
+        if repeated:
+            self._fail("observe.quantities", f"{', '.join(repeated)} given more than once")
         ts = obs["time_series"]
         if not isinstance(ts, list) or not all(isinstance(x, str) and x in TIME_SERIES for x in ts):
             self._fail("observe.time_series", f"must be a list drawn from {', '.join(TIME_SERIES)}")
@@ -347,6 +350,14 @@ class Scene:
                 self._fail(f"output.figure.{k}", f"unknown key (takes: {', '.join(_FIGURE_DEFAULTS)})")
         if full["format"] not in ("png", "pdf", "svg"):
             self._fail("output.figure.format", f"must be png, pdf or svg, got {full['format']!r}")
+        if not isinstance(full["log_x"], bool):
+            self._fail("output.figure.log_x", f"must be true or false, got {full['log_x']!r}")
+        if not isinstance(full["title"], str):
+            self._fail("output.figure.title", f"must be a string, got {full['title']!r}")
+        for key, text in (("output.figure.title", full["title"]), ("description", self.data["description"])):
+            problem = _mathtext_problem(text)
+            if problem:
+                self._fail(key, problem)
         if full["x"] not in FIGURE_X:
             self._fail("output.figure.x", f"must be one of {', '.join(FIGURE_X)}, got {full['x']!r}")
         if not isinstance(full["panels"], list) or not 1 <= len(full["panels"]) <= 4:
@@ -360,6 +371,8 @@ class Scene:
                 if key not in _PANEL_DEFAULTS:
                     self._fail(f"output.figure.panels[{k}].{key}", "unknown key (a panel takes: y, log_y)")
             p = dict(_PANEL_DEFAULTS, **p)
+            if not isinstance(p["log_y"], bool):
+                self._fail(f"output.figure.panels[{k}].log_y", f"must be true or false, got {p['log_y']!r}")
             if p["y"] not in observed:
                 self._fail(f"output.figure.panels[{k}].y", f"{p['y']!r} is not observed (observe.quantities)")
             panels.append(p)
@@ -375,6 +388,25 @@ class Scene:
 
     def as_toml(self) -> str:
         return self.text if self.text is not None else _to_toml(self.data)
+
+
+def _mathtext_problem(text: str) -> str | None:
+    """Why `text` would not draw as a figure's title (an odd number of $, or
+    math matplotlib cannot typeset), else None: checked before anything runs
+    or is written. matplotlib's parser loads only for text with math in it."""
+    if "$" not in text.replace(r"\$", ""):
+        return None
+    parts = text.replace(r"\$", "").split("$")
+    if len(parts) % 2 == 0:
+        return f"unbalanced $ in {text!r} (math goes between two $)"
+    from matplotlib.mathtext import MathTextParser
+    parser = MathTextParser("path")
+    for math in parts[1::2]:
+        try:
+            parser.parse(f"${math}$")
+        except ValueError as exc:
+            return f"cannot typeset ${math}$ ({str(exc).splitlines()[-1].strip() or 'a mathtext error'})"
+    return None
 
 
 def _merge(into: dict, new: dict, source: str, text, prefix: str):
