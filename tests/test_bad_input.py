@@ -42,6 +42,9 @@ CASES += [(["dsmc", "--tolerance", "0.01", "--observables", "P_xz"], "--observab
           (["cost", "--observables", "nonsense"], "--observables"), (["cost", "--figure", "x.gif"], "--figure"),
           (["cost", "--figure", "/nonexistent/dir/x.png"], "--figure"), (["cost", "--seed", "-1"], "--seed")]
 CASES += [(["cost", flag, v], flag) for flag in MIXTURE_FLOATS for v in ("nan", "-1", "abc")]
+CASES += [(["dsmc", "--resume", "x.npz", "--tolerance", "0.01"], "--tolerance"),
+          (["dsmc", "--resume", "x.npz", "--checkpoint", "/proc/x/y"], "--checkpoint"),
+          (["dsmc", "--resume", "/nonexistent/dir/x.npz"], "--resume")]
 CASES += [(["cost", "discussion", flag, "5"], flag) for flag in ("--mass-ratio", "--alpha", "--alpha-12")]  # scene + flags
 CASES += [(["cost", "--alpha", "1", "--quick"], "--alpha"),                 # refused before the ladder runs
           (["run", "fig3", "--quick", "--out", ""], "--out"), (["run", "fig3", "--quick", "--out", " "], "--out"),

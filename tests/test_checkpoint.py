@@ -108,3 +108,39 @@ def test_a_damaged_or_foreign_checkpoint_is_one_line(tmp_path):
     assert out.returncode == 2 and "written by granf 0.0.1" in out.stderr and out.stderr.count("\n") == 1
     out = granf("dsmc", "--resume", str(tmp_path / "sim.ck"))
     assert out.returncode == 2 and "holds a Simulation, not a measured run" in out.stderr
+
+
+def _damaged(path, how):
+    import json as _json
+    data = dict(np.load(path))
+    if how == "empty":
+        path.write_bytes(b"")
+        return
+    if how == "truncated":
+        path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+        return
+    if how == "list header":
+        data["header"] = np.frombuffer(_json.dumps([1, 2]).encode(), dtype=np.uint8)
+    elif how == "nan velocity":
+        data["velocities"][0, 0, 0] = np.nan
+    elif how == "zero bound":
+        data["g_max"][:] = 0.0
+    with open(path, "wb") as fh:
+        np.savez(fh, **data)
+
+
+@pytest.mark.parametrize("how", ["empty", "truncated", "list header", "nan velocity", "zero bound"])
+def test_a_damaged_checkpoint_is_one_line_exit_2(tmp_path, capsys, how):
+    """Every way a checkpoint file can be damaged is refused by granf dsmc
+    --resume in one line naming the file (an empty file was an EOFError,
+    NaN velocities a ValueError)."""
+    from granf_cli import granf_in_process
+    run = dsmc.MeasuredRun.start(Mixture.common_alpha(10, 1, 1, 0.75), "shear", 2000, 2, seed=3,
+                                 settings=dsmc.RunSettings(measure_time=10), threads=1)
+    run.measure()
+    ck = tmp_path / "run.ck"
+    run.save(ck)
+    _damaged(ck, how)
+    out = granf_in_process(capsys, "dsmc", "--resume", str(ck))
+    assert out.returncode == 2 and out.stderr.count("\n") == 1 and "Traceback" not in out.stderr, out.stderr
+    assert out.stderr.startswith(f"granf dsmc: error: checkpoint {ck}: "), out.stderr

@@ -77,6 +77,10 @@ def _dsmc_run(args):
     from ..errors import bounded_positive, fraction, positive_int, seed64
     every = bounded_positive("checkpoint_every", getattr(args, "checkpoint_every", 5.0), (1e-3, 1e6))
     if getattr(args, "resume", None):
+        if getattr(args, "tolerance", None) is not None:
+            raise InputError("--tolerance: not with --resume (a resumed run keeps the settings it started with)")
+        # where the resumed run keeps checkpointing: its own file unless --checkpoint says otherwise
+        _check_writable_file("--checkpoint" if args.checkpoint else "--resume", args.checkpoint or args.resume)
         return dsmc.resume(args.resume, checkpoint=args.checkpoint, checkpoint_every=every)
     if getattr(args, "checkpoint", None):
         _check_writable_file("--checkpoint", args.checkpoint)

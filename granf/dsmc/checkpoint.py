@@ -73,7 +73,7 @@ def read(path) -> tuple[dict, dict]:
             raise ValueError("header")
     except FileNotFoundError:
         raise InputError(f"checkpoint {path}: no such file") from None
-    except (OSError, ValueError, KeyError, zipfile.BadZipFile, UnicodeDecodeError, json.JSONDecodeError):
+    except (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile, UnicodeDecodeError, json.JSONDecodeError):
         raise InputError(f"checkpoint {path}: not a granf checkpoint (damaged or another kind of file)") from None
     if header.get("format") != FORMAT or header.get("granf") != _version():
         raise InputError(f"checkpoint {path}: written by granf {header.get('granf')} (format {header.get('format')}); "

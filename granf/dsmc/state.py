@@ -257,6 +257,9 @@ class Simulation:
         sim.steps, sim.time, sim.kernel_seconds = header["steps"], header["time"], header["kernel_seconds"]
         if sim.velocities.shape != (3, uu["n1"] + uu["n2"], sim.replicas) or sim.state.shape != (4, sim.replicas):
             raise ValueError("shapes")
+        if not all(np.all(np.isfinite(a)) for a in (sim.velocities, sim.g_max, sim.carry)) or \
+                not np.all(sim.g_max > 0):
+            raise ValueError("a non-finite velocity, bound or carry")
         return sim
 
     def save(self, path: str | os.PathLike) -> None:
