@@ -330,3 +330,43 @@ folder = "OUT"
         for k in ("zeta_star", "zeta_1", "zeta_2"):
             assert se[k] == pytest.approx(th[k], rel=1e-6), (alpha, k, se[k], th[k])
         assert se["species1.zeta"] == se["zeta_1"]
+
+
+CACHE_SCENE = """
+description = "cache"
+[mixture]
+alpha = [0.8]
+[methods.dsmc]
+particles = 1000
+replicas = 2
+measure_time = 5
+[output]
+folder = "OUT"
+"""
+
+
+@pytest.mark.parametrize("damage", ["[]", "null", "incomplete", "folder", "cache is a file"])
+def test_a_damaged_cache_costs_a_recomputation_not_the_run(tmp_path, damage):
+    """Cache entries that are [], null, a dict without the payload, a folder,
+    and .granf-cache itself a file: the run still gives the same numbers
+    (recomputed; an entry it cannot write is a warning). Tracebacks before."""
+    import warnings as _warnings
+    path = scene_file(tmp_path, CACHE_SCENE, "cache")
+    first = scenes.run_scene(scenes.load(path), progress=False)
+    root = tmp_path / "out" / ".granf-cache"
+    (entry,) = root.glob("*.json")
+    if damage == "cache is a file":
+        for p in root.iterdir():
+            p.unlink()
+        root.rmdir()
+        root.write_text("")
+    elif damage == "folder":
+        entry.unlink()
+        entry.mkdir()
+    else:
+        entry.write_text({"[]": "[]", "null": "null", "incomplete": json.dumps({"hash": entry.stem})}[damage])
+    with _warnings.catch_warnings():
+        _warnings.simplefilter("ignore")
+        again = scenes.run_scene(scenes.load(path), progress=False)
+    pick = lambda res: [(r["method"], r["gamma"], r["gamma_err"]) for r in res.rows]  # noqa: E731
+    assert pick(again) == pick(first)

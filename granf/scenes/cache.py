@@ -40,6 +40,10 @@ def spec_hash(spec: dict) -> str:
     return hashlib.sha256(canonical.encode()).hexdigest()
 
 
+# What every cached payload holds (scenes.tasks builds it).
+PAYLOAD_KEYS = frozenset({"values", "errors", "species", "counters", "settings", "time_series", "distribution"})
+
+
 class TaskCache:
     """Results by specification hash, in `folder`/.granf-cache/."""
 
@@ -50,14 +54,31 @@ class TaskCache:
         return self.root / f"{h}.json"
 
     def get(self, h: str) -> dict | None:
+        """The cached payload of `h`, or None (missing, damaged or of another
+        specification: computed again, and the entry rewritten)."""
         try:
             with open(self._path(h), encoding="utf-8") as fh:
                 entry = json.load(fh)
         except (OSError, ValueError):
-            return None                     # missing or damaged: computed again
-        return entry if entry.get("hash") == h else None
+            return None
+        if not isinstance(entry, dict) or entry.get("hash") != h or not PAYLOAD_KEYS <= entry.keys():
+            return None
+        return entry
 
     def put(self, h: str, payload: dict) -> None:
-        self.root.mkdir(parents=True, exist_ok=True)
-        with atomic_open(self._path(h), "w", encoding="utf-8") as fh:
-            json.dump({"hash": h, **payload}, fh)
+        """Keep `payload`; a cache that cannot be written (read-only, or
+        .granf-cache not a folder) costs a recomputation later, so it is a
+        warning, not a failure of the run whose results are at hand."""
+        try:
+            if self.root.exists() and not self.root.is_dir():
+                raise NotADirectoryError(f"{self.root} is not a folder")
+            if self._path(h).is_dir():
+                raise IsADirectoryError(f"{self._path(h)} is a folder")
+            self.root.mkdir(parents=True, exist_ok=True)
+            with atomic_open(self._path(h), "w", encoding="utf-8") as fh:
+                json.dump({"hash": h, **payload}, fh)
+        except OSError as exc:
+            import warnings
+            from ..errors import GranfWarning
+            warnings.warn(f"result not cached ({exc.strerror or exc}): a rerun computes it again",
+                          GranfWarning, stacklevel=2)
