@@ -50,7 +50,9 @@ CASES += [(["cost", "--alpha", "1", "--quick"], "--alpha"),                 # re
           (["run", "fig3", "--quick", "--out", ""], "--out"), (["run", "fig3", "--quick", "--out", " "], "--out"),
           (["derive", "--out", ""], "--out")]
 CASES += [(["run", "fig3", "--quick", "--scheduler", "tcp://127.0.0.1:1"], "--scheduler"),   # nobody listens
-          (["run", "fig3", "--quick", "--scheduler", "nonsense://x"], "--scheduler")]
+          (["run", "fig3", "--quick", "--scheduler", "nonsense://x"], "--scheduler"),
+          (["run", "fig3", "--quick", "--scheduler", "ucx://127.0.0.1:8786"], "--scheduler"),
+          (["run", "fig3", "--quick", "--scheduler", "tls://127.0.0.1:1"], "--scheduler")]
 
 
 def _call(argv, capsys):
@@ -89,3 +91,54 @@ def test_a_good_granf_threads_is_the_default_thread_count(monkeypatch):
     assert default_threads() == 3
     monkeypatch.delenv("GRANF_THREADS")
     assert default_threads() >= 1
+
+
+def _server(reply: bytes | None):
+    """A loopback server on a free port that answers every connection with
+    `reply` (None: accepts and stays silent, as an HTTP server waiting for a
+    request line). Bounded: it stops when its socket is closed."""
+    import socket
+    import threading
+    srv = socket.socket()
+    srv.bind(("127.0.0.1", 0))
+    srv.listen(8)
+    held = []
+
+    def serve():
+        while True:
+            try:
+                conn, _ = srv.accept()
+            except OSError:
+                break
+            held.append(conn)
+            if reply is not None:
+                try:
+                    conn.sendall(reply)
+                except OSError:
+                    pass
+
+    threading.Thread(target=serve, daemon=True).start()
+
+    def close():
+        srv.close()
+        for c in held:
+            c.close()
+    return f"tcp://127.0.0.1:{srv.getsockname()[1]}", close
+
+
+@pytest.mark.parametrize("reply,needle", [(b"\xff" * 64, "does not answer as a Dask scheduler"),
+                                          (None, "cannot reach a Dask scheduler")], ids=["garbage", "silent"])
+def test_a_service_that_is_not_a_dask_scheduler_is_one_line(reply, needle, capsys, tmp_path, monkeypatch):
+    """Garbage (was a MemoryError of '3.07 EiB' or a raw Dask error) and a
+    server that never answers the handshake (was a hang): one line, status 2."""
+    pytest.importorskip("distributed")
+    from granf.scenes import distributed as d
+    monkeypatch.setattr(d, "CONNECT_SECONDS", 2.0)
+    monkeypatch.chdir(tmp_path)
+    address, close = _server(reply)
+    try:
+        code, out, err = _call(["run", "fig3", "--quick", "--scheduler", address], capsys)
+    finally:
+        close()
+    assert code == 2 and err.count("\n") == 1 and needle in err and "Traceback" not in err, err
+    assert list(tmp_path.iterdir()) == []

@@ -83,15 +83,44 @@ def connect(workers: int | None = None, scheduler: str | None = None):
     address = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
     if not address:
         raise InputError("--scheduler: give an address (tcp://HOST:PORT) or set DASK_SCHEDULER_ADDRESS")
+    if "://" in address and not address.startswith("tcp://"):
+        raise InputError(f"--scheduler: {address}: granf connects to tcp://HOST:PORT schedulers (tls:// and "
+                         "ucx:// need a Dask security or UCX configuration that granf does not set up)")
     _probe(address)
     try:
-        client = distributed.Client(address, timeout="10s")
+        client = _client_within(distributed, address, CONNECT_SECONDS)
     except (OSError, TimeoutError) as exc:
         raise InputError(f"--scheduler: cannot reach a Dask scheduler at {address} ({type(exc).__name__})") from None
-    except ValueError as exc:     # not an address Dask knows
-        raise InputError(f"--scheduler: {exc}") from None
+    except (MemoryError, TypeError, EOFError, ValueError) as exc:   # it answers, but not as a Dask scheduler
+        raise InputError(f"--scheduler: {address} does not answer as a Dask scheduler ({exc})") from None
     with client:
         yield client
+
+
+# The whole connection, handshake included: Client's own timeout does not bound
+# a server that accepts and then waits (an HTTP server reading a request line).
+CONNECT_SECONDS = 15.0
+
+
+def _client_within(distributed, address: str, seconds: float):
+    """distributed.Client(address), or TimeoutError after `seconds`."""
+    import threading
+    box: dict = {}
+
+    def connect_():
+        try:
+            box["client"] = distributed.Client(address, timeout="10s")
+        except BaseException as exc:       # handed to the caller's thread
+            box["error"] = exc
+
+    t = threading.Thread(target=connect_, daemon=True, name="granf-dask-connect")
+    t.start()
+    t.join(seconds)
+    if t.is_alive():
+        raise TimeoutError(f"no Dask handshake within {seconds:g} s")
+    if "error" in box:
+        raise box["error"]
+    return box["client"]
 
 
 def _probe(address: str) -> None:
