@@ -42,6 +42,7 @@ CASES += [(["dsmc", "--tolerance", "0.01", "--observables", "P_xz"], "--observab
           (["cost", "--observables", "nonsense"], "--observables"), (["cost", "--figure", "x.gif"], "--figure"),
           (["cost", "--figure", "/nonexistent/dir/x.png"], "--figure"), (["cost", "--seed", "-1"], "--seed")]
 CASES += [(["cost", flag, v], flag) for flag in MIXTURE_FLOATS for v in ("nan", "-1", "abc")]
+CASES += [(["dsmc", "--tolerance", "0.05", "--concentration-ratio", "1e-6"], "--concentration-ratio")]   # 4.5 GiB pilot
 CASES += [(["dsmc", "--resume", "x.npz", "--tolerance", "0.01"], "--tolerance"),
           (["dsmc", "--resume", "x.npz", "--checkpoint", "/proc/x/y"], "--checkpoint"),
           (["dsmc", "--resume", "/nonexistent/dir/x.npz"], "--resume")]

@@ -33,6 +33,10 @@ class _Pilot:
 
 
 _PILOT = _Pilot()
+# Particles x replicas a pilot may simulate (0.5 GiB of velocities, about a
+# second here): beyond, the composition the tolerance asks for is refused up
+# front instead of a silent multi-gigabyte pilot.
+PILOT_LIMIT = 20_000_000
 _SLOW = ("T_star", "a_star", "gamma", "zeta_star")
 # The main run starts from the pilot's steady temperature, so its transient is
 # shorter than the pilot's (measured over the tolerance tests: about 20 reduced times).
@@ -88,7 +92,14 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
                              f"{step:g} (about {floor:.2g}): reduce collision_step to "
                              f"{tol / (3 * floors[worst]):.2g} or less, or leave it out to have it chosen")
     cores = threads or max_threads()          # for the predicted seconds only: never for what runs
-    min_n = int(max(_PILOT.particles, particles_for_composition(mixture)))
+    need = particles_for_composition(mixture)
+    # With --allow-coarse the composition may be coarse, so the pilot stays small.
+    min_n = _PILOT.particles if allow_coarse else int(max(_PILOT.particles, need))
+    if min_n * _PILOT.replicas > PILOT_LIMIT:      # refused before anything is allocated or run
+        raise InputError(f"concentration_ratio {mixture.concentration_ratio:g}: meeting it within 1% takes "
+                         f"N = {need:,}, so the pilot alone would simulate N R = {min_n * _PILOT.replicas:,} "
+                         f"({24 * min_n * _PILOT.replicas / 2**30:.1f} GiB of velocities) before the run is "
+                         "sized; give a larger ratio, or --allow-coarse for a coarser composition")
     measure = measure_for(obs)
     pilot_time = _PILOT.slow_measure_time if any(o in _SLOW for o in obs) else _PILOT.measure_time
     pilot = dsmc.run(mixture, flow, particles=min_n, replicas=_PILOT.replicas, seed=derived_seed(seed, "pilot"),
