@@ -35,6 +35,7 @@ __all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "extend", "resume"
 
 # progress(reduced_time) after every chunk
 Progress = Callable[[float], None] | None
+CLUSTER_LIMITS = "replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine"
 DEFAULT_COLLISION_STEP = {"shear": 0.01, "cooling": 0.05, "free": 0.05}
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
 
@@ -226,7 +227,7 @@ class MeasuredRun:
         sim: Any
         if client is not None:
             if settings.distribution or engine != "fortran":
-                raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+                raise InputError(CLUSTER_LIMITS)
             from .blocks import ReplicaBlocks
             positive_int("replicas", replicas)
             sim = ReplicaBlocks(client, mixture, flow, particles, replicas, seed, t_start, pressures,
@@ -234,8 +235,7 @@ class MeasuredRun:
         else:
             sim = Simulation(mixture, flow, particles, replicas, seed, t_start, engine, threads,
                              initial_pressures=pressures)
-        run = cls(sim, settings)
-        return run
+        return cls(sim, settings)
 
     @property
     def distributed(self) -> bool:
@@ -246,9 +246,7 @@ class MeasuredRun:
         """Step to the steady state, measure it, and return the result
         (counters["wall_seconds"]: since the run was started or last measured)."""
         if checkpoint is not None and (self.distributed or self.sim.engine != "fortran"):
-            raise InputError("checkpoints need the Fortran engine in one process"
-                             if not self.distributed else
-                             "replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+            raise InputError(CLUSTER_LIMITS if self.distributed else "checkpoints need the Fortran engine")
         result = _measure(self, progress=progress, keep_velocities=keep_velocities, checkpoint=checkpoint,
                           checkpoint_every=checkpoint_every)
         result.counters["wall_seconds"] = time.perf_counter() - self._started
@@ -266,7 +264,7 @@ class MeasuredRun:
     def save(self, path: str | os.PathLike) -> None:
         """The whole run in one checkpoint file, written atomically."""
         if self.distributed:
-            raise InputError("replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+            raise InputError(CLUSTER_LIMITS)
         header, arrays = self.sim.snapshot()
         loop_header, loop_arrays = self.loop.snapshot()
         write_checkpoint(path, dict(header, run=self.settings.as_dict(), time_unit=self.time_unit,
@@ -340,7 +338,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         settings = RunSettings.from_measure(measure, **fields)
     if checkpoint is not None and (client is not None or engine != "fortran"):
         raise InputError("checkpoints need the Fortran engine" if client is None else
-                         "replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine")
+                         CLUSTER_LIMITS)
     measured = MeasuredRun.start(mixture, flow, particles, replicas, seed, settings, engine=engine, threads=threads,
                                  allow_coarse=allow_coarse, client=client, blocks=blocks)
     try:
