@@ -7,16 +7,14 @@ import sys
 import pytest
 
 import granf
+from granf_cli import granf as run          # a fresh interpreter: version, help, exit status
+from granf_cli import granf_in_process
 
 
 def _names(flag: str, line: str) -> bool:
     """The flag appears as a whole word (not as part of another flag)."""
     import re
     return re.search(rf"(?<![\w-]){re.escape(flag)}(?![\w-])", line) is not None
-
-
-from granf_cli import granf as run  # noqa: E402  (a fresh interpreter: version, help, exit status)
-from granf_cli import granf_in_process  # noqa: E402
 
 
 def test_version_is_the_one_in_meson_build():
@@ -141,9 +139,6 @@ def test_theory_single_temperature_at_prescribed_a_star(capsys):
     d = json.loads(granf_in_process(capsys, "theory", "--approximation", "single-temperature", "--a-star", "0.4798063643821987",
                        "--json").stdout)
     assert round(-d["P_xy"], 3) == 0.456 and round(d["P_yy"], 3) == 0.815
-
-
-import pytest  # noqa: E402
 
 
 @pytest.mark.parametrize("args,flag", [

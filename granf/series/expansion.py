@@ -93,9 +93,8 @@ class SeriesExpansion:
         layout; imports SymPy, for the user who asks."""
         if self.exact is None:
             raise InputError("no exact coefficients: expand(..., exact=True)")
-        conv = {k: [x.to_sympy() for x in v] if k in ("alpha", "gamma") else [[x.to_sympy() for x in sp] for sp in v]
+        return {k: [x.to_sympy() for x in v] if k in ("alpha", "gamma") else [[x.to_sympy() for x in per] for per in v]
                 for k, v in self.exact.items()}
-        return conv
 
     def as_dict(self, exact: bool = False) -> dict:
         out: dict[str, object] = {"mixture": {"mass_ratio": self.mass_ratio, "concentration_ratio": self.concentration_ratio,

@@ -177,9 +177,11 @@ class FieldElement:
     def to_sympy(self):
         """The same number as a SymPy expression (imports SymPy: for users and tests)."""
         import sympy as sp
-        return sp.expand(sum((sp.Rational(c.numerator, c.denominator) * sp.sqrt(sp.Rational(r.numerator, r.denominator))
-                              for key, c in self.terms.items()
-                              for r in (self.radicand(key),)), sp.Integer(0)))
+        total = sp.Integer(0)
+        for key, c in self.terms.items():
+            r = self.radicand(key)
+            total += sp.Rational(c.numerator, c.denominator) * sp.sqrt(sp.Rational(r.numerator, r.denominator))
+        return sp.expand(total)
 
 
 class RadicalField:
