@@ -125,7 +125,7 @@ contains
   !> arrays, so results do not depend on the thread count. The call releases
   !> the GIL (f2py threadsafe): it touches no Python object, so other Python
   !> threads (a second run, a Dask worker's event loop) go on meanwhile.
-  subroutine dsmc_advance(n1, n2, ntot, nrep, v, state, g_max, carry, mass, restitution, rate, &
+  subroutine dsmc_advance(n1, n2, ntot, nrep, v, state, g_max, carry, thermostat, mass, restitution, rate, &
                           shear_rate, dt, nsteps, sample_every, flow, measure, nsamples, threads, &
                           moments, energy_change, counters, effects, ierr)
     !f2py threadsafe
@@ -133,6 +133,7 @@ contains
     real(dp), intent(inout) :: v(3, ntot, nrep)
     integer(i8), intent(inout) :: state(4, nrep)
     real(dp), intent(inout) :: g_max(3, nrep), carry(3, nrep)
+    real(dp), intent(inout) :: thermostat(nrep)       ! the cooling thermostat's energy (0: not yet set)
     real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
     real(dp), intent(out) :: moments(6, 2, nsamples, nrep)
     real(dp), intent(out) :: energy_change(2, nsamples, nrep)
@@ -141,7 +142,7 @@ contains
     integer(i4), intent(out) :: ierr
     integer :: r
     integer(i8) :: stream_own(4), counters_own(3, 3), effects_own(n_effects)
-    real(dp) :: g_own(3), carry_own(3)
+    real(dp) :: g_own(3), carry_own(3), target_own
 
     ierr = ierr_ok
     moments = 0.0_dp
@@ -166,21 +167,23 @@ contains
     ! draw writing to them would bounce the line between cores (measured:
     ! two threads slower than one).
     !$omp parallel do schedule(static, 1) num_threads(max(threads, 1)) default(none) &
-    !$omp   shared(nrep, state, g_max, carry, v, n1, n2, mass, restitution, rate, shear_rate, dt, nsteps, &
+    !$omp   shared(nrep, state, g_max, carry, thermostat, v, n1, n2, mass, restitution, rate, shear_rate, dt, nsteps, &
     !$omp          sample_every, flow, measure, moments, energy_change, counters, effects) &
-    !$omp   private(r, stream_own, g_own, carry_own, counters_own, effects_own)
+    !$omp   private(r, stream_own, g_own, carry_own, target_own, counters_own, effects_own)
     do r = 1, nrep
       stream_own = state(:, r)
       g_own = g_max(:, r)
       carry_own = carry(:, r)
+      target_own = thermostat(r)
       counters_own = 0_i8
       effects_own = 0_i8
       call advance_replica(stream_own, v(:, :, r), n1, n2, mass, restitution, rate, shear_rate, dt, &
-                           nsteps, sample_every, flow, measure, g_own, carry_own, moments(:, :, :, r), &
+                           nsteps, sample_every, flow, measure, g_own, carry_own, target_own, moments(:, :, :, r), &
                            energy_change(:, :, r), counters_own, effects_own)
       state(:, r) = stream_own
       g_max(:, r) = g_own
       carry(:, r) = carry_own
+      thermostat(r) = target_own
       counters(:, :, r) = counters_own
       effects(:, r) = effects_own
     end do

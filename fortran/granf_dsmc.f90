@@ -40,20 +40,23 @@ contains
   !> since the previous sample (per particle).
   !> `effects` counts what was done (positions: granf_codes' effect_*).
   !> `stream` is the replica's generator state (xoshiro256**).
+  !> `energy_target` is the cooling thermostat's total kinetic energy; 0 on
+  !> the first call, which takes the current one. Kept by the caller, so a
+  !> trajectory does not depend on how its steps are split into calls.
   pure subroutine advance_replica(stream, v, n1, n2, mass, restitution, rate, shear_rate, dt, &
-                                  nsteps, sample_every, flow, measure, g_max, carry, moments, &
-                                  energy_change, counters, effects)
+                                  nsteps, sample_every, flow, measure, g_max, carry, energy_target, &
+                                  moments, energy_change, counters, effects)
     integer(i8), intent(inout) :: stream(4)
     real(dp), intent(inout), contiguous :: v(:, :)
     integer, intent(in) :: n1, n2, nsteps, sample_every, flow, measure
     real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
-    real(dp), intent(inout) :: g_max(3), carry(3)
+    real(dp), intent(inout) :: g_max(3), carry(3), energy_target
     real(dp), intent(out) :: moments(:, :, :)        ! (6, 2, nsamples)
     real(dp), intent(out) :: energy_change(:, :)     ! (2, nsamples)
     integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
     integer(i8), intent(inout) :: effects(n_effects)
     integer :: step, sample, f1, f2, n, p
-    real(dp) :: de(2), de_step(2), energy_target, e_species(2), strain
+    real(dp) :: de(2), de_step(2), e_species(2), strain
     logical :: tensor, account
     type(pair_t) :: pairs(3)       ! (1,1), (2,2), (1,2)
     type(tally_t) :: tally(3)
@@ -74,7 +77,7 @@ contains
     end do
     de = 0.0_dp
     sample = 0
-    if (flow == flow_cooling) then
+    if (flow == flow_cooling .and. .not. (energy_target > 0.0_dp)) then
       energy_target = kinetic_energy(v(:, 1:n1), mass(1)) + kinetic_energy(v(:, f2:n1 + n2), mass(2))
     end if
     strain = 0.0_dp

@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from granf import Mixture, dsmc
+from granf.dsmc.record import SampleRecord
 from granf_cli import granf
 
 ARGS = ["dsmc", "--particles", "20000", "--replicas", "2", "--seed", "7", "--measure-time", "500", "--json"]
@@ -144,3 +145,49 @@ def test_a_damaged_checkpoint_is_one_line_exit_2(tmp_path, capsys, how):
     out = granf_in_process(capsys, "dsmc", "--resume", str(ck))
     assert out.returncode == 2 and out.stderr.count("\n") == 1 and "Traceback" not in out.stderr, out.stderr
     assert out.stderr.startswith(f"granf dsmc: error: checkpoint {ck}: "), out.stderr
+
+
+def _same(a, b, where):
+    """Two attribute values equal bit for bit (arrays, containers, scalars)."""
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        assert np.array_equal(np.asarray(a), np.asarray(b)) and np.asarray(a).dtype == np.asarray(b).dtype, where
+    elif isinstance(a, (list, tuple)):
+        assert len(a) == len(b), where
+        for k, (x, y) in enumerate(zip(a, b)):
+            _same(x, y, f"{where}[{k}]")
+    elif isinstance(a, SampleRecord):    # buffers grown by doubling: the samples are what is held
+        for name in ("n", "moments", "energy", "intervals", "steps", "reduced_times", "times"):
+            _same(getattr(a, name), getattr(b, name), f"{where}.{name}")
+    elif hasattr(a, "__dict__") and not isinstance(a, type):
+        _same_state(a, b, where)
+    else:
+        assert a == b, (where, a, b)
+
+
+def _same_state(a, b, where):
+    assert set(vars(a)) == set(vars(b)), (where, set(vars(a)) ^ set(vars(b)))
+    for name in vars(a):
+        if name == "kernel_seconds":
+            continue        # timing, not state
+        _same(getattr(a, name), getattr(b, name), f"{where}.{name}")
+
+
+@pytest.mark.parametrize("flow", ["shear", "cooling"])
+def test_every_piece_of_a_runs_state_survives_the_checkpoint(tmp_path, flow):
+    """The class of defect, not one instance: a snapshot that drops any
+    attribute of the Simulation, the loop state or the sample record (the
+    bounds' rescaling reference, the thermostat's energy, the fractional
+    candidates, ...) gives a restored run that differs here, attribute by
+    attribute, before any step shows it."""
+    m = Mixture.common_alpha(4, 1 / 3, 1, 0.8)
+    run = dsmc.MeasuredRun.start(m, flow, particles=600, replicas=2, seed=5,
+                                 settings=dsmc.RunSettings(measure_time=2.0, max_time=60.0, distribution=True))
+    run.measure()
+    run.save(tmp_path / "run.ck")
+    back = dsmc.MeasuredRun.load(tmp_path / "run.ck")
+    assert run.loop.t_ref is not None and run.loop.record.n > 0 and run.loop.histograms
+    if flow == "cooling":
+        assert np.all(run.sim.thermostat > 0)
+    _same_state(run.sim, back.sim, "sim")
+    _same_state(run.loop, back.loop, "loop")
+    assert run.settings == back.settings and run.time_unit == back.time_unit

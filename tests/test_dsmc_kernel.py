@@ -161,3 +161,24 @@ def test_the_kernel_call_releases_the_gil():
     inside = [x for x in ticks if start + margin < x < end - margin]
     assert end - start > 0.05, "the call was too short to tell"
     assert len(inside) > 100, (len(inside), end - start)
+
+
+@pytest.mark.parametrize("flow", ["shear", "cooling"])
+def test_a_trajectory_does_not_depend_on_how_its_steps_are_split_into_kernel_calls(flow):
+    """Everything a step draws and carries (generator state, unit vectors,
+    the fractional candidate, the bounds, the strain of the lazy shear
+    stream) lives in the Simulation between calls: 12 steps in one call, in
+    two of 6 or in 3 + 9 give the same bits."""
+    m = Mixture.common_alpha(4, 0.5, 1.3, 0.7)
+
+    def run(splits):
+        sim = dsmc.Simulation(m, flow, 2000, 2, 11, initial_temperature=0.1)
+        dt = sim.time_step(0.05, 0.02)
+        samples = [sim.advance(n, dt, 3) for n in splits]
+        return sim, np.concatenate([s[0] for s in samples], axis=1), np.concatenate([s[1] for s in samples], axis=1)
+
+    whole, m12, e12 = run([12])
+    for splits in ([6, 6], [3, 9], [3, 3, 3, 3]):
+        part, mp, ep = run(splits)
+        assert np.array_equal(whole.velocities, part.velocities), splits
+        assert np.array_equal(m12, mp) and np.array_equal(e12, ep) and np.array_equal(whole.counters, part.counters)

@@ -24,7 +24,7 @@ from ..errors import InputError
 
 __all__ = ["write", "read", "FORMAT"]
 
-FORMAT = 2    # 2: the run settings as RunSettings fields, the paper time unit apart
+FORMAT = 3    # 2: the run settings as RunSettings fields, the paper time unit apart; 3: the thermostat
 
 
 def _version() -> str:

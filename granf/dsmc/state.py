@@ -191,7 +191,6 @@ class Simulation:
             raise InputError("replica blocks need the Fortran engine")
         self.first_replica = first_replica
         streams = RandomStreams(seed, self.replicas, first_replica)
-        self._streams = streams
         v = np.empty((3, n, self.replicas), order="F")
         for r in range(self.replicas):
             v[:, :n1, r] = streams.maxwellian(n1, m1, t0, r).T
@@ -209,6 +208,9 @@ class Simulation:
         width = np.sqrt(t0 * np.array([2 / m1, 2 / m2, 1 / m1 + 1 / m2]))
         self.g_max = np.asfortranarray(np.repeat(5 * width[:, None], self.replicas, axis=1))
         self.carry = np.zeros((3, self.replicas), order="F")
+        # The cooling thermostat's total kinetic energy per replica, set by
+        # the kernel's first call and kept here (0: not yet set).
+        self.thermostat = np.zeros(self.replicas)
         self.counters = np.zeros((3, 3), dtype=np.int64)  # (candidates, collisions, exceeded) x pair
         # shear updates, thermostat rescales, accumulations: temperature, tensor, energy (see granf_dsmc.f90)
         self.effects = np.zeros(len(EFFECTS), dtype=np.int64)
@@ -232,7 +234,7 @@ class Simulation:
                   "units": {"n1": u.n1, "n2": u.n2, "masses": list(u.masses), "densities": list(u.densities),
                             "diameters": list(u.diameters), "shear_rate": u.shear_rate}}
         arrays = {"velocities": self.velocities, "state": self.state, "g_max": self.g_max, "carry": self.carry,
-                  "counters": self.counters, "effects": self.effects}
+                  "thermostat": self.thermostat, "counters": self.counters, "effects": self.effects}
         return header, arrays
 
     @classmethod
@@ -253,12 +255,15 @@ class Simulation:
         sim.state = np.asfortranarray(arrays["state"])
         sim.g_max = np.asfortranarray(arrays["g_max"])
         sim.carry = np.asfortranarray(arrays["carry"])
+        sim.thermostat = np.array(arrays["thermostat"], dtype=float)
         sim.counters, sim.effects = arrays["counters"].copy(), arrays["effects"].copy()
         sim.steps, sim.time, sim.kernel_seconds = header["steps"], header["time"], header["kernel_seconds"]
         if sim.velocities.shape != (3, uu["n1"] + uu["n2"], sim.replicas) or sim.state.shape != (4, sim.replicas):
             raise ValueError("shapes")
-        if not all(np.all(np.isfinite(a)) for a in (sim.velocities, sim.g_max, sim.carry)) or \
-                not np.all(sim.g_max > 0):
+        if sim.thermostat.shape != (sim.replicas,):
+            raise ValueError("shapes")
+        if not all(np.all(np.isfinite(a)) for a in (sim.velocities, sim.g_max, sim.carry, sim.thermostat)) or \
+                not np.all(sim.g_max > 0) or np.any(sim.thermostat < 0):
             raise ValueError("a non-finite velocity, bound or carry")
         return sim
 
@@ -341,7 +346,7 @@ class Simulation:
         if self.engine == "fortran":
             moments, energy, counters, effects, ierr = _api.dsmc_advance(
                 n1=u.n1, n2=u.n2, v=self.velocities, state=self.state, g_max=self.g_max, carry=self.carry,
-                mass=args[0], restitution=args[1], rate=args[2], shear_rate=args[3], dt=dt, nsteps=nsteps,
+                thermostat=self.thermostat, mass=args[0], restitution=args[1], rate=args[2], shear_rate=args[3], dt=dt, nsteps=nsteps,
                 sample_every=sample_every, flow=args[7], measure=measure, nsamples=nsamples, threads=self.threads)
             _check_ierr(ierr, "dsmc")
             self.effects += effects.sum(axis=1)
