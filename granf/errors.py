@@ -11,7 +11,7 @@ import numbers
 import os
 from pathlib import Path
 
-__all__ = ["InputError", "ClusterLost", "GranfWarning", "writable_folder", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
+__all__ = ["InputError", "ClusterLost", "GranfWarning", "ResultCaveat", "writable_folder", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
            "fraction"]
 
 
@@ -25,6 +25,12 @@ class ClusterLost(RuntimeError):
 
 class GranfWarning(UserWarning):
     """Something the user should know about a run (the CLI prints it as one line)."""
+
+
+class ResultCaveat(GranfWarning):
+    """A number of a result that is not what it says (an error bar that is a
+    lower bound, a value that is the starting state held); the result's
+    counters list them, and whoever presents the result says so again."""
 
 
 def _real(name: str, value) -> float:

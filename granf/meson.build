@@ -42,6 +42,7 @@ py.install_sources(
   'theory/__init__.py',
   'theory/cooling.py',
   'theory/equations.py',
+  'theory/relaxation.py',
   'theory/roots.py',
   'theory/shear.py',
   subdir: 'granf/theory',

@@ -7,7 +7,7 @@ import math
 from .vocabulary import DISCUSSION_MIXTURE
 
 __all__ = ["theory_table", "precision_table", "dsmc_table", "compare_table", "series_table", "format_table",
-           "with_error"]
+           "with_error", "dsmc_caveats"]
 
 
 def format_table(header: list[str], rows: list[list[str]]) -> str:
@@ -71,14 +71,30 @@ def precision_table(errors: dict) -> str:
             + format_table(["quantity", "relative error", "correct digits"], rows))
 
 
-def with_error(value: float, error: float) -> str:
-    """value(error) with the error's two significant digits, e.g. 0.4951(5)."""
+def with_error(value: float, error: float, lower_bound: bool = False) -> str:
+    """value(error) with the error's two significant digits, e.g. 0.4951(5);
+    value(>error) when the error is only a lower bound."""
     import math
     if not (error > 0 and math.isfinite(error)):
         return num(value)
     digits = max(0, 1 - int(math.floor(math.log10(error))))
     scaled = round(error * 10**digits)
-    return f"{value:.{digits}f}({scaled})"
+    return f"{value:.{digits}f}({'>' if lower_bound else ''}{scaled})"
+
+
+def dsmc_caveats(counters: dict) -> list[str]:
+    """What a DSMC result's numbers are not (counters' unrelaxed and
+    too_short_for), one line each; empty when every number is what it says."""
+    lines = []
+    if counters.get("unrelaxed"):
+        lines.append(f"not relaxed: {', '.join(counters['unrelaxed'])} (the temperature relaxes over 1/zeta* = "
+                     f"{counters['relaxation_reduced_time']:.3g} reduced times and the run stepped "
+                     f"{counters['transient_reduced_time'] + counters['measured_reduced_time']:.3g}: the "
+                     "starting state held, not a measurement)")
+    if counters.get("too_short_for"):
+        lines.append(f"(>e): error bar a lower bound for {', '.join(counters['too_short_for'])} (one replica, "
+                     f"shorter than its correlation time allows: use two or more replicas or measure longer)")
+    return lines
 
 
 def _counters_line(c) -> str:
@@ -94,12 +110,16 @@ def dsmc_table(result) -> str:
             f"{st['replicas']} replicas, seed {st['seed']}", _mixture_line(result.mixture), ""]
     keys = ["gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_zz", "P_xy", "energy_balance"] \
         if result.flow == "shear" else ["gamma", "zeta_star", "zeta_1", "zeta_2", "P_xx", "P_yy", "P_zz", "P_xy"]
-    rows = [[k, with_error(v[k], e[k])] for k in keys if k in v]
+    c = result.counters
+    short, held = set(c.get("too_short_for", ())), set(c.get("unrelaxed", ()))
+    rows = [[k, "not relaxed" if k in held else with_error(v[k], e[k], k in short)] for k in keys if k in v]
     s1, s2 = result.species
     srows = [[k, with_error(s1[k], s1[k + "_err"]), with_error(s2[k], s2[k + "_err"])]
              for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy") if k in s1]   # what was measured
     out = ("\n".join(head) + format_table(["quantity", "value(error)"], rows) + "\n\n"
-           + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(result.counters))
+           + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(c))
+    for line in dsmc_caveats(c):
+        out += "\n" + line
     tol = result.counters.get("tolerance")
     if tol:
         achieved = ", ".join(f"{k} {v:.3%}" for k, v in tol["achieved"].items())
@@ -142,6 +162,7 @@ def cost_table(report) -> str:
     t = report.transient
     lines.append(f"transient: median {t['reduced_time_median']:.1f} reduced times (max {t['reduced_time_max']:.1f}); "
                  f"measured in {report.seconds:.1f} s")
+    lines += [f"note: {n}" for n in report.notes]
     return "\n".join(lines)
 
 
@@ -183,6 +204,11 @@ def series_table(s, exact: bool = False) -> str:
              g(s.P_yy[1, k]), g(s.P_xx[0, k]), g(s.P_xx[1, k])] for k in range(s.order + 1)]
     out = "\n".join(head) + format_table(["k", "alpha_k", "gamma_k", "P1_xy", "P2_xy", "P1_yy", "P2_yy",
                                            "P1_xx", "P2_xx"], rows)
+    from .series import radius
+    r = radius(s)
+    out += ("\n\nradius of convergence in 1 - alpha^2: " + (
+        f"about {r:.3g} (ratio test on the last two orders): the truncated series holds for alpha > "
+        f"{math.sqrt(max(0.0, 1 - r)):.4g}" if math.isfinite(r) else "not estimated (one order; use --order 1 or more)"))
     if exact and s.exact is not None:
         out += "\n\nexact:"
         for k in range(s.order + 1):

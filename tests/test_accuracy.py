@@ -97,8 +97,12 @@ def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
     assert out.returncode == 0, out.stderr
     d = json.loads(out.stdout)
     names = {(m["name"], m["observable"]) for m in d["methods"]}
-    assert {("dsmc", "P_xy"), ("dsmc", "gamma"), ("series", "gamma"), ("pade", "gamma"),
-            ("theory", "P_xy")} <= names
+    assert {("dsmc", "P_xy"), ("dsmc", "gamma"), ("pade", "gamma"), ("theory", "P_xy")} <= names
+    # alpha = 0.75 is beyond the truncated series' radius (1 - alpha^2 = 0.44 against about 0.3): not
+    # drawn, and said so
+    radius = d["series_radius"]
+    assert not radius["inside"] and radius["dissipation"] > radius["radius_in_dissipation"]
+    assert ("series", "gamma") not in names and any("radius of convergence" in n for n in d["notes"])
     for m in d["methods"]:
         assert m["points"] and all({"seconds", "error"} <= set(p) for p in m["points"])
         if m["name"] == "dsmc":

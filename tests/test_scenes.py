@@ -370,3 +370,34 @@ def test_a_damaged_cache_costs_a_recomputation_not_the_run(tmp_path, damage):
         again = scenes.run_scene(scenes.load(path), progress=False)
     pick = lambda res: [(r["method"], r["gamma"], r["gamma_err"]) for r in res.rows]  # noqa: E731
     assert pick(again) == pick(first)
+
+
+def test_the_series_leaves_points_beyond_its_radius_empty_and_says_so(tmp_path):
+    """Orders 2 and 5 of mu = 10 from alpha = 0.3 wrote P_yy* = -2.63 and
+    gamma = -10.98 into the table, or failed with a math domain error:
+    beyond the estimated radius the cells are empty, with one warning per
+    task, and every value written is a realizable state."""
+    from granf.errors import GranfWarning
+    text = """
+description = "series radius"
+[mixture]
+mass_ratio = 10
+alpha = [0.3, 0.5, 0.7, 0.9, 0.95, 0.99]
+[observe]
+quantities = ["gamma", "T_star", "P_yy", "P_xy"]
+[methods.series]
+order = {order}
+[output]
+folder = "OUT"
+"""
+    for order in (2, 5):
+        scene = scenes.load(scene_file(tmp_path, text.replace("{order}", str(order)), f"radius{order}"))
+        with pytest.warns(GranfWarning, match="radius of convergence.*left empty") as caught:
+            result = scenes.run_scene(scene, progress=False, write=False)
+        assert len([w for w in caught if "left empty" in str(w.message)]) == 1
+        rows = {r["alpha_12"]: r for r in result.rows if r["method"] == "series"}
+        assert "gamma" not in rows[0.3] and "T_star" not in rows[0.3]          # empty, not garbage
+        assert rows[0.99]["gamma"] > 1 and rows[0.99]["T_star"] > 0
+        for r in rows.values():
+            if "gamma" in r:
+                assert r["gamma"] > 0 and r["T_star"] > 0 and r["P_yy"] > 0 and r["P_xy"] ** 2 < r["P_yy"] * 3

@@ -232,3 +232,33 @@ def test_expand_takes_a_mixture_as_the_ratios_it_holds():
         series.expand(m, 0.5)
     with pytest.raises(InputError, match="give a Mixture"):
         series.expand(4.0, order=3)
+
+
+def test_the_estimated_radius_separates_convergence_from_divergence():
+    """Checked against the numeric solver, not the series itself: inside
+    half the estimated radius, order 10 is closer to the solver than order
+    6; at twice the radius, adding orders makes it worse."""
+    s = series.expand(10, 1, 1, 10, arithmetic="float")
+    r = series.radius(s)
+    assert 0.2 < r < 0.4, r                  # the ratios settle at 0.30 by order 10
+    m = Mixture.common_alpha(10, 1, 1, 0.9)
+    for e, converges in ((0.5 * r, True), (min(0.95, 2 * r), False)):
+        alpha = math.sqrt(1 - e)
+        exact = theory.solve(Mixture.common_alpha(10, 1, 1, alpha)).gamma
+        err = {k: abs(1 + sum(c * e ** (j + 1) for j, c in enumerate(s.dissipation["gamma"][:k])) - exact)
+               for k in (7, 11)}
+        assert (err[11] < err[7]) == converges, (e, err)
+    del m
+
+
+@pytest.mark.parametrize("order", [0, 1, 2, 4, 6])
+def test_at_alpha_never_gives_an_unrealizable_state(order):
+    s = series.expand(10, 1, 1, order, arithmetic="float")
+    for alpha in np.linspace(0.01, 0.999, 60):
+        for pade in (False, True):
+            pt = series.at_alpha(s, float(alpha), 0.5, pade=pade)
+            v = pt.values
+            assert (pt.problem is None) == bool(v)
+            if v:
+                assert v["T_star"] > 0 and v["gamma"] > 0 and v["P_yy"] > 0 and v["P_xx"] > 0
+                assert v["P_xy"] ** 2 < v["P_xx"] * v["P_yy"]

@@ -70,3 +70,91 @@ def test_reported_errors_match_the_scatter_between_seeds(seeded_runs, key):
     ok, ratio = _calibrated(values, errors)
     assert ok, (key, ratio)
     assert not _calibrated(values, errors, 0.5)[0] and not _calibrated(values, errors, 2.0)[0], (key, ratio)
+
+
+# --- the integrated-autocorrelation estimator on series of known correlation time -------------
+
+def _ar1(rng, phi, replicas, samples, burn=300):
+    """AR(1) series x_t = phi x_(t-1) + e_t: tau_int = (1 + phi)/(1 - phi) exactly."""
+    from scipy.signal import lfilter
+    e = rng.normal(size=(replicas, samples + burn))
+    return lfilter([1.0], [1.0, -phi], e, axis=-1)[:, burn:]
+
+
+@pytest.mark.parametrize("phi", [0.0, 0.5, 0.9])
+def test_integrated_time_recovers_a_known_correlation_time(rng, phi):
+    from granf.dsmc.statistics import integrated_time
+    tau, window = integrated_time(_ar1(rng, phi, 4, 20000))
+    exact = (1 + phi) / (1 - phi)
+    assert window > 0 and abs(tau / exact - 1) < 0.1, (tau, exact)
+
+
+@pytest.mark.parametrize("phi, replicas", [(0.85, 4), (0.6, 1)])
+def test_correlated_error_matches_the_scatter_of_the_mean(rng, phi, replicas):
+    """Over 600 series of 400 samples (tau = 4-12): the RMS z of the mean is
+    1 within its sampling error (about 3%), and so is RMS(error)/scatter.
+    Without the correction for the subtracted mean, or with a window stopped
+    at c = 1, the errors come out 5-15% low."""
+    from granf.dsmc.statistics import correlated_error
+    x = _ar1(rng, phi, 600 * replicas, 400).reshape(600, replicas, 400)
+    means = x.mean(axis=(1, 2))
+    errors = np.array([correlated_error(s)[0] for s in x])
+    scatter = np.std(means)
+    z = np.sqrt(np.mean((means / errors) ** 2))
+    assert 0.93 < z < 1.07, z
+    assert 0.95 < np.sqrt(np.mean(errors ** 2)) / scatter < 1.15
+
+
+def test_correlated_error_is_never_below_the_uncorrelated_one(rng):
+    from granf.dsmc.statistics import correlated_error
+    x = _ar1(rng, -0.6, 1, 4000)     # anticorrelated: tau_int = 0.25
+    error, tau, reliable = correlated_error(x)
+    assert tau == 1.0 and error == pytest.approx(np.std(x, ddof=1) / np.sqrt(x.size)) and reliable
+
+
+def test_a_series_too_short_for_its_correlation_time_is_not_reliable(rng):
+    from granf.dsmc.statistics import correlated_error
+    assert not correlated_error(_ar1(rng, 0.98, 1, 400))[2]      # tau = 99 samples in 400
+    assert correlated_error(_ar1(rng, 0.98, 1, 40000))[2]
+
+
+# --- one replica: error bars that carry the autocorrelation ------------------------------------
+
+@pytest.fixture(scope="module")
+def one_replica_runs():
+    """48 seeded one-replica runs long enough for T*'s correlation time
+    (N = 500, 600 reduced times, about 30 correlation times of T*)."""
+    import warnings
+
+    from granf import Mixture, dsmc
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return [dsmc.run(m, particles=500, replicas=1, seed=7000 + s, measure_time=600) for s in range(48)]
+
+
+@pytest.mark.parametrize("key", ["P_xy", "P_yy", "gamma", "T_star", "zeta_star"])
+def test_one_replica_errors_match_the_scatter_between_seeds(one_replica_runs, key):
+    """Reblocking to its last levels gave T* errors 10-40 times too small
+    with one replica (RMS z 9.7); the autocorrelation-time errors give RMS z
+    about 1 (48 seeds: its sampling error is about 12%, and a tail of
+    underestimates is what remains of a 30-correlation-time series)."""
+    values = np.array([r[key] for r in one_replica_runs])
+    errors = np.array([r.errors[key] for r in one_replica_runs])
+    z = np.sqrt(np.mean(((values - values.mean()) / errors) ** 2))
+    assert 0.7 < z < 1.4, z
+    assert not 0.7 < np.sqrt(np.mean(((values - values.mean()) / (0.5 * errors)) ** 2)) < 1.4
+    for r in one_replica_runs:      # never below what the samples would give uncorrelated
+        assert r.errors[key] >= r.counters["error_estimate"][key]["uncorrelated_error"] * (1 - 1e-12)
+
+
+def test_a_short_one_replica_run_says_its_t_star_error_is_a_lower_bound():
+    """100 reduced times hold about 8 correlation times of T* (1/zeta* = 6.3):
+    too few for an error bar; the result says so, and --json gives none."""
+    from granf import Mixture, dsmc
+    from granf.errors import ResultCaveat
+    with pytest.warns(ResultCaveat, match="lower bounds"):
+        r = dsmc.run(Mixture.common_alpha(10, 1, 1, 0.75), particles=2000, replicas=1, seed=18)
+    assert "T_star" in r.counters["too_short_for"] and "P_xy" not in r.counters["too_short_for"]
+    d = r.as_dict()
+    assert d["T_star_err"] is None and d["T_star_err_lower_bound"] == r.errors["T_star"] and d["P_xy_err"] > 0

@@ -28,6 +28,7 @@ import numpy as np
 
 from ..dsmc.measured import DEFAULT_COLLISION_STEP
 from ..mixture import Mixture
+from ..vocabulary import MAX_TIME
 
 __all__ = ["CostReport", "measure_cost", "fit_power_law", "fit_linear"]
 
@@ -78,12 +79,13 @@ class CostReport:
     seconds: float
     quick: bool = False
     notes: list[str] = field(default_factory=list)
+    series_radius: dict | None = None       # the series' estimated radius and where this mixture is
 
     def as_dict(self) -> dict:
         return {"mixture": self.mixture.as_dict(), "observables": list(self.observables), "quick": self.quick,
                 "methods": self.methods, "biases": self.biases, "transient": self.transient,
                 "error_model": self.error_model, "first_sonine_model_error": self.model_error,
-                "seconds": self.seconds}
+                "series_radius": self.series_radius, "seconds": self.seconds, "notes": self.notes}
 
 
 def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, collision_step=None, **kw):
@@ -91,7 +93,7 @@ def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, c
     from .sized import measure_for
     r = dsmc.run(mixture, "shear", particles=particles, replicas=replicas, seed=seed, measure_time=measure_time,
                  collision_step=collision_step, measure=measure_for(observables), **kw,
-                 max_time=max(5000.0, 3 * measure_time),
+                 max_time=max(MAX_TIME, 3 * measure_time),
                  chunk_time=max(5.0, measure_time / 100))   # the driver's per-chunk work grows with the run
     return r
 
@@ -233,8 +235,13 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
         d, de = dsmc_best[k]
         model_error[k] = {"first_sonine": x_exact, "dsmc": d, "dsmc_err": de,
                           "relative": x_exact / d - 1, "relative_err": abs(x_exact / d) * de / abs(d)}
+    r = series.radius(expansion)
+    radius = {"radius_in_dissipation": r if math.isfinite(r) else None, "dissipation": e, "inside": e < r}
+    notes = [] if e < r or not common_alpha else [
+        f"the truncated series is not shown: 1 - alpha^2 = {e:.3g} is beyond its estimated radius of convergence "
+        f"{r:.3g} (alpha > {math.sqrt(max(0.0, 1 - r)):.3g}); its Pade approximants are"]
     return CostReport(mixture, obs, methods, biases, transient, error_model, model_error,
-                      time.perf_counter() - t_start, quick)
+                      time.perf_counter() - t_start, quick, notes, radius)
 
 
 def _median_seconds(fn, repeats):
@@ -252,35 +259,17 @@ def _theory_value(state, k):
 
 
 def _series_value(s, k, order, e, *, pade, mixture):
-    """The series (or its [L/M] Pade) of observable k truncated at `order`,
-    at e = 1 - alpha^2, and the median seconds of one evaluation."""
+    """The series (or its [L/M] Pade, L + M = order) of observable k with
+    orders 0..order of each series in e = 1 - alpha^2 (series.at_alpha),
+    and the median seconds of one evaluation; None where at_alpha gives no
+    value (beyond the radius, a pole, unrealizable)."""
     from .. import series
-    d = s.dissipation
-    x = (mixture.x1, mixture.x2)
-
-    def one_plus(coeffs):
-        c = coeffs[: order]
-        if pade:   # [L/M] with L + M = order, as the scenes' series method
-            if order < 2:
-                return None
-            L = order // 2
-            return float(series.pade(list(c), L, order - L)(e))
-        return 1.0 + sum(ci * e ** (j + 1) for j, ci in enumerate(c))
+    if pade and order < 2:
+        return None, None
+    alpha = math.sqrt(1.0 - e)
 
     def value():
-        if k == "gamma":
-            return one_plus(d["gamma"])
-        if k in ("T_star", "a_star"):
-            a2 = sum(ci * e ** (j + 1) for j, ci in enumerate(d["a_star_squared"][: order + 1]))
-            return 1 / a2 if k == "T_star" else math.sqrt(a2)
-        if k == "P_xy":
-            return sum(x[i] * s.a0 * sum(ci * e ** (j + 0.5) for j, ci in enumerate(d["P_xy_over_a0"][i][: order + 1]))
-                       for i in range(2))
-        if k in ("P_xx", "P_yy", "P_zz"):
-            key = "P_yy" if k == "P_zz" else k
-            parts = [one_plus(d[key][i]) for i in range(2)]
-            return None if None in parts else x[0] * parts[0] + x[1] * parts[1]
-        return None
+        return series.at_alpha(s, alpha, mixture.x1, terms=order + 1, pade=pade).values.get(k)
 
     if pade and k not in ("gamma", "P_xx", "P_yy", "P_zz"):
         return None, None

@@ -149,7 +149,7 @@ class ErrorModel:
             tau[k] = 0.5 * dt * (se / se0) ** 2 if se0 > 0 else math.nan
             var[k] = K[k] / (2 * tau[k]) if tau[k] > 0 else math.nan
             prior[k] = prior_variance(k, result)
-            plateau[k] = bool(est["plateau"])
+            plateau[k] = bool(est["reliable"])
         total_time = c["transient_reduced_time"] + T
         threads_busy = max(1, min(R, c["threads"]))
         sppt = c["kernel_seconds"] * threads_busy / (N * R * total_time)

@@ -41,7 +41,7 @@ _SLOW = ("T_star", "a_star", "gamma", "zeta_star")
 # The main run starts from the pilot's steady temperature, so its transient is
 # shorter than the pilot's (measured over the tolerance tests: about 20 reduced times).
 _TRANSIENT_AFTER_PILOT = 20.0
-_FIRST_SHARE = 0.9        # of the predicted averaging time, before extending
+_FIRST_SHARE = 0.6        # of the predicted averaging time, before extending
 _MAX_EXTENSIONS = 3
 
 

@@ -10,7 +10,7 @@ import os
 import sys
 
 from ..errors import InputError
-from ..vocabulary import DISCUSSION_MIXTURE, MAX_REPLICAS, MAX_THREADS
+from ..vocabulary import DISCUSSION_MIXTURE, MAX_REPLICAS, MAX_THREADS, MAX_TIME
 
 
 _MIXTURE_KEYS = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha", "alpha_11", "alpha_22", "alpha_12")
@@ -108,7 +108,7 @@ def _dsmc_run(args):
     measure_time = bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
     return dsmc.run(mixture, flow=args.flow, particles=args.particles, replicas=args.replicas,
                     seed=args.seed, measure_time=measure_time, threads=args.threads,
-                    max_time=max(5000.0, 3 * measure_time), time_series=getattr(args, "time_series", False),
+                    max_time=max(MAX_TIME, 3 * measure_time), time_series=getattr(args, "time_series", False),
                     allow_coarse=args.allow_coarse, checkpoint=getattr(args, "checkpoint", None),
                     checkpoint_every=every, **({} if step is None else {"collision_step": step}))
 

@@ -22,10 +22,12 @@ import numpy as np
 
 from ..errors import InputError, fraction, positive_finite, positive_int
 from ..mixture import Mixture
+from ..vocabulary import MAX_TIME
 from .checkpoint import read as read_checkpoint
 from .checkpoint import write as write_checkpoint
 from .distribution import distribution as velocity_distribution
 from .record import LoopState
+from ..theory.relaxation import SLOW_QUANTITIES, check_relaxation, relaxation_time
 from .reduced import steady_statistics
 from .state import EFFECTS, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, check_composition
 from .stepping import run_to_steady
@@ -60,11 +62,17 @@ class DSMCResult:
         return self.values[key]
 
     def as_dict(self) -> dict:
-        """The JSON form: every value X with its standard error X_err."""
+        """The JSON form: every value X with its standard error X_err. What
+        is not what it says is null: X and X_err for the quantities in
+        counters["unrelaxed"] (the starting state held), X_err for those in
+        counters["too_short_for"] (then X_err_lower_bound)."""
         out: dict[str, object] = {"flow": self.flow, "mixture": self.mixture.as_dict()}
+        held, short = set(self.counters.get("unrelaxed", ())), set(self.counters.get("too_short_for", ()))
         for k, v in self.values.items():
-            out[k] = v
-            out[k + "_err"] = self.errors[k]
+            out[k] = None if k in held else v
+            out[k + "_err"] = None if k in held or k in short else self.errors[k]
+            if k in short and k not in held:
+                out[k + "_err_lower_bound"] = self.errors[k]
         out["species"] = self.species
         out["counters"] = self.counters
         out["settings"] = self.settings
@@ -145,7 +153,7 @@ class RunSettings:
     collision_step: float | None = None
     shear_step: float = 0.02
     measure_time: float = 100.0
-    max_time: float = 5000.0
+    max_time: float = MAX_TIME
     sample_interval: float = 0.25
     chunk_time: float = 5.0
     initial_temperature: float = 1.0
@@ -223,6 +231,7 @@ class MeasuredRun:
         if flow == "cooling" and mixture.elastic:
             raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
         check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)
+        check_relaxation(mixture, flow, settings.initial_temperature, settings.measure_time, settings.max_time)
         t_start, pressures = _starting_state(mixture, flow, settings.initial_temperature)
         sim: Any
         if client is not None:
@@ -299,13 +308,17 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     fields may also be given here as keywords (measure_time=200, ...), and
     `measure` as a scene's planner gives the effects. The transient is
     detected by MSER-5 on the replica-averaged T* (shear) or gamma and zeta*
-    (cooling), then measure_time is averaged. Standard errors follow each
-    observable's own correlation time: reblocking (Flyvbjerg-Petersen) up to
-    whole replicas, the level picked by the criterion of Lee, Needs and
-    Drummond; without a plateau, the spread of the R replica means
-    (unbiased for R >= 2). With one replica and no plateau the observable is
-    listed in counters["too_short_for"] and a GranfWarning says its error bar
-    is a lower bound. counters["error_estimate"] gives each block size.
+    (cooling), and in shear not before the temperature has relaxed from its
+    start (granf.theory.relaxation; a start it cannot relax from within
+    max_time is refused), then measure_time is averaged. Standard errors
+    follow each observable's integrated autocorrelation time (Sokal's
+    window; see reduced.steady_statistics); where a run is too short for
+    it, the spread of the R replica means (R >= 2). With one replica and a
+    run too short, the observable is listed in counters["too_short_for"] and
+    a ResultCaveat warning says its error bar is a lower bound; an averaging
+    window shorter than the relaxation time lists T* and a* in
+    counters["unrelaxed"] (the starting state held). counters["error_estimate"]
+    gives each correlation time.
     Without the tensor effect no P component is reported, without the
     energy effect no cooling rate; with the distribution effect the result
     carries per-species marginal histograms of the reduced peculiar
@@ -398,18 +411,31 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
     finally:
         if previous is not None:
             signal.signal(signal.SIGINT, previous)
-    values, errors, nblocks, estimate = steady_statistics(units, flow, record, transient)
+    tau = relaxation_time(mixture, flow)
+    slow = {k: 2.0 * tau for k in SLOW_QUANTITIES} if tau is not None else {}
+    values, errors, estimate = steady_statistics(units, flow, record, transient, slow)
     top_values, top_errors, species = _package(sim, flow, values, errors, tensor=st.tensor, energy_on=st.energy)
     rt = record.reduced_times
     kept = [h for h in histograms if h[0] >= rt[transient]]
-    lower_bounds = sorted(k for k in top_values if k in estimate and not estimate[k][1]) if sim.replicas < 2 else []
+    lower_bounds = sorted(k for k in top_values if k in estimate and not estimate[k][2])
     if lower_bounds:
         import warnings
 
-        from ..errors import GranfWarning
+        from ..errors import ResultCaveat
         warnings.warn(f"one replica and a run too short for its correlation times: the error bars of "
                       f"{', '.join(lower_bounds)} are lower bounds (use two or more replicas, or measure longer)",
-                      GranfWarning, stacklevel=3)
+                      ResultCaveat, stacklevel=3)
+    # A run that stepped, in all, less than the relaxation time cannot have
+    # moved T from where it started: its T* is the starting state held.
+    stepped = float(rt[-1])
+    unrelaxed = [k for k in SLOW_QUANTITIES if k in top_values] if tau is not None and stepped < tau else []
+    if unrelaxed:
+        import warnings
+
+        from ..errors import ResultCaveat
+        warnings.warn(f"the temperature relaxes over 1/zeta* = {tau:.3g} reduced times and this run stepped "
+                      f"{stepped:.3g}: {', '.join(unrelaxed)} are the starting state held, not measured "
+                      f"(raise measure_time above {tau:.3g})", ResultCaveat, stacklevel=3)
     c, fx = sim.counters, dict(zip(EFFECTS, (int(x) for x in sim.effects)))
     n_total = units.n1 + units.n2
     counters = {"steps": int(sim.steps), "candidates": {p: int(c[0, k]) for k, p in enumerate(PAIRS)},
@@ -417,13 +443,14 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
                 "bound_exceeded": {p: int(c[2, k]) for k, p in enumerate(PAIRS)},
                 "kernel_seconds": sim.kernel_seconds, "threads": sim.threads,
                 "transient_reduced_time": float(rt[transient]), "measured_reduced_time": float(rt[-1] - rt[transient]),
-                "blocks": nblocks, "shear_updates": fx["shear_updates"],
+                "shear_updates": fx["shear_updates"],
                 "thermostat_rescales": fx["thermostat_rescales"],
-                "error_estimate": {k: {"block_samples": estimate[k][0], "plateau": estimate[k][1],
-                                       "uncorrelated_error": estimate[k][2]}
+                "error_estimate": {k: {"uncorrelated_error": estimate[k][0], "correlation_time": estimate[k][1],
+                                       "reliable": estimate[k][2]}
                                    for k in top_values if k in estimate},
                 "sample_interval": float(np.mean(np.diff(rt[transient:]))) if rt.size - transient > 1 else math.nan,
-                "too_short_for": lower_bounds,
+                "too_short_for": lower_bounds, "unrelaxed": unrelaxed,
+                "relaxation_reduced_time": tau,
                 "accumulations": {"temperature": fx["temperature"], "tensor": fx["tensor"], "energy": fx["energy"],
                                   "time_series": n_total * sim.replicas * record.n if st.time_series else 0,
                                   "histogram": n_total * sim.replicas * len(kept)}}

@@ -1,6 +1,6 @@
 """The reduced observables of DSMC samples (Eqs. 2.8.1, 2.14, 2.19 and the
 paper's reduced units) and their standard errors over the steady part of a
-run, by reblocking."""
+run, from integrated autocorrelation times."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import numpy as np
 
 from ..vocabulary import TENSOR_COMPONENTS
 from .units import SimulationUnits, collision_frequency
-from .statistics import batch_means, optimal_block_level
+from .statistics import WINDOW_C, correlated_error
 
 __all__: list[str] = []     # package-private: granf.dsmc.measured and .stepping use these
 
@@ -63,55 +63,54 @@ def loss_temperatures(flow: str, moments: np.ndarray, energy: np.ndarray, steps:
     return Ti
 
 
-def steady_statistics(units: SimulationUnits, flow: str, record, transient: int):   # record: record.SampleRecord
+def steady_statistics(units: SimulationUnits, flow: str, record, transient: int,
+                      slow: dict[str, float] | None = None):   # record: record.SampleRecord
     """Averages over the steady part and standard errors that follow each
-    observable's correlation time, by reblocking.
+    observable's correlation time.
 
-    The steady samples of every replica are averaged in blocks of 2**l
-    samples, l = 0, 1, ... while a replica holds two blocks, each observable
-    is computed per block, and its standard error is the spread of the
-    R x blocks values (statistics.optimal_block_level picks the plateau).
-    Without a plateau, and with R >= 2 replicas, the last level is the whole
-    replica: R independent means, an unbiased estimate however long the
-    correlation time (with R - 1 degrees of freedom), but never less than
-    the largest blocks' error, itself a lower bound there (as the largest
-    blocks give with one replica). Returns the values, the errors, the
-    smallest block count and per observable (block samples, plateau found,
-    the error the samples would have if uncorrelated: level 0)."""
+    Each observable is computed per sample of every replica, and its error
+    is that of the mean of the R x S correlated samples from the integrated
+    autocorrelation time (statistics.correlated_error: Sokal's window, the
+    replicas' autocorrelations averaged, corrected for their means). slow: a floor on the integrated correlation time (reduced
+    time) of the observables the theory knows to relax slowly (T*, a*:
+    granf.theory.relaxation), which a short series underestimates. Where the
+    series is too short for its own correlation time, the spread of the R
+    replica means (R >= 2: unbiased, with R - 1 degrees of freedom) is
+    averaged in; with one replica the error is then a lower bound (not
+    reliable).
+
+    Returns the values, the errors and per observable (uncorrelated error,
+    integrated correlation time in reduced time, reliable)."""
     post_m = record.moments[:, transient:]          # (R, S, 2, 6)
     post_e = record.energy[:, transient:]           # (R, S, 2)
-    post_dt = record.intervals[transient:]
+    post_rate = post_e / record.intervals[transient:][None, :, None]
     post_tr = loss_temperatures(flow, record.moments, record.energy, record.steps)[:, transient:]
     R, S = post_m.shape[:2]
-    whole = reduced_observables(units, post_m.mean(axis=(0, 1)), (post_e / post_dt[None, :, None]).mean(axis=(0, 1)),
-                     post_tr.mean(axis=(0, 1)))
-    counts = []
-    nb = S
-    while nb >= 2:
-        counts.append(nb)
-        nb = S // (2 ** len(counts))
-    if R >= 2:
-        counts.append(1)                            # the whole replica as one block
-    levels = []
-    for nb in counts:
-        bm = batch_means(np.moveaxis(post_m, 1, -1), nb)                  # (R, 2, 6, nb)
-        be = batch_means(np.moveaxis(post_e, 1, -1), nb)                  # (R, 2, nb)
-        bdt = batch_means(post_dt, nb)                                    # (nb,)
-        btr = batch_means(np.moveaxis(post_tr, 1, -1), nb)                # (R, 2, nb)
-        block = reduced_observables(units, np.moveaxis(bm, -1, 1), np.moveaxis(be / bdt, -1, 1), np.moveaxis(btr, -1, 1))
-        levels.append({k: float(np.std(arr, ddof=1) / math.sqrt(arr.size)) for k, arr in block.items()})
+    rt = record.reduced_times[transient:]
+    interval = float(np.mean(np.diff(rt))) if rt.size > 1 else 1.0
+    whole = reduced_observables(units, post_m.mean(axis=(0, 1)), post_rate.mean(axis=(0, 1)),
+                                post_tr.mean(axis=(0, 1)))
+    per_sample = reduced_observables(units, post_m, post_rate, post_tr)                          # (R, S)
+    replica = reduced_observables(units, post_m.mean(axis=1), post_rate.mean(axis=1), post_tr.mean(axis=1))
     values = {k: float(whole[k]) for k in whole}
     errors, estimate = {}, {}
     for k in values:
-        se = [lv[k] for lv in levels]
-        level, found = optimal_block_level(se[: len(counts) - (1 if R >= 2 else 0)] or se, R * S)
-        errors[k] = se[level]
-        if not found and R >= 2:
-            # The R replica means have only R - 1 degrees of freedom: by
-            # chance their spread can fall below what the largest blocks
-            # already show, itself a lower bound without a plateau; the
-            # larger of the two is kept.
-            level = len(se) - 1
-            errors[k] = max(se)
-        estimate[k] = (S // counts[level], found, se[0])
-    return values, errors, min(counts) * R, estimate
+        series = per_sample[k]
+        error, tau, reliable = correlated_error(series)
+        floor = (slow or {}).get(k, 0.0) / interval
+        if tau < floor:     # then the series must also be long enough for the floor's window
+            error, tau = error * math.sqrt(floor / tau), floor
+            reliable = reliable and 2 * (2 * WINDOW_C * tau + 1) < S
+        if not reliable and R >= 2:
+            # The spread of the R replica means is unbiased however long the
+            # correlation time, but has R - 1 degrees of freedom; averaging
+            # the two variances keeps it unbiased with fewer wild values
+            # (over 144 seeds at R = 4, the RMS z of T* is 1.05 against 2.2
+            # from the spread alone).
+            spread = float(np.std(replica[k], ddof=1)) / math.sqrt(R)
+            error = math.sqrt(0.5 * (error * error + spread * spread))
+            reliable = True
+        errors[k] = error
+        estimate[k] = (float(np.std(series, ddof=1)) / math.sqrt(series.size) if series.size > 1 else 0.0,
+                       tau * interval, reliable)
+    return values, errors, estimate

@@ -3,9 +3,15 @@ batch means."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-__all__ = ["mser_truncation", "batch_means", "optimal_block_level"]
+__all__ = ["mser_truncation", "batch_means", "optimal_block_level", "autocorrelation", "integrated_time",
+           "correlated_error", "WINDOW_C"]
+
+# Sokal's window: the autocorrelation sum stops at lag M >= WINDOW_C tau(M).
+WINDOW_C = 5.0
 
 
 def mser_truncation(series: np.ndarray, batch: int = 5, drift_sigmas: float = 4.0) -> int | None:
@@ -63,3 +69,63 @@ def optimal_block_level(standard_errors, samples: int) -> tuple[int, bool]:
         if (2.0**level) ** 3 > 2.0 * samples * (value / se[0]) ** 4:
             return level, True
     return se.size - 1, False
+
+
+def autocorrelation(series: np.ndarray) -> np.ndarray:
+    """The normalised autocorrelation function of (R, n) series (R
+    independent replicas of one stationary process), lags 0 .. n - 1: each
+    replica's autocovariance about its own mean, averaged over the replicas
+    before normalising, as emcee's autocorr does for walkers
+    (Foreman-Mackey et al., PASP 125 (2013) 306). By FFT, zero-padded
+    against wrap-around."""
+    x = np.atleast_2d(np.asarray(series, dtype=float))
+    n = x.shape[-1]
+    d = x - x.mean(axis=-1, keepdims=True)
+    size = 1 << (2 * n - 1).bit_length()
+    f = np.fft.rfft(d, n=size, axis=-1)
+    acov = np.fft.irfft(f * np.conjugate(f), n=size, axis=-1)[..., :n].mean(axis=0)
+    return acov / acov[0] if acov[0] > 0 else np.zeros(n)
+
+
+def integrated_time(series: np.ndarray, c: float = WINDOW_C) -> tuple[float, int]:
+    """Integrated autocorrelation time tau = sum_{|t| <= M} rho(t), in
+    samples, with Sokal's automatic window: M is the first lag with
+    M >= c tau(M) (A. D. Sokal, "Monte Carlo methods in statistical
+    mechanics: foundations and new algorithms", Cargese lectures 1996,
+    Sec. 3; c = 5 as in emcee's autocorr). The variance of the mean of n
+    samples is then tau var / n.
+
+    Deviations from each replica's own mean make every autocovariance low
+    by the variance of that mean, tau var / n, so the windowed sum of 2M + 1
+    lags falls short by a factor 1 - (2M + 1)/n (n the samples per replica);
+    tau(M) is corrected for it before the window is chosen (uncorrected, the
+    error of a series of 18 correlation times comes out about 0.6 of the
+    scatter between seeds). Returns (tau, M), tau at least 1; M = -1 when
+    no window fits in the series: too short for its own correlation time."""
+    x = np.atleast_2d(np.asarray(series, dtype=float))
+    rho = autocorrelation(x)
+    lags = np.arange(rho.size)
+    short = 1.0 - (2 * lags + 1) / x.shape[-1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        taus = np.where(short > 0, (2.0 * np.cumsum(rho) - 1.0) / short, np.inf)
+    inside = lags < c * taus
+    if inside.all():    # the lower bound from the longest sum corrected by at most 2
+        return max(1.0, float(taus[short >= 0.5][-1])), -1
+    window = int(np.argmin(inside))
+    return max(1.0, float(taus[window])), window
+
+
+def correlated_error(series: np.ndarray, c: float = WINDOW_C, shortest: float = 2.0) -> tuple[float, float, bool]:
+    """Standard error of the mean of a correlated (R, n) series from its
+    integrated autocorrelation time (integrated_time), never below the
+    uncorrelated error std/sqrt(R n). Returns (error, tau, reliable):
+    reliable is False when no window was found or the window's 2M + 1 lags
+    cover more than 1/shortest of a replica's samples; the error is then
+    only a lower bound."""
+    x = np.atleast_2d(np.asarray(series, dtype=float))
+    if x.size < 2:
+        return 0.0, 1.0, False
+    tau, window = integrated_time(x, c)
+    naive = float(np.std(x, ddof=1)) / math.sqrt(x.size)
+    reliable = window >= 0 and (2 * window + 1) * shortest < x.shape[-1]
+    return naive * math.sqrt(tau), tau, reliable

@@ -11,6 +11,7 @@ import numpy as np
 from ..errors import InputError
 from .distribution import velocity_histograms
 from .record import LoopState
+from ..theory.relaxation import shortest_transient
 from .reduced import loss_temperatures, reduced_observables
 from .state import MEASURE_ENERGY, Simulation
 from .statistics import mser_truncation
@@ -19,7 +20,8 @@ __all__ = ["run_to_steady"]
 
 
 def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, after_chunk=None):
-    """Advance in chunks until MSER finds the end of the transient and
+    """Advance in chunks until MSER finds the end of the transient, the slow
+    temperature mode has had the time it needs (granf.theory.relaxation), and
     settings.measure_time (a measured.RunSettings) has been averaged after
     it. Returns the record, the index of the first steady sample, the
     reduced series and the histograms. after_chunk(loop) runs at every chunk
@@ -30,6 +32,7 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
         loop.t_ref = float(sim.temperatures().max())
     record = loop.record
     energy_on = bool(bits & MEASURE_ENERGY)
+    slowest = shortest_transient(sim.mixture, flow, settings.initial_temperature)
     while True:
         if record.n:
             rate_t = loss_temperatures(flow, record.moments, record.energy, record.steps)
@@ -38,9 +41,10 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
             watch = [series["T_star"]] if flow == "shear" else \
                 ([series["gamma"], series["zeta_star"]] if energy_on else [series["gamma"]])
             cuts = [mser_truncation(w) for w in watch]
-            if all(c is not None for c in cuts):
-                transient = max(c for c in cuts if c is not None)
-                rt = record.reduced_times
+            rt = record.reduced_times
+            if all(c is not None for c in cuts) and rt[-1] >= slowest:
+                # not before the slow temperature mode has relaxed (granf.dsmc.relaxation)
+                transient = max(int(np.searchsorted(rt, slowest)), *(c for c in cuts if c is not None))
                 if rt[-1] - rt[transient] >= measure_time:
                     return record, transient, series, loop.histograms
             if loop.reduced_time > max_time:

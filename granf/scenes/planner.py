@@ -26,7 +26,8 @@ from dataclasses import dataclass, field
 
 from ..errors import InputError
 from ..mixture import Mixture, check_composition
-from ..vocabulary import DISCUSSION_MIXTURE, FLOWS
+from ..theory.relaxation import check_relaxation
+from ..vocabulary import DISCUSSION_MIXTURE, FLOWS, MAX_TIME
 from .cache import task_seed
 from .schema import SWEEPABLE, Scene
 
@@ -210,6 +211,10 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
                         check_composition(mixture_of(p), ds["particles"], ds["allow_coarse"])
                 except InputError as exc:
                     raise InputError(f"{scene.source}: methods.dsmc.particles: {exc}") from None
+                try:   # and a start the temperature cannot relax from within the run (granf.theory.relaxation)
+                    check_relaxation(mixture_of(p), flow, t0, ds["measure_time"], MAX_TIME)
+                except InputError as exc:
+                    raise InputError(f"{scene.source}: methods.dsmc.{exc}") from None
                 settings = {k: ds[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step")}
                 if ds["tolerance"]:     # the run is sized for these; they are part of what it computes
                     settings["tolerance"] = ds["tolerance"]

@@ -7,15 +7,17 @@ import io
 import json
 import math
 import sys
-from typing import Any
 import time
+import warnings
+from typing import Any
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
 from ..atomic import write_atomic
-from ..errors import writable_folder
+from ..errors import GranfWarning, writable_folder
+from ..report import dsmc_caveats
 from .planner import Plan, Task, resolve_point, mixture_of, plan
 from .schema import Scene
 
@@ -126,43 +128,21 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
 
 
 def _run_series(task: Task) -> list[dict]:
+    """The series at every alpha of the task's line (series.at_alpha); a
+    point beyond its radius, past a Pade pole or unrealizable is left empty
+    and said once per task."""
     from .. import series
     p0 = resolve_point(task.points[0])
     s = series.expand(p0["mass_ratio"], p0["concentration_ratio"], p0["size_ratio"], task.settings["order"])
-    d = s.dissipation
-    m = mixture_of(task.points[0])
-    x = (m.x1, m.x2)
-    K = s.order + 1
-    use_pade = task.settings["pade"] and K >= 2
-    L = K // 2
-
-    def one_plus(coeffs, e):
-        if use_pade:
-            return float(series.pade(coeffs, L, K - L)(e))
-        return 1.0 + sum(c * e ** (k + 1) for k, c in enumerate(coeffs))
-
-    out = []
-    for p in task.points:
-        alpha = resolve_point(p)["alpha_12"]
-        e = 1.0 - alpha * alpha
-        a2 = sum(c * e ** (k + 1) for k, c in enumerate(d["a_star_squared"]))
-        v = {"gamma": one_plus(d["gamma"], e), "a_star": math.sqrt(a2), "T_star": 1.0 / a2}
-        for i in range(2):
-            v[f"species{i + 1}.P_yy"] = one_plus(d["P_yy"][i], e)
-            v[f"species{i + 1}.P_xx"] = one_plus(d["P_xx"][i], e)
-            v[f"species{i + 1}.P_zz"] = v[f"species{i + 1}.P_yy"]
-            v[f"species{i + 1}.P_xy"] = s.a0 * sum(c * e ** (k + 0.5) for k, c in enumerate(d["P_xy_over_a0"][i]))
-        for comp in ("P_xx", "P_yy", "P_zz", "P_xy"):
-            v[comp] = x[0] * v[f"species1.{comp}"] + x[1] * v[f"species2.{comp}"]
-        # The cooling rates from the steady balances, exact wherever the series is:
-        # a* P_i,xy* + (3/2) gamma_i zeta_i* = 0 (2.19), gamma_i = T_i/T; their sum is (2.28).
-        T_over_T = (v["gamma"] / (x[0] * v["gamma"] + x[1]), 1.0 / (x[0] * v["gamma"] + x[1]))
-        for i in (1, 2):
-            v[f"species{i}.T_over_T"] = T_over_T[i - 1]
-            v[f"species{i}.zeta"] = v[f"zeta_{i}"] = -2.0 / 3.0 * v["a_star"] * v[f"species{i}.P_xy"] / T_over_T[i - 1]
-        v["zeta_star"] = -2.0 / 3.0 * v["a_star"] * v["P_xy"]
-        out.append(v)
-    return out
+    x1 = mixture_of(task.points[0]).x1
+    points = [series.at_alpha(s, resolve_point(p)["alpha_12"], x1, pade=task.settings["pade"]) for p in task.points]
+    left = [pt for pt in points if pt.problem is not None]
+    if left:
+        alphas = sorted(pt.alpha for pt in left)
+        warnings.warn(f"{task.key}: {left[0].problem}: {len(left)} point(s), alpha = {alphas[0]:.6g}"
+                      f"{'' if len(left) == 1 else f' to {alphas[-1]:.6g}'}, left empty in the table",
+                      GranfWarning, stacklevel=2)
+    return [pt.values for pt in points]
 
 
 def _dsmc_bar(bar, measure_time: float):
@@ -182,7 +162,13 @@ def _dsmc_bar(bar, measure_time: float):
 
 
 def _dsmc_rows_values(payload: dict) -> tuple[dict, dict]:
-    values, errors = dict(payload["values"]), dict(payload["errors"])
+    """A task's values and errors as table columns; a value that is the
+    starting state held (counters' unrelaxed) and an error bar that is only
+    a lower bound (too_short_for) are left out, so their cells stay empty."""
+    held = set(payload["counters"].get("unrelaxed", ()))
+    short = set(payload["counters"].get("too_short_for", ()))
+    values = {k: v for k, v in payload["values"].items() if k not in held}
+    errors = {k: v for k, v in payload["errors"].items() if k not in held and k not in short}
     for i, sp in enumerate(payload["species"], 1):
         for k, v in sp.items():
             if k.endswith("_err"):
@@ -280,6 +266,8 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     time_series, distributions, dsmc_results = [], [], {}
     for task in dsmc_tasks:
         payload = payloads[task.key]
+        for line in dsmc_caveats(payload["counters"]):     # said again for a task served from the cache
+            warnings.warn(f"{task.key}: {line}; left empty in the table", GranfWarning, stacklevel=2)
         row_values, row_errors = _dsmc_rows_values(payload)
         rows_of[task.key] = [_row("dsmc", pt, row_values, row_errors, task.settings["initial_temperature"])
                              for pt in task.points]

@@ -65,6 +65,15 @@ def compute_dsmc(spec: dict, progress=None, client=None, threads: int | None = N
     over the cluster) and return its payload: values, errors, species,
     counters, settings, the time series and distribution if asked, the
     seconds it took and where it ran."""
+    import warnings
+
+    from ..errors import ResultCaveat
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", ResultCaveat)      # the scene says them, with the task's name
+        return _compute_dsmc(spec, progress, client, threads)
+
+
+def _compute_dsmc(spec: dict, progress, client, threads) -> dict:
     from .. import dsmc
     t0 = time.perf_counter()
     st = spec["settings"]

@@ -29,7 +29,8 @@ from ..mixture import RATIO_RANGE, Mixture
 from .field import rational
 from .solve import exact_series, float_series
 
-__all__ = ["LeadingCoefficients", "SeriesExpansion", "leading", "expand", "evaluate", "pade", "accuracy_map"]
+__all__ = ["LeadingCoefficients", "SeriesExpansion", "SeriesPoint", "leading", "expand", "evaluate", "pade",
+           "accuracy_map", "radius", "at_alpha"]
 
 MAX_ORDER = 12
 ARITHMETICS = ("auto", "exact", "float")
@@ -117,6 +118,8 @@ class SeriesExpansion:
         out["orders"] = orders
         if self.dissipation:
             out["in_dissipation"] = {k: np.asarray(v).tolist() for k, v in self.dissipation.items()}
+            r = radius(self)
+            out["radius_in_dissipation"] = r if math.isfinite(r) else None
         return out
 
 
@@ -212,6 +215,97 @@ def pade(coefficients: ArrayLike, numerator: int, denominator: int) -> Callable[
                          f"the series has {len(c) - 1}")
     p, q = _pade(c, denominator, numerator)
     return lambda eps: p(eps) / q(eps)
+
+
+def radius(s: SeriesExpansion, terms: int | None = None) -> float:
+    """The estimated radius of convergence in e = 1 - alpha^2 of the series
+    re-expanded in the dissipation: the ratio test |c_(n-1) / c_n| on the
+    last two coefficients kept, the smallest over gamma, a*^2 and every
+    P_i (D'Alembert; with orders 0..10 of mu = 10 the ratios settle at
+    0.30, alpha = 0.84, for all of them). inf with fewer than two terms,
+    where there is nothing to test."""
+    d = s.dissipation
+    n = len(d["gamma"]) if terms is None else terms
+    if n < 2:
+        return math.inf
+    lists = [d["gamma"], d["a_star_squared"], *d["P_yy"], *d["P_xx"], *d["P_xy_over_a0"]]
+    ratios = [abs(c[n - 2] / c[n - 1]) for c in lists if c[n - 1] != 0]
+    return min(ratios, default=math.inf)
+
+
+@dataclass(frozen=True)
+class SeriesPoint:
+    """The series at one alpha: values (the vocabulary's names, species i
+    as species<i>.<field>), or problem saying why there are none (beyond
+    the radius of convergence, a Pade pole, an unrealizable state)."""
+
+    alpha: float
+    values: dict[str, float]
+    problem: str | None = None
+
+
+def at_alpha(s: SeriesExpansion, alpha: float, x1: float, *, terms: int | None = None,
+             pade: bool = False) -> SeriesPoint:
+    """Every quantity the series gives at a common restitution coefficient
+    alpha, keeping `terms` coefficients (1..order+1, default all) of each
+    series in e = 1 - alpha^2: gamma, T_i/T, a*, T*, the total and partial
+    P (P_zz = P_yy at every order), and the cooling rates from the steady
+    balances (2.19) and (2.28), exact wherever the series is. pade: gamma and
+    the diagonal P_i as their [L/M] Pade approximants in e (L + M = terms -
+    1), which may be used beyond the radius up to their first pole.
+
+    Nothing is returned beyond the estimated radius (truncated series), past
+    a pole of a Pade approximant, or where the state is not realizable
+    (a*^2, T_i or a diagonal P not positive, or P_xy^2 > P_xx P_yy); problem
+    says which."""
+    d = s.dissipation
+    K = len(d["gamma"]) if terms is None else positive_int("terms", terms, maximum=len(d["gamma"]))
+    e = 1.0 - alpha * alpha
+    x = (x1, 1.0 - x1)
+    use_pade = pade and K >= 3
+    r = radius(s, K)
+    if not use_pade and e >= r:
+        return SeriesPoint(alpha, {}, f"beyond the series' estimated radius of convergence, 1 - alpha^2 < {r:.3g} "
+                                      f"(alpha > {math.sqrt(max(0.0, 1 - r)):.3g})")
+
+    def one_plus(coeffs):
+        c = list(coeffs[:K - 1]) if use_pade else list(coeffs[:K])
+        if use_pade:
+            from scipy.interpolate import pade as scipy_pade
+            L = (K - 1) // 2
+            p, q = scipy_pade([1.0, *c], K - 1 - L, L)
+            if any(0 < z.real <= e and abs(z.imag) < 1e-12 for z in np.atleast_1d(q.roots)):
+                raise ArithmeticError("a pole of the Pade approximant lies between alpha = 1 and here")
+            return float(p(e) / q(e))
+        return 1.0 + sum(ci * e ** (j + 1) for j, ci in enumerate(c))
+
+    try:
+        a2 = sum(c * e ** (k + 1) for k, c in enumerate(d["a_star_squared"][:K]))
+        v = {"gamma": one_plus(d["gamma"])}
+        for i in range(2):
+            v[f"species{i + 1}.P_yy"] = one_plus(d["P_yy"][i])
+            v[f"species{i + 1}.P_xx"] = one_plus(d["P_xx"][i])
+    except ArithmeticError as exc:
+        return SeriesPoint(alpha, {}, str(exc))
+    if not (a2 > 0 and v["gamma"] > 0):
+        return SeriesPoint(alpha, {}, "not realizable: a*^2 or T1/T2 is not positive")
+    v.update(a_star=math.sqrt(a2), T_star=1.0 / a2)
+    for i in range(2):
+        v[f"species{i + 1}.P_zz"] = v[f"species{i + 1}.P_yy"]
+        v[f"species{i + 1}.P_xy"] = s.a0 * sum(c * e ** (k + 0.5) for k, c in enumerate(d["P_xy_over_a0"][i][:K]))
+    for comp in ("P_xx", "P_yy", "P_zz", "P_xy"):
+        v[comp] = x[0] * v[f"species1.{comp}"] + x[1] * v[f"species2.{comp}"]
+    for i in (1, 2):
+        if not (v[f"species{i}.P_xx"] > 0 and v[f"species{i}.P_yy"] > 0
+                and v[f"species{i}.P_xy"] ** 2 < v[f"species{i}.P_xx"] * v[f"species{i}.P_yy"]):
+            return SeriesPoint(alpha, {}, f"not realizable: P_{i}* of the series is not a pressure tensor here")
+    # a* P_i,xy* + (3/2) gamma_i zeta_i* = 0 (2.19), gamma_i = T_i/T; their sum is (2.28)
+    T_over_T = (v["gamma"] / (x[0] * v["gamma"] + x[1]), 1.0 / (x[0] * v["gamma"] + x[1]))
+    for i in (1, 2):
+        v[f"species{i}.T_over_T"] = T_over_T[i - 1]
+        v[f"species{i}.zeta"] = v[f"zeta_{i}"] = -2.0 / 3.0 * v["a_star"] * v[f"species{i}.P_xy"] / T_over_T[i - 1]
+    v["zeta_star"] = -2.0 / 3.0 * v["a_star"] * v["P_xy"]
+    return SeriesPoint(alpha, v)
 
 
 def accuracy_map(mass_ratio: float, concentration_ratio: float, size_ratio: float, alphas: ArrayLike, order: int = 4,

@@ -1,0 +1,114 @@
+"""The slow temperature mode of the shear flow (granf.theory.relaxation):
+a run reaches the steady state or says that it did not."""
+
+import json
+import warnings
+
+import numpy as np
+import pytest
+
+from granf import Mixture, dsmc
+from granf.errors import GranfWarning, InputError, ResultCaveat
+from granf.theory.relaxation import relaxation_time
+from granf_cli import granf_in_process
+
+NEAR_ELASTIC = Mixture.common_alpha(4, 1 / 3, 1, 0.999999)
+
+
+def test_the_relaxation_time_is_one_over_the_cooling_rate():
+    from granf import theory
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    assert relaxation_time(m, "shear") == pytest.approx(1 / theory.solve(m).zeta_star, rel=1e-14)
+    assert relaxation_time(m, "cooling") is None
+    assert relaxation_time(NEAR_ELASTIC, "shear") > 5e5          # 1/(1 - alpha^2) and then some
+
+
+def test_a_start_that_cannot_relax_within_max_time_is_refused_before_it_runs():
+    with pytest.raises(InputError, match=r"initial_temperature = 0\.2.*beyond max_time = 5000"):
+        dsmc.MeasuredRun.start(NEAR_ELASTIC, particles=2000, replicas=2,
+                               settings=dsmc.RunSettings(initial_temperature=0.2))
+
+
+def test_a_window_shorter_than_the_relaxation_time_reports_t_star_as_not_measured():
+    """From the theory's state at alpha = 1 - 1e-6 the run is the theory's T*
+    held for 100 reduced times of a 7e5 relaxation: T* and a* are not
+    reported; the fast quantities are."""
+    with pytest.warns(ResultCaveat, match="not measured"):
+        r = dsmc.run(NEAR_ELASTIC, particles=2000, replicas=2, seed=1)
+    assert r.counters["unrelaxed"] == ["T_star", "a_star"]
+    d = r.as_dict()
+    assert d["T_star"] is None and d["a_star"] is None and d["T_star_err"] is None
+    assert d["P_xy"] == r.values["P_xy"] and d["P_xy_err"] > 0
+
+
+@pytest.mark.slow
+def test_the_steady_state_does_not_depend_on_where_the_temperature_starts():
+    """At alpha = 0.998 (1/zeta* = 375) MSER alone ended the transient after
+    about 700 reduced times: T* from 0.2 and 5 times the theory's
+    temperature differed by 7-12% (5-6 standard errors, seeds 3 and 4).
+    Waiting for the slow mode, they agree within their errors, and the run,
+    having stepped many relaxation times, reports T* as measured."""
+    m = Mixture.common_alpha(1, 1, 1, 0.998)
+    low, high = (dsmc.run(m, particles=1000, replicas=4, seed=4, initial_temperature=t) for t in (0.2, 5.0))
+    diff = abs(low["T_star"] - high["T_star"])
+    assert diff < 3 * np.hypot(low.errors["T_star"], high.errors["T_star"]), (low["T_star"], high["T_star"])
+    assert low.counters["unrelaxed"] == [] == high.counters["unrelaxed"]
+
+
+def test_granf_dsmc_prints_not_relaxed_instead_of_a_number(capsys):
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", GranfWarning)     # the suite ignores them; the CLI prints them
+        res = granf_in_process(capsys, "dsmc", "--alpha", "0.999999", "--particles", "2000", "--replicas", "2")
+    assert res.returncode == 0, res.stderr
+    assert res.stderr.startswith("granf dsmc: warning: the temperature relaxes") and "not measured" in res.stderr
+    rows = {line.split()[0]: line for line in res.stdout.splitlines() if line.strip()}
+    assert rows["T_star"].split()[1:] == ["not", "relaxed"] and "not relaxed: T_star, a_star" in res.stdout
+    res = granf_in_process(capsys, "dsmc", "--alpha", "0.999999", "--particles", "2000", "--replicas", "2",
+                           "--json")
+    d = json.loads(res.stdout)
+    assert d["T_star"] is None and d["counters"]["unrelaxed"] == ["T_star", "a_star"]
+
+
+SCENE = """
+description = "near elastic"
+[mixture]
+mass_ratio = 4
+concentration_ratio = 0.3333333333333333
+size_ratio = 1
+alpha = 0.999999
+[flow]
+kind = "shear"
+[observe]
+quantities = ["T_star", "P_xy"]
+[methods.dsmc]
+particles = 2000
+replicas = 2
+seed = 1
+measure_time = 100.0
+initial_temperature = {t0}
+[output]
+folder = "out"
+table = true
+"""
+
+
+def test_a_near_elastic_scene_refuses_a_start_it_cannot_relax_from(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "ne.toml").write_text(SCENE.format(t0="[0.2, 1.0, 5.0]"))
+    res = granf_in_process(capsys, "run", "ne.toml", "--quiet")
+    assert res.returncode == 2 and "methods.dsmc.initial_temperature = 0.2" in res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1 and not (tmp_path / "out").exists()
+
+
+def test_a_near_elastic_scene_leaves_t_star_empty_and_says_why(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "ne.toml").write_text(SCENE.format(t0="1.0"))
+    with warnings.catch_warnings():
+        warnings.simplefilter("always", GranfWarning)
+        res = granf_in_process(capsys, "run", "ne.toml", "--quiet")
+    assert res.returncode == 0, res.stderr
+    (line,) = res.stderr.strip().splitlines()      # said once, by the scene, with the task's name
+    assert "not relaxed: T_star, a_star" in line and line.endswith("left empty in the table")
+    import csv
+    rows = {r["method"]: r for r in csv.DictReader((tmp_path / "out" / "ne.csv").open())}
+    assert rows["dsmc"]["T_star"] == "" and rows["dsmc"]["T_star_err"] == "" and float(rows["dsmc"]["P_xy"]) < 0
