@@ -12,6 +12,23 @@ are imported on first attribute access, so ``import granf`` then
 :func:`granf.scenes.load`.
 """
 
+import sys as _sys
+
+if _sys.argv and (_sys.argv[0].endswith("/granf") or _sys.argv[0].endswith("granf/__main__.py")) \
+        and "__mp_main__" not in _sys.modules:      # not a worker process multiprocessing spawned
+    # Started as the `granf` command: a Ctrl-C while the interpreter is still
+    # importing (before granf.cli.main has its error contract in place) ends
+    # the command in one line, status 130, instead of an import traceback.
+    import signal as _signal
+
+    def _interrupted_while_starting(signum, frame):
+        import os
+        os.write(2, b"granf: interrupted\n")
+        os._exit(130)
+
+    if _signal.getsignal(_signal.SIGINT) is _signal.default_int_handler:
+        _signal.signal(_signal.SIGINT, _interrupted_while_starting)
+
 from importlib.metadata import PackageNotFoundError, version as _version
 
 from .errors import InputError

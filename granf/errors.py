@@ -11,7 +11,7 @@ import numbers
 import os
 from pathlib import Path
 
-__all__ = ["InputError", "ClusterLost", "GranfWarning", "ResultCaveat", "writable_folder", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
+__all__ = ["InputError", "ClusterLost", "GranfWarning", "ResultCaveat", "writable_folder", "writable_file", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
            "fraction"]
 
 
@@ -97,16 +97,66 @@ def seed64(name: str, value) -> int:
     return s - 2**64 if s >= 2**63 else s
 
 
+def _nearest_existing(p: Path) -> Path:
+    probe = p
+    while not os.path.lexists(probe) and probe.parent != probe:
+        probe = probe.parent
+    return probe
+
+
+def _check_path_text(name: str, path) -> Path:
+    """The path's spelling: not empty, no NUL byte, each name within the
+    file system's limit (255 bytes) and the whole within PATH_MAX."""
+    text = os.fspath(path)
+    if not str(text).strip():
+        raise InputError(f"{name}: give a path, not an empty one")
+    if "\0" in str(text):
+        raise InputError(f"{name}: a path cannot hold a NUL byte")
+    raw = os.fsencode(text)
+    if len(raw) >= 4096 or any(len(part) > 255 for part in raw.split(b"/")):
+        raise InputError(f"{name} {str(text)[:60]}...: a name longer than 255 bytes (or a path beyond 4096)")
+    return Path(text)
+
+
+def _probe_writable(name: str, shown, folder: Path) -> None:
+    """Create and remove a temporary file in `folder`: the only test that
+    /proc, /sys, read-only mounts and odd permissions all answer truly."""
+    import tempfile
+    try:
+        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".granf-probe-")
+    except OSError as exc:
+        raise InputError(f"{name} {shown}: cannot write in {folder} ({exc.strerror or exc})") from None
+    os.close(fd)
+    os.unlink(tmp)
+
+
 def writable_folder(name: str, folder) -> Path:
     """A folder that is, or can be created as, a writable directory: the
-    nearest existing ancestor must be a writable directory. Checked before
-    anything runs; nothing is created."""
-    p = Path(folder)
-    probe = p
-    while not probe.exists() and probe.parent != probe:
-        probe = probe.parent
+    nearest existing ancestor must be a directory we can write in (probed
+    with a temporary file). Checked before anything runs; nothing is left."""
+    p = _check_path_text(name, folder)
+    if os.path.islink(p) and not p.exists():
+        raise InputError(f"{name} {folder}: a symbolic link to nothing ({os.readlink(p)})")
+    probe = _nearest_existing(p)
+    if os.path.islink(probe) and not probe.exists():
+        raise InputError(f"{name} {folder}: {probe} is a symbolic link to nothing")
     if not probe.is_dir():
         raise InputError(f"{name} {folder}: {probe} is not a directory")
-    if not os.access(probe, os.W_OK | os.X_OK):
-        raise InputError(f"{name} {folder}: {probe} is not writable")
+    _probe_writable(name, folder, probe)
+    return p
+
+
+def writable_file(name: str, path) -> Path:
+    """A file that can be written atomically: not a folder, not a link to
+    nothing, in an existing folder we can write in (probed). Checked before
+    anything runs; nothing is left."""
+    p = _check_path_text(name, path)
+    if p.is_dir():
+        raise InputError(f"{name} {path}: is a folder")
+    if os.path.islink(p) and not p.exists():
+        raise InputError(f"{name} {path}: a symbolic link to nothing ({os.readlink(p)})")
+    folder = p.absolute().parent
+    if not folder.is_dir():
+        raise InputError(f"{name} {path}: folder {folder} does not exist")
+    _probe_writable(name, path, folder)
     return p

@@ -95,6 +95,7 @@ def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
     fig = tmp_path / "cost.png"
     out = granf("cost", "--quick", "--json", "--figure", str(fig))
     assert out.returncode == 0, out.stderr
+    assert out.stderr.startswith("granf cost: budget: ")     # announced before the ladder runs
     d = json.loads(out.stdout)
     names = {(m["name"], m["observable"]) for m in d["methods"]}
     assert {("dsmc", "P_xy"), ("dsmc", "gamma"), ("pade", "gamma"), ("theory", "P_xy")} <= names

@@ -2,6 +2,7 @@
 status 2, one line on stderr naming the flag exactly as the user typed it,
 no traceback, nothing written."""
 
+import os
 import re
 
 import pytest
@@ -42,7 +43,8 @@ CASES += [(["dsmc", "--tolerance", "0.01", "--observables", "P_xz"], "--observab
           (["cost", "--observables", "nonsense"], "--observables"), (["cost", "--figure", "x.gif"], "--figure"),
           (["cost", "--figure", "/nonexistent/dir/x.png"], "--figure"), (["cost", "--seed", "-1"], "--seed")]
 CASES += [(["cost", flag, v], flag) for flag in MIXTURE_FLOATS for v in ("nan", "-1", "abc")]
-CASES += [(["dsmc", "--tolerance", "0.05", "--concentration-ratio", "1e-6"], "--concentration-ratio")]   # 4.5 GiB pilot
+CASES += [(["dsmc", "--tolerance", "0.05", "--concentration-ratio", "1e-6"], "--concentration-ratio"),   # 4.5 GiB pilot
+          (["cost", "--quick", "--concentration-ratio", "1e-3"], "--concentration-ratio")]   # N = 1.6e6: minutes
 CASES += [(["dsmc", "--resume", "x.npz", "--tolerance", "0.01"], "--tolerance"),
           (["dsmc", "--resume", "x.npz", "--checkpoint", "/proc/x/y"], "--checkpoint"),
           (["dsmc", "--resume", "/nonexistent/dir/x.npz"], "--resume")]
@@ -50,6 +52,15 @@ CASES += [(["cost", "discussion", flag, "5"], flag) for flag in ("--mass-ratio",
 CASES += [(["cost", "--alpha", "1", "--quick"], "--alpha"),                 # refused before the ladder runs
           (["run", "fig3", "--quick", "--out", ""], "--out"), (["run", "fig3", "--quick", "--out", " "], "--out"),
           (["derive", "--out", ""], "--out")]
+# Output paths, a class: every command's file or folder, checked before any work (by a probe file, the only
+# test /proc and /sys answer truly as root), nothing left behind.
+LONG = "a" * 300
+for argv, flag in ((["run", "fig3", "--quick", "--out"], "--out"), (["derive", "--out"], "--out"),
+                   (["figure", "fig3", "--quick", "--out"], "--out"), (["cost", "--quick", "--figure"], "--figure"),
+                   (["dsmc", "--checkpoint"], "--checkpoint")):
+    file_like = flag != "--out" or argv[0] == "figure"
+    for bad in ("/proc/granf", "/sys/granf", LONG, "dangling", f"{LONG}/x", "/dev/null/x"):
+        CASES.append(([*argv, bad + (".png" if file_like and argv[0] in ("figure", "cost") else "")], flag))
 CASES += [(["run", "fig3", "--quick", "--scheduler", "tcp://127.0.0.1:1"], "--scheduler"),   # nobody listens
           (["run", "fig3", "--quick", "--scheduler", "nonsense://x"], "--scheduler"),
           (["run", "fig3", "--quick", "--scheduler", "ucx://127.0.0.1:8786"], "--scheduler"),
@@ -68,12 +79,15 @@ def _call(argv, capsys):
 @pytest.mark.parametrize("argv,flag", CASES, ids=[" ".join(a) or "-" for a, _ in CASES])
 def test_bad_input_is_one_line_naming_the_flag(argv, flag, capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
+    links = [a for a in argv if a.startswith("dangling")]
+    for name in links:                      # a symbolic link to nothing, made here
+        os.symlink("/nonexistent/dir/x", tmp_path / name)
     code, out, err = _call(argv, capsys)
     assert code == 2, (argv, out, err)
     assert out == "" and err.count("\n") == 1 and "Traceback" not in err, err
     assert err.startswith(f"granf {argv[0]}: error: ") or err.startswith("granf: error: "), err
     assert re.search(rf"(?<![\w-]){re.escape(flag)}(?![\w-])", err), (flag, err)
-    assert list(tmp_path.iterdir()) == []   # nothing written
+    assert sorted(p.name for p in tmp_path.iterdir()) == links   # nothing written
 
 
 @pytest.mark.parametrize("value", ["abc", "1.5", "0", "-2", "2000", "1e3"])

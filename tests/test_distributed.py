@@ -156,6 +156,24 @@ def test_an_interrupted_run_resumes_with_only_the_missing_tasks(tmp_path):
     assert (tmp_path / "out" / "sweep.csv").read_text() == _table(whole)
 
 
+@pytest.mark.slow
+def test_ctrl_c_with_workers_is_one_line_and_keeps_the_finished_tasks(tmp_path):
+    """A terminal's Ctrl-C goes to the whole process group: the workers used
+    to print a traceback each. Their SIGINT is blocked from the cluster's
+    start (they inherit the mask); granf stops them and says one line."""
+    path = _scene(tmp_path, particles=4000, measure=200)
+    cache = tmp_path / "out" / ".granf-cache"
+    proc = subprocess.Popen([sys.executable, "-m", "granf", "run", str(path), "--workers", "2", "--quiet"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (cache.is_dir() and any(cache.glob("*.json"))):
+        time.sleep(0.01)
+    os.killpg(proc.pid, signal.SIGINT)
+    out, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130 and err == "granf run: interrupted\n", err
+    assert 1 <= len(list(cache.glob("*.json"))) < 6 and not (tmp_path / "out" / "sweep.csv").exists()
+
+
 def test_a_cached_result_is_the_computed_one_and_fresh_recomputes(tmp_path):
     scene = scenes.load(_scene(tmp_path))
     first = scenes.run_scene(scene, progress=False)

@@ -186,6 +186,8 @@ BAD = [
     ("description bad math", COOLING_GAMMA.replace('description = "gamma', 'description = "$x^$ gamma'),
      "description: cannot typeset"),
     ("quantity twice", COOLING_GAMMA.replace('["gamma"]', '["gamma", "gamma"]'), "gamma given more than once"),
+    ("1e10-point grid", COOLING_GAMMA.replace("mass_ratio = 4", "mass_ratio = { from = 1, to = 10, points = 100000 }")
+     .replace("points = 10 }", "points = 100000 }"), "a grid of 2e+10 points"),     # refused before it is built
 ]
 
 
@@ -401,3 +403,60 @@ folder = "OUT"
         for r in rows.values():
             if "gamma" in r:
                 assert r["gamma"] > 0 and r["T_star"] > 0 and r["P_yy"] > 0 and r["P_xy"] ** 2 < r["P_yy"] * 3
+
+
+KEYED_SCENE = """
+description = "a cache key, field by field"
+[mixture]
+mass_ratio = 4
+concentration_ratio = 0.5
+size_ratio = 1.5
+alpha = 0.8
+[flow]
+kind = "shear"
+[observe]
+quantities = ["P_xy"]
+[methods.dsmc]
+particles = 1000
+replicas = 2
+seed = 3
+measure_time = 20
+[output]
+folder = "OUT"
+"""
+
+# Every input that decides a DSMC task's result, as a scene override: each must change the key.
+DECIDING = ["mixture.mass_ratio=5", "mixture.concentration_ratio=0.6", "mixture.size_ratio=1.4",
+            "mixture.alpha_11=0.7", "mixture.alpha_22=0.7", "mixture.alpha_12=0.7", "flow.kind=cooling",
+            "methods.dsmc.particles=1200", "methods.dsmc.replicas=3", "methods.dsmc.seed=4",
+            "methods.dsmc.measure_time=21", "methods.dsmc.collision_step=0.02",
+            "methods.dsmc.initial_temperature=2", "methods.dsmc.tolerance=0.05",
+            "methods.dsmc.allow_coarse=true", "observe.quantities=[\"P_xy\", \"zeta_star\"]",
+            "observe.time_series=[\"T_star\"]", "observe.distribution=true"]
+
+
+def _dsmc_hashes(path, overrides=()):
+    from granf.scenes.cache import spec_hash
+    from granf.scenes.tasks import dsmc_spec
+    scene = scenes.load(path, overrides=list(overrides))
+    p = scenes.plan(scene)
+    return [spec_hash(dsmc_spec(t, scene.flow, scene.data["methods"]["dsmc"]["allow_coarse"]))
+            for t in p.tasks if t.kind == "dsmc"]
+
+
+@pytest.mark.parametrize("override", DECIDING)
+def test_every_input_of_a_dsmc_task_is_in_its_cache_key(tmp_path, override):
+    """A key that ignores the seed, the particle count or any other input
+    serves one run's result for another; changed one at a time, each input
+    changes the key (and the values the run computes)."""
+    path = scene_file(tmp_path, KEYED_SCENE)
+    (base,) = _dsmc_hashes(path)
+    (changed,) = _dsmc_hashes(path, [override])
+    assert changed != base, override
+
+
+@pytest.mark.parametrize("override", ["methods.dsmc.threads=2", "output.folder=\"elsewhere\"",
+                                      "description=\"other words\""])
+def test_what_does_not_decide_a_result_is_not_in_its_cache_key(tmp_path, override):
+    path = scene_file(tmp_path, KEYED_SCENE)
+    assert _dsmc_hashes(path) == _dsmc_hashes(path, [override])

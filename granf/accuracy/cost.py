@@ -27,10 +27,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..dsmc.measured import DEFAULT_COLLISION_STEP
+from ..errors import InputError
 from ..mixture import Mixture
 from ..vocabulary import MAX_TIME
 
-__all__ = ["CostReport", "measure_cost", "fit_power_law", "fit_linear"]
+__all__ = ["CostReport", "measure_cost", "budget", "ladder_scale", "fit_power_law", "fit_linear", "MAX_SCALE"]
 
 # (particles, replicas, measure_time): each rung four times the work of the last
 LADDER = [(1000, 4, 25.0), (2000, 4, 50.0), (4000, 4, 100.0), (8000, 4, 200.0), (16000, 4, 400.0),
@@ -88,20 +89,57 @@ class CostReport:
                 "series_radius": self.series_radius, "seconds": self.seconds, "notes": self.notes}
 
 
-def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, collision_step=None, **kw):
+def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, collision_step=None, *,
+                allow_coarse=False, **kw):
     from .. import dsmc
     from .sized import measure_for
     r = dsmc.run(mixture, "shear", particles=particles, replicas=replicas, seed=seed, measure_time=measure_time,
-                 collision_step=collision_step, measure=measure_for(observables), **kw,
+                 collision_step=collision_step, measure=measure_for(observables), allow_coarse=allow_coarse, **kw,
                  max_time=max(MAX_TIME, 3 * measure_time),
                  chunk_time=max(5.0, measure_time / 100))   # the driver's per-chunk work grows with the run
     return r
 
 
+# A scarce species scales every rung's particle count; beyond this factor
+# (a ladder ten times its usual length) the budget is refused.
+MAX_SCALE = 10
+# Kernel seconds per particle and reduced time on one core (benchmarks/bench_dsmc.py:
+# about 7e-8 at N = 1e4-1e5 here), for the budget announced before the ladder runs.
+_SECONDS_PER_PARTICLE_TIME = 1e-7
+
+
+def ladder_scale(mixture: Mixture, allow_coarse: bool = False) -> int:
+    """The factor every rung's particle count is scaled by so that the scarce
+    species meets its concentration within 1% (1 with allow_coarse)."""
+    from ..mixture import particles_for_composition
+    return 1 if allow_coarse else max(1, math.ceil(particles_for_composition(mixture) / 250))
+
+
+def budget(mixture: Mixture, quick: bool = False, allow_coarse: bool = False) -> dict:
+    """The work the ladder and the bias runs will do (particles x replicas x
+    reduced time, transients included) and the seconds it predicts on one
+    core; refused (InputError naming concentration_ratio) when a scarce
+    species would scale it past MAX_SCALE times the usual."""
+    scale = ladder_scale(mixture, allow_coarse)
+    seeds = 2 if quick else 3
+    work = sum(n * scale * R * (T + 30.0) * seeds for n, R, T in (QUICK_LADDER if quick else LADDER))
+    n_b, R_b, T_b = (4000, 4, 100.0) if quick else (16000, 4, 800.0)
+    work += len(QUICK_STEPS if quick else STEPS) * n_b * scale * R_b * (T_b + 30.0)
+    work += sum(n * scale * R_b * (T_b * n_b / n / 4 + 30.0) for n in (QUICK_SIZES if quick else SIZES))
+    seconds = work * _SECONDS_PER_PARTICLE_TIME
+    if scale > MAX_SCALE:
+        raise InputError(f"concentration_ratio {mixture.concentration_ratio:g}: meeting it within 1% scales every "
+                         f"rung's size by {scale}, about {seconds:.3g} s of kernel time in all; give a larger "
+                         "ratio, or --allow-coarse to measure the coarse composition at the usual sizes")
+    return {"scale": scale, "particle_time": work, "predicted_seconds": seconds}
+
+
 def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool = False, seed: int = 1,
-                 series_order: int | None = None, progress=None) -> CostReport:
+                 series_order: int | None = None, progress=None, allow_coarse: bool = False) -> CostReport:
     """Measure everything `granf cost` reports (see the module docstring).
-    progress(message): called as each stage starts."""
+    progress(message): called as each stage starts (the first: the budget).
+    allow_coarse: a scarce species is run at the usual particle counts, its
+    composition coarse, instead of every rung scaled up to meet it."""
     from .. import reference, series, theory
     from ..seeds import derived_seed
     from .model import ErrorModel
@@ -109,9 +147,10 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     t_start = time.perf_counter()
     obs = check_observables(observables, "shear")
     say = progress or (lambda message: None)
-    from ..mixture import particles_for_composition
-    # a scarce species needs more particles: every rung scaled by the same factor
-    scale = max(1, math.ceil(particles_for_composition(mixture) / 250))
+    plan = budget(mixture, quick, allow_coarse)
+    scale = plan["scale"]     # a scarce species needs more particles: every rung scaled by the same factor
+    say(f"budget: {plan['particle_time']:.3g} particle-times (particles x replicas x reduced time), about "
+        f"{plan['predicted_seconds']:.2g} s of kernel time on one core")
     ladder = [(n * scale, R, T) for n, R, T in (QUICK_LADDER if quick else LADDER)]
     seeds = (1, 2) if quick else (1, 2, 3)
     methods: list[dict] = []
@@ -120,7 +159,8 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     for n, R, T in ladder:
         for s in seeds:
             say(f"DSMC ladder: N = {n}, R = {R}, measure_time = {T:g}, seed {s}")
-            r = _dsmc_point(mixture, obs, n, R, T, derived_seed(seed, f"ladder/{n}/{R}/{T}/{s}"))
+            r = _dsmc_point(mixture, obs, n, R, T, derived_seed(seed, f"ladder/{n}/{R}/{T}/{s}"),
+                            allow_coarse=allow_coarse)
             runs.append((n, R, T, r))
     for k in obs:
         points = []
@@ -156,13 +196,13 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
         say(f"time-step ladder: collision_step = {step:g}")
         # shear_step 0.99: the collision step alone sets dt
         r = _dsmc_point(mixture, obs, n_b, R_b, T_b, derived_seed(seed, f"step/{step}"), collision_step=step,
-                        shear_step=0.99)
+                        shear_step=0.99, allow_coarse=allow_coarse)
         step_runs.append((step, r))
     size_runs = []
     for n in (n * scale for n in (QUICK_SIZES if quick else SIZES)):
         T = T_b * n_b / n / 4            # the same work at every N: equal statistical errors
         say(f"particle-number ladder: N = {n}")
-        r = _dsmc_point(mixture, obs, n, R_b, T, derived_seed(seed, f"size/{n}"))
+        r = _dsmc_point(mixture, obs, n, R_b, T, derived_seed(seed, f"size/{n}"), allow_coarse=allow_coarse)
         size_runs.append((n, r))
     biases = {}
     for k in obs:

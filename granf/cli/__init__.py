@@ -57,6 +57,9 @@ def _one_line_warnings(command: str):
 
 
 def main(argv: list[str] | None = None) -> int:
+    import signal
+    if getattr(signal.getsignal(signal.SIGINT), "__name__", "") == "_interrupted_while_starting":
+        signal.signal(signal.SIGINT, signal.default_int_handler)     # from here on, KeyboardInterrupt below
     parser = build_parser()
     args = parser.parse_args(_join_negative_words(sys.argv[1:] if argv is None else list(argv)))
     if args.command is None:
@@ -94,8 +97,27 @@ def main(argv: list[str] | None = None) -> int:
         detail = f"; {exc}" if str(exc) else ""
         print(f"granf {args.command}: interrupted{detail}", file=sys.stderr)
         return 130
+    except Exception as exc:
+        if not _raised_by_an_interrupt(exc):
+            raise
+        # An error raised while a Ctrl-C unwound a library (a half-imported
+        # module, Dask's teardown) is the Ctrl-C the user asked for.
+        print(f"granf {args.command}: interrupted", file=sys.stderr)
+        return 130
     finally:
         sys.stdout = real_stdout
+
+
+def _raised_by_an_interrupt(exc: BaseException) -> bool:
+    """Whether a KeyboardInterrupt is in the chain that led to `exc`."""
+    seen = set()
+    link: BaseException | None = exc
+    while link is not None and id(link) not in seen:
+        if isinstance(link, KeyboardInterrupt):
+            return True
+        seen.add(id(link))
+        link = link.__context__ or link.__cause__
+    return False
 
 
 class StdoutError(Exception):

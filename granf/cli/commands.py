@@ -114,15 +114,8 @@ def _dsmc_run(args):
 
 
 def _check_writable_file(flag: str, path: str) -> None:
-    """A file we may write atomically: its folder exists and is writable, and
-    it is not a folder itself."""
-    folder = os.path.dirname(os.path.abspath(path))
-    if os.path.isdir(path):
-        raise InputError(f"{flag} {path}: is a folder")
-    if not os.path.isdir(folder):
-        raise InputError(f"{flag} {path}: folder {folder} does not exist")
-    if not os.access(folder, os.W_OK | os.X_OK):
-        raise InputError(f"{flag} {path}: folder {folder} is not writable")
+    from ..errors import writable_file
+    writable_file(flag, path)
 
 
 def cmd_dsmc(args) -> int:
@@ -199,7 +192,11 @@ def cmd_cost(args) -> int:
     from .. import theory
     theory.solve(mixture)     # a mixture with no steady state is refused before the ladder runs
     obs = [o.strip() for o in args.observables.split(",")] if args.observables else default
-    report = cost.measure_cost(mixture, obs, quick=args.quick, seed=args.seed,
+    try:
+        cost.budget(mixture, args.quick, args.allow_coarse)      # a budget beyond its limit, before anything runs
+    except InputError as exc:
+        raise InputError(f"{args.scene}: {exc}" if args.scene else str(exc)) from None
+    report = cost.measure_cost(mixture, obs, quick=args.quick, seed=args.seed, allow_coarse=args.allow_coarse,
                                progress=None if args.quiet else
                                lambda m: print(f"granf cost: {m}", file=sys.stderr, flush=True))
     if args.figure:
@@ -305,7 +302,10 @@ def cmd_plan(args) -> int:
 
 def cmd_run(args) -> int:
     from .. import scenes
+    from ..errors import writable_folder
     _empty_out(args)
+    if args.out is not None:
+        writable_folder("--out", args.out)
     scene = _scene(args)
     if args.workers is None and args.scheduler is None:   # as always: no Dask
         result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet, fresh=args.fresh)

@@ -127,6 +127,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--figure", metavar="FILE", help="write the log-log figure of error against seconds (.png, .pdf, .svg)")
     p.add_argument("--quick", action="store_true", help="a short ladder (about 10 s here)")
     p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
+    p.add_argument("--allow-coarse", action="store_true",
+                   help="a scarce species at the usual particle counts, its composition coarse (else the ladder "
+                        "is scaled up to meet it, and refused beyond 10x its usual length)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     _add_quiet(p, "the ladder's progress lines")
     p.set_defaults(run=cmd_cost)

@@ -67,18 +67,46 @@ def connect(workers: int | None = None, scheduler: str | None = None):
     if workers is not None and scheduler is not None:
         raise InputError("--workers and --scheduler: give one of them (a local cluster or a running scheduler)")
     flag = "--workers" if workers is not None else "--scheduler"
-    distributed = _import_distributed(flag)
+    n = positive_int("--workers", workers, maximum=4 * (os.cpu_count() or 1)) if workers is not None else 0
+    import signal
+    # A local cluster's processes must not see a terminal's Ctrl-C (sent to
+    # the whole process group): SIGINT is blocked from Dask's import (which
+    # may start its event-loop thread) until the cluster is up, so every
+    # thread and process it starts inherits the mask; this process alone
+    # takes the Ctrl-C (delivered when the mask is restored) and stops the
+    # workers itself, instead of each of them printing a traceback.
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT}) if workers is not None else None
+    try:
+        distributed = _import_distributed(flag)
+    except BaseException:
+        if blocked is not None:
+            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+        raise
     import logging
-    # granf says what failed, in one line
+    # granf says what failed, in one line (SIGINT may still be blocked: nothing here raises)
     for name in ["distributed", *(n for n in logging.root.manager.loggerDict if n.startswith("distributed."))]:
         logging.getLogger(name).setLevel(logging.CRITICAL)
     if workers is not None:
-        n = positive_int("--workers", workers, maximum=4 * (os.cpu_count() or 1))
-        with distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                      dashboard_address=":0", silence_logs=50,
-                                      env={"GRANF_THREADS": str(local_cluster_threads(n))}) as cluster, \
-                distributed.Client(cluster) as client:
+        cluster = client = None
+        try:
+            try:     # SIGINT still blocked (see above)
+                cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                                                   host="127.0.0.1", dashboard_address=":0", silence_logs=50,
+                                                   env={"GRANF_THREADS": str(local_cluster_threads(n))},
+                                                   preload=[_WORKER_IGNORES_SIGINT])
+            finally:
+                signal.pthread_sigmask(signal.SIG_SETMASK, blocked or ())
+            client = distributed.Client(cluster)
             yield client
+        except BaseException as exc:
+            # A Ctrl-C while the cluster starts or stops surfaces from Dask's
+            # own teardown as another error (AssertionError: Status.init ...):
+            # it is the interrupt the user asked for.
+            if isinstance(exc, KeyboardInterrupt) or isinstance(exc.__context__, KeyboardInterrupt):
+                _close_quietly(client, cluster)
+                raise KeyboardInterrupt from None
+            raise
+        _close_quietly(client, cluster)
         return
     address = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
     if not address:
@@ -95,6 +123,26 @@ def connect(workers: int | None = None, scheduler: str | None = None):
         raise InputError(f"--scheduler: {address} does not answer as a Dask scheduler ({exc})") from None
     with client:
         yield client
+
+
+# Run in each worker process as it starts (a Dask preload given as source): a
+# terminal's Ctrl-C reaches the whole process group, and this process, not
+# each worker, is the one to act on it (the workers' own asyncio runners
+# would turn it into a traceback apiece).
+_WORKER_IGNORES_SIGINT = "import signal\nsignal.signal(signal.SIGINT, signal.SIG_IGN)\n"
+
+
+def _close_quietly(client, cluster) -> None:
+    """Close a local cluster without a word: what its teardown prints after
+    an interrupt (tracebacks from its event loop) is none of the user's."""
+    import io
+    with contextlib.redirect_stderr(io.StringIO()):
+        for thing in (client, cluster):
+            if thing is not None:
+                try:
+                    thing.close()
+                except BaseException:      # noqa: BLE001 (a second Ctrl-C included: we are stopping)
+                    pass
 
 
 # The whole connection, handshake included: Client's own timeout does not bound

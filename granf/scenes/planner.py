@@ -19,6 +19,7 @@ a theory-only scene never loads the kernel.
 from __future__ import annotations
 
 import itertools
+import math
 import os
 import warnings
 from collections.abc import Iterable
@@ -34,6 +35,8 @@ from .schema import SWEEPABLE, Scene
 __all__ = ["Task", "Plan", "plan", "dsmc_effects"]
 
 _ALPHAS = ("alpha_11", "alpha_22", "alpha_12")
+# The most points a scene's grid may hold (one sweep may hold as many).
+MAX_POINTS = 100_000
 # Kernel throughput used for predictions (measured: benchmarks/bench_dsmc.py,
 # about 6e6 accepted collisions per second and core at N = 1e4-1e5) and the
 # transient the driver typically needs before measuring (reduced time).
@@ -105,6 +108,11 @@ def _sweep(values: dict, zipped: bool) -> list[dict]:
                              f"({', '.join(f'{k}: {len(values[k])}' for k in keys if len(values[k]) > 1)})")
         n = lengths.pop() if lengths else 1
         return [{k: (values[k][i] if len(values[k]) > 1 else values[k][0]) for k in keys} for i in range(n)]
+    total = math.prod(len(values[k]) for k in keys)
+    if total > MAX_POINTS:      # refused before the grid is built: 1e10 points would not fit in memory
+        raise InputError(f"mixture: the sweeps make a grid of {total:.3g} points ("
+                         f"{' x '.join(f'{k}: {len(values[k])}' for k in keys if len(values[k]) > 1)}), more than "
+                         f"the {MAX_POINTS:,} a scene may hold; sweep fewer values or zip them (mixture.zip = true)")
     return [dict(zip(keys, combo)) for combo in itertools.product(*(values[k] for k in keys))]
 
 

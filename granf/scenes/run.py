@@ -194,7 +194,7 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     only the missing ones. fresh: ignore (and overwrite) cached results."""
     from .cache import TaskCache, spec_hash
     from .tasks import compute_dsmc, dsmc_result, dsmc_spec
-    folder = writable_folder("output folder", out or scene.data["output"]["folder"])
+    folder = writable_folder("out" if out else f"{scene.source}: output.folder", out or scene.data["output"]["folder"])
     p = plan(scene, quick=quick)
     flow = scene.flow
     allow_coarse = scene.data["methods"].get("dsmc", {}).get("allow_coarse", False)
