@@ -7,14 +7,14 @@ module granf_api
   use granf_codes, only: ierr_ok, ierr_size, ierr_mass, ierr_temperature, ierr_parameter, &
                          effect_shear_updates, effect_thermostat_rescales, effect_temperature, effect_tensor, &
                          effect_energy, n_effects
-  use granf_rng, only: rng_seed, rng_jump, rng_uniform, rng_unit_vectors
+  use granf_rng, only: rng_seed, rng_jump, rng_uniform, rng_unit_vectors, rng_next
   use granf_maxwell, only: maxwellian_velocities
-  use granf_collide, only: scatter_impulse, binary_collision
+  use granf_collide, only: scatter_impulse, binary_collision, candidate_pair
   use granf_dsmc, only: advance_replica, flow_free, flow_cooling
   implicit none
   private
   public :: seed_streams, uniform_draws, unit_vector_draws, maxwellian_init, scatter_draws, collide_pairs, &
-            dsmc_advance, max_threads, kernel_codes
+            candidate_draws, dsmc_advance, max_threads, kernel_codes
 
 contains
 
@@ -96,6 +96,21 @@ contains
       call binary_collision(state, vk(:, c), vl(:, c), mass_k, mass_l, restitution, de_k(c), de_l(c))
     end do
   end subroutine collide_pairs
+
+  !> n candidate pairs drawn as a pair's collision stage draws them (the
+  !> tests check their distribution): picks(:, c) = (k, l).
+  subroutine candidate_draws(state, first_i, n_i, first_j, n_j, same_species, n, picks)
+    integer(i8), intent(inout) :: state(4)
+    integer(i4), intent(in) :: first_i, n_i, first_j, n_j, same_species, n
+    integer(i4), intent(out) :: picks(2, n)
+    integer(i8) :: bits
+    integer :: c, k, l
+    do c = 1, n
+      call rng_next(state, bits)
+      call candidate_pair(bits, first_i, n_i, first_j, n_j, same_species /= 0, k, l)
+      picks(:, c) = [k, l]
+    end do
+  end subroutine candidate_draws
 
   !> The named codes, for the Python mirror's test: the error codes in the
   !> order ok, size, mass, temperature, parameter, and the positions of

@@ -11,7 +11,7 @@ module granf_collide
   use granf_rng, only: rng_next, rng_unit_vectors
   implicit none
   private
-  public :: collide_pair, scatter_impulse, binary_collision, pair_t, tally_t
+  public :: collide_pair, scatter_impulse, binary_collision, candidate_pair, pair_t, tally_t
 
   !> A species pair's collision stage: the particles v(:, first_i : first_i
   !> + n_i - 1) of species i against those of species j (the same range for a
@@ -31,6 +31,28 @@ module granf_collide
   end type tally_t
 
 contains
+
+  !> The candidate pair (k, l) of one 64-bit draw: two 31-bit fractions
+  !> scaled by multiply-shift (Lemire; bias below n / 2**31), k among the n_i
+  !> particles from first_i, l among the n_j from first_j or, for a like
+  !> pair, among the other n_i - 1 (never k itself).
+  pure subroutine candidate_pair(bits, first_i, n_i, first_j, n_j, same_species, k, l)
+    integer(i8), intent(in) :: bits
+    integer, intent(in) :: first_i, n_i, first_j, n_j
+    logical, intent(in) :: same_species
+    integer, intent(out) :: k, l
+    integer(i8), parameter :: mask31 = 2147483647_i8
+    integer(i8) :: hi, lo
+    hi = shiftr(bits, 33)
+    lo = iand(shiftr(bits, 2), mask31)
+    k = first_i + int(shiftr(hi * int(n_i, i8), 31))
+    if (same_species) then
+      l = first_i + int(shiftr(lo * int(n_i - 1, i8), 31))
+      if (l >= k) l = l + 1
+    else
+      l = first_j + int(shiftr(lo * int(n_j, i8), 31))
+    end if
+  end subroutine candidate_pair
 
   !> (g.s) s = (g - |g| n) / 2 of an accepted collision with relative
   !> velocity g and the unit vector n; the collision stage's rule.
@@ -109,12 +131,12 @@ contains
     real(dp) :: expected, g(3), g2, vk(3), vl(3), dek, del, h(3), impulse_scale, bound2, ub(batch), g2b(batch), sum_i, sum_j
     integer(i8) :: st(4)
     logical :: energy, changed
-    integer(i8) :: c0, count, bits, hi, lo, done, exceeded
+    integer(i8) :: c0, count, bits, done, exceeded
     ! The pair's data in locals: the loop below reads them on every candidate.
     integer :: first_i, n_i, first_j, n_j
     logical :: same_species
     real(dp) :: mass_i, mass_j, restitution, rate
-    integer(i8), parameter :: mask31 = 2147483647_i8, mask32 = 4294967295_i8
+    integer(i8), parameter :: mask32 = 4294967295_i8
     real(dp), parameter :: two_m32 = 1.0_dp / 4294967296.0_dp
     integer :: k, l, b, nb, pick(2, batch)
 
@@ -159,18 +181,8 @@ contains
       ! other, so their cache misses overlap instead of each stalling the
       ! accept-reject branch of pass 2.
       do b = 1, nb
-        ! One 64-bit draw picks both particles: two 31-bit fractions scaled by
-        ! multiply-shift (Lemire), bias below n / 2**31.
-        call rng_next(st, bits)
-        hi = shiftr(bits, 33)
-        lo = iand(shiftr(bits, 2), mask31)
-        k = first_i + int(shiftr(hi * int(n_i, i8), 31))
-        if (same_species) then
-          l = first_i + int(shiftr(lo * int(n_i - 1, i8), 31))
-          if (l >= k) l = l + 1
-        else
-          l = first_j + int(shiftr(lo * int(n_j, i8), 31))
-        end if
+        call rng_next(st, bits)      ! one 64-bit draw picks both particles
+        call candidate_pair(bits, first_i, n_i, first_j, n_j, same_species, k, l)
         pick(1, b) = k
         pick(2, b) = l
       end do

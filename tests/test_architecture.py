@@ -4,7 +4,10 @@ way (no cycle between granf's modules) and a name another module needs is
 public (no underscore name imported or reached across modules)."""
 
 import ast
+import json
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1] / "granf"
 # Private *modules* are imported by name (the extension and the generated
@@ -127,3 +130,20 @@ def test_the_checks_see_what_they_guard():
     node = tree.body[0]
     assert _resolve("granf.x.a", False, node) == "granf.x.b"
     assert [a.name for a in node.names if a.name.startswith("_")] == ["_hidden"]
+
+
+def _json_writers(tree: ast.AST) -> list[int]:
+    """Lines calling json.dump or json.dumps."""
+    return [n.lineno for n in ast.walk(tree) if isinstance(n, ast.Call) and isinstance(n.func, ast.Attribute)
+            and n.func.attr in ("dump", "dumps") and isinstance(n.func.value, ast.Name) and n.func.value.id == "json"]
+
+
+def test_json_is_written_by_granf_jsonio_alone():
+    """The class of "--json writes NaN tokens": one writer, strict (a
+    non-finite float is null), and no module writing JSON another way."""
+    elsewhere = {m: lines for m, path in MODULES.items() if m != "granf.jsonio"
+                 for lines in [_json_writers(ast.parse(path.read_text()))] if lines}
+    assert elsewhere == {}
+    assert _json_writers(ast.parse("import json\njson.dumps({})\n")) == [2]      # the check sees one
+    from granf.jsonio import dumps
+    assert json.loads(dumps({"x": float("nan"), "y": [np.float64("inf"), np.int64(3)]})) == {"x": None, "y": [None, 3]}

@@ -182,3 +182,24 @@ def test_a_trajectory_does_not_depend_on_how_its_steps_are_split_into_kernel_cal
         part, mp, ep = run(splits)
         assert np.array_equal(whole.velocities, part.velocities), splits
         assert np.array_equal(m12, mp) and np.array_equal(e12, ep) and np.array_equal(whole.counters, part.counters)
+
+
+@pytest.mark.parametrize("n_i", [2, 3, 7])
+def test_like_candidate_pairs_are_two_particles_uniform_over_the_distinct_pairs(n_i):
+    """The class of the pair-selection defect: a like candidate may never be
+    one particle twice (k = l collides nothing and steals a candidate:
+    the like collision rate falls by 1/N_i), and every ordered pair of
+    distinct particles is equally likely. Drawn by the kernel's own routine."""
+    picks = RandomStreams(21).candidate_pairs(n_i, n=60000)
+    k, l = picks.T
+    assert np.all(k != l) and k.min() == 0 == l.min() and k.max() == n_i - 1 == l.max()
+    counts = np.bincount(k * n_i + l, minlength=n_i * n_i).reshape(n_i, n_i)
+    off = counts[~np.eye(n_i, dtype=bool)]
+    assert stats.chisquare(off).pvalue > 1e-4, counts
+
+
+def test_unlike_candidate_pairs_cover_both_species_uniformly():
+    picks = RandomStreams(22).candidate_pairs(3, 5, n=60000)
+    k, l = picks.T
+    assert set(k) == {0, 1, 2} and set(l) == {3, 4, 5, 6, 7}
+    assert stats.chisquare(np.bincount(k * 5 + (l - 3))).pvalue > 1e-4

@@ -239,3 +239,22 @@ def test_overflow_range_input_is_one_line_naming_the_flag(argv, flag):
     assert out.returncode == 2, (argv, out.stdout, out.stderr)
     assert out.stdout == "" and out.stderr.count("\n") == 1 and "Traceback" not in out.stderr
     assert out.stderr.startswith(f"granf {argv[0]}: error: {flag} "), out.stderr
+
+
+def test_the_precision_check_sees_a_defect_in_the_fast_solver(monkeypatch):
+    """The class of "a precision check that compares the solver with
+    itself": the 50-digit reference takes no path of the double-precision
+    solver, so a defect planted there (the small-quantity cooling rates
+    off by 1e-7) shows in the check, and the reference itself is unmoved."""
+    from granf import _sonine
+    m = Mixture.common_alpha(3.7, 0.8, 1.2, 0.77)
+    ref = reference.solve(m)
+    clean = max(reference.relative_errors(theory.solve(m), reference=ref).values())
+    assert clean < 1e-13
+    for name in ("cooling_rates_small", "cooling_rates_small_scalar"):
+        original = getattr(_sonine, name)
+        monkeypatch.setattr(_sonine, name, lambda *a, _f=original: tuple(np.asarray(z) * (1 + 1e-7) for z in _f(*a)))
+    planted = reference.relative_errors(theory.solve(m), reference=ref)
+    assert planted["gamma"] > 1e-9 or planted["a_star"] > 1e-9, planted
+    again = reference.solve(m)
+    assert float(again.gamma) == float(ref.gamma) and float(again.a_star) == float(ref.a_star)

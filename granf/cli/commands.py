@@ -4,8 +4,6 @@ JSON."""
 
 from __future__ import annotations
 
-import json
-import math
 import os
 import sys
 
@@ -31,14 +29,9 @@ def _mixture(args):
                    a if args.alpha_12 is None else args.alpha_12)
 
 
-def _json_default(x):
-    if isinstance(x, float) and not math.isfinite(x):
-        return str(x)
-    raise TypeError(type(x))
-
-
 def emit_json(obj) -> None:
-    print(json.dumps(obj, indent=2, default=_json_default, allow_nan=False))
+    from ..jsonio import dumps
+    print(dumps(obj, indent=2))
 
 
 # --- granf theory -------------------------------------------------------------------
@@ -205,8 +198,7 @@ def cmd_cost(args) -> int:
         from pathlib import Path
         write_atomic(Path(args.figure), draw(report, os.path.splitext(args.figure)[1].lstrip(".").lower()))
     if args.json:
-        from ..scenes.run import json_ready
-        emit_json(json_ready(report.as_dict()))
+        emit_json(report.as_dict())
     else:
         from ..report import cost_table
         print(cost_table(report))
@@ -320,8 +312,7 @@ def cmd_run(args) -> int:
         except cluster_failures() as exc:
             raise cluster_lost(exc, args.out or scene.data["output"]["folder"]) from None
     if args.json:
-        from ..scenes.run import json_ready
-        emit_json(json_ready(result.as_dict()))
+        emit_json(result.as_dict())
     for path in result.outputs:
         print(f"wrote {path}", file=sys.stderr if args.json else sys.stdout)
     return 0

@@ -21,6 +21,7 @@ import numpy as np
 
 from ..atomic import atomic_open
 from ..errors import InputError
+from ..jsonio import dumps
 
 __all__ = ["write", "read", "FORMAT"]
 
@@ -40,7 +41,7 @@ def write(path, header: dict, arrays: dict) -> None:
     and `arrays` to `path` atomically: a reader sees the old file or the
     new one, never part of one."""
     header = dict(header, format=FORMAT, granf=_version())
-    payload = dict(arrays, header=np.frombuffer(json.dumps(header).encode(), dtype=np.uint8))
+    payload = dict(arrays, header=np.frombuffer(dumps(header).encode(), dtype=np.uint8))
     path = Path(path)
     with atomic_open(path, "wb") as fh:
         np.savez(fh, **payload)

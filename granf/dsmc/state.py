@@ -85,6 +85,17 @@ class RandomStreams:
         n = positive_int("n", n)
         return np.ascontiguousarray(_api.unit_vector_draws(self._column(replica), n).T)
 
+    def candidate_pairs(self, n_i: int, n_j: int | None = None, n: int = 1, replica: int = 0) -> np.ndarray:
+        """n candidate pairs (k, l), 0-based, drawn as a collision stage draws
+        them: k among n_i particles and l among the n_j that follow them, or,
+        for a like pair (n_j None), among the other n_i - 1. Shape (n, 2)."""
+        n_i = positive_int("n_i", n_i, minimum=2 if n_j is None else 1)
+        n = positive_int("n", n)
+        same = n_j is None
+        n_j = n_i if same else positive_int("n_j", n_j)
+        picks = _api.candidate_draws(self._column(replica), 1, n_i, 1 if same else n_i + 1, n_j, int(same), n)
+        return np.ascontiguousarray(picks.T) - 1
+
     def scatter_impulses(self, g: ArrayLike, n: int, replica: int = 0) -> np.ndarray:
         """n impulses (g.s) s of accepted collisions at relative velocity g, (n, 3)."""
         g = np.ascontiguousarray(g, dtype=float)

@@ -18,6 +18,7 @@ import json
 from pathlib import Path
 
 from ..atomic import atomic_open
+from ..jsonio import dumps
 
 from ..seeds import derived_seed
 
@@ -36,7 +37,7 @@ def task_seed(scene_seed: int, key: str) -> int:
 
 def spec_hash(spec: dict) -> str:
     from .. import __version__
-    canonical = json.dumps({"granf": __version__, **spec}, sort_keys=True, separators=(",", ":"))
+    canonical = dumps({"granf": __version__, **spec}, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(canonical.encode()).hexdigest()
 
 
@@ -76,7 +77,7 @@ class TaskCache:
                 raise IsADirectoryError(f"{self._path(h)} is a folder")
             self.root.mkdir(parents=True, exist_ok=True)
             with atomic_open(self._path(h), "w", encoding="utf-8") as fh:
-                json.dump({"hash": h, **payload}, fh)
+                fh.write(dumps({"hash": h, **payload}))
         except OSError as exc:
             import warnings
             from ..errors import GranfWarning

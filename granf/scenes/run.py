@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
-import math
 import sys
 import time
 import warnings
@@ -16,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from ..atomic import write_atomic
+from ..jsonio import dumps, plain
 from ..errors import GranfWarning, writable_folder
 from ..report import dsmc_caveats
 from .planner import Plan, Task, resolve_point, mixture_of, plan
@@ -339,23 +338,14 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
         write_atomic(path, draw(result))
         out.append(str(path))
     manifest = folder / f"{scene.name}-manifest.json"
-    write_atomic(manifest, json.dumps(json_ready(result.manifest), indent=1))
+    write_atomic(manifest, dumps(result.manifest, indent=1))
     out.append(str(manifest))
     result.outputs = out
     json_path = named("json")
     result.outputs.append(str(json_path))
-    write_atomic(json_path, json.dumps(json_ready(result.as_dict()), indent=1))
+    write_atomic(json_path, dumps(result.as_dict(), indent=1))
 
 
 def json_ready(obj):
-    """Plain JSON: NumPy scalars as numbers, a non-finite float as null
-    (strict JSON has no NaN or Infinity)."""
-    if isinstance(obj, dict):
-        return {k: json_ready(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [json_ready(v) for v in obj]
-    if isinstance(obj, (np.floating, np.integer)):
-        obj = obj.item()
-    if isinstance(obj, float) and not math.isfinite(obj):
-        return None
-    return obj
+    """Deprecated alias of granf.jsonio.plain."""
+    return plain(obj)

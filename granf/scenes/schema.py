@@ -46,6 +46,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..errors import InputError
+from ..jsonio import dumps
 from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
 
 __all__ = ["SceneError", "Scene", "FLOWS", "SWEEPABLE", "quantities_of", "parse_set"]
@@ -429,13 +430,12 @@ def _merge(into: dict, new: dict, source: str, text, prefix: str):
 
 def _to_toml(d: dict, prefix: str = "") -> str:
     """A plain TOML rendering of a scene's data (for scenes built in Python)."""
-    import json
     lines, tables = [], []
     for k, v in d.items():
         if isinstance(v, dict) and not (prefix.startswith("mixture") or prefix.startswith("methods.dsmc")):
             tables.append((k, v))
         else:
-            lines.append(f"{k} = {json.dumps(v) if not isinstance(v, bool) else str(v).lower()}")
+            lines.append(f"{k} = {dumps(v) if not isinstance(v, bool) else str(v).lower()}")
     out = "\n".join(lines)
     for k, v in tables:
         out += f"\n\n[{prefix}{k}]\n" + _to_toml(v, f"{prefix}{k}.")
