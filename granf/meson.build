@@ -77,11 +77,13 @@ py.install_sources(
 py.install_sources(
   'scenes/__init__.py',
   'scenes/cache.py',
+  'scenes/defaults.toml',
   'scenes/distributed.py',
   'scenes/figures.py',
   'scenes/planner.py',
   'scenes/run.py',
   'scenes/schema.py',
+  'scenes/spec.py',
   'scenes/tasks.py',
   subdir: 'granf/scenes',
 )

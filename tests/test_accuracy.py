@@ -12,6 +12,7 @@ from granf import Mixture, dsmc
 from granf.accuracy import TIME_STEP_BIAS, run_to_tolerance
 from granf.accuracy.cost import fit_linear, fit_power_law
 from granf_cli import granf
+from scene_files import scene_text
 
 MIXTURE = Mixture(10, 1, 1, 0.75, 0.75, 0.75)     # the paper's mixture
 
@@ -123,20 +124,7 @@ def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
     assert d["transient"]["reduced_time_median"] > 0 and math.isfinite(d["seconds"])
 
 
-SCENE = """
-description = "one DSMC point sized to a tolerance"
-[mixture]
-mass_ratio = 10
-alpha = 0.75
-[flow]
-kind = "shear"
-[observe]
-quantities = QUANTITIES
-[methods.dsmc]
-tolerance = 0.004
-[output]
-folder = "OUT"
-"""
+SCENE = scene_text("sized_point")
 
 
 def test_a_scene_with_a_tolerance_sizes_its_runs(tmp_path):

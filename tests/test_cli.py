@@ -9,6 +9,7 @@ import pytest
 import granf
 from granf_cli import granf as run          # a fresh interpreter: version, help, exit status
 from granf_cli import granf_in_process
+from scene_files import scene_text
 
 
 def _names(flag: str, line: str) -> bool:
@@ -62,23 +63,7 @@ def test_import_granf_loads_neither_sympy_nor_matplotlib():
     assert out.stdout.strip() == "False", out.stderr
 
 
-SERIES_SCENE = """
-description = "series without SymPy"
-[mixture]
-mass_ratio = 4
-concentration_ratio = 1
-size_ratio = 1
-alpha = [0.9, 0.95]
-[flow]
-kind = "shear"
-[observe]
-quantities = ["gamma", "P_xy"]
-[methods.series]
-order = 3
-pade = true
-[output]
-table = true
-"""
+SERIES_SCENE = scene_text("series_without_sympy")
 
 NO_SYMPY = """
 import sys

@@ -13,29 +13,11 @@ import time
 import pytest
 
 from granf import Mixture, dsmc, scenes
+from scene_files import scene_text
 
 distributed = pytest.importorskip("distributed")
 
-SWEEP = """
-description = "a small seeded sweep: 2 concentrations x 3 alphas"
-[mixture]
-mass_ratio = 4
-concentration_ratio = [0.5, 2]
-alpha = { from = 0.6, to = 0.9, points = 4 }
-[flow]
-kind = "shear"
-[observe]
-quantities = ["gamma", "T_star", "P_xy", "species.P_yy"]
-[methods.theory]
-[methods.dsmc]
-particles = PARTICLES
-replicas = 2
-seed = 11
-measure_time = MEASURE
-alpha = [0.6, 0.75, 0.9]
-[output]
-folder = "OUT"
-"""
+SWEEP = scene_text("seeded_sweep")
 
 
 def _scene(tmp_path, particles=1000, measure=10, name="sweep"):

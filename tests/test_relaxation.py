@@ -11,6 +11,7 @@ from granf import Mixture, dsmc
 from granf.errors import GranfWarning, InputError, ResultCaveat
 from granf.theory.relaxation import relaxation_time
 from granf_cli import granf_in_process
+from scene_files import scene_text
 
 NEAR_ELASTIC = Mixture.common_alpha(4, 1 / 3, 1, 0.999999)
 
@@ -69,27 +70,7 @@ def test_granf_dsmc_prints_not_relaxed_instead_of_a_number(capsys):
     assert d["T_star"] is None and d["counters"]["unrelaxed"] == ["T_star", "a_star"]
 
 
-SCENE = """
-description = "near elastic"
-[mixture]
-mass_ratio = 4
-concentration_ratio = 0.3333333333333333
-size_ratio = 1
-alpha = 0.999999
-[flow]
-kind = "shear"
-[observe]
-quantities = ["T_star", "P_xy"]
-[methods.dsmc]
-particles = 2000
-replicas = 2
-seed = 1
-measure_time = 100.0
-initial_temperature = {t0}
-[output]
-folder = "out"
-table = true
-"""
+SCENE = scene_text("near_elastic")
 
 
 def test_a_near_elastic_scene_refuses_a_start_it_cannot_relax_from(capsys, tmp_path, monkeypatch):

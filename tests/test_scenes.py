@@ -12,31 +12,11 @@ import pytest
 from granf import Mixture, dsmc, scenes
 from granf.scenes import Scene
 from granf_cli import granf
+from scene_files import scene_text
 
 BUILTIN = ["discussion", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
 
-COOLING_GAMMA = """
-description = "gamma against alpha in the cooling state, mu = 4, delta = 1/3 and 3"
-[mixture]
-mass_ratio = 4
-concentration_ratio = [0.3333333333333333, 3]
-alpha = { from = 0.5, to = 0.95, points = 10 }
-[flow]
-kind = "cooling"
-[observe]
-quantities = ["gamma"]
-[methods.theory]
-[methods.dsmc]
-particles = 1000
-replicas = 1
-measure_time = 10
-alpha = [0.6, 0.9]
-[output]
-folder = "OUT"
-[output.figure]
-x = "alpha"
-panels = [{ y = "gamma" }]
-"""
+COOLING_GAMMA = scene_text("cooling_gamma")
 
 
 def scene_file(tmp_path, text, name="user"):
@@ -205,7 +185,7 @@ def test_bad_scene_is_one_line_exit_2_and_writes_nothing(tmp_path, label, text, 
 def test_bad_scene_names_the_line_where_it_can(tmp_path):
     path = scene_file(tmp_path, COOLING_GAMMA.replace("mass_ratio = 4", "mass_ratio = -4"))
     out = granf("plan", str(path))
-    assert out.returncode == 2 and "mixture.mass_ratio" in out.stderr and "(line 4)" in out.stderr, out.stderr
+    assert out.returncode == 2 and "mixture.mass_ratio" in out.stderr and "(line 3)" in out.stderr, out.stderr
 
 
 def test_unwritable_output_folder_is_refused_before_running(tmp_path):
@@ -292,14 +272,7 @@ def test_distribution_reports_histograms_and_a2():
 def test_scenes_whose_names_hold_dots_write_their_own_files(tmp_path):
     """v1.5.toml and v1.7.toml: each writes v1.5.csv / v1.7.csv (Path.with_suffix
     would make both v1.csv, the second over the first)."""
-    text = """
-description = "dotted"
-[mixture]
-alpha = [0.8, 0.9]
-[methods.theory]
-[output]
-folder = "OUT"
-"""
+    text = scene_text("dotted")
     for name in ("v1.5", "v1.7"):
         scenes.run_scene(scenes.load(scene_file(tmp_path, text, name)), progress=False)
     written = sorted(p.name for p in (tmp_path / "out").iterdir() if p.is_file())
@@ -311,20 +284,7 @@ def test_the_series_gives_the_cooling_rates_from_the_steady_balances(tmp_path):
     zeta_i* = 0, Eq. 2.19) against the theory's own (from the collision
     integrals) near the elastic limit, where the series converges; an empty
     column before."""
-    text = """
-description = "series cooling rates"
-[mixture]
-mass_ratio = 4
-concentration_ratio = 0.5
-alpha = [0.99, 0.995]
-[observe]
-quantities = ["zeta_star", "zeta_1", "zeta_2", "species.zeta"]
-[methods.theory]
-[methods.series]
-order = 6
-[output]
-folder = "OUT"
-"""
+    text = scene_text("series_cooling_rates")
     result = scenes.run_scene(scenes.load(scene_file(tmp_path, text, "zeta")), progress=False, write=False)
     rows = {(r["method"], r["alpha_12"]): r for r in result.rows}
     for alpha in (0.99, 0.995):
@@ -334,17 +294,7 @@ folder = "OUT"
         assert se["species1.zeta"] == se["zeta_1"]
 
 
-CACHE_SCENE = """
-description = "cache"
-[mixture]
-alpha = [0.8]
-[methods.dsmc]
-particles = 1000
-replicas = 2
-measure_time = 5
-[output]
-folder = "OUT"
-"""
+CACHE_SCENE = scene_text("cache")
 
 
 @pytest.mark.parametrize("damage", ["[]", "null", "incomplete", "folder", "cache is a file"])
@@ -380,18 +330,7 @@ def test_the_series_leaves_points_beyond_its_radius_empty_and_says_so(tmp_path):
     beyond the estimated radius the cells are empty, with one warning per
     task, and every value written is a realizable state."""
     from granf.errors import GranfWarning
-    text = """
-description = "series radius"
-[mixture]
-mass_ratio = 10
-alpha = [0.3, 0.5, 0.7, 0.9, 0.95, 0.99]
-[observe]
-quantities = ["gamma", "T_star", "P_yy", "P_xy"]
-[methods.series]
-order = {order}
-[output]
-folder = "OUT"
-"""
+    text = scene_text("series_radius")
     for order in (2, 5):
         scene = scenes.load(scene_file(tmp_path, text.replace("{order}", str(order)), f"radius{order}"))
         with pytest.warns(GranfWarning, match="radius of convergence.*left empty") as caught:
@@ -405,25 +344,7 @@ folder = "OUT"
                 assert r["gamma"] > 0 and r["T_star"] > 0 and r["P_yy"] > 0 and r["P_xy"] ** 2 < r["P_yy"] * 3
 
 
-KEYED_SCENE = """
-description = "a cache key, field by field"
-[mixture]
-mass_ratio = 4
-concentration_ratio = 0.5
-size_ratio = 1.5
-alpha = 0.8
-[flow]
-kind = "shear"
-[observe]
-quantities = ["P_xy"]
-[methods.dsmc]
-particles = 1000
-replicas = 2
-seed = 3
-measure_time = 20
-[output]
-folder = "OUT"
-"""
+KEYED_SCENE = scene_text("cache_key")
 
 # Every input that decides a DSMC task's result, as a scene override: each must change the key.
 DECIDING = ["mixture.mass_ratio=5", "mixture.concentration_ratio=0.6", "mixture.size_ratio=1.4",
@@ -460,3 +381,46 @@ def test_every_input_of_a_dsmc_task_is_in_its_cache_key(tmp_path, override):
 def test_what_does_not_decide_a_result_is_not_in_its_cache_key(tmp_path, override):
     path = scene_file(tmp_path, KEYED_SCENE)
     assert _dsmc_hashes(path) == _dsmc_hashes(path, [override])
+
+
+# --- the typed scene --------------------------------------------------------------------------
+
+def test_a_scene_is_typed_and_frozen():
+    import dataclasses
+
+    from granf.scenes.spec import DSMCMethod, Figure, SceneSpec
+    s = scenes.load("fig2")
+    assert isinstance(s.spec, SceneSpec) and isinstance(s.methods.dsmc, DSMCMethod)
+    assert isinstance(s.output.figure, Figure) and s.output.figure.x == "dissipation_inverse"
+    assert s.methods.dsmc.sweeps["alpha"] == (0.5, 0.6, 0.7, 0.8, 0.9, 0.95) and s.methods.series is None
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        s.methods.dsmc.particles = 3        # type: ignore[misc]
+    # what the planner reads is the typed value: a --set reaches it
+    s = scenes.load("fig2", overrides=["methods.dsmc.particles=2000"])
+    assert s.methods.dsmc.particles == 2000
+    assert {t.settings["particles"] for t in scenes.plan(s).tasks if t.kind == "dsmc"} == {2000}
+
+
+def test_the_defaults_file_names_only_fields_of_the_typed_scene():
+    """granf/scenes/defaults.toml holds the defaults; every key it gives is a
+    field of granf/scenes/spec.py, and every field without a default there
+    is one a scene must give or that means 'the flow's own' (None)."""
+    import dataclasses
+    import tomllib
+    from pathlib import Path
+
+    import granf.scenes.schema as schema
+    from granf.scenes import spec
+    with open(Path(schema.__file__).with_name("defaults.toml"), "rb") as fh:
+        d = tomllib.load(fh)
+    for name, cls in (("theory", spec.TheoryMethod), ("series", spec.SeriesMethod), ("dsmc", spec.DSMCMethod)):
+        fields = {f.name for f in dataclasses.fields(cls)} - {"sweeps"}
+        assert set(d["method"][name]) <= fields, name
+        assert fields - set(d["method"][name]) <= {"collision_step"}, name
+    assert set(d["figure"]) <= {f.name for f in dataclasses.fields(spec.Figure)}
+    assert set(d["panel"]) <= {f.name for f in dataclasses.fields(spec.Panel)}
+    assert set(d["scene"]) == {"description", "mixture", "flow", "observe", "methods", "output"}
+    # a scene with nothing but a method takes them
+    s = Scene.from_dict({"methods": {"dsmc": {}}})
+    assert (s.methods.dsmc.particles, s.methods.dsmc.collision_step) == (d["method"]["dsmc"]["particles"], None)
+    assert s.observe.quantities == tuple(d["scene"]["observe"]["quantities"])

@@ -176,7 +176,7 @@ def cmd_cost(args) -> int:
         if sc.flow != "shear":
             raise InputError(f"{args.scene}: granf cost measures steady shear flow, the scene is {sc.flow}")
         mixture = mixture_of(p.points[0])
-        default = [q for q in sc.data["observe"]["quantities"] if q in OBSERVABLES["shear"]] or ["P_xy", "gamma"]
+        default = [q for q in sc.observe.quantities if q in OBSERVABLES["shear"]] or ["P_xy", "gamma"]
     else:
         for k, v in DISCUSSION_MIXTURE.items():
             if getattr(args, k) is None:
@@ -310,7 +310,7 @@ def cmd_run(args) -> int:
                 result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet,
                                           client=client, fresh=args.fresh)
         except cluster_failures() as exc:
-            raise cluster_lost(exc, args.out or scene.data["output"]["folder"]) from None
+            raise cluster_lost(exc, args.out or scene.output.folder) from None
     if args.json:
         emit_json(result.as_dict())
     for path in result.outputs:

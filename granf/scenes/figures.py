@@ -75,13 +75,14 @@ def draw(result) -> bytes:
     import matplotlib.pyplot as plt
 
     scene = result.scene
-    spec = scene.data["output"]["figure"]
-    panels = spec["panels"]
+    spec = scene.output.figure
+    assert spec is not None, "a scene without [output.figure] draws nothing"
+    panels = spec.panels
     n = len(panels)
     shape = (2, 2) if n == 4 else (1, n)
     fig, axes = plt.subplots(*shape, figsize=(3.4 * shape[1] + 0.4, 2.9 * shape[0] + 0.5), squeeze=False)
     axes = axes.ravel()
-    x = spec["x"]
+    x = spec.x
     rows = result.rows
     if x == "time":
         _draw_time(result, axes[0], panels[0])
@@ -93,7 +94,7 @@ def draw(result) -> bytes:
                                                                  and k.startswith("alpha"))]
         curves = sorted({tuple(r[k] for k in curve_keys) for r in rows}, key=lambda c: [-v for v in c])
         for ax, panel in zip(axes, panels):
-            q = panel["y"]
+            q = panel.y
             col = q.replace("species.", "species1.") if q.startswith("species.") else q
             for ci, c in enumerate(curves):
                 ls, mk = _LINES[ci % 4], _MARKERS[ci % 4]
@@ -126,9 +127,9 @@ def draw(result) -> bytes:
                         ax.plot(xs, ys, color=style.pop("color", "k"), label=f"{name}, {tag}" if tag else name, **style)
             ax.set_xlabel(LABELS.get(x, x))
             ax.set_ylabel(_label(q))
-            if spec["log_x"]:
+            if spec.log_x:
                 ax.set_xscale("log")
-            if panel["log_y"]:
+            if panel.log_y:
                 ax.set_yscale("log")
             ax.margins(x=0.04, y=0.08)
     if n > 1:
@@ -138,17 +139,17 @@ def draw(result) -> bytes:
     skip = set(varying) | ({"alpha_11", "alpha_22", "alpha_12"} if x in ("alpha", "dissipation_inverse") else set())
     text = _fixed_text(fixed, skip) if x != "time" else _fixed_text(fixed)
     # The title: the figure's own, or the description up to its colon ("Fig. 4").
-    title = spec["title"] or scene.data["description"].split(":")[0]
+    title = spec.title or scene.description.split(":")[0]
     fig.suptitle(f"{title}: {text}" if text and title else (title or text), fontsize=9)
     fig.tight_layout()
     buf = io.BytesIO()
-    fig.savefig(buf, format=spec["format"], dpi=150)
+    fig.savefig(buf, format=spec.format, dpi=150)
     plt.close(fig)
     return buf.getvalue()
 
 
 def _draw_time(result, ax, panel):
-    q = panel["y"]
+    q = panel.y
     for k, ts in enumerate(result.time_series):
         ax.plot(ts["time_paper_units"], _sign(q) * np.asarray(ts[q]), ls=_LINES[k % 4], color="k", lw=1,
                 label=rf"DSMC, $T(0) = {_nice(ts['initial_temperature'])}\,T_s$")
@@ -159,5 +160,5 @@ def _draw_time(result, ax, panel):
         ax.set_xlim(0, min(ts["time_paper_units"][-1] for ts in result.time_series))
     ax.set_xlabel(LABELS["time"])
     ax.set_ylabel(_label(q))
-    if panel["log_y"]:
+    if panel.log_y:
         ax.set_yscale("log")

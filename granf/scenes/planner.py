@@ -23,7 +23,7 @@ import math
 import os
 import warnings
 from collections.abc import Iterable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from ..errors import InputError
 from ..mixture import Mixture, check_composition
@@ -31,6 +31,7 @@ from ..theory.relaxation import check_relaxation
 from ..vocabulary import DISCUSSION_MIXTURE, FLOWS, MAX_TIME
 from .cache import task_seed
 from .schema import SWEEPABLE, Scene
+from .spec import DSMCMethod, SeriesMethod, TheoryMethod
 
 __all__ = ["Task", "Plan", "plan", "dsmc_effects"]
 
@@ -116,10 +117,10 @@ def _sweep(values: dict, zipped: bool) -> list[dict]:
     return [dict(zip(keys, combo)) for combo in itertools.product(*(values[k] for k in keys))]
 
 
-def _mixture_values(mix: dict, override: dict | None = None) -> dict:
-    vals = {k: mix[k] for k in SWEEPABLE if k in mix}
+def _mixture_values(values: dict, override: dict | None = None) -> dict:
+    vals = {k: list(v) for k, v in values.items() if k in SWEEPABLE}
     if override:
-        vals.update({k: v for k, v in override.items() if k in SWEEPABLE})
+        vals.update({k: list(v) for k, v in override.items() if k in SWEEPABLE})
     return vals
 
 
@@ -142,10 +143,10 @@ def mixture_of(point: dict) -> Mixture:
 
 
 def _x_key(scene: Scene, swept: list[str]) -> str | None:
-    fig = scene.data["output"].get("figure")
-    if fig and fig["x"] in SWEEPABLE:
-        return fig["x"]
-    if fig and fig["x"] == "dissipation_inverse":
+    fig = scene.output.figure
+    if fig and fig.x in SWEEPABLE:
+        return fig.x
+    if fig and fig.x == "dissipation_inverse":
         return "alpha"
     return swept[0] if swept else None
 
@@ -161,90 +162,124 @@ def _lines(points: list[dict], x: str | None) -> list[list[dict]]:
 
 def plan(scene: Scene, *, quick: bool = False) -> Plan:
     """The tasks of `scene`, with their predicted cost. quick: a smoke version
-    (small DSMC runs at the two ends of each DSMC sweep, short curves)."""
-    d = scene.data
-    mix, obs, methods = d["mixture"], d["observe"], d["methods"]
-    values = _mixture_values(mix)
+    (small DSMC runs at the two ends of each DSMC sweep, short curves).
+    Four steps: the points of the sweep, then each method's tasks."""
+    points, swept = _points(scene, quick)
+    x = _x_key(scene, swept)
+    methods = scene.methods
+    tasks: list[Task] = []
+    if methods.theory is not None:
+        tasks += _theory_tasks(scene, methods.theory, _lines(points, x), x)
+    if methods.series is not None:
+        tasks += _series_tasks(methods.series, _lines(points, x), x)
+    if methods.dsmc is not None:
+        tasks += _dsmc_tasks(scene, methods.dsmc, quick)
+    return Plan(scene, points, tasks)
+
+
+def _points(scene: Scene, quick: bool) -> tuple[list[dict], list[str]]:
+    """The sweep's points (each a valid mixture, checked before anything
+    runs) and the swept parameters."""
+    values = _mixture_values(scene.mixture.values)
     swept = [k for k, v in values.items() if len(v) > 1]
     if quick:
         values = {k: (v if len(v) <= 12 else [v[i * (len(v) - 1) // 11] for i in range(12)]) for k, v in values.items()}
     try:
-        points = _sweep(values, mix["zip"])
+        points = _sweep(values, scene.mixture.zip)
     except InputError as exc:
         raise InputError(f"{scene.source}: {exc}") from None
-    for p in points:   # every point a valid mixture, before anything runs
+    for p in points:
         try:
             mixture_of(p)
         except InputError as exc:
             raise InputError(f"{scene.source}: mixture: {exc}") from None
-    x = _x_key(scene, swept)
-    tasks: list[Task] = []
+    return points, swept
+
+
+def _theory_tasks(scene: Scene, theory: TheoryMethod, lines: list[list[dict]], x: str | None) -> list[Task]:
     flow = scene.flow
-    quantities = obs["quantities"]
-    if "theory" in methods:
-        th_q = [q for q in quantities if q.split(".", 1)[-1] in FLOWS[flow].theory or q.startswith("species.")]
-        for approx in methods["theory"]["approximations"]:
-            if flow == "cooling" and approx != "two-temperature":
+    quantities = [q for q in scene.observe.quantities
+                  if q.split(".", 1)[-1] in FLOWS[flow].theory or q.startswith("species.")]
+    tasks = []
+    for approx in theory.approximations:
+        if flow == "cooling" and approx != "two-temperature":
+            continue
+        for line in lines:
+            at_two_t = approx == "single-temperature" and theory.same_a_star
+            vectorised = flow == "shear" and x in ("alpha", *_ALPHAS) and len(line) > 1 and not at_two_t
+            per = 2e-4 if vectorised else 1e-3
+            tasks.append(Task("theory", f"theory/{approx}/{_line_key(line, x)}", line,
+                              {"approximation": approx, "vectorised": vectorised, "quantities": quantities,
+                               "at_two_temperature_a_star": at_two_t},
+                              predicted_seconds=0.002 + per * len(line)))
+    return tasks
+
+
+def _series_tasks(series: SeriesMethod, lines: list[list[dict]], x: str | None) -> list[Task]:
+    return [Task("series", f"series/order{series.order}/{_line_key(line, x)}", line,
+                 {"order": series.order, "pade": series.pade}, predicted_seconds=0.5 + 1e-5 * len(line))
+            for line in lines]
+
+
+def _dsmc_points(scene: Scene, ds: DSMCMethod, quick: bool) -> list[dict]:
+    """The DSMC points: the mixture's sweep, or methods.dsmc's own sweeps."""
+    values = _mixture_values(scene.mixture.values, ds.sweeps)
+    if quick:
+        values = {k: (v if len(v) <= 2 else [v[0], v[-1]]) for k, v in values.items()}
+    zipped = scene.mixture.zip and not ds.sweeps
+    return _sweep(values, zipped)
+
+
+def _check_dsmc_point(scene: Scene, point: dict, ds: DSMCMethod, t0: float) -> None:
+    """Refused before anything runs: a composition the particle count cannot
+    meet, a start the temperature cannot relax from (granf.theory.relaxation)."""
+    mixture = mixture_of(point)
+    try:
+        with warnings.catch_warnings():   # warned once, when the run starts
+            warnings.simplefilter("ignore")
+            check_composition(mixture, ds.particles, ds.allow_coarse)
+    except InputError as exc:
+        raise InputError(f"{scene.source}: methods.dsmc.particles: {exc}") from None
+    try:
+        check_relaxation(mixture, scene.flow, t0, ds.measure_time, MAX_TIME)
+    except InputError as exc:
+        raise InputError(f"{scene.source}: methods.dsmc.{exc}") from None
+
+
+def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool) -> list[Task]:
+    if quick:
+        ds = replace(ds, particles=min(ds.particles, 600), replicas=1, measure_time=min(ds.measure_time, 8.0))
+    flow, obs = scene.flow, scene.observe
+    effects = dsmc_effects(flow, obs.quantities, obs.time_series, obs.distribution)
+    threads = ds.threads or None      # not part of the key: results do not depend on it
+    seen: dict[str, Task] = {}
+    tasks = []
+    for p in _dsmc_points(scene, ds, quick):
+        for t0 in ds.initial_temperature:
+            _check_dsmc_point(scene, p, ds, t0)
+            resolved = resolve_point(p)
+            settings: dict = {"particles": ds.particles, "replicas": ds.replicas, "seed": ds.seed,
+                              "measure_time": ds.measure_time, "collision_step": ds.collision_step}
+            if ds.tolerance:     # the run is sized for these; they are part of what it computes
+                settings["tolerance"] = ds.tolerance
+                settings["observables"] = [q for q in obs.quantities if q in FLOWS[flow].sizable]
+            settings["initial_temperature"] = t0
+            key = "dsmc/" + "/".join(f"{k}={resolved[k]!r}" for k in sorted(resolved)) + \
+                  "/" + "/".join(f"{k}={settings[k]!r}" for k in sorted(settings))
+            if key in seen:
+                seen[key].points.append(p)
                 continue
-            for line in _lines(points, x):
-                at_two_t = approx == "single-temperature" and methods["theory"]["same_a_star"]
-                vectorised = flow == "shear" and x in ("alpha", *_ALPHAS) and len(line) > 1 and not at_two_t
-                per = 2e-4 if vectorised else 1e-3
-                tasks.append(Task("theory", f"theory/{approx}/{_line_key(line, x)}", line,
-                                  {"approximation": approx, "vectorised": vectorised, "quantities": th_q,
-                                   "at_two_temperature_a_star": at_two_t},
-                                  predicted_seconds=0.002 + per * len(line)))
-    if "series" in methods:
-        s = methods["series"]
-        for line in _lines(points, x):
-            tasks.append(Task("series", f"series/order{s['order']}/{_line_key(line, x)}", line, dict(s),
-                              predicted_seconds=0.5 + 1e-5 * len(line)))
-    if "dsmc" in methods:
-        ds = dict(methods["dsmc"])
-        if quick:
-            ds.update(particles=min(ds["particles"], 600), replicas=1, measure_time=min(ds["measure_time"], 8.0))
-        dvals = _mixture_values(mix, {k: ds[k] for k in SWEEPABLE if k in ds})
-        if quick:
-            dvals = {k: (v if len(v) <= 2 else [v[0], v[-1]]) for k, v in dvals.items()}
-        dpoints = _sweep(dvals, mix["zip"]) if not (mix["zip"] and any(k in ds for k in SWEEPABLE)) \
-            else _sweep(dvals, False)
-        effects = dsmc_effects(flow, quantities, obs["time_series"], obs["distribution"])
-        seen: dict[str, Task] = {}
-        for p in dpoints:
-            for t0 in ds["initial_temperature"]:
-                resolved = resolve_point(p)
-                try:   # a composition the particle count cannot meet is refused before anything runs
-                    with warnings.catch_warnings():   # warned once, when the run starts
-                        warnings.simplefilter("ignore")
-                        check_composition(mixture_of(p), ds["particles"], ds["allow_coarse"])
-                except InputError as exc:
-                    raise InputError(f"{scene.source}: methods.dsmc.particles: {exc}") from None
-                try:   # and a start the temperature cannot relax from within the run (granf.theory.relaxation)
-                    check_relaxation(mixture_of(p), flow, t0, ds["measure_time"], MAX_TIME)
-                except InputError as exc:
-                    raise InputError(f"{scene.source}: methods.dsmc.{exc}") from None
-                settings = {k: ds[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step")}
-                if ds["tolerance"]:     # the run is sized for these; they are part of what it computes
-                    settings["tolerance"] = ds["tolerance"]
-                    settings["observables"] = [q for q in quantities if q in FLOWS[flow].sizable]
-                settings["initial_temperature"] = t0
-                threads = ds["threads"] or None   # not part of the key: results do not depend on it
-                key = "dsmc/" + "/".join(f"{k}={resolved[k]!r}" for k in sorted(resolved)) + \
-                      "/" + "/".join(f"{k}={settings[k]!r}" for k in sorted(settings))
-                if key in seen:
-                    seen[key].points.append(p)
-                    continue
-                # The task's own streams: keyed by what it computes, not by when it runs.
-                settings["scene_seed"], settings["seed"] = settings["seed"], task_seed(settings["seed"], key)
-                work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
-                if ds["tolerance"]:   # the pilot decides; a rough guess from the model's constants at mu = 10
-                    work = _TOLERANCE_K / ds["tolerance"] ** 2 * 1.3
-                cores = min(settings["replicas"], threads or os.cpu_count() or 1)
-                task = Task("dsmc", key, [p], dict(settings, threads=threads), effects,
-                            predicted_seconds=0.05 + work / _COLLISIONS_PER_SECOND / cores)
-                seen[key] = task
-                tasks.append(task)
-    return Plan(scene, points, tasks)
+            # The task's own streams: keyed by what it computes, not by when it runs.
+            settings["scene_seed"], settings["seed"] = settings["seed"], task_seed(settings["seed"], key)
+            work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
+            if ds.tolerance:   # the pilot decides; a rough guess from the model's constants at mu = 10
+                work = _TOLERANCE_K / ds.tolerance ** 2 * 1.3
+            cores = min(settings["replicas"], threads or os.cpu_count() or 1)
+            task = Task("dsmc", key, [p], dict(settings, threads=threads), effects,
+                        predicted_seconds=0.05 + work / _COLLISIONS_PER_SECOND / cores)
+            seen[key] = task
+            tasks.append(task)
+    return tasks
 
 
 def _line_key(line: list[dict], x: str | None) -> str:

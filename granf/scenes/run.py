@@ -41,7 +41,7 @@ class SceneResult:
 
     def columns(self) -> list[str]:
         cols = ["method", *_MIXTURE_COLUMNS, "initial_temperature"]
-        for q in self.scene.data["observe"]["quantities"]:
+        for q in self.scene.observe.quantities:
             names = [q.replace("species.", "species1."), q.replace("species.", "species2.")] \
                 if q.startswith("species.") else [q]
             for n in names:
@@ -193,10 +193,10 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     only the missing ones. fresh: ignore (and overwrite) cached results."""
     from .cache import TaskCache, spec_hash
     from .tasks import compute_dsmc, dsmc_result, dsmc_spec
-    folder = writable_folder("out" if out else f"{scene.source}: output.folder", out or scene.data["output"]["folder"])
+    folder = writable_folder("out" if out else f"{scene.source}: output.folder", out or scene.output.folder)
     p = plan(scene, quick=quick)
     flow = scene.flow
-    allow_coarse = scene.data["methods"].get("dsmc", {}).get("allow_coarse", False)
+    allow_coarse = scene.methods.dsmc is not None and scene.methods.dsmc.allow_coarse
     rows_of: dict[str, list[dict]] = {}
     bar = None
     if progress:
@@ -317,7 +317,7 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
         return folder / f"{scene.name}.{ext}"
 
     out = []
-    if scene.data["output"]["table"]:
+    if scene.output.table:
         write_atomic(named("csv"), result.table_csv())
         out.append(str(named("csv")))
     if result.time_series:
@@ -331,10 +331,10 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
         path = folder / f"{scene.name}-time-series.csv"
         write_atomic(path, buf.getvalue())
         out.append(str(path))
-    fig = scene.data["output"].get("figure")
+    fig = scene.output.figure
     if fig:
         from .figures import draw
-        path = named(fig["format"])
+        path = named(fig.format)
         write_atomic(path, draw(result))
         out.append(str(path))
     manifest = folder / f"{scene.name}-manifest.json"

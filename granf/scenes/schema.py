@@ -43,11 +43,14 @@ import re
 import tomllib
 from collections.abc import Iterable
 from dataclasses import dataclass, field
+from dataclasses import fields as dataclass_fields
 from pathlib import Path
 
 from ..errors import InputError
 from ..jsonio import dumps
 from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
+from .spec import (DSMCMethod, Figure, Methods, MixtureSweep, Observe, Output, Panel, SceneSpec, SeriesMethod,
+                   TheoryMethod)
 
 __all__ = ["SceneError", "Scene", "FLOWS", "SWEEPABLE", "quantities_of", "parse_set"]
 
@@ -57,22 +60,21 @@ _SPECIES_FIELDS = ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "P_xz", "
 
 
 
-_DEFAULTS = {
-    "description": "",
-    "mixture": {**DISCUSSION_MIXTURE, "zip": False},
-    "flow": {"kind": "shear"},
-    "observe": {"quantities": ["gamma"], "time_series": [], "distribution": False},
-    "methods": {},
-    "output": {"folder": "granf-out", "table": True},
-}
+def _load_defaults() -> dict:
+    with open(Path(__file__).with_name("defaults.toml"), "rb") as fh:
+        return tomllib.load(fh)
+
+
+_TOML_DEFAULTS = _load_defaults()
+_DEFAULTS = copy.deepcopy(_TOML_DEFAULTS["scene"])
+_DEFAULTS["mixture"] = {**DISCUSSION_MIXTURE, **_DEFAULTS["mixture"]}
+# The keys a table takes are the typed values' fields (spec.py); the defaults
+# file gives those that have one, and the others start as None.
 _METHOD_DEFAULTS = {
-    "theory": {"approximations": ["two-temperature"], "same_a_star": False},
-    "series": {"order": 4, "pade": False},
-    "dsmc": {"particles": 5000, "replicas": 2, "seed": 1, "measure_time": 60.0, "collision_step": None,
-             "initial_temperature": 1.0, "threads": 0, "allow_coarse": False, "tolerance": 0.0},
-}
-_FIGURE_DEFAULTS: dict[str, object] = {"format": "png", "x": None, "panels": [], "log_x": False, "title": ""}
-_PANEL_DEFAULTS = {"y": None, "log_y": False}
+    name: {**{f.name: None for f in dataclass_fields(cls) if f.name != "sweeps"}, **_TOML_DEFAULTS["method"][name]}
+    for name, cls in (("theory", TheoryMethod), ("series", SeriesMethod), ("dsmc", DSMCMethod))}
+_FIGURE_DEFAULTS: dict[str, object] = {**{f.name: None for f in dataclass_fields(Figure)}, **_TOML_DEFAULTS["figure"]}
+_PANEL_DEFAULTS = {**{f.name: None for f in dataclass_fields(Panel)}, **_TOML_DEFAULTS["panel"]}
 FIGURE_X = ("alpha", "alpha_11", "alpha_22", "alpha_12", "mass_ratio", "concentration_ratio", "size_ratio",
             "dissipation_inverse", "time")
 
@@ -122,13 +124,17 @@ def parse_set(assignment: str) -> tuple[str, object]:
 
 @dataclass
 class Scene:
-    """A validated scene: `data` holds every section with its defaults filled."""
+    """A validated scene. Its contract is `spec` (granf.scenes.spec: frozen,
+    typed), also as the properties description, mixture, flow, observe,
+    methods and output; `data` is the same as the validated TOML tables,
+    with every default filled (what the file would say)."""
 
     name: str
     data: dict
     source: str = "<scene>"
     text: str | None = field(default=None, repr=False)
     overridden: dict = field(default_factory=dict, repr=False)   # key -> the --set that gave it
+    spec: SceneSpec = field(init=False, repr=False)
 
     # -- construction ---------------------------------------------------------------------
     @classmethod
@@ -168,6 +174,7 @@ class Scene:
             _merge(data, node, f"--set {key}", None, "")
         scene = cls(name, data, source, text, overridden)
         scene._validate()
+        scene.spec = _spec_of(scene.data)
         return scene
 
     def without_method(self, method: str) -> "Scene":
@@ -177,6 +184,7 @@ class Scene:
         data["methods"].pop(method, None)
         scene = Scene(self.name, data, self.source, self.text, dict(self.overridden))
         scene._validate()
+        scene.spec = _spec_of(scene.data)
         return scene
 
     # -- validation -----------------------------------------------------------------------
@@ -385,10 +393,54 @@ class Scene:
     # -- views ----------------------------------------------------------------------------------
     @property
     def flow(self) -> str:
-        return self.data["flow"]["kind"]
+        return self.spec.flow
+
+    @property
+    def description(self) -> str:
+        return self.spec.description
+
+    @property
+    def mixture(self) -> MixtureSweep:
+        return self.spec.mixture
+
+    @property
+    def observe(self) -> Observe:
+        return self.spec.observe
+
+    @property
+    def methods(self) -> Methods:
+        return self.spec.methods
+
+    @property
+    def output(self) -> Output:
+        return self.spec.output
 
     def as_toml(self) -> str:
         return self.text if self.text is not None else _to_toml(self.data)
+
+
+def _spec_of(d: dict) -> SceneSpec:
+    """The typed, frozen form of validated scene data."""
+    m = d["methods"]
+    theory = series = dsmc = None
+    if "theory" in m:
+        theory = TheoryMethod(tuple(m["theory"]["approximations"]), m["theory"]["same_a_star"])
+    if "series" in m:
+        series = SeriesMethod(m["series"]["order"], m["series"]["pade"])
+    if "dsmc" in m:
+        t = m["dsmc"]
+        dsmc = DSMCMethod(t["particles"], t["replicas"], t["seed"], float(t["measure_time"]),
+                          tuple(t["initial_temperature"]), t["collision_step"], t["threads"], t["allow_coarse"],
+                          float(t["tolerance"]), {k: tuple(t[k]) for k in SWEEPABLE if k in t})
+    fig = d["output"].get("figure")
+    figure = None if fig is None else Figure(fig["x"], tuple(Panel(p["y"], p["log_y"]) for p in fig["panels"]),
+                                             fig["format"], fig["log_x"], fig["title"])
+    obs = d["observe"]
+    mix = d["mixture"]
+    return SceneSpec(d["description"], MixtureSweep({k: tuple(mix[k]) for k in SWEEPABLE if k in mix}, mix["zip"]),
+                     d["flow"]["kind"], Observe(tuple(obs["quantities"]), tuple(obs["time_series"]),
+                                                obs["distribution"]),
+                     Methods(theory, series, dsmc), Output(d["output"]["folder"], d["output"]["table"], figure))
 
 
 def _mathtext_problem(text: str) -> str | None:
