@@ -192,81 +192,105 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     stopped midway keeps its finished tasks, and running it again computes
     only the missing ones. fresh: ignore (and overwrite) cached results."""
     from .cache import TaskCache, spec_hash
-    from .tasks import compute_dsmc, dsmc_result, dsmc_spec
+    from .tasks import dsmc_spec
     folder = writable_folder("out" if out else f"{scene.source}: output.folder", out or scene.output.folder)
     p = plan(scene, quick=quick)
-    flow = scene.flow
     allow_coarse = scene.methods.dsmc is not None and scene.methods.dsmc.allow_coarse
-    rows_of: dict[str, list[dict]] = {}
     bar = None
     if progress:
         from tqdm import tqdm
         bar = tqdm(total=len(p.tasks), desc=f"granf run {scene.name}", unit="task", file=sys.stderr)
     t_start = time.perf_counter()
     dsmc_tasks = [t for t in p.tasks if t.kind == "dsmc"]
-    specs = {t.key: dsmc_spec(t, flow, allow_coarse) for t in dsmc_tasks}
+    specs = {t.key: dsmc_spec(t, scene.flow, allow_coarse) for t in dsmc_tasks}
     hashes = {k: spec_hash(spec) for k, spec in specs.items()}
     cache = TaskCache(folder) if write else None
-    payloads: dict[str, dict] = {}
     try:
-        for task in p.tasks:            # the curves: microseconds a point, here
-            if task.kind == "dsmc":
-                continue
-            t0 = time.perf_counter()
-            if task.kind == "theory":
-                method = f"theory:{task.settings['approximation']}"
-                values = _run_theory(task, flow)
-            else:
-                method = "series" + (":pade" if task.settings["pade"] else "")
-                values = _run_series(task)
-            rows_of[task.key] = [_row(method, pt, v, {}, None) for pt, v in zip(task.points, values)]
-            task.counters = {"points": len(task.points), "kernel_started": False}
-            task.seconds = time.perf_counter() - t0
-            task.ran_on = "local"
-            if bar is not None:
-                bar.update(1)
-        for task in dsmc_tasks:
-            entry = None if (cache is None or fresh) else cache.get(hashes[task.key])
-            if entry is not None:
-                payloads[task.key] = entry
-                task.cached = True
-                if bar is not None:
-                    bar.update(1)
-        pending = [t for t in dsmc_tasks if t.key not in payloads]
-
-        def finished(task, payload):
-            if cache is not None:
-                cache.put(hashes[task.key], payload)
-            payloads[task.key] = payload
-            task.cached = False
-            if bar is not None:
-                bar.update(1)
-
-        if client is None:
-            for task in pending:
-                inner, prog = _dsmc_bar(bar, task.settings["measure_time"])
-                try:
-                    finished(task, compute_dsmc(specs[task.key], progress=prog, threads=task.settings.get("threads")))
-                finally:
-                    if inner is not None:
-                        inner.close()
-        else:
-            from .distributed import submit_all, worker_count
-            if len(pending) < worker_count(client):     # too few tasks to fill the cluster: split replicas
-                for task in pending:
-                    finished(task, compute_dsmc(specs[task.key], client=client))
-            else:
-                by_hash = {hashes[t.key]: t for t in pending}
-                for h, payload in submit_all(client, {h: specs[t.key] for h, t in by_hash.items()}):
-                    finished(by_hash[h], payload)
+        rows_of = _run_curves(p, bar)
+        payloads = _run_dsmc(dsmc_tasks, specs, hashes, cache, fresh, client, bar)
     finally:
         if bar is not None:
             bar.close()
+    result = _gather(p, rows_of, dsmc_tasks, specs, payloads)
+    result.manifest = _manifest(p, hashes, client, time.perf_counter() - t_start)
+    if write:
+        _write_outputs(result, folder)
+    return result
+
+
+def _run_curves(p: Plan, bar) -> dict[str, list[dict]]:
+    """The theory and series tasks, here (microseconds a point): their rows."""
+    rows_of: dict[str, list[dict]] = {}
+    for task in p.tasks:
+        if task.kind == "dsmc":
+            continue
+        t0 = time.perf_counter()
+        if task.kind == "theory":
+            method = f"theory:{task.settings['approximation']}"
+            values = _run_theory(task, p.scene.flow)
+        else:
+            method = "series" + (":pade" if task.settings["pade"] else "")
+            values = _run_series(task)
+        rows_of[task.key] = [_row(method, pt, v, {}, None) for pt, v in zip(task.points, values)]
+        task.counters = {"points": len(task.points), "kernel_started": False}
+        task.seconds = time.perf_counter() - t0
+        task.ran_on = "local"
+        if bar is not None:
+            bar.update(1)
+    return rows_of
+
+
+def _run_dsmc(dsmc_tasks: list[Task], specs: dict, hashes: dict, cache, fresh: bool, client, bar) -> dict[str, dict]:
+    """Every DSMC task's payload: from the cache where it holds one (unless
+    fresh), else computed here or on the cluster and cached at once."""
+    from .tasks import compute_dsmc
+    payloads: dict[str, dict] = {}
+    for task in dsmc_tasks:
+        entry = None if (cache is None or fresh) else cache.get(hashes[task.key])
+        if entry is not None:
+            payloads[task.key] = entry
+            task.cached = True
+            if bar is not None:
+                bar.update(1)
+    pending = [t for t in dsmc_tasks if t.key not in payloads]
+
+    def finished(task, payload):
+        if cache is not None:
+            cache.put(hashes[task.key], payload)
+        payloads[task.key] = payload
+        task.cached = False
+        if bar is not None:
+            bar.update(1)
+
+    if client is None:
+        for task in pending:
+            inner, prog = _dsmc_bar(bar, task.settings["measure_time"])
+            try:
+                finished(task, compute_dsmc(specs[task.key], progress=prog, threads=task.settings.get("threads")))
+            finally:
+                if inner is not None:
+                    inner.close()
+    else:
+        from .distributed import submit_all, worker_count
+        if len(pending) < worker_count(client):     # too few tasks to fill the cluster: split replicas
+            for task in pending:
+                finished(task, compute_dsmc(specs[task.key], client=client))
+        else:
+            by_hash = {hashes[t.key]: t for t in pending}
+            for h, payload in submit_all(client, {h: specs[t.key] for h, t in by_hash.items()}):
+                finished(by_hash[h], payload)
+    return payloads
+
+
+def _gather(p: Plan, rows_of: dict, dsmc_tasks: list[Task], specs: dict, payloads: dict) -> SceneResult:
+    """The scene's result in plan order, whatever order the tasks finished
+    in; a DSMC number that is not what it says is left out and said."""
+    from .tasks import dsmc_result
     time_series, distributions, dsmc_results = [], [], {}
     for task in dsmc_tasks:
         payload = payloads[task.key]
         for line in dsmc_caveats(payload["counters"]):     # said again for a task served from the cache
-            warnings.warn(f"{task.key}: {line}; left empty in the table", GranfWarning, stacklevel=2)
+            warnings.warn(f"{task.key}: {line}; left empty in the table", GranfWarning, stacklevel=3)
         row_values, row_errors = _dsmc_rows_values(payload)
         rows_of[task.key] = [_row("dsmc", pt, row_values, row_errors, task.settings["initial_temperature"])
                              for pt in task.points]
@@ -277,12 +301,8 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
                                 **payload["time_series"]})
         if payload["distribution"] is not None:
             distributions.append({"task": task.key, **payload["distribution"]})
-    rows = [r for t in p.tasks for r in rows_of[t.key]]     # plan order, whatever order tasks finished in
-    result = SceneResult(p, rows, time_series, distributions, dsmc_results=dsmc_results)
-    result.manifest = _manifest(p, hashes, client, time.perf_counter() - t_start)
-    if write:
-        _write_outputs(result, folder)
-    return result
+    rows = [r for t in p.tasks for r in rows_of[t.key]]
+    return SceneResult(p, rows, time_series, distributions, dsmc_results=dsmc_results)
 
 
 def _manifest(p: Plan, hashes: dict, client, seconds: float) -> dict:
