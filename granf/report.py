@@ -171,7 +171,7 @@ def compare_table(result, two: dict, one: dict) -> str:
     v, e, st = result.values, result.errors, result.settings
     head = ["Steady simple shear flow: DSMC against the first-Sonine theories (the paper's Sec. VI)",
             _mixture_line(result.mixture),
-            f"DSMC: {st['particles']} particles, {st['replicas']} replicas, scene seed {st['scene_seed']}; "
+            f"DSMC: {st['particles']} particles, {st['replicas']} replicas, seed {st['seed']}; "
             f"single-temperature theory at the two-temperature a* = {num(two['a_star'], 4)}", ""]
     rows = []
     for label, k in (("gamma = T1/T2", "gamma"), ("a*", "a_star"), ("T*", "T_star"), ("-P_xy*", "P_xy"),

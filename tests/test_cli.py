@@ -297,3 +297,14 @@ def test_a_stdout_that_cannot_be_written_is_one_line_exit_2():
     p = subprocess.run([sys.executable, "-m", "granf", "theory"], stderr=subprocess.PIPE, text=True, timeout=120,
                        preexec_fn=lambda: os.close(1))
     assert p.returncode == 2 and p.stderr == "granf theory: error: standard output is closed; nothing was run\n"
+
+
+def test_a_seed_means_the_same_run_in_granf_compare_and_granf_dsmc(capsys):
+    """One seed meaning: `granf compare --seed S` runs the DSMC of
+    `granf dsmc --seed S` (not a scene seed the task's is derived from)."""
+    args = ["--particles", "2000", "--replicas", "2", "--measure-time", "20", "--seed", "5", "--json"]
+    compare = json.loads(granf_in_process(capsys, "compare", *args).stdout)["dsmc"]
+    run = json.loads(granf_in_process(capsys, "dsmc", *args).stdout)
+    for k in ("gamma", "T_star", "P_xy", "P_yy"):
+        assert compare[k] == run[k] and compare[k + "_err"] == run[k + "_err"], k
+    assert compare["settings"]["seed"] == run["settings"]["seed"] == 5

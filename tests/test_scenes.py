@@ -353,7 +353,7 @@ DECIDING = ["mixture.mass_ratio=5", "mixture.concentration_ratio=0.6", "mixture.
             "methods.dsmc.measure_time=21", "methods.dsmc.collision_step=0.02",
             "methods.dsmc.initial_temperature=2", "methods.dsmc.tolerance=0.05",
             "methods.dsmc.allow_coarse=true", "observe.quantities=[\"P_xy\", \"zeta_star\"]",
-            "observe.time_series=[\"T_star\"]", "observe.distribution=true"]
+            "observe.time_series=[\"T_star\"]", "observe.distribution=true", "methods.dsmc.seed_per_task=false"]
 
 
 def _dsmc_hashes(path, overrides=()):

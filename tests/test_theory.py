@@ -185,3 +185,23 @@ def test_a_prescribed_a_star_beyond_realizability_is_refused():
         theory.solve(m, "single-temperature", a_star=limit * 1.001)
     with pytest.raises(InputError, match="no distribution"):
         theory.solve(m, a_star=1e100)
+
+
+def test_theory_and_dsmc_results_share_one_protocol():
+    """values, errors and species, the same names everywhere (granf.vocabulary):
+    r[name], r.values[name], r.errors.get(name) and r.species[i][field]."""
+    from granf import dsmc
+    from granf.vocabulary import FLOWS, SPECIES_FIELDS
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    results = [("shear", theory.solve(m)), ("cooling", theory.cooling(m)),
+               ("shear", dsmc.run(m, particles=1000, replicas=2, measure_time=10, seed=3))]
+    for flow, r in results:
+        assert set(r.values) <= set(FLOWS[flow].quantities) | {"energy_balance", "energy_balance_1",
+                                                                 "energy_balance_2", "P_xz", "P_yz"}, r.values
+        assert "gamma" in r.values and r["gamma"] == r.values["gamma"]
+        assert set(r.errors) in (set(), set(r.values))
+        for i in (0, 1):
+            for f in ("T_over_T", "zeta"):
+                assert f in SPECIES_FIELDS and r.species[i][f] > 0
+    shear, _, run = results
+    assert shear[1].species[0]["P_xy"] == shear[1].species[0].P_xy < 0 and run[1].species[0]["P_xy"] < 0

@@ -136,7 +136,8 @@ def cmd_compare(args) -> int:
         positive_int("threads", args.threads, maximum=MAX_THREADS)
     overrides = [(f"mixture.{k}", v) for k, v in m.as_dict().items()] + [("mixture.alpha", m.alpha_12)]
     overrides += [("methods.dsmc.particles", args.particles), ("methods.dsmc.replicas", args.replicas),
-                  ("methods.dsmc.seed", args.seed), ("methods.dsmc.measure_time", float(args.measure_time)),
+                  ("methods.dsmc.seed", args.seed), ("methods.dsmc.seed_per_task", False),
+                  ("methods.dsmc.measure_time", float(args.measure_time)),
                   ("methods.dsmc.threads", args.threads or 0)]
     result = scenes.run_scene(scenes.load("discussion", overrides=overrides), progress=False, write=False)
     (dsmc_result,) = result.dsmc_results.values()

@@ -270,7 +270,9 @@ def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool) -> list[Task]:
                 seen[key].points.append(p)
                 continue
             # The task's own streams: keyed by what it computes, not by when it runs.
-            settings["scene_seed"], settings["seed"] = settings["seed"], task_seed(settings["seed"], key)
+            settings["scene_seed"] = settings["seed"]
+            if ds.seed_per_task:
+                settings["seed"] = task_seed(settings["seed"], key)
             work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
             if ds.tolerance:   # the pilot decides; a rough guess from the model's constants at mu = 10
                 work = _TOLERANCE_K / ds.tolerance ** 2 * 1.3

@@ -329,8 +329,9 @@ class Scene:
             if not sizable:
                 self._fail("methods.dsmc.tolerance", f"needs one of {', '.join(FLOWS[flow].sizable)} "
                                                      "among observe.quantities to size the runs for")
-        if not isinstance(t["allow_coarse"], bool):
-            self._fail("methods.dsmc.allow_coarse", "must be true or false")
+        for key in ("allow_coarse", "seed_per_task"):
+            if not isinstance(t[key], bool):
+                self._fail(f"methods.dsmc.{key}", "must be true or false")
         t["initial_temperature"] = [self._number("methods.dsmc.initial_temperature", x, 1e-3, 1e3)
                                     for x in (t["initial_temperature"] if isinstance(t["initial_temperature"], list)
                                               else [t["initial_temperature"]])]
@@ -431,7 +432,8 @@ def _spec_of(d: dict) -> SceneSpec:
         t = m["dsmc"]
         dsmc = DSMCMethod(t["particles"], t["replicas"], t["seed"], float(t["measure_time"]),
                           tuple(t["initial_temperature"]), t["collision_step"], t["threads"], t["allow_coarse"],
-                          float(t["tolerance"]), {k: tuple(t[k]) for k in SWEEPABLE if k in t})
+                          float(t["tolerance"]), {k: tuple(t[k]) for k in SWEEPABLE if k in t},
+                          t["seed_per_task"])
     fig = d["output"].get("figure")
     figure = None if fig is None else Figure(fig["x"], tuple(Panel(p["y"], p["log_y"]) for p in fig["panels"]),
                                              fig["format"], fig["log_x"], fig["title"])

@@ -54,7 +54,10 @@ class SeriesMethod:
 class DSMCMethod:
     """[methods.dsmc]: how each DSMC point runs. collision_step None: the
     flow's default; threads 0: all cores; tolerance 0: off, else the runs
-    are sized to it. sweeps: DSMC points that replace the mixture's."""
+    are sized to it. sweeps: DSMC points that replace the mixture's.
+    seed_per_task: each task's streams from the scene's seed and the task
+    (unchanged when points are added); false: every task runs with `seed`
+    itself, the seed `granf dsmc --seed` means (granf compare)."""
 
     particles: int
     replicas: int
@@ -66,6 +69,7 @@ class DSMCMethod:
     allow_coarse: bool = False
     tolerance: float = 0.0
     sweeps: dict[str, tuple[float, ...]] = field(default_factory=dict)
+    seed_per_task: bool = True
 
 
 @dataclass(frozen=True)

@@ -9,14 +9,14 @@ from ..errors import InputError
 from ..mixture import Mixture
 from .equations import Lane, cooling_rates, steady_terms
 from .roots import brentq, zeta_root
-from .shear import LongNames
+from .shear import TheoryResult
 
 __all__ = ["HomogeneousCooling", "cooling", "sonine_a2"]
 
 
 
 @dataclass(frozen=True)
-class HomogeneousCooling(LongNames):
+class HomogeneousCooling(TheoryResult):
     """Homogeneous cooling state with Maxwellian reference distributions
     (Garzo & Dufty 1999): zeta_1* = zeta_2* fixes gamma. Aliases:
     temperature_ratio, cooling_rate, species_temperature_ratios."""
@@ -27,6 +27,10 @@ class HomogeneousCooling(LongNames):
     gamma: float
     zeta_star: float     # zeta* = zeta_1* = zeta_2*
     species_T_over_T: tuple[float, float]
+
+    @property
+    def species(self) -> list[dict[str, float]]:
+        return self.as_dict()["species"]
 
     def as_dict(self) -> dict:
         return {"mixture": self.mixture.as_dict(), "gamma": self.gamma, "zeta_star": self.zeta_star,

@@ -50,12 +50,38 @@ class LongNames:
         return getattr(self, target)
 
 
+class TheoryResult(LongNames):
+    """The result protocol every method shares (granf.dsmc.DSMCResult too):
+    `values` (the vocabulary's names), `errors` (empty: a theory has no
+    statistical error), `species` (per species, indexable by field name:
+    species[0]["P_xy"]), and result[name] for values[name]."""
+
+    def as_dict(self) -> dict:
+        raise NotImplementedError
+
+    @property
+    def values(self) -> dict[str, float]:
+        return {k: v for k, v in self.as_dict().items() if isinstance(v, float)}
+
+    @property
+    def errors(self) -> dict[str, float]:
+        return {}
+
+    def __getitem__(self, name: str) -> float:
+        return self.values[name]
+
+
 @dataclass(frozen=True)
 class SpeciesState(LongNames):
     """Partial quantities of one species; pressures P_i* = P_i/(x_i p) (Sec. III).
     Aliases: temperature_ratio (T_over_T), cooling_rate (zeta)."""
 
     _ALIASES = {"temperature_ratio": "T_over_T", "cooling_rate": "zeta"}
+
+    def __getitem__(self, field_name: str) -> float:
+        """species[0]["P_xy"], as for a DSMC result's species."""
+        return getattr(self, field_name)
+
     T_over_T: float           # gamma_i = T_i / T
     zeta: float               # zeta_i* = zeta_i / nu
     P_xx: float
@@ -65,7 +91,7 @@ class SpeciesState(LongNames):
 
 
 @dataclass(frozen=True)
-class SteadyShear(LongNames):
+class SteadyShear(TheoryResult):
     """Steady simple shear flow in the first-Sonine approximation.
 
     Attributes carry the --json names: gamma = T1/T2, a_star = a/nu,
