@@ -5,7 +5,7 @@ delta = w = 1, alpha = 0.75 in steady shear, on this machine, in one run:
   relative standard error of 1% and 0.1% on P_xy* and gamma: from a ladder
   of budgets fitted as error = C seconds^p, and directly, a run sized by
   granf.accuracy.run_to_tolerance (pilot included) and the same from the
-  command line (`granf dsmc --tolerance 0.001 --observables P_xy`);
+  command line (`granf dsmc --tolerance 0.001 --quantities P_xy`);
 * the new user's command of the issue, `granf dsmc --particles 5000
   --replicas 8`: its wall time and its P_xy error;
 * the kernel's cost per candidate pair with the shear and measurement stages
@@ -89,7 +89,7 @@ def main():
         t = time.perf_counter()
         r = run_to_tolerance(MIXTURE, 0.001, ("P_xy",), seed=seed)
         sized.append((time.perf_counter() - t, r.counters["wall_seconds"], r.counters["tolerance"]["achieved"]["P_xy"]))
-    cli_tol, tol_json = cli_seconds(["--tolerance", "0.001", "--observables", "P_xy"], args.repeats)
+    cli_tol, tol_json = cli_seconds(["--tolerance", "0.001", "--quantities", "P_xy"], args.repeats)
     cli_user, user_json = cli_seconds(["--particles", "5000", "--replicas", "8"], args.repeats)
     cost = {}
     for n in (10_000, 100_000, 1_000_000):
@@ -106,7 +106,7 @@ def main():
     main_run = statistics.median(s[1] for s in sized)
     rows += [("run_to_tolerance(0.001, P_xy), pilot included", f"{total:.2f} s (median; the sized run "
               f"{main_run:.2f} s), achieved {', '.join(f'{s[2]:.4%}' for s in sized)}"),
-             ("granf dsmc --tolerance 0.001 --observables P_xy", f"{cli_tol:.2f} s wall (median of {args.repeats}), "
+             ("granf dsmc --tolerance 0.001 --quantities P_xy", f"{cli_tol:.2f} s wall (median of {args.repeats}), "
               f"achieved {tol_json['counters']['tolerance']['achieved']['P_xy']:.4%}"),
              ("granf dsmc --particles 5000 --replicas 8", f"{cli_user:.2f} s wall, P_xy error "
               f"{user_json['P_xy_err'] / abs(user_json['P_xy']):.4%}, kernel {user_json['counters']['kernel_seconds']:.2f} s")]

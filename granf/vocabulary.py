@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 __all__ = ["Flow", "FLOWS", "TENSOR_COMPONENTS", "PRESSURES", "SPECIES_FIELDS", "TIME_SERIES", "APPROXIMATIONS",
-           "DISCUSSION_MIXTURE", "MAX_THREADS", "MAX_TIME", "MAX_REPLICAS", "RATIO_RANGE"]
+           "DISCUSSION_MIXTURE", "MAX_THREADS", "MAX_TIME", "QUICK_PARTICLES", "QUICK_MEASURE_TIME", "MAX_REPLICAS", "RATIO_RANGE"]
 
 TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
 PRESSURES = tuple(f"P_{c}" for c in TENSOR_COMPONENTS)
@@ -59,6 +59,10 @@ DISCUSSION_MIXTURE = {"mass_ratio": 10.0, "concentration_ratio": 1.0, "size_rati
 MAX_THREADS = 1024
 # The default of the most reduced time a DSMC run steps before it gives up.
 MAX_TIME = 5000.0
+# --quick, on every command that has it: DSMC runs of at most this many
+# particles, one replica, at most this reduced time averaged (a smoke version).
+QUICK_PARTICLES = 600
+QUICK_MEASURE_TIME = 8.0
 MAX_REPLICAS = 1024
 # Mass, concentration and size ratios: the range checked against 50-digit arithmetic.
 RATIO_RANGE = (1e-6, 1e6)

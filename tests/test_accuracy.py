@@ -73,7 +73,7 @@ def test_the_time_step_bias_fit_recovers_a_bias_put_in_on_purpose():
 
 
 def test_a_tolerance_below_the_time_step_bias_is_refused():
-    out = granf("dsmc", "--tolerance", "0.0005", "--observables", "gamma", "--collision-step", "0.05")
+    out = granf("dsmc", "--tolerance", "0.0005", "--quantities", "gamma", "--collision-step", "0.05")
     assert out.returncode == 2 and out.stdout == ""
     assert out.stderr == ("granf dsmc: error: --tolerance 0.0005 is below the time-step bias of gamma at "
                           "--collision-step 0.05 (about 0.0016): reduce --collision-step to 0.0054 or less, or "
@@ -81,7 +81,7 @@ def test_a_tolerance_below_the_time_step_bias_is_refused():
 
 
 def test_granf_dsmc_tolerance_prints_its_prediction_on_stderr_and_keeps_json_clean():
-    out = granf("dsmc", "--tolerance", "0.003", "--observables", "P_xy,gamma", "--json")
+    out = granf("dsmc", "--tolerance", "0.003", "--quantities", "P_xy,gamma", "--json")
     assert out.returncode == 0, out.stderr
     (line,) = out.stderr.splitlines()
     assert line.startswith("granf dsmc: tolerance 0.003: ") and "predicted relative errors P_xy" in line

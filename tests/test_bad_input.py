@@ -32,15 +32,18 @@ CASES += [(["series", "--digits", v], "--digits") for v in ("0", "5", "100000", 
 CASES += [(["series", "--arithmetic", "fast"], "--arithmetic"), (["dsmc", "--flow", "sideways"], "--flow"),
           (["theory", "--approximation", "three-temperature"], "--approximation"),
           (["theory", "--no-such-flag"], "--no-such-flag"), (["dsmc", "--particle", "5"], "--particle"),
-          (["figure", "fig3", "--out", "/nonexistent/dir/x.png"], "--out"), (["figure", "fig3", "--out", "x.gif"], "--out"),
+          (["figure", "fig3", "--figure", "/nonexistent/dir/x.png"], "--figure"),
+          (["figure", "fig3", "--figure", "x.gif"], "--figure"), (["figure", "fig3"], "--figure"),
+          (["figure", "fig3", "--out", "x.gif"], "--out"),       # the old name, named as typed
           (["derive", "--out", "/proc/version/sub"], "--out")]
 CASES += [(["run", "fig3", "--quick", "--workers", v], "--workers") for v in BAD_COUNTS]
 CASES += [(["dsmc", "--tolerance", v], "--tolerance") for v in BAD_FLOATS + ["1e-9", "0.9"]]
 CASES += [(["dsmc", "--collision-step", v], "--collision-step") for v in BAD_FLOATS + ["1"]]
-CASES += [(["dsmc", "--tolerance", "0.01", "--observables", "P_xz"], "--observables"),
-          (["dsmc", "--tolerance", "0.01", "--observables", ""], "--observables"),
-          (["dsmc", "--observables", "P_xy"], "--observables"),
-          (["cost", "--observables", "nonsense"], "--observables"), (["cost", "--figure", "x.gif"], "--figure"),
+CASES += [(["dsmc", "--tolerance", "0.01", "--quantities", "P_xz"], "--quantities"),
+          (["dsmc", "--tolerance", "0.01", "--quantities", ""], "--quantities"),
+          (["dsmc", "--quantities", "P_xy"], "--quantities"),
+          (["dsmc", "--tolerance", "0.01", "--observables", "P_xz"], "--observables"),   # the old name, as typed
+          (["cost", "--quantities", "nonsense"], "--quantities"), (["cost", "--observables", "nonsense"], "--observables"), (["cost", "--figure", "x.gif"], "--figure"),
           (["cost", "--figure", "/nonexistent/dir/x.png"], "--figure"), (["cost", "--seed", "-1"], "--seed")]
 CASES += [(["cost", flag, v], flag) for flag in MIXTURE_FLOATS for v in ("nan", "-1", "abc")]
 CASES += [(["dsmc", "--tolerance", "0.05", "--concentration-ratio", "1e-6"], "--concentration-ratio"),   # 4.5 GiB pilot
@@ -56,9 +59,9 @@ CASES += [(["cost", "--alpha", "1", "--quick"], "--alpha"),                 # re
 # test /proc and /sys answer truly as root), nothing left behind.
 LONG = "a" * 300
 for argv, flag in ((["run", "fig3", "--quick", "--out"], "--out"), (["derive", "--out"], "--out"),
-                   (["figure", "fig3", "--quick", "--out"], "--out"), (["cost", "--quick", "--figure"], "--figure"),
+                   (["figure", "fig3", "--quick", "--figure"], "--figure"), (["cost", "--quick", "--figure"], "--figure"),
                    (["dsmc", "--checkpoint"], "--checkpoint")):
-    file_like = flag != "--out" or argv[0] == "figure"
+    file_like = flag != "--out"
     for bad in ("/proc/granf", "/sys/granf", LONG, "dangling", f"{LONG}/x", "/dev/null/x"):
         CASES.append(([*argv, bad + (".png" if file_like and argv[0] in ("figure", "cost") else "")], flag))
 CASES += [(["run", "fig3", "--quick", "--scheduler", "tcp://127.0.0.1:1"], "--scheduler"),   # nobody listens

@@ -190,7 +190,7 @@ def test_compare_table_shows_all_three_columns(capsys):
 
 def test_figure_is_written_atomically_as_a_png(tmp_path, capsys):
     out = tmp_path / "fig3.png"
-    r = granf_in_process(capsys, "figure", "fig3", "--out", str(out))
+    r = granf_in_process(capsys, "figure", "fig3", "--figure", str(out))
     assert r.returncode == 0, r.stderr
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
@@ -308,3 +308,24 @@ def test_a_seed_means_the_same_run_in_granf_compare_and_granf_dsmc(capsys):
     for k in ("gamma", "T_star", "P_xy", "P_yy"):
         assert compare[k] == run[k] and compare[k + "_err"] == run[k + "_err"], k
     assert compare["settings"]["seed"] == run["settings"]["seed"] == 5
+
+
+def test_the_old_flag_names_still_work_once_with_a_warning(capsys, tmp_path):
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("always")
+        res = granf_in_process(capsys, "figure", "fig3", "--out", str(tmp_path / "f.png"))
+    assert res.returncode == 0 and (tmp_path / "f.png").exists()
+    assert "granf figure: warning: --out is now --figure" in res.stderr
+
+
+def test_quick_means_the_same_smoke_run_on_every_command(capsys):
+    """--quick: 600 particles, one replica, 8 reduced times, for granf dsmc
+    and granf compare as for the scenes."""
+    from granf.vocabulary import QUICK_MEASURE_TIME, QUICK_PARTICLES
+    for command in ("dsmc", "compare"):
+        res = granf_in_process(capsys, command, "--quick", "--json")
+        assert res.returncode == 0, res.stderr
+        d = json.loads(res.stdout)
+        st = (d["dsmc"] if command == "compare" else d)["settings"]
+        assert (st["particles"], st["replicas"], st["measure_time"]) == (QUICK_PARTICLES, 1, QUICK_MEASURE_TIME)

@@ -24,7 +24,7 @@ _FLAG_NAMES = {
     "digits": "--digits", "arithmetic": "--arithmetic", "measure_time": "--measure-time",
     "allow a coarse composition": "--allow-coarse", "checkpoint_every": "--checkpoint-every",
     "figure": "NAME", "output": "--out", "tolerance": "--tolerance", "collision_step": "--collision-step",
-    "observables": "--observables",
+    "observables": "--quantities", "quantities": "--quantities",
 }
 # a library name not already part of a flag ("--figure" stays itself)
 _FLAG_RE = re.compile(r"(?<![-\w])(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
@@ -66,6 +66,12 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     _one_line_warnings(args.command)
+    renamed = getattr(args, "renamed", None) or []
+    for old, new in renamed:
+        import warnings
+
+        from ..errors import GranfWarning
+        warnings.warn(f"{old} is now {new} (the old name goes in the next release)", GranfWarning, stacklevel=1)
     if sys.stdout is None:    # started with stdout closed (`granf theory >&-`): nowhere for the result
         print(f"granf {args.command}: error: standard output is closed; nothing was run", file=sys.stderr)
         return 2
@@ -85,6 +91,8 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as exc:
         from_scene = type(exc).__name__ == "SceneError" or args.command in ("run", "plan")
         message = str(exc) if from_scene else _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))
+        for old, new in renamed:       # the flag as the user typed it
+            message = message.replace(new, old)
         print(f"granf {args.command}: error: {message}", file=sys.stderr)
         return 2
     except BrokenPipeError:

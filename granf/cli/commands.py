@@ -8,7 +8,7 @@ import os
 import sys
 
 from ..errors import InputError
-from ..vocabulary import DISCUSSION_MIXTURE, MAX_REPLICAS, MAX_THREADS, MAX_TIME
+from ..vocabulary import DISCUSSION_MIXTURE, MAX_REPLICAS, MAX_THREADS, MAX_TIME, QUICK_MEASURE_TIME, QUICK_PARTICLES
 
 
 _MIXTURE_KEYS = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha", "alpha_11", "alpha_22", "alpha_12")
@@ -83,7 +83,7 @@ def _dsmc_run(args):
         from ..accuracy import run_to_tolerance
         if args.checkpoint or args.time_series:
             raise InputError("--tolerance sizes its own runs: not with --checkpoint or --time-series")
-        obs = [o.strip() for o in ("P_xy" if args.observables is None else args.observables).split(",")
+        obs = [o.strip() for o in ("P_xy" if args.quantities is None else args.quantities).split(",")
                if o.strip()]
         seed64("seed", args.seed)
         if args.threads is not None:
@@ -96,9 +96,12 @@ def _dsmc_run(args):
         return run_to_tolerance(mixture, args.tolerance, obs, flow=args.flow, seed=args.seed,
                                 collision_step=step, threads=args.threads, on_prediction=announce,
                                 allow_coarse=args.allow_coarse)
-    if args.observables is not None:
-        raise InputError("--observables: only with --tolerance (which sizes the run for them)")
+    if args.quantities is not None:
+        raise InputError("--quantities: only with --tolerance (which sizes the run for them)")
     measure_time = bounded_positive("measure_time", args.measure_time, (1e-3, MAX_MEASURE_TIME))
+    if getattr(args, "quick", False):      # the scenes' smoke version (granf.scenes.planner)
+        args.particles, args.replicas = min(positive_int("particles", args.particles, minimum=4), QUICK_PARTICLES), 1
+        measure_time = min(measure_time, QUICK_MEASURE_TIME)
     return dsmc.run(mixture, flow=args.flow, particles=args.particles, replicas=args.replicas,
                     seed=args.seed, measure_time=measure_time, threads=args.threads,
                     max_time=max(MAX_TIME, 3 * measure_time), time_series=getattr(args, "time_series", False),
@@ -139,7 +142,8 @@ def cmd_compare(args) -> int:
                   ("methods.dsmc.seed", args.seed), ("methods.dsmc.seed_per_task", False),
                   ("methods.dsmc.measure_time", float(args.measure_time)),
                   ("methods.dsmc.threads", args.threads or 0)]
-    result = scenes.run_scene(scenes.load("discussion", overrides=overrides), progress=False, write=False)
+    result = scenes.run_scene(scenes.load("discussion", overrides=overrides), quick=args.quick, progress=False,
+                              write=False)
     (dsmc_result,) = result.dsmc_results.values()
     two = next(r for r in result.rows if r["method"] == "theory:two-temperature")
     one = next(r for r in result.rows if r["method"] == "theory:single-temperature")
@@ -185,7 +189,7 @@ def cmd_cost(args) -> int:
         mixture, default = _mixture(args), ["P_xy", "gamma"]
     from .. import theory
     theory.solve(mixture)     # a mixture with no steady state is refused before the ladder runs
-    obs = [o.strip() for o in args.observables.split(",")] if args.observables else default
+    obs = [o.strip() for o in args.quantities.split(",")] if args.quantities else default
     try:
         cost.budget(mixture, args.quick, args.allow_coarse)      # a budget beyond its limit, before anything runs
     except InputError as exc:
@@ -323,11 +327,13 @@ def cmd_figure(args) -> int:
     """The paper's Fig. N: a thin front-end of the built-in scene figN."""
     import os
     from .. import scenes
-    ext = os.path.splitext(args.out)[1].lower().lstrip(".")
+    if not args.figure:
+        raise InputError("--figure: give the figure's file (.png, .pdf or .svg)")
+    ext = os.path.splitext(args.figure)[1].lower().lstrip(".")
     if ext not in ("png", "pdf", "svg"):
-        raise InputError(f"--out must end in .png, .pdf or .svg, got {args.out!r}")
-    _check_writable_file("--out", args.out)
-    folder = os.path.dirname(os.path.abspath(args.out))
+        raise InputError(f"--figure must end in .png, .pdf or .svg, got {args.figure!r}")
+    _check_writable_file("--figure", args.figure)
+    folder = os.path.dirname(os.path.abspath(args.figure))
     overrides = [f"output.figure.format={ext}"]
     scene = scenes.load(args.name, overrides=overrides)
     if not args.dsmc and args.name != "fig1":
@@ -336,7 +342,7 @@ def cmd_figure(args) -> int:
     from ..scenes.figures import draw
     from ..atomic import write_atomic
     from pathlib import Path
-    write_atomic(Path(args.out), draw(result))
-    write_atomic(Path(args.out).with_suffix(".csv"), result.table_csv())
-    print(args.out)
+    write_atomic(Path(args.figure), draw(result))
+    write_atomic(Path(args.figure).with_suffix(".csv"), result.table_csv())
+    print(args.figure)
     return 0

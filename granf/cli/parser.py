@@ -24,6 +24,34 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message}\n")
 
 
+class _Renamed(argparse.Action):
+    """An old flag name, kept for one release: it sets the new flag's value
+    and records (old, new) in namespace.renamed, which main() says once as
+    a warning and uses to name the flag as typed in an error."""
+
+    def __init__(self, option_strings, dest, new: str = "", **kwargs):
+        self.new = new
+        super().__init__(option_strings, dest, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        setattr(namespace, self.dest, values)
+        renamed = list(getattr(namespace, "renamed", None) or [])
+        namespace.renamed = renamed + [(option_string, self.new)]
+
+
+def _add_quantities(p, helptext: str, default=None) -> None:
+    """--quantities LIST, the scenes' word (observe.quantities); --observables,
+    its name before, for one release."""
+    p.add_argument("--quantities", metavar="LIST", default=default, help=helptext)
+    p.add_argument("--observables", metavar="LIST", dest="quantities", action=_Renamed, new="--quantities",
+                   help=argparse.SUPPRESS)
+
+
+def _add_quick(p, what: str = "small, short DSMC runs") -> None:
+    """--quick: the same meaning on every command that has it (a smoke version)."""
+    p.add_argument("--quick", action="store_true", help=f"a smoke version: {what}")
+
+
 _RATIOS_TITLE = ("mixture (defaults: the paper's Discussion example; ratios within [1e-6, 1e6], "
                  "the range checked against 50-digit arithmetic)")
 
@@ -103,12 +131,12 @@ def build_parser() -> argparse.ArgumentParser:
                         "its bias is first order: granf cost measures it)")
     g = p.add_argument_group("sized to a tolerance")
     g.add_argument("--tolerance", type=float, default=None, metavar="TOL",
-                   help="relative standard error to reach on every --observables, in [1e-5, 0.5]: a short pilot "
+                   help="relative standard error to reach on every --quantities, in [1e-5, 0.5]: a short pilot "
                         "predicts the particles, replicas and averaging time (printed on stderr), then the run "
                         "reports the achieved error (overrides --particles, --replicas, --measure-time)")
-    g.add_argument("--observables", metavar="LIST",
-                   help="comma-separated, for --tolerance (default P_xy; shear: P_xy, P_xx, P_yy, P_zz, gamma, "
-                        "T_star, a_star, zeta_star; cooling: gamma, zeta_star)")
+    _add_quantities(g, "comma-separated, for --tolerance (default P_xy; shear: P_xy, P_xx, P_yy, P_zz, gamma, "
+                       "T_star, a_star, zeta_star; cooling: gamma, zeta_star)")
+    _add_quick(p, "600 particles, one replica, 8 reduced times")
     _add_quiet(p, "the --tolerance prediction")
     p.set_defaults(run=cmd_dsmc)
 
@@ -122,10 +150,9 @@ def build_parser() -> argparse.ArgumentParser:
     _add_mixture_arguments(p)
     # None: not typed (a scene's mixture may not be mixed with flags; cmd_cost fills the defaults)
     p.set_defaults(mass_ratio=None, concentration_ratio=None, size_ratio=None, alpha=None)
-    p.add_argument("--observables", metavar="LIST", default=None,
-                   help="comma-separated (default P_xy,gamma; or the scene's quantities)")
+    _add_quantities(p, "comma-separated (default P_xy,gamma; or the scene's quantities)")
     p.add_argument("--figure", metavar="FILE", help="write the log-log figure of error against seconds (.png, .pdf, .svg)")
-    p.add_argument("--quick", action="store_true", help="a short ladder (about 10 s here)")
+    _add_quick(p, "a short ladder (about 10 s here)")
     p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
     p.add_argument("--allow-coarse", action="store_true",
                    help="a scarce species at the usual particle counts, its composition coarse (else the ladder "
@@ -139,6 +166,7 @@ def build_parser() -> argparse.ArgumentParser:
                                    "two-temperature and single-temperature (same a*) first-Sonine theories.")
     _add_mixture_arguments(p)
     _add_dsmc_arguments(p, flow=False)
+    _add_quick(p, "600 particles, one replica, 8 reduced times")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=cmd_compare)
 
@@ -168,9 +196,10 @@ def build_parser() -> argparse.ArgumentParser:
                        description="The paper's Figs. 1-7 (the built-in scenes fig1-fig7): first-Sonine curves, "
                                    "DSMC symbols with --dsmc (fig1 is DSMC only). The data go next to FILE as CSV.")
     p.add_argument("name", choices=("fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"))
-    p.add_argument("--out", required=True, metavar="FILE", help="output file (.png, .pdf or .svg)")
+    p.add_argument("--figure", metavar="FILE", help="the figure's file (.png, .pdf or .svg), as for granf cost")
+    p.add_argument("--out", metavar="FILE", dest="figure", action=_Renamed, new="--figure", help=argparse.SUPPRESS)
     p.add_argument("--dsmc", action="store_true", help="add the scene's DSMC points")
-    p.add_argument("--quick", action="store_true", help="a smoke version: small, short DSMC runs")
+    _add_quick(p)
     p.set_defaults(run=cmd_figure)
 
     p = sub.add_parser("scenes", help="list the built-in scenes (the paper's figures and its Discussion)",
@@ -186,7 +215,7 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("scene", metavar="SCENE")
         p.add_argument("--set", action="append", metavar="KEY=VALUE",
                        help="override a scene key (e.g. methods.dsmc.particles=2000); repeatable")
-        p.add_argument("--quick", action="store_true", help="a smoke version: small, short DSMC runs")
+        _add_quick(p)
         p.add_argument("--json", action="store_true", help="print one JSON object")
         if name == "run":
             p.add_argument("--out", metavar="DIR", help="output folder (default: the scene's output.folder)")

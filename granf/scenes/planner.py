@@ -28,7 +28,7 @@ from dataclasses import dataclass, field, replace
 from ..errors import InputError
 from ..mixture import Mixture, check_composition
 from ..theory.relaxation import check_relaxation
-from ..vocabulary import DISCUSSION_MIXTURE, FLOWS, MAX_TIME
+from ..vocabulary import DISCUSSION_MIXTURE, FLOWS, MAX_TIME, QUICK_MEASURE_TIME, QUICK_PARTICLES
 from .cache import task_seed
 from .schema import SWEEPABLE, Scene
 from .spec import DSMCMethod, SeriesMethod, TheoryMethod
@@ -248,7 +248,8 @@ def _check_dsmc_point(scene: Scene, point: dict, ds: DSMCMethod, t0: float) -> N
 
 def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool) -> list[Task]:
     if quick:
-        ds = replace(ds, particles=min(ds.particles, 600), replicas=1, measure_time=min(ds.measure_time, 8.0))
+        ds = replace(ds, particles=min(ds.particles, QUICK_PARTICLES), replicas=1,
+                     measure_time=min(ds.measure_time, QUICK_MEASURE_TIME))
     flow, obs = scene.flow, scene.observe
     effects = dsmc_effects(flow, obs.quantities, obs.time_series, obs.distribution)
     threads = ds.threads or None      # not part of the key: results do not depend on it
