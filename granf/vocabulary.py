@@ -9,6 +9,10 @@ attribute names of results): gamma = T1/T2, a_star, T_star, zeta_star (the
 mixture's reduced cooling rate), P_<ij> (total P/p), and per species i, in
 `species[i - 1]`, T_over_T (T_i/T), zeta (zeta_i*) and P_<ij>
 (P_i/(x_i p)). The top-level zeta_1, zeta_2 repeat the species' zeta.
+Where a species' field stands among the totals, one name: species<i>.<field>
+(a scene table's columns, DSMC's reduced observables); a scene asks for both
+species with species.<field>. Every result has values, errors and species
+(granf.theory.TheoryResult, granf.dsmc.DSMCResult).
 """
 
 from __future__ import annotations

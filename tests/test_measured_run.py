@@ -71,3 +71,18 @@ def test_the_old_name_of_the_kernel_flow_codes_still_works_and_says_so():
     with pytest.warns(DeprecationWarning, match="FLOW_CODES"):
         codes = dsmc.FLOWS
     assert codes == dsmc.FLOW_CODES == {"free": 0, "shear": 1, "cooling": 2}
+
+
+def test_progress_is_a_bool_or_a_callable_as_in_run_scene(capsys):
+    """progress=True draws a bar on stderr (as run_scene's progress=True), a
+    callable is called with the reduced time, and neither changes the result."""
+    from granf import Mixture, dsmc
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    seen = []
+    quiet = dsmc.run(m, particles=600, replicas=2, measure_time=10, seed=4)
+    capsys.readouterr()
+    shown = dsmc.run(m, particles=600, replicas=2, measure_time=10, seed=4, progress=True)
+    assert "DSMC reduced time" in capsys.readouterr().err
+    called = dsmc.run(m, particles=600, replicas=2, measure_time=10, seed=4, progress=seen.append)
+    assert seen == sorted(seen) and seen[-1] >= 10
+    assert quiet.values == shown.values == called.values

@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import InputError, fraction, positive_finite, positive_int
 from ..mixture import Mixture
-from ..vocabulary import MAX_TIME
+from ..vocabulary import MAX_TIME, SPECIES_FIELDS
 from .checkpoint import read as read_checkpoint
 from .checkpoint import write as write_checkpoint
 from .distribution import distribution as velocity_distribution
@@ -35,8 +35,9 @@ from .units import SimulationUnits
 
 __all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "extend", "resume"]
 
-# progress(reduced_time) after every chunk
-Progress = Callable[[float], None] | None
+# progress: True for a bar on stderr (as run_scene's progress=True), or a
+# callable, progress(reduced_time) after every chunk; None or False: quiet.
+Progress = Callable[[float], None] | bool | None
 CLUSTER_LIMITS = "replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine"
 DEFAULT_COLLISION_STEP = {"shear": 0.01, "cooling": 0.05, "free": 0.05}
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
@@ -111,9 +112,8 @@ def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: 
     species = []
     for i in (1, 2):
         d = {}
-        for key in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "P_xz", "P_yz"):
-            src = f"T{i}_over_T" if key == "T_over_T" else (f"zeta_{i}" if key == "zeta" else f"P{i}_{key[2:]}")
-            d[key], d[key + "_err"] = values[src], errors[src]
+        for key in SPECIES_FIELDS:
+            d[key], d[key + "_err"] = values[f"species{i}.{key}"], errors[f"species{i}.{key}"]
         species.append(d)
     top_values = {k: values[k] for k in public}
     top_errors = {k: errors[k] for k in public}
@@ -256,8 +256,13 @@ class MeasuredRun:
         (counters["wall_seconds"]: since the run was started or last measured)."""
         if checkpoint is not None and (self.distributed or self.sim.engine != "fortran"):
             raise InputError(CLUSTER_LIMITS if self.distributed else "checkpoints need the Fortran engine")
-        result = _measure(self, progress=progress, keep_velocities=keep_velocities, checkpoint=checkpoint,
-                          checkpoint_every=checkpoint_every)
+        bar, report = _progress_of(progress, self.settings.measure_time)
+        try:
+            result = _measure(self, progress=report, keep_velocities=keep_velocities, checkpoint=checkpoint,
+                              checkpoint_every=checkpoint_every)
+        finally:
+            if bar is not None:
+                bar.close()
         result.counters["wall_seconds"] = time.perf_counter() - self._started
         self._started = time.perf_counter()
         return result
@@ -339,6 +344,9 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     and the result is bit for bit the one-process result. Not with
     checkpoints or distributions.
 
+    progress: True draws a bar on stderr, a callable is called with the
+    reduced time after every chunk (see Progress).
+
     MeasuredRun.start(...) and .measure() are the same in two steps, for a
     run that is to be extended or saved afterwards.
     """
@@ -376,6 +384,23 @@ def resume(path: str | os.PathLike, *, progress: Progress = None, checkpoint: st
     checkpointing to `checkpoint` (default: the same file)."""
     return MeasuredRun.load(path).measure(progress=progress, keep_velocities=keep_velocities,
                                           checkpoint=checkpoint or path, checkpoint_every=checkpoint_every)
+
+
+def _progress_of(progress: Progress, measure_time: float):
+    """(bar or None, the callable run_to_steady calls) for a Progress."""
+    if progress is True:
+        import sys
+
+        from tqdm import tqdm
+        bar = tqdm(desc="DSMC reduced time", unit="", file=sys.stderr, total=round(measure_time + 30.0),
+                   bar_format="{desc}: {n:.0f}/{total:.0f} [{elapsed}]")
+
+        def report(t):
+            bar.total = max(bar.total, round(t + 1))
+            bar.n = round(t)
+            bar.refresh()
+        return bar, report
+    return None, (progress or None)
 
 
 def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, checkpoint_every):

@@ -39,13 +39,14 @@ def reduced_observables(units: SimulationUnits, moments: np.ndarray, energy_rate
         out["T_star"] = (nu / units.shear_rate) ** 2
         # Energy balance (2.14): a* P_xy* + (3/2) zeta* = 0 in the steady state.
         out["energy_balance"] = out["a_star"] * out["P_xy"] + 1.5 * out["zeta_star"]
-    for i in range(2):
-        out[f"T{i + 1}_over_T"] = gam_i[..., i]
-        out[f"zeta_{i + 1}"] = zeta_i[..., i]
+    for i in range(2):      # the partial quantities as a scene's table names them (granf.vocabulary)
+        sp = f"species{i + 1}."
+        out[sp + "T_over_T"] = gam_i[..., i]
+        out[sp + "zeta"] = out[f"zeta_{i + 1}"] = zeta_i[..., i]
         for k, c in enumerate(TENSOR_COMPONENTS):
-            out[f"P{i + 1}_{c}"] = moments[..., i, k] / T          # P_i* = P_i/(x_i p)
+            out[f"{sp}P_{c}"] = moments[..., i, k] / T          # P_i* = P_i/(x_i p)
         if units.shear_rate > 0:  # partial balance (2.19): a* P_i,xy* + (3/2) gamma_i zeta_i* = 0
-            out[f"energy_balance_{i + 1}"] = out["a_star"] * out[f"P{i + 1}_xy"] + 1.5 * gam_i[..., i] * zeta_i[..., i]
+            out[f"energy_balance_{i + 1}"] = out["a_star"] * out[f"{sp}P_xy"] + 1.5 * gam_i[..., i] * zeta_i[..., i]
     return out
 
 
