@@ -68,34 +68,30 @@ def connect(workers: int | None = None, scheduler: str | None = None):
         raise InputError("--workers and --scheduler: give one of them (a local cluster or a running scheduler)")
     flag = "--workers" if workers is not None else "--scheduler"
     n = positive_int("--workers", workers, maximum=4 * (os.cpu_count() or 1)) if workers is not None else 0
-    import signal
-    # A local cluster's processes must not see a terminal's Ctrl-C (sent to
-    # the whole process group): SIGINT is blocked from Dask's import (which
-    # may start its event-loop thread) until the cluster is up, so every
-    # thread and process it starts inherits the mask; this process alone
-    # takes the Ctrl-C (delivered when the mask is restored) and stops the
-    # workers itself, instead of each of them printing a traceback.
-    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT}) if workers is not None else None
-    try:
-        distributed = _import_distributed(flag)
-    except BaseException:
-        if blocked is not None:
-            signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
-        raise
+    distributed = _import_distributed(flag)
     import logging
-    # granf says what failed, in one line (SIGINT may still be blocked: nothing here raises)
+    # granf says what failed, in one line
     for name in ["distributed", *(n for n in logging.root.manager.loggerDict if n.startswith("distributed."))]:
         logging.getLogger(name).setLevel(logging.CRITICAL)
     if workers is not None:
         cluster = client = None
         try:
-            try:     # SIGINT still blocked (see above)
+            # A local cluster's processes must not see a terminal's Ctrl-C
+            # (sent to the whole process group): each would print its own
+            # traceback. SIGINT is ignored while the cluster starts, so every
+            # process it spawns starts with SIGINT ignored (an ignored signal
+            # stays ignored across exec; a blocked one does not survive
+            # multiprocessing's spawn); then this process takes it back and
+            # stops the workers itself. A Ctrl-C during that half second is
+            # not seen (the price of no worker tracebacks).
+            ignoring = _ignore_sigint()
+            try:
                 cluster = distributed.LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                                                    host="127.0.0.1", dashboard_address=":0", silence_logs=50,
                                                    env={"GRANF_THREADS": str(local_cluster_threads(n))},
                                                    preload=[_WORKER_IGNORES_SIGINT])
             finally:
-                signal.pthread_sigmask(signal.SIG_SETMASK, blocked or ())
+                _restore_sigint(ignoring)
             client = distributed.Client(cluster)
             yield client
         except BaseException as exc:
@@ -123,6 +119,22 @@ def connect(workers: int | None = None, scheduler: str | None = None):
         raise InputError(f"--scheduler: {address} does not answer as a Dask scheduler ({exc})") from None
     with client:
         yield client
+
+
+def _ignore_sigint():
+    """SIGINT ignored (from the main thread only: elsewhere signals are not
+    ours to set); returns what to restore, or None."""
+    import signal
+    import threading
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    return (signal.signal(signal.SIGINT, signal.SIG_IGN),)
+
+
+def _restore_sigint(saved) -> None:
+    if saved is not None:
+        import signal
+        signal.signal(signal.SIGINT, saved[0])
 
 
 # Run in each worker process as it starts (a Dask preload given as source): a
