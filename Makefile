@@ -11,7 +11,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # meson and ninja live in the venv; the editable rebuild looks for them on PATH.
 export PATH := $(BIN):$(PATH)
 
-.PHONY: demo test bench derive check-generated clean setup wheel sdist check-install golden check-golden
+.PHONY: demo test bench derive check-generated clean setup wheel sdist check-install golden check-golden docs gallery
 
 demo: $(STAMP)
 	$(BIN)/granf compare
@@ -28,6 +28,14 @@ bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_effects.py
 	$(BIN)/python benchmarks/bench_distributed.py
 	$(BIN)/python benchmarks/bench_accuracy.py
+
+# The documentation site (docs/_build/html), warnings as errors; CI builds it.
+docs: $(STAMP)
+	$(BIN)/python -m sphinx -W --keep-going -q -b html docs docs/_build/html
+
+# The gallery's figures and page: every built-in scene, run (about 20 s here).
+gallery: $(STAMP)
+	$(BIN)/python docs/make_gallery.py
 
 derive: $(STAMP)
 	$(BIN)/granf derive
@@ -52,7 +60,7 @@ $(STAMP): pyproject.toml meson.build fortran/meson.build granf/meson.build
 	  $(SUDO) apt-get update -qq && DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq python3-venv >/dev/null; }
 	@[ -x $(BIN)/python ] || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --disable-pip-version-check "meson-python>=0.22" "meson>=1.12" ninja "numpy>=2.4"
-	$(BIN)/python -m pip install -q --disable-pip-version-check --no-build-isolation -e '.[test,distributed]'
+	$(BIN)/python -m pip install -q --disable-pip-version-check --no-build-isolation -e '.[test,distributed,docs]'
 	@touch $@
 
 # A self-contained manylinux wheel in dist/: meson-python builds it with the

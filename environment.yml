@@ -34,3 +34,6 @@ dependencies:
   - mypy>=1.18
   - dask-core>=2026.11
   - distributed>=2026.11
+  # make docs
+  - sphinx>=7.0
+  - myst-parser>=2.0

@@ -1,4 +1,4 @@
-"""The README's Python code runs as written, and its demo output is what
+"""The Python code of the README and the user guide runs as written, and its demo output is what
 `make demo` prints."""
 
 import re
@@ -8,8 +8,12 @@ from pathlib import Path
 
 import pytest
 
-README = Path(__file__).resolve().parents[1] / "README.md"
-BLOCKS = re.findall(r"```python\n(.*?)```", README.read_text(encoding="utf-8"), flags=re.S)
+ROOT = Path(__file__).resolve().parents[1]
+README = ROOT / "README.md"
+# The README and the user guide: every Python block, as written
+PAGES = [README, *sorted((ROOT / "docs" / "guide").glob("*.md"))]
+BLOCKS = [(page.relative_to(ROOT), block) for page in PAGES
+          for block in re.findall(r"```python\n(.*?)```", page.read_text(encoding="utf-8"), flags=re.S)]
 
 
 def test_the_readme_has_python_blocks():
@@ -19,7 +23,8 @@ def test_the_readme_has_python_blocks():
 @pytest.mark.parametrize("index", range(len(BLOCKS)))
 def test_readme_python_block_runs(index, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)   # whatever a block writes lands here
-    exec(compile(BLOCKS[index], f"README.md python block {index + 1}", "exec"), {"__name__": "__readme__"})
+    page, block = BLOCKS[index]
+    exec(compile(block, f"{page} python block {index + 1}", "exec"), {"__name__": "__readme__"})
 
 
 def test_readme_demo_output_is_what_granf_compare_prints():

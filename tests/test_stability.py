@@ -3,7 +3,7 @@ parameter space, against the 50-digit reference (granf.reference), stored
 for the grid in tests/golden/reference.json (tests/golden.py) and computed
 live for the random mixtures and a sample of the grid.
 
-The stated accuracy (README, "Numerical range"): every reported quantity to
+The stated accuracy (docs/guide/numerical-range.md): every reported quantity to
 1e-13 relative over mass, concentration and size ratios in [1e-6, 1e6] and
 alpha in [1e-6, 1 - 1e-12], one or two pairs elastic included. Measured worst
 case on this grid: 6e-15.

@@ -19,7 +19,7 @@ cooling rate x_2 gamma_2 zeta_2 is positive (collisions dissipate), so
 R = -gamma_2 zeta_2 U_1 > 0; at gamma_hi where zeta_2 = 0, R = gamma_1 zeta_1 U_2 < 0
 (U_i < 0: shear stresses oppose the flow; checked). Roots are found in log gamma.
 
-Numerically (see README, "Numerical range"): the cooling rates are evaluated
+Numerically (see docs/guide/numerical-range.md): the cooling rates are evaluated
 in their small quantities (1 - alpha_ij, 1 - 1/gamma, 1 - gamma), a* from the
 total balance (2.28), every root of R in the physical range by a scan, and
 the state reached from equipartition is reported; granf.reference checks all

@@ -1,0 +1,36 @@
+"""Write docs/gallery.md and its figures: every built-in scene, run as
+`granf run NAME --out docs/gallery/NAME`, its description, its figure and
+its TOML (`make gallery`; a few minutes here). tests/test_docs.py checks
+that every built-in scene is in the gallery with its figure."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+DOCS = Path(__file__).resolve().parent
+
+
+def main() -> None:
+    from granf import scenes
+    from granf.scenes import builtin_names
+    quick = "--quick" in sys.argv
+    parts = ["# Gallery of the built-in scenes", "",
+             "Each figure below is `granf run NAME` (its table is beside it in `docs/gallery/NAME/`);",
+             "`granf scenes --show NAME` prints its TOML, to copy and edit.",
+             "Regenerate: `make gallery`" + (" (these: `--quick`, small short DSMC runs)." if quick else "."), ""]
+    for name in builtin_names():
+        scene = scenes.load(name)
+        out = DOCS / "gallery" / name
+        subprocess.run([sys.executable, "-m", "granf", "run", name, "--out", str(out), "--quiet",
+                        *(["--quick"] if quick else [])], check=True, stdout=subprocess.DEVNULL)
+        for extra in out.glob("*.json"):      # the figure and its CSV are what the page shows
+            extra.unlink()
+        parts += [f"## {name}", "", scene.description, ""]
+        if scene.output.figure is not None:
+            parts += [f"![{name}](gallery/{name}/{name}.{scene.output.figure.format})", ""]
+        parts += ["```toml", scene.as_toml().strip(), "```", ""]
+    (DOCS / "gallery.md").write_text("\n".join(parts), encoding="utf-8")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,36 @@
+"""The documentation site builds clean (warnings as errors, as `make docs`),
+its API reference comes from the docstrings, and the gallery holds every
+built-in scene with its figure."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+from granf import scenes
+
+DOCS = Path(__file__).resolve().parents[1] / "docs"
+
+
+def test_the_site_builds_with_warnings_as_errors(tmp_path):
+    out = subprocess.run([sys.executable, "-m", "sphinx", "-W", "--keep-going", "-q", "-b", "html", str(DOCS),
+                          str(tmp_path / "html")], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stderr
+    api = (tmp_path / "html" / "api.html").read_text(encoding="utf-8")
+    # the docstrings themselves, as written (a* stays a*, not emphasis)
+    assert "Run DSMC until the relative standard error" in api and "granf.series.expansion.at_alpha" in api
+    for page in ("guide/scenes", "guide/how-it-is-built", "gallery", "formulas/formulas", "architecture"):
+        assert (tmp_path / "html" / f"{page}.html").exists(), page
+
+
+def test_the_gallery_shows_every_built_in_scene_with_its_figure():
+    text = (DOCS / "gallery.md").read_text(encoding="utf-8")
+    for name in scenes.builtin_names():
+        assert f"## {name}" in text, name
+        scene = scenes.load(name)
+        if scene.output.figure is not None:
+            image = f"gallery/{name}/{name}.{scene.output.figure.format}"
+            assert f"]({image})" in text and (DOCS / image).stat().st_size > 10_000, name
+    # the figures' tables are committed beside them, and say what the figure shows
+    for csv in re.findall(r"\]\(gallery/(\w+)/", text):
+        assert (DOCS / "gallery" / csv / f"{csv}.csv").exists()
