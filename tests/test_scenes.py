@@ -353,7 +353,8 @@ DECIDING = ["mixture.mass_ratio=5", "mixture.concentration_ratio=0.6", "mixture.
             "methods.dsmc.measure_time=21", "methods.dsmc.collision_step=0.02",
             "methods.dsmc.initial_temperature=2", "methods.dsmc.tolerance=0.05",
             "methods.dsmc.allow_coarse=true", "observe.quantities=[\"P_xy\", \"zeta_star\"]",
-            "observe.time_series=[\"T_star\"]", "observe.distribution=true", "methods.dsmc.seed_per_task=false"]
+            "observe.time_series=[\"T_star\"]", "observe.distribution=true", "methods.dsmc.seed_per_task=false",
+            "methods.dsmc.start=maxwellian"]
 
 
 def _dsmc_hashes(path, overrides=()):
@@ -424,3 +425,17 @@ def test_the_defaults_file_names_only_fields_of_the_typed_scene():
     s = Scene.from_dict({"methods": {"dsmc": {}}})
     assert (s.methods.dsmc.particles, s.methods.dsmc.collision_step) == (d["method"]["dsmc"]["particles"], None)
     assert s.observe.quantities == tuple(d["scene"]["observe"]["quantities"])
+
+
+def test_fig1_starts_from_maxwellians_at_one_temperature_and_writes_only_what_it_measured(tmp_path):
+    """The paper's Fig. 1 experiment (Eq. 4.2): every run starts at gamma =
+    1; its time series holds T*, a*, gamma and no pressure column (the run
+    does not measure the tensor: the kernel's P there is the trace alone)."""
+    result = scenes.run_scene(scenes.load("fig1"), quick=True, progress=False, out=str(tmp_path))
+    assert len(result.time_series) == 3
+    for ts in result.time_series:
+        assert abs(ts["gamma"][0] - 1) < 0.15, ts["gamma"][:3]        # 600 particles: a few % noise
+        assert not any(k.startswith("P_") for k in ts) and "zeta_star" not in ts
+    header = (tmp_path / "fig1-time-series.csv").read_text().splitlines()[0].split(",")
+    assert "T_star" in header and not any(h.startswith("P_") for h in header)
+    assert all(r.settings["start"] == "maxwellian" for r in result.dsmc_results.values())

@@ -40,6 +40,7 @@ __all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "extend", "resume"
 Progress = Callable[[float], None] | bool | None
 CLUSTER_LIMITS = "replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine"
 DEFAULT_COLLISION_STEP = {"shear": 0.01, "cooling": 0.05, "free": 0.05}
+STARTS = ("theory", "maxwellian")
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
 
 
@@ -84,11 +85,13 @@ class DSMCResult:
         return out
 
 
-def _starting_state(mixture: Mixture, flow: str, initial_temperature: float):
+def _starting_state(mixture: Mixture, flow: str, initial_temperature: float, start: str = "theory"):
     """T(0) in simulation units and the partial pressure tensors to start
-    from. In shear: relative to the theory's steady temperature, each species
-    an anisotropic Gaussian of the theory's P_i* (so T_1/T_2 and the stresses
-    start where they end up, not at equipartition: a shorter transient);
+    from. In shear: relative to the theory's steady temperature, and with
+    start "theory" each species an anisotropic Gaussian of the theory's P_i*
+    (so T_1/T_2 and the stresses start where they end up, not at
+    equipartition: a shorter transient), with "maxwellian" Maxwellians at
+    one common temperature (the paper's Eq. 4.2, gamma = 1 at t = 0);
     otherwise Maxwellians at the temperature given."""
     t_init = positive_finite("initial_temperature", initial_temperature)
     if flow != "shear":
@@ -99,6 +102,8 @@ def _starting_state(mixture: Mixture, flow: str, initial_temperature: float):
     except InputError:
         return t_init * mixture.mu12 * mixture.mu21 / (2 * math.pi), None
     t_init *= state.T_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)  # T = T* a^2 m1 m2/(2 pi)
+    if start == "maxwellian":
+        return t_init, None
     pressures = [np.array([[s.P_xx, s.P_xy, 0.0], [s.P_xy, s.P_yy, 0.0], [0.0, 0.0, s.P_zz]])
                  for s in state.species]
     return t_init, pressures
@@ -145,7 +150,10 @@ class RunSettings:
     sample_interval between samples, chunk_time per kernel call.
     initial_temperature: T(0) relative to the theory's steady temperature in
     shear (any value converges to the same state: Fig. 1), in simulation
-    units otherwise. time_series: keep the per-sample series.
+    units otherwise. start: in shear, "theory" (each species an anisotropic
+    Gaussian of the theory's pressure tensor and temperature: a short
+    transient) or "maxwellian" (Maxwellians at one common temperature, the
+    paper's Eq. 4.2). time_series: keep the per-sample series.
     tensor, energy, distribution: the effects to simulate and measure (the
     pressure tensor; the collisional energy, hence the cooling rates;
     velocity histograms and the fourth cumulants a2_i)."""
@@ -157,6 +165,7 @@ class RunSettings:
     sample_interval: float = 0.25
     chunk_time: float = 5.0
     initial_temperature: float = 1.0
+    start: str = "theory"
     time_series: bool = False
     tensor: bool = True
     energy: bool = True
@@ -171,6 +180,8 @@ class RunSettings:
             check(self, name, positive_finite(name, getattr(self, name)))
         for name in ("time_series", "tensor", "energy", "distribution"):
             check(self, name, bool(getattr(self, name)))
+        if self.start not in STARTS:
+            raise InputError(f"start must be one of {', '.join(STARTS)}, got {self.start!r}")
 
     @classmethod
     def from_measure(cls, measure: dict | None, **fields) -> "RunSettings":
@@ -232,7 +243,7 @@ class MeasuredRun:
             raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
         check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)
         check_relaxation(mixture, flow, settings.initial_temperature, settings.measure_time, settings.max_time)
-        t_start, pressures = _starting_state(mixture, flow, settings.initial_temperature)
+        t_start, pressures = _starting_state(mixture, flow, settings.initial_temperature, settings.start)
         sim: Any
         if client is not None:
             if settings.distribution or engine != "fortran":
@@ -483,11 +494,15 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
                 "x1_simulated": units.n1 / n_total, "replicas": sim.replicas,
                 "seed": sim.seed, "engine": sim.engine, "collision_step": st.collision_step,
                 "shear_step": st.shear_step, "measure_time": st.measure_time,
-                "initial_temperature": st.initial_temperature}
+                "initial_temperature": st.initial_temperature, "start": st.start}
     ts = None
     if st.time_series:
         ts = {"reduced_time": rt, "time_paper_units": record.times / measured.time_unit}
-        ts.update({k: v for k, v in series.items() if k in _TIME_SERIES_KEYS})
+        # only what was measured: without the tensor effect the kernel's P is
+        # the trace alone (P_xy = 0, P_xx = 1), without the energy no zeta*
+        measured_keys = [k for k in _TIME_SERIES_KEYS
+                         if not (k.startswith("P_") and not st.tensor) and not (k == "zeta_star" and not st.energy)]
+        ts.update({k: v for k, v in series.items() if k in measured_keys})
     return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
                       sim.velocities.copy() if keep_velocities else None, units,
                       velocity_distribution(kept) if st.distribution else None)

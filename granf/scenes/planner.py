@@ -261,6 +261,8 @@ def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool) -> list[Task]:
             resolved = resolve_point(p)
             settings: dict = {"particles": ds.particles, "replicas": ds.replicas, "seed": ds.seed,
                               "measure_time": ds.measure_time, "collision_step": ds.collision_step}
+            if ds.start != "theory":      # keyed only when not the default: earlier tasks keep their keys
+                settings["start"] = ds.start
             if ds.tolerance:     # the run is sized for these; they are part of what it computes
                 settings["tolerance"] = ds.tolerance
                 settings["observables"] = [q for q in obs.quantities if q in FLOWS[flow].sizable]

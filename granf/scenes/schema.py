@@ -329,6 +329,8 @@ class Scene:
             if not sizable:
                 self._fail("methods.dsmc.tolerance", f"needs one of {', '.join(FLOWS[flow].sizable)} "
                                                      "among observe.quantities to size the runs for")
+        if t["start"] not in ("theory", "maxwellian"):
+            self._fail("methods.dsmc.start", f"must be 'theory' or 'maxwellian', got {t['start']!r}")
         for key in ("allow_coarse", "seed_per_task"):
             if not isinstance(t[key], bool):
                 self._fail(f"methods.dsmc.{key}", "must be true or false")
@@ -433,7 +435,7 @@ def _spec_of(d: dict) -> SceneSpec:
         dsmc = DSMCMethod(t["particles"], t["replicas"], t["seed"], float(t["measure_time"]),
                           tuple(t["initial_temperature"]), t["collision_step"], t["threads"], t["allow_coarse"],
                           float(t["tolerance"]), {k: tuple(t[k]) for k in SWEEPABLE if k in t},
-                          t["seed_per_task"])
+                          t["seed_per_task"], t["start"])
     fig = d["output"].get("figure")
     figure = None if fig is None else Figure(fig["x"], tuple(Panel(p["y"], p["log_y"]) for p in fig["panels"]),
                                              fig["format"], fig["log_x"], fig["title"])

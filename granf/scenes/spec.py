@@ -70,6 +70,7 @@ class DSMCMethod:
     tolerance: float = 0.0
     sweeps: dict[str, tuple[float, ...]] = field(default_factory=dict)
     seed_per_task: bool = True
+    start: str = "theory"
 
 
 @dataclass(frozen=True)

@@ -29,6 +29,8 @@ def dsmc_spec(task: Task, flow: str, allow_coarse: bool) -> dict:
             "settings": {k: st[k] for k in ("particles", "replicas", "seed", "measure_time", "collision_step",
                                             "initial_temperature", "scene_seed")},
             "effects": dict(task.effects), "allow_coarse": bool(allow_coarse)}
+    if st.get("start", "theory") != "theory":
+        spec["settings"]["start"] = st["start"]
     if st.get("tolerance"):
         spec["settings"]["tolerance"] = st["tolerance"]
         spec["tolerance_observables"] = list(st["observables"])
@@ -87,7 +89,8 @@ def _compute_dsmc(spec: dict, progress, client, threads) -> dict:
         return _payload(r, t0, client)
     r = dsmc.run(mixture, flow=spec["flow"], particles=st["particles"], replicas=st["replicas"], seed=st["seed"],
                  measure_time=st["measure_time"], collision_step=st["collision_step"],
-                 initial_temperature=st["initial_temperature"], time_series=effects["time_series"],
+                 initial_temperature=st["initial_temperature"], start=st.get("start", "theory"),
+                 time_series=effects["time_series"],
                  measure=effects, progress=progress, threads=threads or _worker_threads(),
                  allow_coarse=spec["allow_coarse"], client=client)
     return _payload(r, t0, client)
