@@ -29,15 +29,19 @@ if _sys.argv and (_sys.argv[0].endswith("/granf") or _sys.argv[0].endswith("gran
     if _signal.getsignal(_signal.SIGINT) is _signal.default_int_handler:
         _signal.signal(_signal.SIGINT, _interrupted_while_starting)
 
-from importlib.metadata import PackageNotFoundError, version as _version
-
 from .errors import InputError
 from .mixture import Mixture
 
-try:
-    __version__ = _version("granf")
-except PackageNotFoundError:  # running from a source tree that is not installed
-    __version__ = "0+unknown"
+
+def _package_version() -> str:
+    """The installed version (from meson.build through the package metadata);
+    read on first use of granf.__version__: importlib.metadata costs every
+    command 17 ms of start-up otherwise."""
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("granf")
+    except PackageNotFoundError:  # running from a source tree that is not installed
+        return "0+unknown"
 
 SUBMODULES = ("theory", "dsmc", "series", "scenes", "accuracy", "reference", "report", "errors", "mixture")
 
@@ -46,6 +50,9 @@ __all__ = ["InputError", "Mixture", "__version__", "run_scene", "load_scene", *S
 
 def __getattr__(name):
     import importlib
+    if name == "__version__":
+        globals()["__version__"] = value = _package_version()
+        return value
     if name in SUBMODULES:
         return importlib.import_module(f".{name}", __name__)
     if name in ("run_scene", "load_scene"):

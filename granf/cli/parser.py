@@ -5,7 +5,6 @@ from __future__ import annotations
 import argparse
 
 from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS
-from .. import __version__
 from .commands import (cmd_compare, cmd_cost, cmd_derive, cmd_dsmc, cmd_figure, cmd_plan, cmd_run,
                        cmd_scenes, cmd_series, cmd_theory)
 
@@ -22,6 +21,17 @@ class _Parser(argparse.ArgumentParser):
 
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+class _Version(argparse.Action):
+    """--version, its metadata read only when asked (granf.__version__)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        import sys
+
+        from .. import __version__
+        print(f"granf {__version__}", file=sys.stdout)
+        parser.exit(0)
 
 
 class _Renamed(argparse.Action):
@@ -98,7 +108,7 @@ def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> Non
 
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="granf", description="Kinetic theory and DSMC of low-density granular mixtures.")
-    parser.add_argument("--version", action="version", version=f"granf {__version__}")
+    parser.add_argument("--version", action=_Version, nargs=0, help="print granf's version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
     p = sub.add_parser("theory", help="first-Sonine steady shear state (Sec. III)",
