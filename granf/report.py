@@ -159,6 +159,17 @@ def cost_table(report) -> str:
         lines.append(f"  first-Sonine model error: {me['relative']:+.3%} +- {me['relative_err']:.3%} against DSMC "
                      f"{me['dsmc']:.5g}: a floor no theory precision removes")
         lines.append("")
+    sm = report.seconds_model
+    if sm:
+        lines.append(f"seconds = {sm['startup_seconds']:.3g} s start-up + {sm['seconds_per_work']:.3g} s per unit "
+                     f"of N R T (fitted over the ladder, {sm['measured_seconds'][0]:.2g}-"
+                     f"{sm['measured_seconds'][1]:.2g} s measured)")
+    if report.target:
+        tg = report.target
+        lines.append(f"target {tg['error']:g}: N = {tg['particles']}, R = {tg['replicas']}, T = "
+                     f"{tg['measure_time']:g}, collision_step = {tg['collision_step']:g}: about "
+                     f"{tg['predicted_seconds']:.3g} s (time-step bias "
+                     + ", ".join(f"{k} {v:.2g}" for k, v in tg["time_step_bias"].items()) + ")")
     t = report.transient
     lines.append(f"transient: median {t['reduced_time_median']:.1f} reduced times (max {t['reduced_time_max']:.1f}); "
                  f"measured in {report.seconds:.1f} s")

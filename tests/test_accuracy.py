@@ -94,7 +94,7 @@ def test_granf_dsmc_tolerance_prints_its_prediction_on_stderr_and_keeps_json_cle
 
 def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
     fig = tmp_path / "cost.png"
-    out = granf("cost", "--quick", "--json", "--figure", str(fig))
+    out = granf("cost", "--quick", "--json", "--figure", str(fig), "--target", "0.001")
     assert out.returncode == 0, out.stderr
     assert out.stderr.startswith("granf cost: budget: ")     # announced before the ladder runs
     d = json.loads(out.stdout)
@@ -118,6 +118,15 @@ def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
             assert all("particles" in p and "replicas" in p and "measure_time" in p for p in m["points"])
         if m["name"] == "theory":
             assert m["points"][0]["error"] < 1e-13     # the solver against its 50-digit reference
+    # seconds = start-up + cost x work, fitted over the ladder; the -1/2 law over work; the run for --target
+    sm = d["seconds_model"]
+    assert sm["seconds_per_work"] > 0 and abs(sm["startup_seconds"]) < sm["measured_seconds"][1]
+    # (how well it fits is a property of the machine's load: benchmarks/, not here)
+    tg = d["target"]
+    assert tg["error"] == 0.001 and tg["particles"] >= 2000 and tg["predicted_seconds"] > sm["measured_seconds"][1]
+    for m in d["methods"]:
+        if m["name"] in ("series", "pade", "theory"):      # against DSMC, at their full cost
+            assert all(p["error_vs_dsmc"] >= 0 and p["full_seconds"] >= p["seconds"] for p in m["points"])
     floor = d["first_sonine_model_error"]["gamma"]
     assert floor["relative"] > 3 * floor["relative_err"]   # the first-Sonine gamma is measurably off at alpha = 0.75
     assert fig.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -81,12 +81,23 @@ class CostReport:
     quick: bool = False
     notes: list[str] = field(default_factory=list)
     series_radius: dict | None = None       # the series' estimated radius and where this mixture is
+    seconds_model: dict = field(default_factory=dict)   # wall seconds = start-up + cost per unit of work
+    target: dict | None = None              # the run that reaches a requested error (--target)
 
     def as_dict(self) -> dict:
         return {"mixture": self.mixture.as_dict(), "observables": list(self.observables), "quick": self.quick,
                 "methods": self.methods, "biases": self.biases, "transient": self.transient,
                 "error_model": self.error_model, "first_sonine_model_error": self.model_error,
-                "series_radius": self.series_radius, "seconds": self.seconds, "notes": self.notes}
+                "series_radius": self.series_radius, "seconds_model": self.seconds_model, "target": self.target,
+                "seconds": self.seconds, "notes": self.notes}
+
+    def seconds_for(self, observable: str, error: float) -> float:
+        """Wall seconds the DSMC model gives for a relative standard error:
+        work = (C / error)^2 from the -1/2 law over work (dsmc's fit_half),
+        then start-up + cost per unit of work (seconds_model)."""
+        m = next(x for x in self.methods if x["name"] == "dsmc" and x["observable"] == observable)
+        work = (m["fit_half"]["constant"] / error) ** 2
+        return self.seconds_model["startup_seconds"] + self.seconds_model["seconds_per_work"] * work
 
 
 def _dsmc_point(mixture, observables, particles, replicas, measure_time, seed, collision_step=None, *,
@@ -135,11 +146,15 @@ def budget(mixture: Mixture, quick: bool = False, allow_coarse: bool = False) ->
 
 
 def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool = False, seed: int = 1,
-                 series_order: int | None = None, progress=None, allow_coarse: bool = False) -> CostReport:
+                 series_order: int | None = None, progress=None, allow_coarse: bool = False,
+                 target: float | None = None) -> CostReport:
     """Measure everything `granf cost` reports (see the module docstring).
     progress(message): called as each stage starts (the first: the budget).
     allow_coarse: a scarce species is run at the usual particle counts, its
-    composition coarse, instead of every rung scaled up to meet it."""
+    composition coarse, instead of every rung scaled up to meet it.
+    target: a relative standard error; the report then holds the run that
+    reaches it (N, R, T, step from the error model) and its predicted
+    seconds (start-up + cost per unit of work)."""
     from .. import reference, series, theory
     from ..seeds import derived_seed
     from .model import ErrorModel
@@ -171,13 +186,29 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
                            "kernel_seconds": c["kernel_seconds"], "error": r.errors[k] / abs(r.values[k]),
                            "value": r.values[k]})
         fit_work = fit_power_law([p["work"] for p in points], [p["error"] for p in points])
+        # the statistical law, exponent fixed at -1/2: C from the geometric mean of error sqrt(work)
+        logs = [math.log(p["error"]) + 0.5 * math.log(p["work"]) for p in points]
+        fit_half = {"law": "error = C * (N R T)^(-1/2)", "constant": math.exp(statistics.mean(logs)),
+                    "relative_scatter": statistics.stdev(logs) if len(logs) > 1 else math.nan}
         fit_sec = fit_power_law([p["seconds"] for p in points], [p["error"] for p in points])
         fit_sec["law"] = "error = C * seconds^p"
         fit_work["law"] = "error = C * (N R T)^p"
         methods.append({"name": "dsmc", "observable": k, "points": points, "fit": fit_sec, "fit_work": fit_work,
+                        "fit_half": fit_half,
                         "fit_kernel": dict(fit_power_law([p["kernel_seconds"] for p in points],
                                                          [p["error"] for p in points]),
                                            law="error = C * kernel_seconds^p")})
+    # Wall seconds as start-up plus cost per unit of work (N R T): the power
+    # law against seconds bends where the fixed cost dominates the small rungs.
+    works = [n * R * r.counters["measured_reduced_time"] for n, R, T, r in runs]
+    walls = [r.counters["wall_seconds"] for n, R, T, r in runs]
+    s0, c1, s0_err, c1_err = fit_linear(works, walls)
+    # unweighted: the standard errors scale with the residuals' own spread
+    spread = math.sqrt(sum((w - s0 - c1 * x) ** 2 for x, w in zip(works, walls)) / max(len(works) - 2, 1))
+    s0_err, c1_err = s0_err * spread, c1_err * spread
+    seconds_model = {"law": "seconds = startup + per_work * N R T", "startup_seconds": s0,
+                     "startup_seconds_err": s0_err, "seconds_per_work": c1, "seconds_per_work_err": c1_err,
+                     "measured_seconds": [min(walls), max(walls)], "measured_work": [min(works), max(works)]}
     # the error model from the largest rungs (the best estimates of tau and sigma)
     best = [r for n, R, T, r in runs if (n, R, T) == ladder[-1]]
     models = [ErrorModel.from_run(r, obs) for r in best]
@@ -204,7 +235,7 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
         say(f"particle-number ladder: N = {n}")
         r = _dsmc_point(mixture, obs, n, R_b, T, derived_seed(seed, f"size/{n}"), allow_coarse=allow_coarse)
         size_runs.append((n, r))
-    biases = {}
+    biases: dict[str, dict] = {}
     for k in obs:
         x = [s for s, _ in step_runs]
         y = [r.values[k] for _, r in step_runs]
@@ -249,14 +280,16 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
         x_ref = float(getattr(ref, k)) if hasattr(ref, k) else None
         series_pts, pade_pts = [], []
         for order in range(K + 1 if common_alpha else 0):
+            d_k = dsmc_best[k][0]
             val, sec = _series_value(expansion, k, order, e, pade=False, mixture=mixture)
             if val is not None:
-                series_pts.append({"order": order, "value": val, "seconds": sec,
-                                   "error": abs(val / x_exact - 1)})
+                series_pts.append({"order": order, "value": val, "seconds": sec, "full_seconds": sec + t_expand,
+                                   "error": abs(val / x_exact - 1), "error_vs_dsmc": abs(val / d_k - 1)})
             if order >= 2:
                 val, sec = _series_value(expansion, k, order, e, pade=True, mixture=mixture)
                 if val is not None and math.isfinite(val):
-                    pade_pts.append({"order": order, "value": val, "seconds": sec, "error": abs(val / x_exact - 1)})
+                    pade_pts.append({"order": order, "value": val, "seconds": sec, "full_seconds": sec + t_expand,
+                                     "error": abs(val / x_exact - 1), "error_vs_dsmc": abs(val / d_k - 1)})
         for name, pts in (("series", series_pts), ("pade", pade_pts)):
             if not pts:      # Pade of P_xy: a series in half-integer powers, none here
                 continue
@@ -269,8 +302,9 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
             methods.append({"name": name, "observable": k, "points": pts, "fit": fit,
                             "setup_seconds": t_expand})
         methods.append({"name": "theory", "observable": k,
-                        "points": [{"value": x_exact, "seconds": t_solve,
-                                    "error": abs(x_exact / x_ref - 1) if x_ref else None}],
+                        "points": [{"value": x_exact, "seconds": t_solve, "full_seconds": t_solve,
+                                    "error": abs(x_exact / x_ref - 1) if x_ref else None,
+                                    "error_vs_dsmc": abs(x_exact / dsmc_best[k][0] - 1)}],
                         "fit": None, "reference": "granf.reference (mpmath, 50 digits)"})
         d, de = dsmc_best[k]
         model_error[k] = {"first_sonine": x_exact, "dsmc": d, "dsmc_err": de,
@@ -280,8 +314,15 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     notes = [] if e < r or not common_alpha else [
         f"the truncated series is not shown: 1 - alpha^2 = {e:.3g} is beyond its estimated radius of convergence "
         f"{r:.3g} (alpha > {math.sqrt(max(0.0, 1 - r)):.3g}); its Pade approximants are"]
-    return CostReport(mixture, obs, methods, biases, transient, error_model, model_error,
-                      time.perf_counter() - t_start, quick, notes, radius)
+    report = CostReport(mixture, obs, methods, biases, transient, error_model, model_error,
+                        time.perf_counter() - t_start, quick, notes, radius, seconds_model)
+    if target is not None:
+        sized = models[-1].budget(target, obs, cores=1, collision_step=DEFAULT_COLLISION_STEP["shear"])
+        report.target = {"error": target, "particles": sized.particles, "replicas": sized.replicas,
+                         "measure_time": sized.measure_time, "collision_step": sized.collision_step,
+                         "predicted_seconds": max(report.seconds_for(k, target) for k in obs),
+                         "time_step_bias": {k: abs(float(biases[k]["time_step"]["at_default_step"])) for k in obs}}
+    return report
 
 
 def _median_seconds(fn, repeats):

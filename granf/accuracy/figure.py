@@ -1,20 +1,45 @@
-"""The picture of what accuracy costs: error against seconds, log-log, one
-panel per observable, a curve per method with its fitted line, and the
-floors (the first-Sonine model error, the DSMC time-step bias)."""
+"""The picture of what accuracy costs: how long for X%, one panel per
+observable.
+
+Every method at its error against the best truth at hand, DSMC (the
+first-Sonine solver, the series and its Pade approximants, each at its
+full cost, the series' expansion included), DSMC at its own standard
+error over the budget ladder; the DSMC model, start-up plus cost per unit
+of work with error proportional to work^(-1/2), solid over the measured
+range and dashed where it is extrapolated; the time-step and finite-N
+biases as bands of their uncertainty. Log-log, 1e-5 to 1, with a grid."""
 
 from __future__ import annotations
 
 import io
+import math
 from typing import Any
 
 __all__ = ["draw"]
 
-_STYLE: dict[str, dict[str, Any]] = {"dsmc": dict(marker="o", linestyle="none", color="black", mfc="none", label="DSMC (budget ladder)"),
-          "series": dict(marker="s", linestyle="--", color="black", mfc="none", label="series, orders 0..K (vs first Sonine)"),
-          "pade": dict(marker="^", linestyle=":", color="black", mfc="none", label="Padé (vs first Sonine)"),
-          "theory": dict(marker="*", linestyle="none", color="black", ms=10, label="first Sonine (vs 50 digits)")}
+_STYLE: dict[str, dict[str, Any]] = {
+    "dsmc": dict(marker="o", linestyle="none", color="black", mfc="none", label="DSMC standard error (budget ladder)"),
+    "series": dict(marker="s", linestyle="none", color="black", mfc="none", label="series (error vs DSMC)"),
+    "pade": dict(marker="^", linestyle="none", color="black", mfc="none", label="Padé (error vs DSMC)"),
+    "theory": dict(marker="*", linestyle="none", color="black", ms=10, label="first Sonine (error vs DSMC)")}
 _LABEL = {"P_xy": "$-P_{xy}^*$", "gamma": r"$\gamma=T_1/T_2$", "T_star": "$T^*$", "a_star": "$a^*$",
           "P_yy": "$P_{yy}^*$", "P_xx": "$P_{xx}^*$", "P_zz": "$P_{zz}^*$", "zeta_star": r"$\zeta^*$"}
+_Y_RANGE = (1e-5, 1.0)
+
+
+def _dsmc_model(ax, report, k, dsmc) -> None:
+    """error(seconds) from the -1/2 law over work and the seconds model,
+    solid over the measured range, dashed (marked) beyond it."""
+    sm, c = report.seconds_model, dsmc["fit_half"]["constant"]
+    lo, hi = sm["measured_work"]
+    def curve(works):
+        return [sm["startup_seconds"] + sm["seconds_per_work"] * w for w in works], [c / math.sqrt(w) for w in works]
+    span = [lo * (hi / lo) ** (i / 40) for i in range(41)]
+    x, y = curve(span)
+    ax.plot(x, y, "-", color="black", lw=0.9, label=r"model: start-up + cost$\times NRT$, error $\propto (NRT)^{-1/2}$")
+    beyond = [hi * 30 ** (i / 40) for i in range(41)]
+    x, y = curve(beyond)
+    ax.plot(x, y, "--", color="black", lw=0.9, label="the same, extrapolated")
 
 
 def draw(report, fmt: str = "png") -> bytes:
@@ -22,36 +47,44 @@ def draw(report, fmt: str = "png") -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     obs = list(report.observables)
-    fig, axes = plt.subplots(1, len(obs), figsize=(4.6 * len(obs), 4.2), squeeze=False)
+    fig, axes = plt.subplots(1, len(obs), figsize=(4.8 * len(obs), 4.4), squeeze=False)
     for ax, k, letter in zip(axes[0], obs, "abcdefgh"):
         for m in (m for m in report.methods if m["observable"] == k):
-            pts = [p for p in m["points"] if p.get("seconds") and p.get("error") is not None]
-            if not pts:
+            if m["name"] == "dsmc":
+                pts = m["points"]
+                ax.plot([p["seconds"] for p in pts], [p["error"] for p in pts], **_STYLE["dsmc"])
+                if report.seconds_model:
+                    _dsmc_model(ax, report, k, m)
                 continue
-            # an error of exactly zero (round-off agreement) is drawn at 2^-53
-            x, y = [p["seconds"] for p in pts], [max(p["error"], 2.0 ** -53) for p in pts]
-            ax.plot(x, y, **_STYLE[m["name"]])
-            if m["name"] == "dsmc" and m["fit"]:
-                f = m["fit"]
-                xs = [min(x) / 2, max(x) * 20]
-                ax.plot(xs, [f["constant"] * v ** f["exponent"] for v in xs], "-", color="black", lw=0.8,
-                        label=f"fit: error $\\propto$ s$^{{{f['exponent']:.2f}}}$")
-        me = report.model_error[k]
-        ax.axhline(abs(me["relative"]), color="gray", linestyle="-.", lw=1,
-                   label="first-Sonine model error (vs DSMC)")
-        bias = abs(report.biases[k]["time_step"]["at_default_step"])
-        ax.axhline(bias, color="gray", linestyle=(0, (1, 1)), lw=1, label="DSMC time-step bias, step 0.01")
+            pts = [p for p in m["points"] if p.get("error_vs_dsmc") is not None and p.get("full_seconds")]
+            if pts:
+                ax.plot([p["full_seconds"] for p in pts], [max(p["error_vs_dsmc"], _Y_RANGE[0]) for p in pts],
+                        **_STYLE[m["name"]])
+        me = report.model_error[k]       # the first-Sonine model error, with its uncertainty (DSMC's)
+        theory = next((m for m in report.methods if m["name"] == "theory" and m["observable"] == k), None)
+        if theory:
+            ax.errorbar([theory["points"][0]["full_seconds"]], [abs(me["relative"])], yerr=[me["relative_err"]],
+                        fmt="none", ecolor="black", capsize=0, lw=0.8)
+        for name, bias, err, shade in (
+                ("time-step bias at step 0.01", report.biases[k]["time_step"]["at_default_step"],
+                 report.biases[k]["time_step"]["c_err"] * 0.01, "0.85"),
+                ("finite-N bias at N = 1e4", report.biases[k]["particles"]["at_N_1e4"],
+                 report.biases[k]["particles"]["b_err"] / 1e4, "0.7")):
+            low, high = max(abs(bias) - err, _Y_RANGE[0]), abs(bias) + err
+            ax.axhspan(low, high, color=shade, alpha=0.6, lw=0, label=f"{name} (band: its uncertainty)")
         ax.set_xscale("log")
         ax.set_yscale("log")
-        ax.set_xlabel("seconds")
+        ax.set_ylim(*_Y_RANGE)
+        ax.grid(True, which="major", color="0.85", lw=0.6)
+        ax.set_xlabel("wall seconds")
         ax.set_ylabel(f"relative error of {_LABEL.get(k, k)}")
         ax.text(0.03, 0.04, f"({letter})", transform=ax.transAxes)
-        ax.legend(fontsize=7, frameon=False, loc="best")
+        ax.legend(fontsize=6.5, frameon=False, loc="upper right")
     m = report.mixture
     fig.suptitle(f"What accuracy costs: $\\mu={m.mass_ratio:g}$, $\\delta={m.concentration_ratio:g}$, "
                  f"$w={m.size_ratio:g}$, $\\alpha={m.alpha_12:g}$", fontsize=10)
     fig.tight_layout()
     buf = io.BytesIO()
-    fig.savefig(buf, format=fmt, dpi=130)
+    fig.savefig(buf, format=fmt, dpi=300)
     plt.close(fig)
     return buf.getvalue()

@@ -24,7 +24,7 @@ _FLAG_NAMES = {
     "digits": "--digits", "arithmetic": "--arithmetic", "measure_time": "--measure-time",
     "allow a coarse composition": "--allow-coarse", "checkpoint_every": "--checkpoint-every",
     "figure": "NAME", "output": "--out", "tolerance": "--tolerance", "collision_step": "--collision-step",
-    "observables": "--quantities", "quantities": "--quantities",
+    "observables": "--quantities", "quantities": "--quantities", "target": "--target",
 }
 # a library name not already part of a flag ("--figure" stays itself)
 _FLAG_RE = re.compile(r"(?<![-\w])(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")

@@ -194,7 +194,10 @@ def cmd_cost(args) -> int:
         cost.budget(mixture, args.quick, args.allow_coarse)      # a budget beyond its limit, before anything runs
     except InputError as exc:
         raise InputError(f"{args.scene}: {exc}" if args.scene else str(exc)) from None
+    from ..errors import bounded_positive
+    target = None if args.target is None else bounded_positive("target", args.target, (1e-5, 0.5))
     report = cost.measure_cost(mixture, obs, quick=args.quick, seed=args.seed, allow_coarse=args.allow_coarse,
+                               target=target,
                                progress=None if args.quiet else
                                lambda m: print(f"granf cost: {m}", file=sys.stderr, flush=True))
     if args.figure:

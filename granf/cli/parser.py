@@ -162,6 +162,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(mass_ratio=None, concentration_ratio=None, size_ratio=None, alpha=None)
     _add_quantities(p, "comma-separated (default P_xy,gamma; or the scene's quantities)")
     p.add_argument("--figure", metavar="FILE", help="write the log-log figure of error against seconds (.png, .pdf, .svg)")
+    p.add_argument("--target", type=float, default=None, metavar="ERR",
+                   help="a relative standard error in [1e-5, 0.5]: print the run (N, R, T, step) that reaches it "
+                        "and its predicted seconds")
     _add_quick(p, "a short ladder (about 10 s here)")
     p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
     p.add_argument("--allow-coarse", action="store_true",
