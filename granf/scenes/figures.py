@@ -1,6 +1,7 @@
 """Figures of a scene's results, drawn the way the paper draws them:
 black lines (solid, dashed, dotted per curve) for the theory, open symbols
-(circles, squares, triangles) with capped error bars for DSMC, mathtext
+(circles, squares, triangles) for DSMC with their error bars beneath them,
+uncapped (and a note where every bar is smaller than its symbol), mathtext
 labels, the fixed parameters written on the figure, four panels as a 2 x 2
 grid labelled (a)-(d). matplotlib is imported here only, with Agg."""
 
@@ -82,6 +83,7 @@ def draw(result) -> bytes:
     shape = (2, 2) if n == 4 else (1, n)
     fig, axes = plt.subplots(*shape, figsize=(3.4 * shape[1] + 0.4, 2.9 * shape[0] + 0.5), squeeze=False)
     axes = axes.ravel()
+    dsmc_errors: dict[int, tuple] = {}     # per axes: the DSMC error bars' full heights
     x = spec.x
     rows = result.rows
     if x == "time":
@@ -115,12 +117,17 @@ def draw(result) -> bytes:
                         err = np.array([r.get(col + "_err") or 0.0 for r in pts])
                         ax.plot(xs, ys, mk, ms=4.5, mfc="white", mec="k", zorder=3,
                                 label=f"DSMC, {tag}" if tag else "DSMC")
-                        # error bars above the open symbols, with caps, so that small ones stay visible
-                        ax.errorbar(xs, ys, yerr=err, fmt="none", ecolor="k", capsize=2.5, elinewidth=0.8, zorder=4)
+                        # error bars under the open symbols and without caps (caps over an
+                        # open marker read as another symbol); smaller ones are said below
+                        ax.errorbar(xs, ys, yerr=err, fmt="none", ecolor="k", capsize=0, elinewidth=0.8, zorder=2)
+                        dsmc_errors.setdefault(id(ax), (ax, []))[1].extend(2 * err)
                     else:
+                        # one curve: the single-temperature theory dashed beside the solid
+                        # two-temperature one (greyscale-safe); several: a line style per curve
+                        single = dict(ls="--" if len(curves) == 1 else ls, lw=1.0, color="k" if len(curves) == 1
+                                      else "0.45")
                         style = {"theory:two-temperature": dict(ls=ls, lw=1.2),
-                                 "theory:single-temperature": dict(ls=ls, lw=0.7, color="0.45")}.get(
-                            method, dict(ls=ls, lw=0.8, color="0.6"))
+                                 "theory:single-temperature": single}.get(method, dict(ls=ls, lw=0.8, color="0.6"))
                         both = "theory:single-temperature" in methods
                         name = {"theory:two-temperature": "two-temperature theory" if both else "theory",
                                 "theory:single-temperature": "single-temperature theory"}.get(method, method)
@@ -132,6 +139,14 @@ def draw(result) -> bytes:
             if panel.log_y:
                 ax.set_yscale("log")
             ax.margins(x=0.04, y=0.08)
+    for ax, bars in dsmc_errors.values():
+        # a symbol is 4.5 pt tall; an axis about 200 pt: bars below that are hidden by the symbols
+        lo, hi = ax.get_ylim()
+        span = (np.log10(hi) - np.log10(lo)) if ax.get_yscale() == "log" else (hi - lo)
+        tallest = max(bars) if bars else 0.0
+        if ax.get_yscale() != "log" and span > 0 and tallest / span < 4.5 * fig.dpi / (72 * ax.bbox.height):
+            ax.text(0.98, 0.02, "DSMC error bars smaller than the symbols", transform=ax.transAxes,
+                    ha="right", va="bottom", fontsize=6.5, color="0.3")
     if n > 1:
         for ax, letter in zip(axes, "abcd"):
             ax.set_title(f"({letter})", loc="left", fontsize=9)
@@ -143,7 +158,7 @@ def draw(result) -> bytes:
     fig.suptitle(f"{title}: {text}" if text and title else (title or text), fontsize=9)
     fig.tight_layout()
     buf = io.BytesIO()
-    fig.savefig(buf, format=spec.format, dpi=150)
+    fig.savefig(buf, format=spec.format, dpi=300)
     plt.close(fig)
     return buf.getvalue()
 
