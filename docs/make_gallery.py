@@ -28,6 +28,8 @@ def main() -> None:
         parts += [f"## {name}", "", scene.description, ""]
         if scene.output.figure is not None:
             parts += [f"![{name}](gallery/{name}/{name}.{scene.output.figure.format})", ""]
+            if scene.output.figure.caption:
+                parts += [f"*Caption.* {scene.output.figure.caption.strip()}", ""]
         parts += ["```toml", scene.as_toml().strip(), "```", ""]
     (DOCS / "gallery.md").write_text("\n".join(parts), encoding="utf-8")
 

@@ -40,7 +40,7 @@ def test_user_cooling_scene_runs_only_the_effects_it_needs(tmp_path):
     theory = [r for r in result.rows if r["method"] == "theory:two-temperature"]
     assert len(theory) == 20 and all(r["gamma"] > 1 for r in theory)   # the heavier species is hotter
     names = sorted(p.name for p in (tmp_path / "out").iterdir())
-    assert names == [".granf-cache", "user-manifest.json", "user.csv", "user.json", "user.png"]
+    assert names == [".granf-cache", "user-manifest.json", "user.csv", "user.json", "user.svg"]   # vector by default
     assert len(list((tmp_path / "out" / ".granf-cache").iterdir())) == 4     # one result per DSMC task
     header = (tmp_path / "out" / "user.csv").read_text().splitlines()[0].split(",")
     assert header[:7] == ["method", "mass_ratio", "concentration_ratio", "size_ratio", "alpha_11", "alpha_22",
@@ -223,10 +223,12 @@ def test_every_builtin_scene_runs_quick_and_writes_its_outputs(tmp_path, name):
     result = scenes.run_scene(scenes.load(name), quick=True, out=str(tmp_path), progress=False)
     files = sorted(p.name for p in tmp_path.iterdir())
     assert f"{name}.csv" in files and f"{name}.json" in files
-    if name != "discussion":
-        png = (tmp_path / f"{name}.png").read_bytes()
-        assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
-        assert oct((tmp_path / f"{name}.png").stat().st_mode & 0o777) != oct(0o600)
+    figure = tmp_path / f"{name}.svg"               # the built-in figures are vector
+    text = figure.read_text(encoding="utf-8")
+    assert "<svg" in text[:2000] and len(text) > 20_000
+    assert oct(figure.stat().st_mode & 0o777) != oct(0o600)
+    caption = scenes.load(name).output.figure.caption
+    assert (tmp_path / f"{name}-caption.txt").exists() == bool(caption)
     rows = list(csv.DictReader((tmp_path / f"{name}.csv").open()))
     assert rows and {r["method"] for r in rows} >= {"dsmc"}
     assert not [p for p in files if p.startswith(".") and p != ".granf-cache"]     # no temporary left behind
@@ -248,8 +250,8 @@ def test_fig4_points_agree_with_the_theory_where_the_paper_says(tmp_path):
 def test_cli_run_prints_where_outputs_landed(tmp_path):
     out = granf("run", "fig3", "--quick", "--quiet", "--out", str(tmp_path))
     assert out.returncode == 0, out.stderr
-    assert out.stdout.splitlines() == [f"wrote {tmp_path}/fig3{ext}" for ext in (".csv", ".png", "-manifest.json",
-                                                                               ".json")]
+    assert out.stdout.splitlines() == [f"wrote {tmp_path}/fig3{ext}" for ext in (".csv", ".svg", "-caption.txt",
+                                                                               "-manifest.json", ".json")]
     js = granf("run", "fig3", "--quick", "--quiet", "--out", str(tmp_path), "--json")
     d = json.loads(js.stdout)
     assert {t["kind"] for t in d["tasks"]} == {"theory", "dsmc"} and d["outputs"]

@@ -357,6 +357,10 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
         path = named(fig.format)
         write_atomic(path, draw(result))
         out.append(str(path))
+        if fig.caption:
+            caption = folder / f"{scene.name}-caption.txt"
+            write_atomic(caption, fig.caption.strip() + "\n")
+            out.append(str(caption))
     manifest = folder / f"{scene.name}-manifest.json"
     write_atomic(manifest, dumps(result.manifest, indent=1))
     out.append(str(manifest))

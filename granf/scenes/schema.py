@@ -364,8 +364,9 @@ class Scene:
             self._fail("output.figure.format", f"must be png, pdf or svg, got {full['format']!r}")
         if not isinstance(full["log_x"], bool):
             self._fail("output.figure.log_x", f"must be true or false, got {full['log_x']!r}")
-        if not isinstance(full["title"], str):
-            self._fail("output.figure.title", f"must be a string, got {full['title']!r}")
+        for key in ("title", "caption"):
+            if not isinstance(full[key], str):
+                self._fail(f"output.figure.{key}", f"must be a string, got {full[key]!r}")
         for key, text in (("output.figure.title", full["title"]), ("description", self.data["description"])):
             problem = _mathtext_problem(text)
             if problem:
@@ -438,7 +439,7 @@ def _spec_of(d: dict) -> SceneSpec:
                           t["seed_per_task"], t["start"])
     fig = d["output"].get("figure")
     figure = None if fig is None else Figure(fig["x"], tuple(Panel(p["y"], p["log_y"]) for p in fig["panels"]),
-                                             fig["format"], fig["log_x"], fig["title"])
+                                             fig["format"], fig["log_x"], fig["title"], fig["caption"])
     obs = d["observe"]
     mix = d["mixture"]
     return SceneSpec(d["description"], MixtureSweep({k: tuple(mix[k]) for k in SWEEPABLE if k in mix}, mix["zip"]),

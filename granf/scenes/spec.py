@@ -97,9 +97,10 @@ class Figure:
 
     x: str
     panels: tuple[Panel, ...]
-    format: str = "png"
+    format: str = "svg"
     log_x: bool = False
     title: str = ""
+    caption: str = ""
 
 
 @dataclass(frozen=True)
