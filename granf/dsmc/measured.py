@@ -331,8 +331,8 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     window; see reduced.steady_statistics); where a run is too short for
     it, the spread of the R replica means (R >= 2). With one replica and a
     run too short, the observable is listed in counters["too_short_for"] and
-    a ResultCaveat warning says its error bar is a lower bound; an averaging
-    window shorter than the relaxation time lists T* and a* in
+    a ResultCaveat warning says its error bar is a lower bound; a run that
+    stepped less than the relaxation time 1/zeta* in all lists T* and a* in
     counters["unrelaxed"] (the starting state held). counters["error_estimate"]
     gives each correlation time.
     Without the tensor effect no P component is reported, without the

@@ -72,8 +72,10 @@ def steady_statistics(units: SimulationUnits, flow: str, record, transient: int,
     Each observable is computed per sample of every replica, and its error
     is that of the mean of the R x S correlated samples from the integrated
     autocorrelation time (statistics.correlated_error: Sokal's window, the
-    replicas' autocorrelations averaged, corrected for their means). slow: a floor on the integrated correlation time (reduced
-    time) of the observables the theory knows to relax slowly (T*, a*:
+    replicas' autocorrelations averaged, corrected for their means).
+
+    slow: a floor on the integrated correlation time (reduced time) of the
+    observables the theory knows to relax slowly (T*, a*:
     granf.theory.relaxation), which a short series underestimates. Where the
     series is too short for its own correlation time, the spread of the R
     replica means (R >= 2: unbiased, with R - 1 degrees of freedom) is

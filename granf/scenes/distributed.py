@@ -99,10 +99,10 @@ def connect(workers: int | None = None, scheduler: str | None = None):
             # own teardown as another error (AssertionError: Status.init ...):
             # it is the interrupt the user asked for.
             if isinstance(exc, KeyboardInterrupt) or isinstance(exc.__context__, KeyboardInterrupt):
-                _close_quietly(client, cluster)
                 raise KeyboardInterrupt from None
             raise
-        _close_quietly(client, cluster)
+        finally:       # whatever ended the block, the workers go with it
+            _close_quietly(client, cluster)
         return
     address = scheduler or os.environ.get("DASK_SCHEDULER_ADDRESS")
     if not address:
