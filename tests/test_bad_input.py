@@ -47,7 +47,9 @@ CASES += [(["dsmc", "--tolerance", "0.01", "--quantities", "P_xz"], "--quantitie
           (["cost", "--figure", "/nonexistent/dir/x.png"], "--figure"), (["cost", "--seed", "-1"], "--seed")]
 CASES += [(["cost", flag, v], flag) for flag in MIXTURE_FLOATS for v in ("nan", "-1", "abc")]
 CASES += [(["dsmc", "--tolerance", "0.05", "--concentration-ratio", "1e-6"], "--concentration-ratio"),   # 4.5 GiB pilot
-          (["cost", "--quick", "--concentration-ratio", "1e-3"], "--concentration-ratio")]   # N = 1.6e6: minutes
+          (["cost", "--quick", "--concentration-ratio", "1e-3"], "--concentration-ratio"),   # N = 1.6e6: minutes
+          (["dsmc", "--quick", "--tolerance", "0.01"], "--quick"),
+          (["cost", "--quick", "--target", "1e-9"], "--target")]
 CASES += [(["dsmc", "--resume", "x.npz", "--tolerance", "0.01"], "--tolerance"),
           (["dsmc", "--resume", "x.npz", "--checkpoint", "/proc/x/y"], "--checkpoint"),
           (["dsmc", "--resume", "/nonexistent/dir/x.npz"], "--resume")]

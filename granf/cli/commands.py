@@ -83,6 +83,8 @@ def _dsmc_run(args):
         from ..accuracy import run_to_tolerance
         if args.checkpoint or args.time_series:
             raise InputError("--tolerance sizes its own runs: not with --checkpoint or --time-series")
+        if getattr(args, "quick", False):
+            raise InputError("--quick: not with --tolerance (a run sized to a tolerance chooses its own size)")
         obs = [o.strip() for o in ("P_xy" if args.quantities is None else args.quantities).split(",")
                if o.strip()]
         seed64("seed", args.seed)
