@@ -19,6 +19,7 @@ that its T* is the starting state held, not a measurement
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 from ..errors import InputError
 from ..mixture import Mixture
@@ -31,6 +32,7 @@ SLOW_QUANTITIES = ("T_star", "a_star")
 RESIDUAL = 1e-3
 
 
+@lru_cache(maxsize=256)    # a run asks four times (its check, stepping, errors, report); a sweep once a point
 def relaxation_time(mixture: Mixture, flow: str) -> float | None:
     """1/zeta* of the first-Sonine steady shear state (reduced time nu t), or
     None where there is no slow mode to wait for (cooling, free) or no
