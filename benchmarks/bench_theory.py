@@ -1,6 +1,8 @@
 """Theory speed: one mixture after import, and a curve of 1000 alphas.
 
 Targets (issue 3): one mixture well under 1 ms, 1000 alphas under 0.1 s.
+Closures beyond first Sonine (issue 18): one mixture in at most 5 ms each,
+and a curve of 1000 alphas vectorised.
 Run: python benchmarks/bench_theory.py [--json out.json]
 """
 
@@ -27,14 +29,24 @@ def main():
     theory.solve_curve(m, alphas)
     curve, _ = median_time(lambda: theory.solve_curve(m, alphas), repeats=7)
     single, _ = median_time(lambda: theory.solve(m, "single-temperature"), repeats=7, inner=200)
+    from granf.theory import closures
+    extra, timings = [], {}
+    for name in ("quadratic", "quadratic-a2"):
+        closures.solve_closure(m, name)
+        c_one, _ = median_time(lambda: closures.solve_closure(m, name), repeats=7, inner=20)
+        closures.solve_closure_curve(m, alphas, closure=name)
+        c_curve, _ = median_time(lambda: closures.solve_closure_curve(m, alphas, closure=name), repeats=5)
+        extra += [(f"one mixture, {name}", f"{c_one * 1e3:.2f} ms (target 5 ms)"),
+                  (f"1000 alphas, {name} (vectorised)", f"{c_curve * 1e3:.0f} ms")]
+        timings[f"{name}_one_mixture_s"], timings[f"{name}_curve_1000_s"] = c_one, c_curve
     rows = [("import granf.theory", f"{import_seconds * 1e3:.0f} ms"),
             ("one mixture, two-temperature", f"{one * 1e6:.0f} us (median of 7 x 200)"),
             ("one mixture, single-temperature", f"{single * 1e6:.0f} us"),
             ("1000 alphas (vectorised)", f"{curve * 1e3:.1f} ms (median of 7)"),
-            ("curve / (1000 x one mixture)", f"{curve / (1000 * one):.3f}")]
+            ("curve / (1000 x one mixture)", f"{curve / (1000 * one):.3f}")] + extra
     report("granf theory benchmark", rows, {"one_mixture_s": one, "curve_1000_s": curve,
-                                            "single_temperature_s": single, "import_s": import_seconds},
-           args.json)
+                                            "single_temperature_s": single, "import_s": import_seconds,
+                                            **timings}, args.json)
 
 
 if __name__ == "__main__":

@@ -41,6 +41,7 @@ py.install_sources(
 
 py.install_sources(
   'theory/__init__.py',
+  'theory/closures.py',
   'theory/cooling.py',
   'theory/equations.py',
   'theory/relaxation.py',
@@ -55,6 +56,7 @@ py.install_sources(
   'accuracy/figure.py',
   'accuracy/model.py',
   'accuracy/sized.py',
+  'accuracy/validity.py',
   subdir: 'granf/accuracy',
 )
 
@@ -101,6 +103,7 @@ py.install_sources(
 )
 
 py.install_sources(
+  '_closures.py',
   '_series.py',
   '_sonine.py',
   subdir: 'granf',
@@ -110,6 +113,7 @@ py.install_sources(
 # and the exact series; granf itself never imports them.
 py.install_sources(
   '../theory/__init__.py',
+  '../theory/closures.py',
   '../theory/codegen.py',
   '../theory/printed.py',
   '../theory/series.py',

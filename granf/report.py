@@ -64,6 +64,29 @@ def theory_table(state) -> str:
     return text
 
 
+def closure_table(state) -> str:
+    """A ClosureShear or ClosureCooling (granf.theory.closures) as text."""
+    f = num
+    s1, s2 = state.species
+    if not hasattr(state, "a_star"):
+        head = [f"Homogeneous cooling state, {state.closure} closure", _mixture_line(state.mixture),
+                f"gamma = T1/T2 = {num(state.gamma)}   zeta* = {num(state.zeta_star)}", "", ""]
+        rows = [["T_i/T", f(s1["T_over_T"]), f(s2["T_over_T"])]]
+        if "a2" in s1:
+            rows.append(["a2_i", f(s1["a2"]), f(s2["a2"])])
+        return "\n".join(head) + format_table(["", "species 1", "species 2"], rows)
+    head = [f"Steady simple shear, {state.closure} closure", _mixture_line(state.mixture),
+            f"gamma = T1/T2 = {num(state.gamma)}   a* = {num(state.a_star)}   T* = {num(state.T_star)}"
+            f"   zeta* = {num(state.zeta_star)}", "", ""]
+    rows = [["T_i/T", "1", f(s1["T_over_T"]), f(s2["T_over_T"])],
+            ["zeta_i*", f(state.zeta_star), f(s1["zeta"]), f(s2["zeta"])]]
+    rows += [[k + "*", f(getattr(state, k)), f(s1[k]), f(s2[k])] for k in ("P_xx", "P_yy", "P_zz", "P_xy")]
+    if "a2" in state.closure:
+        rows.append(["a2_i", "", f(s1["a2"]), f(s2["a2"])])
+    return ("\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows)
+            + "\n(partial P_i* = P_i/(x_i p), total P* = P/p)")
+
+
 def precision_table(errors: dict) -> str:
     """Relative errors against the 50-digit reference, in correct digits."""
     rows = [[k, f"{v:.1e}", "all" if v == 0 else f"{-math.log10(v):.1f}"] for k, v in errors.items()]
@@ -177,10 +200,13 @@ def cost_table(report) -> str:
     return "\n".join(lines)
 
 
-def compare_table(result, two: dict, one: dict) -> str:
-    """DSMC beside the two theories; two, one: the theories' values by --json name."""
+def compare_table(result, two: dict, one: dict, closures: dict | None = None) -> str:
+    """DSMC beside the two theories and the closures beyond first Sonine;
+    two, one and each closures[name]: values by --json name."""
+    closures = closures or {}
     v, e, st = result.values, result.errors, result.settings
-    head = ["Steady simple shear flow: DSMC against the first-Sonine theories (the paper's Sec. VI)",
+    head = ["Steady simple shear flow: DSMC against the first-Sonine theories (the paper's Sec. VI)"
+            + (" and the closures beyond them" if closures else ""),
             _mixture_line(result.mixture),
             f"DSMC: {st['particles']} particles, {st['replicas']} replicas, seed {st['seed']}; "
             f"single-temperature theory at the two-temperature a* = {num(two['a_star'], 4)}", ""]
@@ -188,8 +214,9 @@ def compare_table(result, two: dict, one: dict) -> str:
     for label, k in (("gamma = T1/T2", "gamma"), ("a*", "a_star"), ("T*", "T_star"), ("-P_xy*", "P_xy"),
                      ("P_xx*", "P_xx"), ("P_yy*", "P_yy"), ("P_zz*", "P_zz")):
         sign = -1 if k == "P_xy" else 1
-        rows.append([label, with_error(sign * v[k], e[k]), num(sign * two[k], 4), num(sign * one[k], 4)])
-    text = ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature"], rows)
+        rows.append([label, with_error(sign * v[k], e[k]), num(sign * two[k], 4), num(sign * one[k], 4)]
+                    + [num(sign * c[k], 4) for c in closures.values()])
+    text = ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature", *closures], rows)
             + "\n" + _counters_line(result.counters))
     if _is_discussion(result.mixture):
         text += "\npaper (Sec. VI): DSMC -P_xy* = 0.498, P_yy* = 0.723; two-T 0.498, 0.743; single-T 0.456, 0.815"

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Flow", "FLOWS", "TENSOR_COMPONENTS", "PRESSURES", "SPECIES_FIELDS", "TIME_SERIES", "APPROXIMATIONS",
+__all__ = ["Flow", "FLOWS", "TENSOR_COMPONENTS", "PRESSURES", "SPECIES_FIELDS", "TIME_SERIES", "APPROXIMATIONS", "CLOSURES", "BEST_CLOSURE",
            "DISCUSSION_MIXTURE", "MAX_THREADS", "MAX_TIME", "QUICK_PARTICLES", "QUICK_MEASURE_TIME", "MAX_REPLICAS", "RATIO_RANGE"]
 
 TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
@@ -54,6 +54,11 @@ FLOWS = {
 }
 # Per-sample series a DSMC run can keep.
 TIME_SERIES = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
+# The theory's closures (granf.theory.closures, derived in theory/closures.py):
+# the paper's first Sonine (the default), then the ones beyond it; "best" is
+# the most accurate against DSMC over the validity map (docs/validity/).
+CLOSURES = ("sonine", "quadratic", "quadratic-a2")
+BEST_CLOSURE = "quadratic-a2"
 APPROXIMATIONS = ("two-temperature", "single-temperature")
 
 # The paper's Sec. VI example, every command's default mixture: mass_ratio,

@@ -166,3 +166,97 @@ def test_c17_is_the_derived_shear_stress_coefficient():
              S.M["s_22"]: sp.Rational(3, 4)}
     for printed_p, derived_p in ((p1, L["P1_xy_1"]), (p2, L["P1_xy_2"])):
         assert abs(sp.N((printed_p - derived_p).subs(point), 30)) < 1e-25
+
+
+# --- the closures beyond first Sonine against 50-digit arithmetic ----------------------
+
+def _closure_reference(closure, mixture, start, digits=50):
+    """The steady shear state of `closure` solved at `digits` digits (mpmath)
+    from the derivation's own expressions (theory/closures.py): the pair
+    coefficients as derived, the cooling rates from sonine.mixture_coefficients,
+    not the generated code, nor floating point."""
+    import mpmath
+    from granf.derivation import closures
+    mpmath.mp.dps = digits
+    m, sm = sonine.MIXTURE_SYMBOLS, sonine.SMALL_SYMBOLS
+    system = closures.shear_system(closure)
+    unknowns = closures.unknowns(closure)
+    subs = {}
+    for i in (1, 2):
+        for same, prefix in ((True, f"L{i}"), (False, f"X{i}")):
+            form = closures.tensor_structure(closures.FULL, same)
+            for (kind, term), sym in closures.pair_coefficient_symbols(same, prefix).items():
+                subs[sym] = form[kind][term].subs(closures.pair_substitution(i, same), simultaneous=True)
+    zetas = sonine.mixture_coefficients(split=True)
+    subs[closures.ZETA_SYMBOLS[0]], subs[closures.ZETA_SYMBOLS[1]] = zetas["zeta_1"], zetas["zeta_2"]
+    mf = lambda x: mpmath.mpf(sp.Rational(x).limit_denominator(10**40).p) / sp.Rational(x).limit_denominator(10**40).q  # noqa: E731
+    num = {m["mu_12"]: mf(mixture.mu12), sm["mu_21"]: mf(mixture.mu21), m["x_1"]: mf(mixture.x1),
+           sm["x_2"]: mf(mixture.x2), m["s_11"]: mf(mixture.sigma11_over_sigma12),
+           m["s_22"]: mf(mixture.sigma22_over_sigma12), m["alpha_11"]: mf(mixture.alpha_11),
+           m["alpha_22"]: mf(mixture.alpha_22), m["alpha_12"]: mf(mixture.alpha_12)}
+    exprs = [sp.sympify(e).subs(subs, simultaneous=True) for e in system.values()]
+    fns = [sp.lambdify((m["theta_1"], m["theta_2"], *unknowns), e.subs(num), "mpmath") for e in exprs]
+
+    def thetas(lgv):
+        g2 = 1 / (num[sm["x_2"]] + num[m["x_1"]] * mpmath.exp(lgv))
+        g1 = mpmath.exp(lgv) * g2
+        return 1 / (g1 * num[sm["mu_21"]]), 1 / (g2 * num[m["mu_12"]])
+
+    def F(*z):
+        th1, th2 = thetas(z[-1])
+        return [f(th1, th2, *z[:-1]) for f in fns]
+
+    # mpmath's Newton differentiates numerically: it converges to ~1e-25, far
+    # below the 1e-12 the double-precision solver is held to; the residual says so
+    root = mpmath.findroot(F, [mpmath.mpf(v) for v in start], tol=mpmath.mpf(10) ** -30, verify=False)
+    z = [root[k] for k in range(len(start))]
+    assert max(abs(r) for r in F(*z)) < mpmath.mpf(10) ** -24
+    return z
+
+
+@pytest.mark.parametrize("closure", ["quadratic", "quadratic-a2"])
+@pytest.mark.parametrize("case", [(10.0, 1.0, 1.0, 0.75), (4.0, 0.1, 2.0, 0.6), (1.0, 3.0, 0.5, 1 - 1e-6)],
+                         ids=["discussion", "dilute-large", "near-elastic"])
+def test_closures_equal_a_50_digit_solve_of_the_derivation(derived, closure, case):
+    """Every reported quantity of the float solver (generated code, Newton in double
+    precision) against the derivation's equations solved at 50 digits; near
+    alpha = 1 too, where the cooling rate is a small difference (the solver
+    takes it from the cancellation-free first-Sonine form)."""
+    import math
+
+    from granf.mixture import Mixture
+    from granf.theory.closures import solve_closure
+    mixture = Mixture.common_alpha(*case)
+    state = solve_closure(mixture, closure)
+    z = [v for s in state.species for v in (s["P_xx"] / s["T_over_T"] - 1, s["P_yy"] / s["T_over_T"] - 1,
+                                            s["P_xy"] / s["T_over_T"])]
+    if closure == "quadratic-a2":
+        z += [s["a2"] for s in state.species]
+    z += [state.a_star, math.log(state.gamma)]
+    ref = _closure_reference(closure, mixture, [float(v) for v in z])
+    # the reported quantities from the 50-digit root: P_i* = gamma_i (I + C_i)
+    import mpmath
+    g = mpmath.exp(ref[-1])
+    g2 = 1 / (mpmath.mpf(mixture.x2) + mpmath.mpf(mixture.x1) * g)
+    gam = (g * g2, g2)
+    want = {"gamma": g, "a_star": ref[-2], "T_star": 1 / ref[-2] ** 2}
+    for i in range(2):
+        cxx, cyy, cxy = ref[3 * i:3 * i + 3]
+        want |= {f"{i}.P_xx": gam[i] * (1 + cxx), f"{i}.P_yy": gam[i] * (1 + cyy),
+                 f"{i}.P_zz": gam[i] * (1 - cxx - cyy), f"{i}.P_xy": gam[i] * cxy,
+                 f"{i}.N2": gam[i] * (-cxx - 2 * cyy)}                  # P_zz - P_yy, a small difference
+        if closure == "quadratic-a2":
+            want[f"{i}.a2"] = ref[6 + i]
+    got = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star}
+    for i, sp_ in enumerate(state.species):
+        got |= {f"{i}.{k}": sp_[k] for k in ("P_xx", "P_yy", "P_zz", "P_xy")}
+        got[f"{i}.N2"] = sp_["P_zz"] - sp_["P_yy"]
+        if closure == "quadratic-a2":
+            got[f"{i}.a2"] = sp_["a2"]
+    near_elastic = mixture.alpha_12 > 0.999
+    for k, w in want.items():
+        # P_zz - P_yy and a2 are O(1 - alpha): near elastic their absolute error
+        # is that of the O(1) pressures, ~1e-16, so their relative one grows (1e-9 at 1 - alpha = 1e-6)
+        small = near_elastic and (k.endswith("N2") or k.endswith("a2"))
+        tol = 1e-15 if small else 1e-12 * abs(float(w))    # small: the last bits of the O(1) pressures
+        assert abs(got[k] - float(w)) <= tol, (k, got[k], float(w))

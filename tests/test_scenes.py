@@ -116,6 +116,31 @@ def test_shear_alpha_line_is_one_vectorised_theory_call():
     assert len([t for t in p.tasks if t.kind == "dsmc"]) == 18
 
 
+def test_closures_in_a_scene_are_rows_of_their_own(tmp_path):
+    """methods.theory.closures: each closure beyond first Sonine is a task of
+    its own whose rows are granf.theory.closures' states; best is resolved;
+    without sonine the first-Sonine approximations are not run."""
+    from granf.theory.closures import cooling_closure, solve_closure
+    p = scenes.plan(scenes.load("fig3", overrides=['methods.theory.closures=["sonine", "best"]']))
+    kinds = sorted({t.key.split("/")[1] for t in p.tasks if t.kind == "theory"})
+    assert kinds == ["quadratic-a2", "two-temperature"]
+    cool = scenes.load(scene_file(tmp_path, COOLING_GAMMA), overrides=['methods.theory.closures=["quadratic-a2"]'])
+    rows = scenes.run_scene(cool, quick=True, progress=False, write=False).rows
+    mine = [r for r in rows if r["method"] == "theory:quadratic-a2"]
+    assert mine and not [r for r in rows if r["method"] == "theory:two-temperature"]
+    for r in mine:
+        m = Mixture(r["mass_ratio"], r["concentration_ratio"], r["size_ratio"], r["alpha_11"], r["alpha_22"],
+                    r["alpha_12"])
+        assert r["gamma"] == cooling_closure(m, "quadratic-a2").gamma
+    shear = scenes.load("fig3", overrides=['methods.theory.closures=["quadratic"]', "mixture.mass_ratio=[4]"])
+    rows = scenes.run_scene(shear, quick=True, progress=False, write=False).rows
+    mine = [r for r in rows if r["method"] == "theory:quadratic"]
+    assert mine
+    for r in mine[:3]:
+        m = Mixture.common_alpha(4.0, 1.0, 1.0, r["alpha_12"])
+        assert r["gamma"] == solve_closure(m, "quadratic").gamma
+
+
 def test_layered_configuration_set_overrides_the_file(tmp_path):
     path = scene_file(tmp_path, COOLING_GAMMA)
     p = scenes.plan(scenes.load(path, overrides=["methods.dsmc.particles=2000", "mixture.mass_ratio=2"]))
@@ -166,6 +191,8 @@ BAD = [
     ("description bad math", COOLING_GAMMA.replace('description = "gamma', 'description = "$x^$ gamma'),
      "description: cannot typeset"),
     ("quantity twice", COOLING_GAMMA.replace('["gamma"]', '["gamma", "gamma"]'), "gamma given more than once"),
+    ("unknown closure", COOLING_GAMMA.replace("[methods.theory]", '[methods.theory]\nclosures = ["cubic"]'),
+     "methods.theory.closures: must be a non-empty list drawn from sonine, quadratic, quadratic-a2, best"),
     ("1e10-point grid", COOLING_GAMMA.replace("mass_ratio = 4", "mass_ratio = { from = 1, to = 10, points = 100000 }")
      .replace("points = 10 }", "points = 100000 }"), "a grid of 2e+10 points"),     # refused before it is built
 ]

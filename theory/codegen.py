@@ -21,7 +21,7 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from . import series, sonine
+from . import closures, series, sonine
 
 __all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "main"]
 
@@ -162,6 +162,70 @@ def render_series() -> str:
     return out
 
 
+def _pair_outputs(same: bool) -> dict[str, sp.Expr]:
+    form = closures.tensor_structure(closures.FULL, same)
+    return {f"{kind}_{closures.coefficient_name(t)}": form[kind][t] for kind in ("I2", "I4") for t in form[kind]}
+
+
+@lru_cache(maxsize=None)
+def render_closures() -> str:
+    """granf/_closures.py: the pair coefficients and the steady-state
+    residuals (with their Jacobians) of the closures beyond first Sonine."""
+    cl = closures
+    closures.shared_pair_terms()
+    th_i, th_j, mu, al = cl.theta_i, cl.theta_j, cl.mu_ji, cl.alpha
+    like, unlike = _pair_outputs(True), _pair_outputs(False)
+    out = _header("theory/closures.py",
+                  "Closures beyond first Sonine (quadratic, quadratic-a2): the pair coefficients of\n"
+                  "the collisional moments in their isotropic form and the steady-state residuals,\n"
+                  "derived in theory/closures.py from the collision integrals.",
+                  "import math\n\nimport numpy\n\n__all__ = [\"LIKE_NAMES\", \"UNLIKE_NAMES\", \"UNKNOWNS\", "
+                  "\"RESIDUALS\", \"pair_like\", \"pair_like_scalar\",\n           \"pair_unlike\", "
+                  "\"pair_unlike_scalar\", \"shear_quadratic\", \"shear_quadratic_scalar\", "
+                  "\"shear_quadratic_a2\",\n           \"shear_quadratic_a2_scalar\", \"cooling_a2\", "
+                  "\"cooling_a2_scalar\"]\n")
+    out += f"\nLIKE_NAMES = {tuple(like)!r}\nUNLIKE_NAMES = {tuple(unlike)!r}\n"
+    systems = {name: cl.shear_system(name) for name in cl.CLOSURES}
+    out += "UNKNOWNS = " + repr({n: tuple(str(u) for u in cl.unknowns(n)) for n in cl.CLOSURES}) + "\n"
+    out += "RESIDUALS = " + repr({n: tuple(systems[n]) for n in cl.CLOSURES}) + "\n\n\n"
+    for flavour, suffix in (("numpy", ""), ("math", "_scalar")):
+        kind = "(NumPy, broadcasting)" if flavour == "numpy" else "(Python floats)"
+        out += function_source("pair_like" + suffix, [th_i, al], like,
+                               "Like pair (i, i): coefficients of I2 = sum b B(C_i, a2_i) and I4 (LIKE_NAMES).\n    "
+                               + kind, flavour=flavour) + "\n\n"
+        out += function_source("pair_unlike" + suffix, [th_i, th_j, mu, al], unlike,
+                               "Unlike pair (i, j), mu_ji = m_j/(m_i + m_j): coefficients of I2 and I4 "
+                               "(UNLIKE_NAMES).\n    " + kind, flavour=flavour) + "\n\n"
+    m, sm = sonine.MIXTURE_SYMBOLS, sonine.SMALL_SYMBOLS
+    base = [m["theta_1"], m["theta_2"], m["x_1"], sm["x_2"], m["s_11"], m["s_22"], *cl.ZETA_SYMBOLS]
+    coeffs = []
+    for i in (1, 2):
+        coeffs += list(cl.pair_coefficient_symbols(True, f"L{i}").values())
+        coeffs += list(cl.pair_coefficient_symbols(False, f"X{i}").values())
+    for name, system in systems.items():
+        unknowns = cl.unknowns(name)
+        outputs = dict(system)
+        for r_name, r in system.items():
+            for u in unknowns:
+                outputs[f"d{r_name}_d{u}"] = sp.diff(r, u)
+        fname = "shear_" + name.replace("-", "_")
+        doc = (f"Residuals of the steady shear equations of {name} (RESIDUALS[{name!r}]) and their\n"
+               f"    derivatives in UNKNOWNS[{name!r}], row by row; L1, X1 (L2, X2): species 1's (2's) like\n"
+               "    and unlike pair coefficients, zeta_i the first-Sonine cooling rates. ")
+        for flavour, suffix in (("numpy", ""), ("math", "_scalar")):
+            kind = "(NumPy, broadcasting)" if flavour == "numpy" else "(Python floats)"
+            out += function_source(fname + suffix, base + coeffs + list(unknowns), outputs, doc + kind,
+                                   flavour=flavour) + "\n\n"
+    cool = cl.cooling_system()
+    for flavour, suffix in (("numpy", ""), ("math", "_scalar")):
+        kind = "(NumPy, broadcasting)" if flavour == "numpy" else "(Python floats)"
+        out += function_source("cooling_a2" + suffix, base + coeffs, cool,
+                               "Homogeneous cooling, quadratic-a2: zeta_i* = zeta_i + z_i1 a2_1 + z_i2 a2_2 and\n"
+                               "    R_i4 = r_i0 + r_i1 a2_1 + r_i2 a2_2 (Q3, Q4). " + kind,
+                               flavour=flavour) + ("\n\n" if suffix == "" else "")
+    return out
+
+
 @lru_cache(maxsize=None)
 def _latex_sections():
     """(title, [(label, latex)]) for Appendices A, B and C."""
@@ -223,10 +287,61 @@ def render_formulas_md() -> str:
     return "\n".join(lines)
 
 
+@lru_cache(maxsize=None)
+def render_closures_md() -> str:
+    """docs/formulas/closures.md: the closures' equations and their pair
+    coefficients, from theory/closures.py."""
+    cl = closures
+    tex = sp.latex
+    lines = ["<!-- " + BANNER.format(source="theory/closures.py", version=sp.__version__).strip().lstrip("# ")
+             + " -->", "", "# Closures beyond first Sonine, regenerated from the derivation", "",
+             "Written by `granf derive` from `theory/closures.py`; the module docstring gives the choices and "
+             "the literature. Reduced units of the paper: velocities in $v_0$, $f_i$ normalised to one, "
+             "$\\theta_i = 1/(\\gamma_i \\mu_{ji})$, $C_i = P_i^*/\\gamma_i - I$, $a^* = a/\\nu$.", "",
+             "## The closures", ""]
+    for c in cl.CLOSURES.values():
+        lines += [f"- **{c.name}**: {c.doc}."]
+    lines += ["", "Trial function of species $i$ (quadratic-a2; quadratic without the last term), "
+              "$q = \\theta_i V\\cdot C_i\\cdot V$:", "", "$$",
+              "f_i = f_{i,M}\\Big[1 + q + \\tfrac{1}{2}q^2 - \\theta_i V\\cdot C_i^2\\cdot V + "
+              "\\tfrac{1}{4}\\mathrm{tr}\\,C_i^2 + a_{2,i} S_2(\\theta_i V^2)\\Big],\\qquad "
+              "S_2(x) = " + tex(cl.sonine_s2(sp.Symbol("x"))), "$$", "",
+              "Its moments (the streaming closure of Q2 is the last):", ""]
+    for k, v in cl.moments_of_trial("quadratic-a2").items():
+        lines += [f"**{k}**", "", "$$", tex(v), "$$", ""]
+    lines += ["## The equations", "",
+              "Steady simple shear, species $i$, with $M_i = \\langle VV\\rangle_i = (I + C_i)/(2\\theta_i)$:",
+              "", "$$", "a^*(\\delta_{kx}M_{i,yl} + \\delta_{lx}M_{i,yk}) = \\pi^{-1/2}\\sum_j x_j s_{ij}^2 "
+              "I_2^{ij,kl} \\quad (Q1), \\qquad 4a^*\\langle V^2V_xV_y\\rangle_i = \\pi^{-1/2}\\sum_j x_j "
+              "s_{ij}^2 I_4^{ij} \\quad (Q2)", "$$", "",
+              "Homogeneous cooling ($C_i = 0$; the second linearised in the $a_2$'s):", "", "$$",
+              "-\\zeta^*\\langle V^2\\rangle_i = \\pi^{-1/2}\\sum_j x_j s_{ij}^2\\,\\mathrm{tr}\\,I_2^{ij} "
+              "\\quad (Q3), \\qquad -2\\zeta^*\\langle V^4\\rangle_i = \\pi^{-1/2}\\sum_j x_j s_{ij}^2 "
+              "I_4^{ij} \\quad (Q4)", "$$", "",
+              "$I_2^{ij}$ and $I_4^{ij}$ are the pair integrals of the weak form (a3) with "
+              "$h = V_kV_l$ and $h = V^4$. Their isotropic form, identified term by term and checked in every "
+              "component (theory/closures.py:structure_residual):", "", "$$",
+              "I_2^{ij} = \\sum_k b_k B_k,\\quad B_k \\in \\{I, C_i, C_j, C_i^2, C_j^2, C_iC_j + C_jC_i, "
+              "I\\,\\mathrm{tr}C_i^2, I\\,\\mathrm{tr}C_j^2, I\\,\\mathrm{tr}C_iC_j, a_{2,i}I, a_{2,j}I, "
+              "a_{2,i}C_i, a_{2,j}C_i, a_{2,i}C_j, a_{2,j}C_j\\}, \\qquad I_4^{ij} = \\sum_k d_k S_k", "$$", ""]
+    for same, title in ((True, "like pair (i, i)"), (False, "unlike pair (i, j)")):
+        form = cl.tensor_structure(cl.FULL, same)
+        lines += [f"## Coefficients, {title}", "",
+                  "$\\theta_i$, $\\theta_j$ the pair's widths, $\\mu_{ji} = m_j/(m_i + m_j)$, "
+                  "$\\alpha_{ij}$ its restitution coefficient." if not same else
+                  "One species on both particles: $\\mu = 1/2$.", ""]
+        for kind in ("I2", "I4"):
+            for term, value in form[kind].items():
+                lines += [f"**{kind}: {term}**", "", "$$", tex(value), "$$", ""]
+    return "\n".join(lines)
+
+
 # Generated file (relative to the repository root) -> renderer.
 GENERATORS: dict[str, Callable[[], str]] = {
     "granf/_sonine.py": render_sonine,
     "granf/_series.py": render_series,
+    "granf/_closures.py": render_closures,
+    "docs/formulas/closures.md": render_closures_md,
     "docs/formulas/formulas.tex": render_formulas_tex,
     "docs/formulas/formulas.md": render_formulas_md,
 }

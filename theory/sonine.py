@@ -31,6 +31,8 @@ __all__ = [
     "SpeciesCoefficients",
     "hemisphere_moments",
     "angular_integrands",
+    "angular_integral",
+    "gaussian_integral",
     "pair_integrals",
     "species_coefficients",
     "mixture_coefficients",
@@ -86,7 +88,7 @@ def hemisphere_moments(p: int) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
     return m0, m1, a2, b2
 
 
-def _angular_integral(expr: sp.Expr, t: sp.Symbol, s: tuple[sp.Symbol, ...]) -> sp.Expr:
+def angular_integral(expr: sp.Expr, t: sp.Symbol, s: tuple[sp.Symbol, ...]) -> sp.Expr:
     """int ds Theta(s.g)[expr] for expr polynomial in t = s.g and the
     components of s, with g = x (|g| = r). The result is polynomial in x, r."""
     result = sp.Integer(0)
@@ -131,7 +133,7 @@ def _solid_angle_moment(a: tuple[int, int, int]) -> sp.Expr:
     return sp.simplify(sp.integrate(sp.integrate(f, (ph, 0, 2 * sp.pi)), (th, 0, sp.pi)))
 
 
-def _gaussian_integral(poly_expr: sp.Expr, b: sp.Expr, d: sp.Expr) -> sp.Expr:
+def gaussian_integral(poly_expr: sp.Expr, b: sp.Expr, d: sp.Expr) -> sp.Expr:
     """int d^3x d^3y exp(-b x^2 - d y^2) poly(x, y, r), r = |x|."""
     total = sp.Integer(0)
     for (*ex, ey1, ey2, ey3, er), coeff in sp.Poly(poly_expr, *X, *Y, r).terms():
@@ -169,8 +171,8 @@ def angular_integrands(same_species: bool) -> tuple[sp.Expr, list[list[sp.Expr]]
     t = sp.Symbol("t", real=True)  # t = s.g
     v1 = V1_SYMBOLS
     v1pp = v1 - mu * (1 + alpha) * t * s  # (a3)
-    energy = _angular_integral(t * ((v1pp.T * v1pp)[0] - (v1.T * v1)[0]), t, tuple(s))
-    moment = [[_angular_integral(t * (v1pp[k] * v1pp[l] - v1[k] * v1[l]), t, tuple(s))
+    energy = angular_integral(t * ((v1pp.T * v1pp)[0] - (v1.T * v1)[0]), t, tuple(s))
+    moment = [[angular_integral(t * (v1pp[k] * v1pp[l] - v1[k] * v1[l]), t, tuple(s))
                for l in range(3)] for k in range(3)]
     return energy, moment
 
@@ -201,7 +203,7 @@ def pair_integrals(same_species: bool) -> PairIntegrals:
 
     def integrate(ang):
         integrand = sp.expand(ang.subs(to_xy, simultaneous=True) * (1 + deviation))
-        return sp.simplify(norm * _gaussian_integral(integrand, b, d))
+        return sp.simplify(norm * gaussian_integral(integrand, b, d))
 
     energy = integrate(energy_ang)
     moment = sp.Matrix(3, 3, lambda k, l: integrate(moment_ang[k][l]) if k <= l else 0)

@@ -275,6 +275,11 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     dsmc_best = {k: (statistics.mean(r.values[k] for r in best),
                      math.sqrt(sum(r.errors[k] ** 2 for r in best)) / len(best)) for k in obs}
     model_error = {}
+    from ..theory.closures import solve_closure
+    from ..vocabulary import CLOSURES
+    closure_states = {name: (solve_closure(mixture, name),
+                             _median_seconds(lambda name=name: solve_closure(mixture, name), 5))
+                      for name in CLOSURES[1:]}
     for k in obs:
         x_exact = _theory_value(exact, k)
         x_ref = float(getattr(ref, k)) if hasattr(ref, k) else None
@@ -306,6 +311,12 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
                                     "error": abs(x_exact / x_ref - 1) if x_ref else None,
                                     "error_vs_dsmc": abs(x_exact / dsmc_best[k][0] - 1)}],
                         "fit": None, "reference": "granf.reference (mpmath, 50 digits)"})
+        for name, (state, sec) in closure_states.items():
+            value = _theory_value(state, k)
+            methods.append({"name": name, "observable": k,
+                            "points": [{"value": value, "seconds": sec, "full_seconds": sec, "error": None,
+                                        "error_vs_dsmc": abs(value / dsmc_best[k][0] - 1)}],
+                            "fit": None, "reference": "granf.theory.closures (derived in theory/closures.py)"})
         d, de = dsmc_best[k]
         model_error[k] = {"first_sonine": x_exact, "dsmc": d, "dsmc_err": de,
                           "relative": x_exact / d - 1, "relative_err": abs(x_exact / d) * de / abs(d)}

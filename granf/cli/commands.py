@@ -36,8 +36,19 @@ def emit_json(obj) -> None:
 
 # --- granf theory -------------------------------------------------------------------
 
+def _closure(args) -> str:
+    from ..vocabulary import BEST_CLOSURE, CLOSURES
+    name = BEST_CLOSURE if args.closure == "best" else args.closure
+    if name not in CLOSURES:
+        raise InputError(f"--closure: {args.closure!r} is not one of {', '.join(CLOSURES)}, best")
+    return name
+
+
 def cmd_theory(args) -> int:
     from .. import theory
+    closure = _closure(args)
+    if closure != "sonine" or args.flow == "cooling":
+        return _theory_closure(args, closure)
     state = theory.solve(_mixture(args), approximation=args.approximation, a_star=args.a_star)
     precision = None
     if args.check_precision:
@@ -47,7 +58,7 @@ def cmd_theory(args) -> int:
         from .. import reference
         precision = reference.relative_errors(state)
     if args.json:
-        out = state.as_dict()
+        out = {"closure": "sonine", **state.as_dict()}
         if precision is not None:
             out["relative_error"] = precision
             out["reference_digits"] = 50
@@ -57,6 +68,36 @@ def cmd_theory(args) -> int:
     print(theory_table(state))
     if precision is not None:
         print(precision_table(precision))
+    return 0
+
+
+def _theory_closure(args, closure: str) -> int:
+    """granf theory --closure (beyond sonine) or --flow cooling."""
+    for flag, given in (("--a-star", args.a_star is not None), ("--check-precision", args.check_precision),
+                        ("--approximation", args.approximation != "two-temperature")):
+        if given:
+            where = "--flow cooling" if args.flow == "cooling" else f"--closure {args.closure}"
+            raise InputError(f"{flag}: only for the first-Sonine shear state (not with {where})")
+    from ..report import closure_table
+    from ..theory import closures
+    mixture = _mixture(args)
+    state: closures.ClosureCooling | closures.ClosureShear
+    if args.flow == "cooling":
+        if closure == "sonine":
+            from ..theory import cooling
+            base = cooling(mixture)
+            g1, g2 = base.species_T_over_T
+            state = closures.ClosureCooling(mixture, "sonine", base.gamma, base.zeta_star,
+                                            ({"T_over_T": g1, "zeta": base.zeta_star},
+                                             {"T_over_T": g2, "zeta": base.zeta_star}))
+        else:
+            state = closures.cooling_closure(mixture, closure)
+    else:
+        state = closures.solve_closure(mixture, closure)
+    if args.json:
+        emit_json(state.as_dict())
+    else:
+        print(closure_table(state))
     return 0
 
 
@@ -150,12 +191,49 @@ def cmd_compare(args) -> int:
     two = next(r for r in result.rows if r["method"] == "theory:two-temperature")
     one = next(r for r in result.rows if r["method"] == "theory:single-temperature")
     keys = ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
+    from ..theory.closures import solve_closure
+    from ..vocabulary import CLOSURES
+    closures = {name: solve_closure(m, name).values for name in CLOSURES[1:]}
     if args.json:
         emit_json({"dsmc": dsmc_result.as_dict(), "two_temperature": {k: two[k] for k in keys},
-                   "single_temperature": {k: one[k] for k in keys}})
+                   "single_temperature": {k: one[k] for k in keys},
+                   "closures": {name: {k: c[k] for k in keys} for name, c in closures.items()}})
         return 0
     from ..report import compare_table
-    print(compare_table(dsmc_result, two, one))
+    print(compare_table(dsmc_result, two, one, closures))
+    return 0
+
+
+# --- granf validity --------------------------------------------------------------------
+
+def cmd_validity(args) -> int:
+    """Every closure against DSMC sized to a tolerance over the grid (granf.accuracy.validity)."""
+    from pathlib import Path
+
+    from ..errors import bounded_positive, seed64, writable_folder
+    _empty_out(args)
+    tol = bounded_positive("tolerance", args.tolerance, (1e-4, 0.05))
+    seed64("seed", args.seed)
+    writable_folder("--out", args.out)
+    from ..accuracy import validity
+
+    def progress(k, n, what):
+        if not args.quiet:
+            print(f"granf validity: {k + 1}/{n}: {what}", file=sys.stderr, flush=True)
+
+    settings = {"tolerance": tol, "seed": args.seed, "observables": list(validity.OBSERVABLES)}
+    if args.workers is None and args.scheduler is None:
+        points = validity.run_validity(tol, args.seed, progress=progress)
+    else:
+        from ..scenes.distributed import connect
+        with connect(workers=args.workers, scheduler=args.scheduler) as client:
+            points = validity.run_validity(tol, args.seed, client=client, progress=progress)
+    for path in validity.write(points, Path(args.out), settings):
+        print(f"wrote {path}")
+    from ..report import format_table
+    rows = [[c] + [f"{100 * v:.1f}%" for v in row.values()] for c, row in validity.summary(points).items()]
+    print("largest |theory/DSMC - 1| at alpha >= 0.6 over the grid (N2: of P_zz - P_yy):")
+    print(format_table(["closure", *validity.OBSERVABLES, "N2"], rows))
     return 0
 
 

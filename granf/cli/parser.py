@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import argparse
 
-from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS
-from .commands import (cmd_compare, cmd_cost, cmd_derive, cmd_dsmc, cmd_figure, cmd_plan, cmd_run,
+from ..vocabulary import APPROXIMATIONS, BEST_CLOSURE, CLOSURES, DISCUSSION_MIXTURE, FLOWS
+from .commands import (cmd_validity, cmd_compare, cmd_cost, cmd_derive, cmd_dsmc, cmd_figure, cmd_plan, cmd_run,
                        cmd_scenes, cmd_series, cmd_theory)
 
 __all__ = ["build_parser"]
@@ -111,9 +111,14 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action=_Version, nargs=0, help="print granf's version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
-    p = sub.add_parser("theory", help="first-Sonine steady shear state (Sec. III)",
-                       description="Steady simple shear flow of the mixture in the first-Sonine approximation.")
+    p = sub.add_parser("theory", help="steady shear or cooling state of the kinetic theory (Sec. III and beyond)",
+                       description="Steady simple shear flow (or the homogeneous cooling state) of the mixture "
+                                   "in the first-Sonine approximation or a closure beyond it.")
     _add_mixture_arguments(p)
+    p.add_argument("--flow", choices=tuple(FLOWS), default="shear")
+    p.add_argument("--closure", default="sonine", metavar="NAME",
+                   help=f"{', '.join(CLOSURES)} or best (= {BEST_CLOSURE}, the most accurate against DSMC: "
+                        "docs/validity/); default sonine, the paper's")
     p.add_argument("--approximation", choices=APPROXIMATIONS, default=APPROXIMATIONS[0])
     p.add_argument("--a-star", type=float, default=None, metavar="X",
                    help="evaluate the pressure tensor at this reduced shear rate a* = a/nu, in [1e-100, 1e100]")
@@ -121,6 +126,19 @@ def build_parser() -> argparse.ArgumentParser:
                    help="also solve at 50 digits (mpmath) and report the relative error of every quantity")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=cmd_theory)
+
+    p = sub.add_parser("validity", help="every closure against DSMC over a grid of mixtures",
+                       description="The validity map: DSMC sized to a tolerance on gamma, T*, P_xy*, P_yy*, "
+                                   "P_zz* at every grid point, each closure's relative error beside it "
+                                   "(docs/validity/ holds the committed run).")
+    p.add_argument("--tolerance", type=float, default=0.002, metavar="TOL",
+                   help="relative standard error of every observable, in [1e-4, 0.05] (default 0.002)")
+    p.add_argument("--seed", type=int, default=1, metavar="S", help="seed of the first point (default 1)")
+    p.add_argument("--out", default="docs/validity", metavar="DIR", help="folder (default docs/validity)")
+    p.add_argument("--workers", type=int, default=None, metavar="N", help="a local Dask cluster of N workers")
+    p.add_argument("--scheduler", default=None, metavar="ADDRESS", help="a running Dask scheduler")
+    p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.set_defaults(run=cmd_validity)
 
     p = sub.add_parser("dsmc", help="Direct Simulation Monte Carlo (Sec. IV)",
                        description="DSMC of the mixture in simple shear flow or homogeneous cooling, "

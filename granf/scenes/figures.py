@@ -127,10 +127,15 @@ def draw(result) -> bytes:
                         single = dict(ls="--" if len(curves) == 1 else ls, lw=1.0, color="k" if len(curves) == 1
                                       else "0.45")
                         style = {"theory:two-temperature": dict(ls=ls, lw=1.2),
-                                 "theory:single-temperature": single}.get(method, dict(ls=ls, lw=0.8, color="0.6"))
+                                 "theory:single-temperature": single,
+                                 "theory:quadratic": dict(ls=":", lw=1.2, color="0.35"),
+                                 "theory:quadratic-a2": dict(ls="-.", lw=1.2, color="0.2"),
+                                 }.get(method, dict(ls=ls, lw=0.8, color="0.6"))
                         both = "theory:single-temperature" in methods
                         name = {"theory:two-temperature": "two-temperature theory" if both else "theory",
-                                "theory:single-temperature": "single-temperature theory"}.get(method, method)
+                                "theory:single-temperature": "single-temperature theory",
+                                "theory:quadratic": "quadratic closure",
+                                "theory:quadratic-a2": "quadratic-a2 closure"}.get(method, method)
                         ax.plot(xs, ys, color=style.pop("color", "k"), label=f"{name}, {tag}" if tag else name, **style)
             ax.set_xlabel(LABELS.get(x, x))
             ax.set_ylabel(_label(q))

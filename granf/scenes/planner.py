@@ -201,7 +201,15 @@ def _theory_tasks(scene: Scene, theory: TheoryMethod, lines: list[list[dict]], x
     quantities = [q for q in scene.observe.quantities
                   if q.split(".", 1)[-1] in FLOWS[flow].theory or q.startswith("species.")]
     tasks = []
-    for approx in theory.approximations:
+    for closure in theory.closures:
+        if closure == "sonine":
+            continue
+        for line in lines:
+            tasks.append(Task("theory", f"theory/{closure}/{_line_key(line, x)}", line,
+                              {"approximation": "two-temperature", "closure": closure, "vectorised": False,
+                               "quantities": quantities, "at_two_temperature_a_star": False},
+                              predicted_seconds=0.005 + 5e-3 * len(line)))
+    for approx in theory.approximations if "sonine" in theory.closures else ():
         if flow == "cooling" and approx != "two-temperature":
             continue
         for line in lines:

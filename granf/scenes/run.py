@@ -15,7 +15,7 @@ import numpy as np
 
 from ..atomic import write_atomic
 from ..jsonio import dumps, plain
-from ..errors import GranfWarning, writable_folder
+from ..errors import GranfWarning, InputError, writable_folder
 from ..report import dsmc_caveats
 from .planner import Plan, Task, resolve_point, mixture_of, plan
 from .schema import Scene
@@ -104,8 +104,52 @@ def _curve_values(c, k: int) -> dict:
     return {key: float(val) for key, val in v.items()}
 
 
+def _closure_values(state, flow: str) -> dict:
+    """Every observable name -> value of a ClosureShear or ClosureCooling."""
+    if flow == "cooling":
+        v = {"gamma": state.gamma, "zeta_star": state.zeta_star, "zeta_1": state.zeta_star,
+             "zeta_2": state.zeta_star, "P_xx": 1.0, "P_yy": 1.0, "P_zz": 1.0, "P_xy": 0.0, "P_xz": 0.0, "P_yz": 0.0}
+        for i, s in enumerate(state.species, 1):
+            g = s["T_over_T"]
+            v.update({f"species{i}.T_over_T": g, f"species{i}.zeta": s["zeta"], f"species{i}.P_xx": g,
+                      f"species{i}.P_yy": g, f"species{i}.P_zz": g, f"species{i}.P_xy": 0.0})
+        return v
+    v = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star, "zeta_star": state.zeta_star,
+         "P_xx": state.P_xx, "P_yy": state.P_yy, "P_zz": state.P_zz, "P_xy": state.P_xy, "P_xz": 0.0, "P_yz": 0.0,
+         "zeta_1": state.species[0]["zeta"], "zeta_2": state.species[1]["zeta"]}
+    for i, s in enumerate(state.species, 1):
+        v.update({f"species{i}.{k}": s[k] for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy")})
+        v.update({f"species{i}.P_xz": 0.0, f"species{i}.P_yz": 0.0})
+    return v
+
+
+def _run_closure(task: Task, flow: str) -> list[dict]:
+    """A closure beyond first Sonine at every point of the task; a point
+    where it has no converged, realizable state is left empty and said once."""
+    from ..theory import closures
+    name = task.settings["closure"]
+    out: list[dict] = []
+    failed = []
+    for p in task.points:
+        m = mixture_of(p)
+        try:
+            state = closures.cooling_closure(m, name) if flow == "cooling" else closures.solve_closure(m, name)
+            out.append(_closure_values(state, flow))
+        except InputError as exc:
+            failed.append((resolve_point(p)["alpha_12"], str(exc)))
+            out.append({})
+    if failed:
+        alphas = sorted(a for a, _ in failed)
+        warnings.warn(f"{task.key}: {failed[0][1]}: {len(failed)} point(s), alpha = {alphas[0]:.6g}"
+                      f"{'' if len(failed) == 1 else f' to {alphas[-1]:.6g}'}, left empty in the table",
+                      GranfWarning, stacklevel=2)
+    return out
+
+
 def _run_theory(task: Task, flow: str) -> list[dict]:
     from .. import theory
+    if task.settings.get("closure"):
+        return _run_closure(task, flow)
     approx = task.settings["approximation"]
     if task.settings["vectorised"]:
         base = mixture_of(task.points[0])
@@ -226,7 +270,7 @@ def _run_curves(p: Plan, bar) -> dict[str, list[dict]]:
             continue
         t0 = time.perf_counter()
         if task.kind == "theory":
-            method = f"theory:{task.settings['approximation']}"
+            method = f"theory:{task.settings.get('closure') or task.settings['approximation']}"
             values = _run_theory(task, p.scene.flow)
         else:
             method = "series" + (":pade" if task.settings["pade"] else "")

@@ -20,6 +20,7 @@ the file (or the --set), the key and, where it can be found, the line.
     [methods.theory]               # any of theory, series, dsmc
     approximations = ["two-temperature"]
     same_a_star = false            # every approximation at the two-temperature a*
+    closures = ["sonine", "best"]  # beyond first Sonine: quadratic, quadratic-a2 (= best)
     [methods.series]
     order = 4
     [methods.dsmc]
@@ -48,7 +49,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..jsonio import dumps
-from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
+from ..vocabulary import APPROXIMATIONS, BEST_CLOSURE, CLOSURES, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
 from .spec import (DSMCMethod, Figure, Methods, MixtureSweep, Observe, Output, Panel, SceneSpec, SeriesMethod,
                    TheoryMethod)
 
@@ -303,6 +304,9 @@ class Scene:
         # same_a_star: every approximation at the two-temperature steady a* (the paper's Discussion)
         if not isinstance(t["same_a_star"], bool):
             self._fail("methods.theory.same_a_star", "must be true or false")
+        cl = t["closures"]
+        if not isinstance(cl, list) or not cl or not all(c in (*CLOSURES, "best") for c in cl):
+            self._fail("methods.theory.closures", f"must be a non-empty list drawn from {', '.join(CLOSURES)}, best")
 
     def _validate_series(self, t):
         self._number("methods.series.order", t["order"], 0, 12, integer=True)
@@ -428,7 +432,8 @@ def _spec_of(d: dict) -> SceneSpec:
     m = d["methods"]
     theory = series = dsmc = None
     if "theory" in m:
-        theory = TheoryMethod(tuple(m["theory"]["approximations"]), m["theory"]["same_a_star"])
+        closures = tuple(dict.fromkeys(BEST_CLOSURE if c == "best" else c for c in m["theory"]["closures"]))
+        theory = TheoryMethod(tuple(m["theory"]["approximations"]), m["theory"]["same_a_star"], closures)
     if "series" in m:
         series = SeriesMethod(m["series"]["order"], m["series"]["pade"])
     if "dsmc" in m:

@@ -34,11 +34,14 @@ class Observe:
 
 @dataclass(frozen=True)
 class TheoryMethod:
-    """[methods.theory]: the approximations; same_a_star: every one at the
-    two-temperature steady a* (the paper's Discussion)."""
+    """[methods.theory]: the approximations of first Sonine; same_a_star:
+    every one at the two-temperature steady a* (the paper's Discussion);
+    closures: the closures drawn (sonine: the approximations; quadratic,
+    quadratic-a2: granf.theory.closures, two-temperature; best resolved)."""
 
     approximations: tuple[str, ...]
     same_a_star: bool = False
+    closures: tuple[str, ...] = ("sonine",)
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,7 @@ def _parameters(m: Mixture, alpha_11=None, alpha_22=None, alpha_12=None):
 
 def coefficients(mixture: Mixture, gamma: float = 1.0) -> dict[str, float]:
     """zeta_i*, F_ij, G_ij, H_ij at temperature ratio gamma (Appendices A-B)."""
-    _, _, th1, th2, _, _ = _kinematics(Lane(mixture, *mixture.alphas), math.log(gamma), True)
+    _, _, th1, th2, _, _ = kinematics(Lane(mixture, *mixture.alphas), math.log(gamma), True)
     values = _sonine.collision_coefficients_scalar(th1, th2, *_parameters(mixture))
     return dict(zip(_sonine.COEFFICIENT_NAMES, values))
 
@@ -63,7 +63,7 @@ class Lane:
                            1.0 - a11, 1.0 - a22, 1.0 - a12)
 
 
-def _kinematics(lane: Lane, lg, scalar: bool):
+def kinematics(lane: Lane, lg, scalar: bool):
     """gamma_1, gamma_2, theta_1, theta_2 and d_1 = 1 - 1/gamma, d_2 = 1 - gamma at lg."""
     m = lane.m
     xp = math if scalar else np
@@ -75,14 +75,14 @@ def _kinematics(lane: Lane, lg, scalar: bool):
 
 def cooling_rates(lane: Lane, lg, scalar: bool):
     """(zeta_1*, zeta_2*, zeta*) at log gamma = lg, in their small quantities."""
-    _, _, th1, th2, d1, d2 = _kinematics(lane, lg, scalar)
+    _, _, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
     rates = _sonine.cooling_rates_small_scalar if scalar else _sonine.cooling_rates_small
     return rates(th1, th2, *lane.small_args, d1, d2)
 
 
 def steady_terms(lane: Lane, lg, scalar: bool):
     """(g1, g2, zeta_1, zeta_2, zeta, P_yy1, P_yy2, U1, U2) at log gamma = lg."""
-    g1, g2, th1, th2, d1, d2 = _kinematics(lane, lg, scalar)
+    g1, g2, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
     if scalar:
         coefficients_of, rates_of = _sonine.collision_coefficients_scalar, _sonine.cooling_rates_small_scalar
     else:

@@ -1,0 +1,337 @@
+"""Steady shear and homogeneous cooling beyond first Sonine: the closures
+derived in theory/closures.py (generated as granf/_closures.py).
+
+quadratic     the anisotropic Gaussian to second order in C_i = P_i*/gamma_i - I;
+              the collisional moments keep every quadratic term, so P_zz != P_yy.
+quadratic-a2  the same plus the fourth cumulant a2_i of each species and the
+              balance of <V^4>_i (Eqs. Q1-Q4 of docs/formulas/closures.md).
+
+The shear equations are 8 (10) polynomial equations in C_1, C_2 (xx, yy,
+xy), a2_1, a2_2, a* and log gamma, solved by Newton's method from the
+first-Sonine state, with the derived Jacobian in every unknown but log gamma
+(a forward difference there: the Jacobian's accuracy sets only the speed of
+convergence, never the root). A state is returned only when Newton has
+converged to the last bits and the pressure tensors are positive definite;
+otherwise InputError says which.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .. import _closures, _sonine
+from ..errors import InputError
+from ..mixture import Mixture
+from ..vocabulary import BEST_CLOSURE, CLOSURES
+from .equations import Lane, kinematics
+from .shear import TheoryResult, solve, solve_curve
+from .roots import brentq
+
+__all__ = ["CLOSURES", "BEST", "ClosureShear", "ClosureCurve", "ClosureCooling", "solve_closure",
+           "solve_closure_curve", "cooling_closure"]
+
+BEST = BEST_CLOSURE
+_MAX_ITERATIONS = 40
+_TOL = 1e-9   # a relative Newton step this small is followed by one last step, which resolves the root
+
+
+def _scale(z):
+    """Per-unknown scale of a Newton step: |z_k|, floored at 1e-3 of the
+    largest anisotropy for C, a2 and a* (a component can vanish by symmetry),
+    and at 1e-6 for log gamma (an absolute step of 1e-15 there is round-off in gamma)."""
+    z = np.abs(np.asarray(z))
+    floor = 1e-3 * np.max(z[:-1], axis=0)
+    scale = np.maximum(z, floor)
+    scale[-1] = np.maximum(z[-1], 1e-6)
+    return scale
+
+
+def _functions(closure: str, scalar: bool):
+    name = "shear_" + closure.replace("-", "_") + ("_scalar" if scalar else "")
+    return getattr(_closures, name)
+
+
+def _pairs(lane: Lane, th1, th2, scalar: bool):
+    """L1, X1, L2, X2 coefficients (species 1's like and unlike pair, then 2's)."""
+    m = lane.m
+    a11, a22, a12 = lane.coefficient_args[6:]
+    like = _closures.pair_like_scalar if scalar else _closures.pair_like
+    unlike = _closures.pair_unlike_scalar if scalar else _closures.pair_unlike
+    return (*like(th1, a11), *unlike(th1, th2, m.mu21, a12), *like(th2, a22), *unlike(th2, th1, m.mu12, a12))
+
+
+def _evaluate(lane: Lane, closure: str, z, scalar: bool):
+    """Residuals R (n) and their Jacobian in the unknowns but log gamma (n x n-1)
+    at z = (unknowns..., log gamma)."""
+    m = lane.m
+    lg = z[-1]
+    _, _, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
+    rates = _sonine.cooling_rates_small_scalar if scalar else _sonine.cooling_rates_small
+    z1, z2, _ = rates(th1, th2, *lane.small_args, d1, d2)
+    out = _functions(closure, scalar)(th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12,
+                                       z1, z2, *_pairs(lane, th1, th2, scalar), *z[:-1])
+    n = len(_closures.RESIDUALS[closure])
+    return out[:n], out[n:]
+
+
+def _start(state, closure: str):
+    """Unknowns from a first-Sonine state (SteadyShear or ShearCurve arrays)."""
+    if hasattr(state, "species_P_xx"):
+        g, pxx, pyy, pxy = state.species_T_over_T, state.species_P_xx, state.species_P_yy, state.species_P_xy
+        per = [(pxx[i] / g[i] - 1, pyy[i] / g[i] - 1, pxy[i] / g[i]) for i in range(2)]
+        shape = np.shape(state.gamma)
+    else:
+        per = [(s.P_xx / s.T_over_T - 1, s.P_yy / s.T_over_T - 1, s.P_xy / s.T_over_T) for s in state.species]
+        shape = ()
+    z = [*per[0], *per[1]]
+    if "a2" in closure:
+        z += [np.zeros(shape) if shape else 0.0] * 2
+    z += [state.a_star, np.log(state.gamma)]
+    return z
+
+
+def _newton_scalar(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, bool]:
+    z = np.array(start, dtype=float)
+    n = z.size
+    final = False
+    for _ in range(_MAX_ITERATIONS):
+        R, J = _evaluate(lane, closure, z, True)
+        R = np.array(R)
+        h = 1e-7 * (1.0 + abs(z[-1]))
+        zp = z.copy()
+        zp[-1] += h
+        Rp = np.array(_evaluate(lane, closure, zp, True)[0])
+        jac = np.empty((n, n))
+        jac[:, :-1] = np.reshape(J, (n, n - 1))
+        jac[:, -1] = (Rp - R) / h
+        try:
+            step = np.linalg.solve(jac, -R)
+        except np.linalg.LinAlgError:
+            return z, False
+        z = z + step
+        if not np.all(np.isfinite(z)):
+            return z, False
+        if final:
+            return z, True
+        final = bool(np.all(np.abs(step) <= _TOL * _scale(z)))
+    return z, False
+
+
+def _newton_vector(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, np.ndarray]:
+    shape = np.shape(start[-1])
+    z = np.array([np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in start])  # (n, points)
+    n, points = z.shape
+    done = np.zeros(points, bool)
+    final = np.zeros(points, bool)
+    for _ in range(_MAX_ITERATIONS):
+        R, J = _evaluate(lane, closure, z, False)
+        R = np.array([np.broadcast_to(r, (points,)) for r in R])
+        h = 1e-7 * (1.0 + np.abs(z[-1]))
+        zp = z.copy()
+        zp[-1] += h
+        Rp = np.array([np.broadcast_to(r, (points,)) for r in _evaluate(lane, closure, zp, False)[0]])
+        jac = np.empty((points, n, n))
+        jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
+        jac[:, :, -1] = ((Rp - R) / h).T
+        with np.errstate(all="ignore"):
+            step = np.linalg.solve(jac, -R.T[..., None])[..., 0].T
+        step[:, done] = 0.0
+        z = z + step
+        done |= final
+        final = np.all(np.abs(step) <= _TOL * _scale(z), axis=0) & ~done
+        if done.all():
+            break
+    ok = done & np.all(np.isfinite(z), axis=0)
+    return z.reshape((n, *shape)), ok.reshape(shape)
+
+
+def _state(lane: Lane, closure: str, z):
+    """Reported quantities from the unknowns: P_i* = gamma_i (I + C_i)."""
+    m = lane.m
+    lg = z[-1]
+    g1, g2, *_ = kinematics(lane, lg, np.ndim(lg) == 0)
+    a_star = z[-2]
+    a2 = (z[6], z[7]) if "a2" in closure else (0.0 * a_star, 0.0 * a_star)
+    species = []
+    for i, g in ((0, g1), (1, g2)):
+        cxx, cyy, cxy = z[3 * i:3 * i + 3]
+        pxx, pyy, pzz, pxy = g * (1 + cxx), g * (1 + cyy), g * (1 - cxx - cyy), g * cxy
+        species.append(dict(T_over_T=g, P_xx=pxx, P_yy=pyy, P_zz=pzz, P_xy=pxy, a2=a2[i],
+                            zeta=-2 * a_star * pxy / (3 * g)))     # the partial balance (2.19)
+    tot = {k: m.x1 * species[0][k] + m.x2 * species[1][k] for k in ("P_xx", "P_yy", "P_zz", "P_xy")}
+    zeta = m.x1 * g1 * species[0]["zeta"] + m.x2 * g2 * species[1]["zeta"]
+    return dict(gamma=np.exp(lg), a_star=a_star, T_star=1 / a_star**2, zeta_star=zeta, species=species, **tot)
+
+
+def _realizable(q) -> np.ndarray:
+    """Every species' pressure tensor positive definite and a* > 0."""
+    ok = np.asarray(q["a_star"] > 0)
+    for s in q["species"]:
+        ok = ok & (s["P_xx"] > 0) & (s["P_yy"] > 0) & (s["P_zz"] > 0) & (s["P_xx"] * s["P_yy"] > s["P_xy"] ** 2)
+    return ok
+
+
+@dataclass(frozen=True)
+class ClosureShear(TheoryResult):
+    """Steady simple shear in a closure beyond first Sonine. Fields as
+    SteadyShear (the --json names), plus closure and a2 per species
+    (species[i]["a2"]; zero in quadratic, which has none)."""
+
+    mixture: Mixture
+    closure: str
+    gamma: float
+    a_star: float
+    T_star: float
+    zeta_star: float
+    P_xx: float
+    P_yy: float
+    P_zz: float
+    P_xy: float
+    species: tuple[dict, dict]
+    newton_iterations: int = 0
+
+    def as_dict(self) -> dict:
+        out = {"closure": self.closure, "mixture": self.mixture.as_dict(), "gamma": self.gamma,
+               "a_star": self.a_star, "T_star": self.T_star, "P_xx": self.P_xx, "P_yy": self.P_yy,
+               "P_zz": self.P_zz, "P_xy": self.P_xy, "zeta_star": self.zeta_star,
+               "zeta_1": self.species[0]["zeta"], "zeta_2": self.species[1]["zeta"],
+               "species": [dict(s) for s in self.species]}
+        if "a2" not in self.closure:
+            for s in out["species"]:
+                s.pop("a2")
+        return out
+
+
+def _check_closure(closure: str) -> None:
+    if closure not in CLOSURES[1:]:
+        raise InputError(f"closure must be one of {', '.join(CLOSURES)}, got {closure!r}")
+
+
+def solve_closure(mixture: Mixture, closure: str = BEST) -> ClosureShear:
+    """The steady shear state of `mixture` in `closure` (quadratic or
+    quadratic-a2), continued by Newton's method from the first-Sonine state
+    that `solve` selects. Raises InputError when Newton does not converge or
+    the state is not realizable (a pressure tensor not positive definite)."""
+    _check_closure(closure)
+    start = solve(mixture)
+    lane = Lane(mixture, *mixture.alphas)
+    z, ok = _newton_scalar(lane, closure, _start(start, closure))
+    q = _state(lane, closure, z)
+    if not ok:
+        raise InputError(f"the {closure} closure has no steady shear state continued from the first-Sonine one "
+                         "for this mixture (Newton's method did not converge)")
+    if not _realizable(q):
+        raise InputError(f"the {closure} steady shear state of this mixture is not realizable "
+                         "(a pressure tensor is not positive definite)")
+    s1, s2 = ({k: float(v) for k, v in s.items()} for s in q["species"])
+    species = (s1, s2)
+    return ClosureShear(mixture=mixture, closure=closure, gamma=float(q["gamma"]), a_star=float(q["a_star"]),
+                        T_star=float(q["T_star"]), zeta_star=float(q["zeta_star"]), P_xx=float(q["P_xx"]),
+                        P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=species)
+
+
+@dataclass(frozen=True)
+class ClosureCurve:
+    """solve_closure over arrays of restitution coefficients; fields are
+    arrays, `ok` says where the state exists and is realizable (NaN elsewhere)."""
+
+    mixture: Mixture
+    closure: str
+    gamma: np.ndarray
+    a_star: np.ndarray
+    T_star: np.ndarray
+    P_xx: np.ndarray
+    P_yy: np.ndarray
+    P_zz: np.ndarray
+    P_xy: np.ndarray
+    a2: np.ndarray        # shape (2, ...)
+    ok: np.ndarray
+
+
+def solve_closure_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, closure: str = BEST,
+                        alpha_11: ArrayLike | None = None, alpha_22: ArrayLike | None = None,
+                        alpha_12: ArrayLike | None = None) -> ClosureCurve:
+    """Vectorised solve_closure (the arguments of solve_curve); points where
+    no realizable state is found are NaN with ok False, never a number."""
+    _check_closure(closure)
+    start = solve_curve(mixture, alpha, alpha_11=alpha_11, alpha_22=alpha_22, alpha_12=alpha_12)
+    lane = Lane(mixture, start.alpha_11, start.alpha_22, start.alpha_12)
+    z, ok = _newton_vector(lane, closure, _start(start, closure))
+    q = _state(lane, closure, z)
+    ok = ok & _realizable(q)
+    nan = lambda v: np.where(ok, v, np.nan)  # noqa: E731
+    a2 = np.stack([np.broadcast_to(s["a2"], ok.shape) for s in q["species"]])
+    return ClosureCurve(mixture, closure, nan(q["gamma"]), nan(q["a_star"]), nan(q["T_star"]), nan(q["P_xx"]),
+                        nan(q["P_yy"]), nan(q["P_zz"]), nan(q["P_xy"]), np.where(ok, a2, np.nan), ok)
+
+
+# --- homogeneous cooling --------------------------------------------------------------
+
+@dataclass(frozen=True)
+class ClosureCooling(TheoryResult):
+    """The homogeneous cooling state with the fourth cumulants (quadratic-a2;
+    C = 0 there, so quadratic is first Sonine): gamma, zeta* = zeta_1* = zeta_2*,
+    a2 per species."""
+
+    mixture: Mixture
+    closure: str
+    gamma: float
+    zeta_star: float
+    species: tuple[dict, dict]
+
+    def as_dict(self) -> dict:
+        return {"closure": self.closure, "mixture": self.mixture.as_dict(), "gamma": self.gamma,
+                "zeta_star": self.zeta_star, "zeta_1": self.zeta_star, "zeta_2": self.zeta_star,
+                "species": [dict(s) for s in self.species]}
+
+
+def _cooling_terms(lane: Lane, lg: float):
+    """(zeta_1*, zeta_2*, a2_1, a2_2) at log gamma lg: the a2's from the linear
+    (Q4), the cooling rates from (Q3)."""
+    m = lane.m
+    g1, g2, th1, th2, d1, d2 = kinematics(lane, lg, True)
+    z1, z2, _ = _sonine.cooling_rates_small_scalar(th1, th2, *lane.small_args, d1, d2)
+    z11, z12, r10, r11, r12, z21, z22, r20, r21, r22 = _closures.cooling_a2_scalar(
+        th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12, z1, z2, *_pairs(lane, th1, th2, True))
+    det = r11 * r22 - r12 * r21
+    a1 = (-r10 * r22 + r12 * r20) / det
+    a2 = (-r20 * r11 + r21 * r10) / det
+    return z1 + z11 * a1 + z12 * a2, z2 + z21 * a1 + z22 * a2, a1, a2, g1, g2
+
+
+def cooling_closure(mixture: Mixture, closure: str = BEST) -> ClosureCooling:
+    """The homogeneous cooling state in `closure`: zeta_1* = zeta_2* with the
+    a2's of (Q4) at each gamma. The bracket of the first-Sonine root is
+    widened until the difference changes sign."""
+    from .cooling import cooling
+    _check_closure(closure)
+    base = cooling(mixture)
+    lane = Lane(mixture, *mixture.alphas)
+    if closure == "quadratic":
+        g1, g2 = base.species_T_over_T
+        return ClosureCooling(mixture, closure, base.gamma, base.zeta_star,
+                              ({"T_over_T": g1, "zeta": base.zeta_star}, {"T_over_T": g2, "zeta": base.zeta_star}))
+
+    def difference(lg):
+        z1, z2, *_ = _cooling_terms(lane, lg)
+        return z1 - z2
+
+    lg0 = math.log(base.gamma)
+    width = 0.05
+    for _ in range(60):
+        lo, hi = lg0 - width, lg0 + width
+        if difference(lo) * difference(hi) < 0:
+            break
+        width *= 2
+    else:
+        raise InputError(f"the {closure} closure has no homogeneous cooling state for this mixture")
+    lg = brentq(difference, lo, hi)
+    z1, z2, a1, a2, g1, g2 = _cooling_terms(lane, lg)
+    sp = ({"T_over_T": g1, "zeta": z1, "a2": a1}, {"T_over_T": g2, "zeta": z2, "a2": a2})
+    return ClosureCooling(mixture, closure, math.exp(lg), z1, sp)
+
+

@@ -1,0 +1,112 @@
+"""The closures beyond first Sonine at run time (granf.theory.closures): the
+limits they must reach, the solver's honesty, the command line."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from granf.mixture import Mixture
+from granf.theory import cooling, solve, sonine_a2
+from granf.theory.closures import cooling_closure, solve_closure, solve_closure_curve
+from granf_cli import granf_in_process
+
+CLOSURES = ("quadratic", "quadratic-a2")
+
+
+@pytest.mark.parametrize("alpha", [0.3, 0.5, 0.75, 0.9, 0.99])
+def test_one_species_cooling_a2_is_van_noije_and_ernst(alpha):
+    """quadratic-a2 in homogeneous cooling is the linear-a2 Sonine theory:
+    for one species (two identical ones) van Noije & Ernst's a2(alpha),
+    Granular Matter 1 (1998) 57, digit for digit."""
+    state = cooling_closure(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), "quadratic-a2")
+    for s in state.species:
+        assert s["a2"] == pytest.approx(sonine_a2(alpha), rel=1e-12)
+    # and the cooling rate carries it: zeta = zeta_M (1 + 3 a2 / 16)
+    base = cooling(Mixture.common_alpha(1.0, 1.0, 1.0, alpha))
+    assert state.zeta_star == pytest.approx(base.zeta_star * (1 + 3 * sonine_a2(alpha) / 16), rel=1e-12)
+
+
+def test_mixture_cooling_a2_differs_per_species_and_moves_gamma():
+    m = Mixture.common_alpha(10.0, 1.0, 1.0, 0.75)
+    state, base = cooling_closure(m, "quadratic-a2"), cooling(m)
+    a1, a2 = (s["a2"] for s in state.species)
+    assert a1 > 0 > a2                     # the heavy species the more overpopulated tail here
+    assert state.gamma != pytest.approx(base.gamma, rel=1e-3)
+    assert state.species[0]["zeta"] == pytest.approx(state.species[1]["zeta"], rel=1e-12)
+
+
+@pytest.mark.parametrize("closure", CLOSURES)
+def test_elastic_limit_reduces_to_first_sonine(closure):
+    """As alpha -> 1 the anisotropy and a2 vanish and each closure's state
+    tends to the first-Sonine one: the gap shrinks like 1 - alpha."""
+    gaps = []
+    for e in (1e-2, 1e-3, 1e-4):
+        m = Mixture.common_alpha(4.0, 0.5, 1.5, 1 - e)
+        s, c = solve(m), solve_closure(m, closure)
+        gap = max(abs(c.T_star / s.T_star - 1), abs(c.gamma / s.gamma - 1), abs(c.P_yy / s.P_yy - 1))
+        gaps.append(gap)
+        assert abs(c.P_zz - c.P_yy) < 10 * e
+        if closure == "quadratic-a2":
+            assert max(abs(x["a2"]) for x in c.species) < 10 * e
+    assert gaps[1] < 0.2 * gaps[0] and gaps[2] < 0.2 * gaps[1]
+
+
+@pytest.mark.parametrize("closure", CLOSURES)
+def test_second_normal_stress_difference_has_the_simulated_sign(closure):
+    """P_zz > P_yy, as DSMC finds (docs/validity/); first Sonine gives P_zz = P_yy."""
+    c = solve_closure(Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), closure)
+    assert 0.02 < c.P_zz - c.P_yy < 0.06
+    for s in c.species:
+        assert s["P_zz"] > s["P_yy"]
+    # the trace: P_xx + P_yy + P_zz = 3 gamma_i per species, 3 for the mixture
+    assert c.P_xx + c.P_yy + c.P_zz == pytest.approx(3.0, rel=1e-13)
+
+
+@pytest.mark.parametrize("closure", CLOSURES)
+def test_curve_equals_the_one_mixture_solve(closure):
+    m = Mixture.common_alpha(2.0, 1.0, 1.0, 0.8)
+    alphas = np.array([0.55, 0.7, 0.85, 0.97])
+    curve = solve_closure_curve(m, alphas, closure=closure)
+    assert curve.ok.all()
+    for k, a in enumerate(alphas):
+        one = solve_closure(Mixture.common_alpha(2.0, 1.0, 1.0, float(a)), closure)
+        for q in ("gamma", "T_star", "P_xx", "P_yy", "P_zz", "P_xy"):
+            assert getattr(curve, q)[k] == pytest.approx(getattr(one, q), rel=1e-12), q
+
+
+def test_balances_hold_at_the_returned_state():
+    """The partial energy balance (2.19) and the xy balance are the solved
+    equations; checked here through the reported numbers."""
+    c = solve_closure(Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), "quadratic-a2")
+    total = sum(x * g * s["zeta"] for x, g, s in zip((0.5, 0.5), (c.species[0]["T_over_T"],
+                                                                     c.species[1]["T_over_T"]), c.species))
+    assert total == pytest.approx(c.zeta_star, rel=1e-13)
+    assert (2 / 3) * c.a_star * (-c.P_xy) == pytest.approx(c.zeta_star, rel=1e-12)   # (2.28)
+
+
+def test_theory_command_closures_and_cooling(capsys):
+    def run_cli(argv):
+        r = granf_in_process(capsys, *argv)
+        return r.returncode, r.stdout, r.stderr
+
+    code, out, err = run_cli(["theory", "--closure", "best", "--json"])
+    assert code == 0, err
+    data = json.loads(out)
+    assert data["closure"] == "quadratic-a2"
+    assert data["P_zz"] != data["P_yy"] and all("a2" in s for s in data["species"])
+    code, out, _ = run_cli(["theory", "--json"])
+    plain = json.loads(out)
+    assert plain["closure"] == "sonine" and plain["P_zz"] == plain["P_yy"]
+    assert plain["T_star"] == solve(Mixture.common_alpha(10, 1, 1, 0.75)).T_star   # the default stays bit-identical
+    code, out, _ = run_cli(["theory", "--flow", "cooling", "--closure", "quadratic-a2", "--json"])
+    assert code == 0
+    hc = json.loads(out)
+    assert math.isclose(hc["species"][0]["zeta"], hc["species"][1]["zeta"], rel_tol=1e-12)
+    code, _, err = run_cli(["theory", "--closure", "cubic"])
+    assert code == 2 and err.count("\n") == 1 and "--closure" in err
+    code, _, err = run_cli(["theory", "--closure", "best", "--a-star", "0.5"])
+    assert code == 2 and "--a-star" in err
