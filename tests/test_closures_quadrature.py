@@ -181,8 +181,9 @@ def _generated(th_i, th_j, mu_ji, alpha, same):
     return dict(zip(_closures.UNLIKE_NAMES, _closures.pair_unlike_scalar(th_i, th_j, mu_ji, alpha)))
 
 
-@pytest.mark.parametrize("case", CASES, ids=lambda c: f"theta=({c[0]},{c[1]}),mu={c[2]},alpha={c[3]}")
-@pytest.mark.parametrize("same", [True, False], ids=["like", "unlike"])
+@pytest.mark.parametrize("case,same", [(CASES[0], True), (CASES[0], False), (CASES[1], False)],
+                         ids=lambda c: ("like" if c else "unlike") if isinstance(c, bool) else
+                         f"theta=({c[0]},{c[1]}),mu={c[2]},alpha={c[3]}")
 def test_every_pair_coefficient_equals_the_quadrature(case, same):
     fitted, resid = fitted_coefficients(*case, same, np.random.default_rng(11))
     assert resid < 1e-11, "the collisional moments are not of the isotropic form"

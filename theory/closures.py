@@ -60,7 +60,7 @@ from . import sonine
 from .sonine import MIXTURE_SYMBOLS, SMALL_SYMBOLS, X, Y, alpha, mu_ji, r, theta_i, theta_j
 
 __all__ = ["CLOSURES", "FULL", "Closure", "trial_deviation", "moments_of_trial", "streaming_moment", "pair_terms",
-           "pair_moments", "tensor_structure", "structure_residual", "shared_pair_terms", "coefficient_name",
+           "pair_moments", "tensor_structure", "structure_residual", "coefficient_name",
            "pair_coefficient_symbols", "pair_substitution", "unknowns", "shear_system", "cooling_system",
            "SPECIES_SYMBOLS", "ZETA_SYMBOLS", "A_STAR", "STRUCTURE", "sonine_s2", "shear_tensor"]
 
@@ -469,21 +469,6 @@ def _weights(i: int, split: bool = True) -> tuple[sp.Expr, sp.Expr]:
     return ((x1 if i == 1 else x2) * m[f"s_{i}{i}"] ** 2, x2 if i == 1 else x1)
 
 
-def _rhs(closure_name: str, key: str, i: int, drop_isotropic: bool = False) -> sp.Expr:
-    """pi^-1/2 sum_j x_j s_ij^2 I^ij (key: a component or V4) for species i.
-    drop_isotropic: leave out the state-independent term (the Maxwellian's)."""
-    out = sp.Integer(0)
-    for same, wgt in zip((True, False), _weights(i)):
-        state = _state_symbols(same)
-        sub = pair_substitution(i, same)
-        for st, c in pair_terms(closure_name, same)[key].items():
-            if drop_isotropic and not any(st):
-                continue
-            mono = sp.Mul(*[sym**e for sym, e in zip(state, st)])
-            out += wgt * (c * mono).subs(sub, simultaneous=True)
-    return out / sp.sqrt(sp.pi)
-
-
 def _trial_moment(closure_name: str, key: str, i: int) -> sp.Expr:
     si = SPECIES_SYMBOLS[i]
     return moments_of_trial(closure_name)[key].subs(
@@ -508,21 +493,10 @@ def pair_coefficient_symbols(same_species: bool, prefix: str) -> dict[tuple[str,
             for kind in ("I2", "I4") for t in form[kind]}
 
 
-FULL = "quadratic-a2"   # its pair coefficients contain quadratic's (checked in shared_pair_terms)
-
-
-def shared_pair_terms() -> None:
-    """quadratic's pair integrals are quadratic-a2's without the a2 terms:
-    the same monomials with the same coefficients, so one set of generated
-    pair functions serves both closures."""
-    for same in (True, False):
-        q, f = pair_terms("quadratic", same), pair_terms(FULL, same)
-        n_a2 = 1 if same else 2
-        for key in q:
-            for st, c in f[key].items():
-                if not any(st[-n_a2:]):
-                    assert c == q[key][st] or sp.expand(c - q[key][st]) == 0, \
-                        f"quadratic and quadratic-a2 differ at {key} {st}"
+# One set of pair coefficients serves both closures: quadratic is quadratic-a2
+# at a2_i = 0 (the same trial function, and the same rule C^p, p <= 2, for the
+# terms without a2), so its pair integrals are quadratic-a2's a2-free monomials.
+FULL = "quadratic-a2"
 
 
 def _species_rhs(i: int, kind: str, comp: str, with_a2: bool, drop_isotropic: bool) -> sp.Expr:

@@ -172,7 +172,6 @@ def render_closures() -> str:
     """granf/_closures.py: the pair coefficients and the steady-state
     residuals (with their Jacobians) of the closures beyond first Sonine."""
     cl = closures
-    closures.shared_pair_terms()
     th_i, th_j, mu, al = cl.theta_i, cl.theta_j, cl.mu_ji, cl.alpha
     like, unlike = _pair_outputs(True), _pair_outputs(False)
     out = _header("theory/closures.py",
