@@ -38,21 +38,9 @@ import numpy as np
 import pytest
 
 from granf import _closures
+from test_collision_integrals_quadrature import _gauss_legendre as _gl, _sphere   # the same product rules
 
 RTOL = 1e-9
-
-
-def _gl(n, lo, hi):
-    x, w = np.polynomial.legendre.leggauss(n)
-    return 0.5 * (hi - lo) * x + 0.5 * (hi + lo), 0.5 * (hi - lo) * w
-
-
-def _sphere(n_cos, n_phi):
-    c, wc = _gl(n_cos, -1.0, 1.0)
-    phi = 2 * np.pi * np.arange(n_phi) / n_phi
-    sn = np.sqrt(1 - c**2)
-    nodes = np.stack([np.outer(sn, np.cos(phi)), np.outer(sn, np.sin(phi)), np.outer(c, np.ones(n_phi))], -1)
-    return nodes.reshape(-1, 3), np.outer(wc, np.full(n_phi, 2 * np.pi / n_phi)).ravel()
 
 
 def _frames(g):
