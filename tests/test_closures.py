@@ -110,3 +110,13 @@ def test_theory_command_closures_and_cooling(capsys):
     assert code == 2 and err.count("\n") == 1 and "--closure" in err
     code, _, err = run_cli(["theory", "--closure", "best", "--a-star", "0.5"])
     assert code == 2 and "--a-star" in err
+
+
+def test_a_singular_point_of_a_curve_fails_alone():
+    """One singular Newton matrix in a batch leaves that point unsolved (NaN),
+    not the whole curve (numpy raises for the batch)."""
+    from granf.theory.closures import _solve_each
+    jac = np.array([np.eye(2), np.zeros((2, 2)), 2 * np.eye(2)])
+    rhs = np.ones((3, 2))
+    out = _solve_each(jac, rhs)
+    assert np.array_equal(out[0], [1, 1]) and np.all(np.isnan(out[1])) and np.array_equal(out[2], [0.5, 0.5])

@@ -121,6 +121,21 @@ def _newton_scalar(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, b
     return z, False
 
 
+def _solve_each(jac: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """jac[p] x[p] = rhs[p] for every point p; a singular point gets NaN
+    (so it ends not converged) instead of stopping the whole curve."""
+    try:
+        return np.linalg.solve(jac, rhs[..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        out = np.full(rhs.shape, np.nan)
+        for p in range(rhs.shape[0]):
+            try:
+                out[p] = np.linalg.solve(jac[p], rhs[p])
+            except np.linalg.LinAlgError:
+                pass
+        return out
+
+
 def _newton_vector(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, np.ndarray]:
     shape = np.shape(start[-1])
     z = np.array([np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in start])  # (n, points)
@@ -138,7 +153,7 @@ def _newton_vector(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, n
         jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
         jac[:, :, -1] = ((Rp - R) / h).T
         with np.errstate(all="ignore"):
-            step = np.linalg.solve(jac, -R.T[..., None])[..., 0].T
+            step = _solve_each(jac, -R.T).T
         step[:, done] = 0.0
         z = z + step
         done |= final
@@ -192,7 +207,6 @@ class ClosureShear(TheoryResult):
     P_zz: float
     P_xy: float
     species: tuple[dict, dict]
-    newton_iterations: int = 0
 
     def as_dict(self) -> dict:
         out = {"closure": self.closure, "mixture": self.mixture.as_dict(), "gamma": self.gamma,
