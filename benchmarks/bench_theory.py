@@ -36,9 +36,12 @@ def main():
         c_one, _ = median_time(lambda: closures.solve_closure(m, name), repeats=7, inner=20)
         closures.solve_closure_curve(m, alphas, closure=name)
         c_curve, _ = median_time(lambda: closures.solve_closure_curve(m, alphas, closure=name), repeats=5)
-        extra += [(f"one mixture, {name}", f"{c_one * 1e3:.2f} ms (target 5 ms)"),
+        c_all, _ = median_time(lambda: closures.solve_closure(m, name, every_state=True), repeats=5)
+        extra += [(f"one mixture, {name}", f"{c_one * 1e3:.2f} ms (target 5 ms; {c_one / one:.2f} x first Sonine)"),
+                  ("  with every steady state", f"{c_all * 1e3:.0f} ms (granf theory --closure)"),
                   (f"1000 alphas, {name} (vectorised)", f"{c_curve * 1e3:.0f} ms")]
         timings[f"{name}_one_mixture_s"], timings[f"{name}_curve_1000_s"] = c_one, c_curve
+        timings[f"{name}_every_state_s"] = c_all
     rows = [("import granf.theory", f"{import_seconds * 1e3:.0f} ms"),
             ("one mixture, two-temperature", f"{one * 1e6:.0f} us (median of 7 x 200)"),
             ("one mixture, single-temperature", f"{single * 1e6:.0f} us"),

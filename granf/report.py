@@ -83,8 +83,19 @@ def closure_table(state) -> str:
     rows += [[k + "*", f(getattr(state, k)), f(s1[k]), f(s2[k])] for k in ("P_xx", "P_yy", "P_zz", "P_xy")]
     if "a2" in state.closure:
         rows.append(["a2_i", "", f(s1["a2"]), f(s2["a2"])])
-    return ("\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows)
-            + "\n(partial P_i* = P_i/(x_i p), total P* = P/p)")
+    text = ("\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows)
+            + "\n(partial P_i* = P_i/(x_i p), total P* = P/p)\n"
+            + (f"linearly stable: the slowest perturbation decays at the rate {-state.growth_rate:.3g} nu"
+               if state.stable else f"linearly UNSTABLE: a perturbation grows at the rate {state.growth_rate:.3g} "
+               "nu, so a simulation leaves this state"))
+    if len(state.steady_states) > 1:
+        text += (f"\n\n{len(state.steady_states)} steady states; shown: the one continued from the "
+                 "first-Sonine state reached from equipartition (marked *)\n")
+        srows = [[("* " if b.selected else "  ") + f"{b.gamma:.6g}", f"{b.a_star:.6g}", f"{b.T_star:.6g}",
+                  f"{b.P_xy:.6g}", f"{b.P_yy:.6g}", f"{b.P_zz:.6g}", "stable" if b.stable else "unstable"]
+                 for b in state.steady_states]
+        text += format_table(["gamma", "a*", "T*", "P_xy*", "P_yy*", "P_zz*", "linear stability"], srows)
+    return text
 
 
 def precision_table(errors: dict) -> str:

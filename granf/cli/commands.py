@@ -93,7 +93,7 @@ def _theory_closure(args, closure: str) -> int:
         else:
             state = closures.cooling_closure(mixture, closure)
     else:
-        state = closures.solve_closure(mixture, closure)
+        state = closures.solve_closure(mixture, closure, every_state=True)
     if args.json:
         emit_json(state.as_dict())
     else:

@@ -129,12 +129,14 @@ def _run_closure(task: Task, flow: str) -> list[dict]:
     from ..theory import closures
     name = task.settings["closure"]
     out: list[dict] = []
-    failed = []
+    failed, unstable = [], []
     for p in task.points:
         m = mixture_of(p)
         try:
             state = closures.cooling_closure(m, name) if flow == "cooling" else closures.solve_closure(m, name)
             out.append(_closure_values(state, flow))
+            if flow != "cooling" and not state.stable:
+                unstable.append(resolve_point(p)["alpha_12"])
         except InputError as exc:
             failed.append((resolve_point(p)["alpha_12"], str(exc)))
             out.append({})
@@ -142,6 +144,10 @@ def _run_closure(task: Task, flow: str) -> list[dict]:
         alphas = sorted(a for a, _ in failed)
         warnings.warn(f"{task.key}: {failed[0][1]}: {len(failed)} point(s), alpha = {alphas[0]:.6g}"
                       f"{'' if len(failed) == 1 else f' to {alphas[-1]:.6g}'}, left empty in the table",
+                      GranfWarning, stacklevel=2)
+    if unstable:
+        warnings.warn(f"{task.key}: the steady state is linearly unstable at {len(unstable)} point(s), "
+                      f"alpha = {', '.join(f'{a:.6g}' for a in sorted(unstable))} (a simulation leaves it)",
                       GranfWarning, stacklevel=2)
     return out
 

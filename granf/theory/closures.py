@@ -18,7 +18,7 @@ otherwise InputError says which.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -27,11 +27,11 @@ from .. import _closures, _sonine
 from ..errors import InputError
 from ..mixture import Mixture
 from ..vocabulary import BEST_CLOSURE, CLOSURES
-from .equations import Lane, kinematics
+from .equations import Lane, kinematics, steady_terms
 from .shear import TheoryResult, solve, solve_curve
-from .roots import brentq
+from .roots import SCAN_POINTS, brentq, physical_range
 
-__all__ = ["CLOSURES", "BEST", "ClosureShear", "ClosureCurve", "ClosureCooling", "solve_closure",
+__all__ = ["CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "closure_steady_states", "growth_rate", "ClosureCurve", "ClosureCooling", "solve_closure",
            "solve_closure_curve", "cooling_closure"]
 
 BEST = BEST_CLOSURE
@@ -94,31 +94,115 @@ def _start(state, closure: str):
     return z
 
 
-def _newton_scalar(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, bool]:
-    z = np.array(start, dtype=float)
+def _start_at(lane: Lane, lg: float | np.ndarray, closure: str) -> list:
+    """Unknowns of the first-Sonine state at log gamma lg (a steady state of
+    it when lg is one of its roots), a* from the total balance (2.28)."""
+    m = lane.m
+    g1, g2, _, _, zt, Pyy1, Pyy2, U1, U2 = steady_terms(lane, lg, np.ndim(lg) == 0)
+    a_star = np.sqrt(-1.5 * zt / (m.x1 * U1 + m.x2 * U2))
+    z = [1 - 2 * Pyy1 / g1, Pyy1 / g1 - 1, a_star * U1 / g1, 1 - 2 * Pyy2 / g2, Pyy2 / g2 - 1, a_star * U2 / g2]
+    return z + [0.0, 0.0] * ("a2" in closure) + [a_star, lg]
+
+
+def _jacobian_scalar(lane: Lane, closure: str, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Residuals and their n x n Jacobian at z: derived in every unknown, a
+    forward difference in log gamma."""
     n = z.size
+    R, J = _evaluate(lane, closure, z, True)
+    R = np.array(R)
+    h = 1e-7 * (1.0 + abs(z[-1]))
+    zp = z.copy()
+    zp[-1] += h
+    Rp = np.array(_evaluate(lane, closure, zp, True)[0])
+    jac = np.empty((n, n))
+    jac[:, :-1] = np.reshape(J, (n, n - 1))
+    jac[:, -1] = (Rp - R) / h
+    return R, jac
+
+
+def _newton_scalar(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, bool, np.ndarray]:
+    """Newton on the whole system: (z, converged, the Jacobian of the last
+    step). Converged means a step within _TOL followed by one more, so that
+    Jacobian is at the root to round-off (growth_rate reuses it)."""
+    z = np.array(start, dtype=float)
     final = False
+    jac = np.full((z.size, z.size), np.nan)
     for _ in range(_MAX_ITERATIONS):
-        R, J = _evaluate(lane, closure, z, True)
-        R = np.array(R)
-        h = 1e-7 * (1.0 + abs(z[-1]))
-        zp = z.copy()
-        zp[-1] += h
-        Rp = np.array(_evaluate(lane, closure, zp, True)[0])
-        jac = np.empty((n, n))
-        jac[:, :-1] = np.reshape(J, (n, n - 1))
-        jac[:, -1] = (Rp - R) / h
+        R, jac = _jacobian_scalar(lane, closure, z)
         try:
             step = np.linalg.solve(jac, -R)
         except np.linalg.LinAlgError:
-            return z, False
+            return z, False, jac
         z = z + step
         if not np.all(np.isfinite(z)):
-            return z, False
+            return z, False, jac
         if final:
-            return z, True
+            return z, True, jac
         final = bool(np.all(np.abs(step) <= _TOL * _scale(z)))
-    return z, False
+    return z, False, jac
+
+
+def _moments(lane: Lane, closure: str, z: np.ndarray, a_star: float) -> np.ndarray:
+    """The dynamical variables of the moment equations at fixed shear rate a,
+    in the order of RESIDUALS: per species T <V_k V_l>_i (xx, yy, zz, xy) and
+    T^2 <V^4>_i, with T = (a_star / a*)^2 the temperature in units of the
+    steady one (a* = a/nu and nu grows as T^1/2)."""
+    _, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
+    T = (a_star / z[-2]) ** 2
+    out = []
+    for i, th in ((0, th1), (1, th2)):
+        cxx, cyy, cxy = z[3 * i:3 * i + 3]
+        out += [T * v / (2 * th) for v in (1 + cxx, 1 + cyy, 1 - cxx - cyy, cxy)]
+        if "a2" in closure:       # <V^4>_i of the trial function (docs/formulas/closures.md)
+            v4 = (3.75 * z[6 + i] + cxx * cxx + cxx * cyy + cxy * cxy + cyy * cyy + 3.75) / th**2
+            out.append(T * T * v4)
+    return np.array(out)
+
+
+def _moment_jacobian(lane: Lane, closure: str, z: np.ndarray) -> np.ndarray:
+    """d_moments/dz at the steady state z (T = 1 there), differentiated by hand
+    (tests/test_closures.py checks it against differences of _moments)."""
+    m = lane.m
+    g1, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
+    dlog_g = (1 - m.x1 * g1, -m.x1 * g1)            # d ln gamma_i / d ln gamma, from (2.25)
+    a2 = "a2" in closure
+    n = z.size
+    Y = _moments(lane, closure, z, z[-2])
+    out = np.zeros((n, n))
+    out[:, -2] = -2 / z[-2] * Y                      # T = (a*_s/a*)^2
+    per = 5 if a2 else 4
+    for i, th in ((0, th1), (1, th2)):
+        rows = slice(per * i, per * i + 4)
+        cxx, cyy, cxy = z[3 * i:3 * i + 3]
+        out[rows, 3 * i:3 * i + 3] = np.array([[1, 0, 0], [0, 1, 0], [-1, -1, 0], [0, 0, 1]]) / (2 * th)
+        out[rows, -1] = Y[rows] * dlog_g[i]          # 1/theta_i is proportional to gamma_i
+        if a2:
+            r = per * i + 4
+            out[r, 3 * i:3 * i + 3] = np.array([2 * cxx + cyy, cxx + 2 * cyy, 2 * cxy]) / th**2
+            out[r, 6 + i] = 3.75 / th**2
+            out[r, -2] *= 2                          # T^2
+            out[r, -1] = 2 * Y[r] * dlog_g[i]
+    return out
+
+
+def growth_rate(lane: Lane, closure: str, z: np.ndarray, jac: np.ndarray | None = None) -> float:
+    """The largest real part of the eigenvalues of the moment equations
+    (Q1, Q2 in time) linearised at the steady state z, in units of nu there;
+    negative means linearly stable (perturbations of the shear-plane
+    components and <V^4>; the xz, yz components decouple by symmetry).
+    jac: dR/dz at z when the caller has it (_newton_scalar's last one).
+
+    In time, d(T M_i)/dt = -nu T R_i,kl / (2 theta_i) and
+    d(T^2 <V^4>_i)/dt = -nu T^2 R_i,4 / theta_i^2 (the residuals' own
+    scaling, shear_system), at a fixed dimensional shear rate; at the steady
+    state R = 0, so the Jacobian is -D (dR/dz) (dz/dY) with D those factors."""
+    _, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
+    per = 5 if "a2" in closure else 4
+    D = np.concatenate([[1 / (2 * th)] * 4 + [1 / th**2] * (per - 4) for th in (th1, th2)])
+    if jac is None:
+        jac = _jacobian_scalar(lane, closure, z)[1]
+    A = -D[:, None] * np.linalg.solve(_moment_jacobian(lane, closure, z).T, jac.T).T
+    return float(np.max(np.linalg.eigvals(A).real))
 
 
 def _solve_each(jac: np.ndarray, rhs: np.ndarray) -> np.ndarray:
@@ -136,24 +220,33 @@ def _solve_each(jac: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         return out
 
 
-def _newton_vector(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, np.ndarray]:
+def _newton_vector(lane: Lane, closure: str, start: list, drop: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Newton on every point at once. With `drop` (an index of RESIDUALS),
+    log gamma stays fixed and that residual is left out: the reduced system
+    of the scan, whose left-out residual is then R(gamma)."""
     shape = np.shape(start[-1])
     z = np.array([np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in start])  # (n, points)
     n, points = z.shape
+    keep = [k for k in range(n) if k != drop]
     done = np.zeros(points, bool)
     final = np.zeros(points, bool)
     for _ in range(_MAX_ITERATIONS):
         R, J = _evaluate(lane, closure, z, False)
         R = np.array([np.broadcast_to(r, (points,)) for r in R])
-        h = 1e-7 * (1.0 + np.abs(z[-1]))
-        zp = z.copy()
-        zp[-1] += h
-        Rp = np.array([np.broadcast_to(r, (points,)) for r in _evaluate(lane, closure, zp, False)[0]])
         jac = np.empty((points, n, n))
         jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
-        jac[:, :, -1] = ((Rp - R) / h).T
-        with np.errstate(all="ignore"):
-            step = _solve_each(jac, -R.T).T
+        if drop is None:
+            h = 1e-7 * (1.0 + np.abs(z[-1]))
+            zp = z.copy()
+            zp[-1] += h
+            Rp = np.array([np.broadcast_to(r, (points,)) for r in _evaluate(lane, closure, zp, False)[0]])
+            jac[:, :, -1] = ((Rp - R) / h).T
+            with np.errstate(all="ignore"):
+                step = _solve_each(jac, -R.T).T
+        else:
+            step = np.zeros_like(z)
+            with np.errstate(all="ignore"):
+                step[:-1] = _solve_each(jac[:, keep, :-1], -R[keep].T).T
         step[:, done] = 0.0
         z = z + step
         done |= final
@@ -207,17 +300,44 @@ class ClosureShear(TheoryResult):
     P_zz: float
     P_xy: float
     species: tuple[dict, dict]
+    growth_rate: float = math.nan     # of perturbations (growth_rate()); < 0: linearly stable
+    steady_states: tuple[ClosureBranch, ...] = ()   # with every_state=True (closure_steady_states)
+
+    @property
+    def stable(self) -> bool:
+        return bool(self.growth_rate < 0)
 
     def as_dict(self) -> dict:
         out = {"closure": self.closure, "mixture": self.mixture.as_dict(), "gamma": self.gamma,
                "a_star": self.a_star, "T_star": self.T_star, "P_xx": self.P_xx, "P_yy": self.P_yy,
                "P_zz": self.P_zz, "P_xy": self.P_xy, "zeta_star": self.zeta_star,
                "zeta_1": self.species[0]["zeta"], "zeta_2": self.species[1]["zeta"],
-               "species": [dict(s) for s in self.species]}
+               "species": [dict(s) for s in self.species], "stable": self.stable, "growth_rate": self.growth_rate}
         if "a2" not in self.closure:
             for s in out["species"]:
                 s.pop("a2")
+        if len(self.steady_states) > 1:
+            out["steady_states"] = [b.as_dict() for b in self.steady_states]
         return out
+
+
+@dataclass(frozen=True)
+class ClosureBranch:
+    """One steady shear state of a closure (several can coexist)."""
+
+    gamma: float
+    a_star: float
+    T_star: float
+    P_xx: float
+    P_yy: float
+    P_zz: float
+    P_xy: float
+    growth_rate: float    # the largest real part of the linearised equations' eigenvalues, in units of nu
+    stable: bool          # growth_rate < 0
+    selected: bool        # the state solve_closure reports
+
+    def as_dict(self) -> dict:
+        return asdict(self)
 
 
 def _check_closure(closure: str) -> None:
@@ -225,27 +345,84 @@ def _check_closure(closure: str) -> None:
         raise InputError(f"closure must be one of {', '.join(CLOSURES)}, got {closure!r}")
 
 
-def solve_closure(mixture: Mixture, closure: str = BEST) -> ClosureShear:
-    """The steady shear state of `mixture` in `closure` (quadratic or
-    quadratic-a2), continued by Newton's method from the first-Sonine state
-    that `solve` selects. Raises InputError when Newton does not converge or
-    the state is not realizable (a pressure tensor not positive definite)."""
+def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndarray]:
+    """Newton's method from the first-Sonine state that `solve` selects."""
     _check_closure(closure)
     start = solve(mixture)
     lane = Lane(mixture, *mixture.alphas)
-    z, ok = _newton_scalar(lane, closure, _start(start, closure))
-    q = _state(lane, closure, z)
+    z, ok, jac = _newton_scalar(lane, closure, _start(start, closure))
     if not ok:
         raise InputError(f"the {closure} closure has no steady shear state continued from the first-Sonine one "
                          "for this mixture (Newton's method did not converge)")
-    if not _realizable(q):
+    if not _realizable(_state(lane, closure, z)):
         raise InputError(f"the {closure} steady shear state of this mixture is not realizable "
                          "(a pressure tensor is not positive definite)")
+    return lane, z, jac
+
+
+def solve_closure(mixture: Mixture, closure: str = BEST, *, every_state: bool = False) -> ClosureShear:
+    """The steady shear state of `mixture` in `closure` (quadratic or
+    quadratic-a2), continued by Newton's method from the first-Sonine state
+    that `solve` selects (the one reached from equipartition), with its
+    linear stability (growth_rate). every_state=True also scans for every
+    other steady state (closure_steady_states; 30-200 ms here). Raises
+    InputError when Newton does not converge or the state is not realizable
+    (a pressure tensor not positive definite)."""
+    lane, z, jac = _selected(mixture, closure)
+    branches = _every_state(lane, closure, z) if every_state else ()
+    q = _state(lane, closure, z)
     s1, s2 = ({k: float(v) for k, v in s.items()} for s in q["species"])
     species = (s1, s2)
     return ClosureShear(mixture=mixture, closure=closure, gamma=float(q["gamma"]), a_star=float(q["a_star"]),
                         T_star=float(q["T_star"]), zeta_star=float(q["zeta_star"]), P_xx=float(q["P_xx"]),
-                        P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=species)
+                        P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=species,
+                        growth_rate=growth_rate(lane, closure, z, jac), steady_states=branches)
+
+
+def _branch(lane: Lane, closure: str, z: np.ndarray, selected: bool) -> ClosureBranch:
+    q = _state(lane, closure, z)
+    rate = growth_rate(lane, closure, z)
+    return ClosureBranch(gamma=float(q["gamma"]), a_star=float(q["a_star"]), T_star=float(q["T_star"]),
+                         P_xx=float(q["P_xx"]), P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]),
+                         P_xy=float(q["P_xy"]), growth_rate=rate, stable=rate < 0, selected=selected)
+
+
+def _find_states(lane: Lane, closure: str, selected: np.ndarray) -> list[np.ndarray]:
+    """The scan of roots.all_roots for a closure: on SCAN_POINTS values of
+    log gamma over the first-Sonine physical range, every equation but
+    R2_zz is solved at fixed gamma (vectorised Newton from the first-Sonine
+    state there); R2_zz is then R(gamma), the trace of species 2's balance,
+    > 0 where gamma grows. Each sign change is refined by Newton on the
+    whole system; realizable states, one copy each, with the selected one."""
+    lo, hi = physical_range(lane)
+    grid = np.linspace(lo, hi, SCAN_POINTS)[1:-1]      # a* = 0 at the ends
+    drop = _closures.RESIDUALS[closure].index("R2_zz")
+    with np.errstate(all="ignore"):
+        z, ok = _newton_vector(lane, closure, _start_at(lane, grid, closure), drop=drop)
+        r = np.asarray(_evaluate(lane, closure, z, False)[0][drop])
+    found = [selected]
+    for k in np.flatnonzero(ok[:-1] & ok[1:] & ((r[:-1] > 0) != (r[1:] > 0))):
+        near = k if abs(r[k]) < abs(r[k + 1]) else k + 1
+        x, converged, _ = _newton_scalar(lane, closure, list(z[:, near]))
+        if converged and x[-2] < 0:   # the equations are even in (a*, C_xy): report a* > 0
+            x[[2, 5, -2]] *= -1
+        if (converged and _realizable(_state(lane, closure, x))
+                and all(abs(x[-1] - y[-1]) > 1e-9 * max(1.0, abs(y[-1])) for y in found)):
+            found.append(x)
+    return found
+
+
+def _every_state(lane: Lane, closure: str, selected: np.ndarray) -> tuple[ClosureBranch, ...]:
+    branches = [_branch(lane, closure, x, x is selected) for x in _find_states(lane, closure, selected)]
+    return tuple(sorted(branches, key=lambda b: b.gamma))
+
+
+def closure_steady_states(mixture: Mixture, closure: str = BEST) -> tuple[ClosureBranch, ...]:
+    """Every steady shear state of `closure` found on the scan of R(gamma)
+    (_find_states), each with its linear stability; `selected` marks the one
+    solve_closure reports."""
+    lane, z, _ = _selected(mixture, closure)
+    return _every_state(lane, closure, z)
 
 
 @dataclass(frozen=True)
@@ -274,9 +451,10 @@ def solve_closure_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, clo
     _check_closure(closure)
     start = solve_curve(mixture, alpha, alpha_11=alpha_11, alpha_22=alpha_22, alpha_12=alpha_12)
     lane = Lane(mixture, start.alpha_11, start.alpha_22, start.alpha_12)
-    z, ok = _newton_vector(lane, closure, _start(start, closure))
-    q = _state(lane, closure, z)
-    ok = ok & _realizable(q)
+    with np.errstate(all="ignore"):      # a point that diverges ends not ok, said by NaN
+        z, ok = _newton_vector(lane, closure, _start(start, closure))
+        q = _state(lane, closure, z)
+        ok = ok & _realizable(q)
     nan = lambda v: np.where(ok, v, np.nan)  # noqa: E731
     a2 = np.stack([np.broadcast_to(s["a2"], ok.shape) for s in q["species"]])
     return ClosureCurve(mixture, closure, nan(q["gamma"]), nan(q["a_star"]), nan(q["T_star"]), nan(q["P_xx"]),

@@ -149,7 +149,8 @@ def selected_bracket(lane: Lane, grid, r):
     return np.where(exact, lg0, lo), np.where(exact, lg0, hi)
 
 
-def _physical_range(lane: Lane):
+def physical_range(lane: Lane):
+    """[log gamma where zeta_1 = 0, where zeta_2 = 0]: the steady states lie inside."""
     lo, hi = zeta_root(lane, 0), zeta_root(lane, 1)
     if not lo < hi:
         raise InputError("the Sonine solution has no steady shear state for this mixture "
@@ -160,7 +161,7 @@ def _physical_range(lane: Lane):
 def all_roots(lane: Lane) -> tuple[list[tuple[float, bool]], float]:
     """Every root of R in the physical range as (log gamma of the lane, stable),
     and the selected one."""
-    lo, hi = _physical_range(lane)
+    lo, hi = physical_range(lane)
     grid, r = scan(lane, lo, hi)
     s_lo, s_hi = selected_bracket(lane, grid, r)
     selected = float(s_lo) if s_lo == s_hi else _refine(lane, float(s_lo), float(s_hi))
