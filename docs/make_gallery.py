@@ -8,6 +8,9 @@ import sys
 from pathlib import Path
 
 DOCS = Path(__file__).resolve().parent
+# Scenes whose full run is committed elsewhere under docs/ (and takes minutes):
+# the gallery shows that run instead of repeating it.
+PUBLISHED = {"validity": "validity"}
 
 
 def main() -> None:
@@ -20,14 +23,17 @@ def main() -> None:
              "Regenerate: `make gallery`" + (" (these: `--quick`, small short DSMC runs)." if quick else "."), ""]
     for name in builtin_names():
         scene = scenes.load(name)
-        out = DOCS / "gallery" / name
-        subprocess.run([sys.executable, "-m", "granf", "run", name, "--out", str(out), "--quiet",
-                        *(["--quick"] if quick else [])], check=True, stdout=subprocess.DEVNULL)
-        for extra in out.glob("*.json"):      # the figure and its CSV are what the page shows
-            extra.unlink()
-        parts += [f"## {name}", "", scene.description, ""]
+        folder = PUBLISHED.get(name, f"gallery/{name}")
+        if name not in PUBLISHED:
+            out = DOCS / folder
+            subprocess.run([sys.executable, "-m", "granf", "run", name, "--out", str(out), "--quiet",
+                            *(["--quick"] if quick else [])], check=True, stdout=subprocess.DEVNULL)
+            for extra in out.glob("*.json"):      # the figure and its CSV are what the page shows
+                extra.unlink()
+        parts += [f"## {name}", "", scene.description + (f" (the committed run of `docs/{folder}/`)"
+                                                         if name in PUBLISHED else ""), ""]
         if scene.output.figure is not None:
-            parts += [f"![{name}](gallery/{name}/{name}.{scene.output.figure.format})", ""]
+            parts += [f"![{name}]({folder}/{name}.{scene.output.figure.format})", ""]
             if scene.output.figure.caption:
                 parts += [f"*Caption.* {scene.output.figure.caption.strip()}", ""]
         parts += ["```toml", scene.as_toml().strip(), "```", ""]

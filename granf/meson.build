@@ -56,7 +56,6 @@ py.install_sources(
   'accuracy/figure.py',
   'accuracy/model.py',
   'accuracy/sized.py',
-  'accuracy/validity.py',
   subdir: 'granf/accuracy',
 )
 
@@ -87,6 +86,7 @@ py.install_sources(
   'scenes/schema.py',
   'scenes/spec.py',
   'scenes/tasks.py',
+  'scenes/validity.py',
   subdir: 'granf/scenes',
 )
 
@@ -99,6 +99,7 @@ py.install_sources(
   'scenes/builtin/fig5.toml',
   'scenes/builtin/fig6.toml',
   'scenes/builtin/fig7.toml',
+  'scenes/builtin/validity.toml',
   subdir: 'granf/scenes/builtin',
 )
 

@@ -10,6 +10,8 @@ from pathlib import Path
 from granf import scenes
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
+sys.path.insert(0, str(DOCS))
+import make_gallery  # noqa: E402  (docs/make_gallery.py: which scenes the gallery takes from elsewhere)
 
 
 def test_the_site_builds_with_warnings_as_errors(tmp_path):
@@ -29,8 +31,9 @@ def test_the_gallery_shows_every_built_in_scene_with_its_figure():
         assert f"## {name}" in text, name
         scene = scenes.load(name)
         if scene.output.figure is not None:
-            image = f"gallery/{name}/{name}.{scene.output.figure.format}"
+            folder = make_gallery.PUBLISHED.get(name, f"gallery/{name}")
+            image = f"{folder}/{name}.{scene.output.figure.format}"
             assert f"]({image})" in text and (DOCS / image).stat().st_size > 10_000, name
     # the figures' tables are committed beside them, and say what the figure shows
-    for csv in re.findall(r"\]\(gallery/(\w+)/", text):
-        assert (DOCS / "gallery" / csv / f"{csv}.csv").exists()
+    for folder, name in re.findall(r"\]\(((?:gallery/)?\w+)/(\w+)\.\w+\)", text):
+        assert (DOCS / folder / f"{name}.csv").exists(), folder

@@ -14,7 +14,7 @@ from granf.scenes import Scene
 from granf_cli import granf
 from scene_files import scene_text
 
-BUILTIN = ["discussion", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"]
+BUILTIN = ["discussion", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "validity"]
 
 COOLING_GAMMA = scene_text("cooling_gamma")
 
@@ -111,8 +111,10 @@ def test_observables_of_the_same_run_share_one_run():
 
 def test_shear_alpha_line_is_one_vectorised_theory_call():
     p = scenes.plan(scenes.load("fig3"))
-    theory = [t for t in p.tasks if t.kind == "theory"]
-    assert len(theory) == 3 and all(t.settings["vectorised"] and len(t.points) == 200 for t in theory)
+    sonine = [t for t in p.tasks if t.kind == "theory" and not t.settings.get("closure")]
+    assert len(sonine) == 3 and all(t.settings["vectorised"] and len(t.points) == 200 for t in sonine)
+    closures = [t for t in p.tasks if t.kind == "theory" and t.settings.get("closure")]
+    assert sorted({t.settings["closure"] for t in closures}) == ["quadratic", "quadratic-a2"] and len(closures) == 6
     assert len([t for t in p.tasks if t.kind == "dsmc"]) == 18
 
 

@@ -9,11 +9,11 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from ..errors import InputError, bounded_positive, fraction
+from ..errors import InputError, bounded_positive, fraction, positive_int
 from ..mixture import Mixture, particles_for_composition
 from ..seeds import derived_seed
-from ..vocabulary import FLOWS
-from .model import Budget, ErrorModel, time_step_bias_floor
+from ..vocabulary import FLOWS, MAX_REPLICAS
+from .model import SIZED_REPLICAS, Budget, ErrorModel, time_step_bias_floor
 
 if TYPE_CHECKING:                  # the DSMC package loads only where a run is made
     from ..dsmc import DSMCResult
@@ -67,7 +67,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
                      flow: str = "shear", seed: int = 1, collision_step: float | None = None,
                      threads: int | None = None, on_prediction: Callable[[Budget], None] | None = None,
                      allow_coarse: bool = False, progress: Callable[[float], None] | None = None,
-                     client: Any = None) -> DSMCResult:
+                     client: Any = None, replicas: int | None = None) -> DSMCResult:
     """Run DSMC until the relative standard error of every observable is
     about `tolerance`, and return the DSMCResult with
     counters["tolerance"]: requested, achieved, the prediction, the pilot.
@@ -75,7 +75,9 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
     collision_step: None chooses it so that its time-step bias (model.
     TIME_STEP_BIAS) stays below a third of the tolerance; given, a tolerance
     below twice its bias floor is refused. on_prediction(budget) is called
-    before the long run (the CLI prints it on stderr)."""
+    before the long run (the CLI prints it on stderr). replicas: of the sized
+    run (default model.SIZED_REPLICAS); more make the error bars themselves
+    surer (their relative uncertainty is about 1/sqrt(2 (R - 1)))."""
     from .. import dsmc
     from ..dsmc import max_threads
     tol = bounded_positive("tolerance", tolerance, TOLERANCE_RANGE)
@@ -91,6 +93,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
             raise InputError(f"tolerance {tol:g} is below the time-step bias of {worst} at collision_step "
                              f"{step:g} (about {floor:.2g}): reduce collision_step to "
                              f"{tol / (3 * floors[worst]):.2g} or less, or leave it out to have it chosen")
+    n_replicas = SIZED_REPLICAS if replicas is None else positive_int("replicas", replicas, maximum=MAX_REPLICAS)
     cores = threads or max_threads()          # for the predicted seconds only: never for what runs
     need = particles_for_composition(mixture)
     # With --allow-coarse the composition may be coarse, so the pilot stays small.
@@ -107,7 +110,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
                      allow_coarse=allow_coarse)
     model = ErrorModel.from_run(pilot, obs)
     budget = model.budget(tol, obs, cores=cores, collision_step=step, min_particles=min_n,
-                          transient=_TRANSIENT_AFTER_PILOT)
+                          transient=_TRANSIENT_AFTER_PILOT, replicas=n_replicas)
     if on_prediction is not None:
         on_prediction(budget)
     start = 1.0

@@ -184,7 +184,10 @@ def cmd_compare(args) -> int:
     overrides += [("methods.dsmc.particles", args.particles), ("methods.dsmc.replicas", args.replicas),
                   ("methods.dsmc.seed", args.seed), ("methods.dsmc.seed_per_task", False),
                   ("methods.dsmc.measure_time", float(args.measure_time)),
-                  ("methods.dsmc.threads", args.threads or 0)]
+                  ("methods.dsmc.threads", args.threads or 0),
+                  # the scene's figure sizes its point to 0.2% and draws the closures' curves;
+                  # compare runs its flags' budget and solves the closures at its one alpha
+                  ("methods.dsmc.tolerance", 0.0), ("methods.theory.closures", ["sonine"])]
     result = scenes.run_scene(scenes.load("discussion", overrides=overrides), quick=args.quick, progress=False,
                               write=False)
     (dsmc_result,) = result.dsmc_results.values()
@@ -207,33 +210,24 @@ def cmd_compare(args) -> int:
 # --- granf validity --------------------------------------------------------------------
 
 def cmd_validity(args) -> int:
-    """Every closure against DSMC sized to a tolerance over the grid (granf.accuracy.validity)."""
-    from pathlib import Path
-
+    """The built-in scene validity at --tolerance and --seed (every closure
+    against DSMC sized to it over the grid; granf.scenes.validity), and its summary."""
+    from .. import scenes
     from ..errors import bounded_positive, seed64, writable_folder
     _empty_out(args)
     tol = bounded_positive("tolerance", args.tolerance, (1e-4, 0.05))
     seed64("seed", args.seed)
     writable_folder("--out", args.out)
-    from ..accuracy import validity
-
-    def progress(k, n, what):
-        if not args.quiet:
-            print(f"granf validity: {k + 1}/{n}: {what}", file=sys.stderr, flush=True)
-
-    settings = {"tolerance": tol, "seed": args.seed, "observables": list(validity.OBSERVABLES)}
-    if args.workers is None and args.scheduler is None:
-        points = validity.run_validity(tol, args.seed, progress=progress)
-    else:
-        from ..scenes.distributed import connect
-        with connect(workers=args.workers, scheduler=args.scheduler) as client:
-            points = validity.run_validity(tol, args.seed, client=client, progress=progress)
-    for path in validity.write(points, Path(args.out), settings):
+    scene = scenes.load("validity", overrides=[("methods.dsmc.tolerance", tol), ("methods.dsmc.seed", args.seed)])
+    result = _execute(scene, args.out, quiet=args.quiet, workers=args.workers, scheduler=args.scheduler,
+                      fresh=args.fresh)
+    for path in result.outputs:
         print(f"wrote {path}")
     from ..report import format_table
-    rows = [[c] + [f"{100 * v:.1f}%" for v in row.values()] for c, row in validity.summary(points).items()]
-    print("largest |theory/DSMC - 1| at alpha >= 0.6 over the grid (N2: of P_zz - P_yy):")
-    print(format_table(["closure", *validity.OBSERVABLES, "N2"], rows))
+    from ..scenes.validity import ALPHA_MIN, OBSERVABLES, points, summary
+    rows = [[c] + [f"{100 * v:.1f}%" for v in row.values()] for c, row in summary(points(result.rows)).items()]
+    print(f"largest |theory/DSMC - 1| at alpha >= {ALPHA_MIN:g} over the grid (N2: of P_zz - P_yy):")
+    print(format_table(["closure", *OBSERVABLES, "N2"], rows))
     return 0
 
 
@@ -380,6 +374,21 @@ def cmd_plan(args) -> int:
     return 0
 
 
+def _execute(scene, out, *, quick=False, quiet=False, workers=None, scheduler=None, fresh=False):
+    """run_scene, serially or on a Dask cluster (--workers, --scheduler)."""
+    from .. import scenes
+    if workers is None and scheduler is None:   # as always: no Dask
+        return scenes.run_scene(scene, quick=quick, out=out, progress=not quiet, fresh=fresh)
+    from ..scenes.distributed import connect
+    scenes.plan(scene, quick=quick)   # a bad scene is refused before a cluster starts
+    from ..scenes.distributed import cluster_failures, cluster_lost
+    try:
+        with connect(workers=workers, scheduler=scheduler) as client:
+            return scenes.run_scene(scene, quick=quick, out=out, progress=not quiet, client=client, fresh=fresh)
+    except cluster_failures() as exc:
+        raise cluster_lost(exc, out or scene.output.folder) from None
+
+
 def cmd_run(args) -> int:
     from .. import scenes
     from ..errors import writable_folder
@@ -387,18 +396,8 @@ def cmd_run(args) -> int:
     if args.out is not None:
         writable_folder("--out", args.out)
     scene = _scene(args)
-    if args.workers is None and args.scheduler is None:   # as always: no Dask
-        result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet, fresh=args.fresh)
-    else:
-        from ..scenes.distributed import connect
-        scenes.plan(scene, quick=args.quick)   # a bad scene is refused before a cluster starts
-        from ..scenes.distributed import cluster_failures, cluster_lost
-        try:
-            with connect(workers=args.workers, scheduler=args.scheduler) as client:
-                result = scenes.run_scene(scene, quick=args.quick, out=args.out, progress=not args.quiet,
-                                          client=client, fresh=args.fresh)
-        except cluster_failures() as exc:
-            raise cluster_lost(exc, args.out or scene.output.folder) from None
+    result = _execute(scene, args.out, quick=args.quick, quiet=args.quiet, workers=args.workers,
+                      scheduler=args.scheduler, fresh=args.fresh)
     if args.json:
         emit_json(result.as_dict())
     for path in result.outputs:

@@ -128,16 +128,19 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(run=cmd_theory)
 
     p = sub.add_parser("validity", help="every closure against DSMC over a grid of mixtures",
-                       description="The validity map: DSMC sized to a tolerance on gamma, T*, P_xy*, P_yy*, "
-                                   "P_zz* at every grid point, each closure's relative error beside it "
-                                   "(docs/validity/ holds the committed run).")
+                       description="The validity map, the built-in scene validity (granf scenes --show "
+                                   "validity): DSMC sized to a tolerance on gamma, T*, P_xy*, P_yy*, P_zz* at "
+                                   "every grid point, each closure's relative error beside it (docs/validity/ "
+                                   "holds the committed run).")
     p.add_argument("--tolerance", type=float, default=0.002, metavar="TOL",
                    help="relative standard error of every observable, in [1e-4, 0.05] (default 0.002)")
-    p.add_argument("--seed", type=int, default=1, metavar="S", help="seed of the first point (default 1)")
+    p.add_argument("--seed", type=int, default=1, metavar="S",
+                   help="the scene's seed; each point's streams derive from it (default 1)")
     p.add_argument("--out", default="docs/validity", metavar="DIR", help="folder (default docs/validity)")
     p.add_argument("--workers", type=int, default=None, metavar="N", help="a local Dask cluster of N workers")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS", help="a running Dask scheduler")
     p.add_argument("--quiet", action="store_true", help="no progress on stderr")
+    p.add_argument("--fresh", action="store_true", help="ignore the cached DSMC results under --out")
     p.set_defaults(run=cmd_validity)
 
     p = sub.add_parser("dsmc", help="Direct Simulation Monte Carlo (Sec. IV)",

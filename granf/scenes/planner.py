@@ -43,6 +43,7 @@ MAX_POINTS = 100_000
 # transient the driver typically needs before measuring (reduced time).
 _COLLISIONS_PER_SECOND = 5e6
 _TRANSIENT = 30.0
+QUICK_TOLERANCE = 0.05
 _TOLERANCE_K = 25.0   # K of gamma at mu = 10 (granf cost): N R T ~ K / tolerance^2
 
 
@@ -245,7 +246,8 @@ def _check_dsmc_point(scene: Scene, point: dict, ds: DSMCMethod, t0: float) -> N
     try:
         with warnings.catch_warnings():   # warned once, when the run starts
             warnings.simplefilter("ignore")
-            check_composition(mixture, ds.particles, ds.allow_coarse)
+            if not ds.tolerance:          # a sized run chooses a particle number that meets it
+                check_composition(mixture, ds.particles, ds.allow_coarse)
     except InputError as exc:
         raise InputError(f"{scene.source}: methods.dsmc.particles: {exc}") from None
     try:
@@ -255,9 +257,10 @@ def _check_dsmc_point(scene: Scene, point: dict, ds: DSMCMethod, t0: float) -> N
 
 
 def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool) -> list[Task]:
-    if quick:
+    if quick:      # a smoke run: small and short; a sized one to 5% at most (0.2% takes seconds a point)
         ds = replace(ds, particles=min(ds.particles, QUICK_PARTICLES), replicas=1,
-                     measure_time=min(ds.measure_time, QUICK_MEASURE_TIME))
+                     measure_time=min(ds.measure_time, QUICK_MEASURE_TIME),
+                     tolerance=max(ds.tolerance, QUICK_TOLERANCE) if ds.tolerance else 0.0)
     flow, obs = scene.flow, scene.observe
     effects = dsmc_effects(flow, obs.quantities, obs.time_series, obs.distribution)
     threads = ds.threads or None      # not part of the key: results do not depend on it

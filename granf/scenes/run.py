@@ -411,6 +411,11 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
             caption = folder / f"{scene.name}-caption.txt"
             write_atomic(caption, fig.caption.strip() + "\n")
             out.append(str(caption))
+        if fig.kind == "validity":
+            from .validity import points, summary_dict
+            path = folder / f"{scene.name}-summary.json"
+            write_atomic(path, dumps(summary_dict(points(result.rows)), indent=1) + "\n")
+            out.append(str(path))
     manifest = folder / f"{scene.name}-manifest.json"
     write_atomic(manifest, dumps(result.manifest, indent=1))
     out.append(str(manifest))

@@ -50,7 +50,7 @@ from pathlib import Path
 from ..errors import InputError
 from ..jsonio import dumps
 from ..vocabulary import APPROXIMATIONS, BEST_CLOSURE, CLOSURES, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
-from .spec import (DSMCMethod, Figure, Methods, MixtureSweep, Observe, Output, Panel, SceneSpec, SeriesMethod,
+from .spec import (DSMCMethod, Figure, Mark, Methods, MixtureSweep, Observe, Output, Panel, SceneSpec, SeriesMethod,
                    TheoryMethod)
 
 __all__ = ["SceneError", "Scene", "FLOWS", "SWEEPABLE", "quantities_of", "parse_set"]
@@ -78,6 +78,9 @@ _FIGURE_DEFAULTS: dict[str, object] = {**{f.name: None for f in dataclass_fields
 _PANEL_DEFAULTS = {**{f.name: None for f in dataclass_fields(Panel)}, **_TOML_DEFAULTS["panel"]}
 FIGURE_X = ("alpha", "alpha_11", "alpha_22", "alpha_12", "mass_ratio", "concentration_ratio", "size_ratio",
             "dissipation_inverse", "time")
+FIGURE_KINDS = ("curves", "validity")
+_STYLE_MARKERS = "osD^v<>ph"
+_STYLE = re.compile(r"(-|--|:|-\.)[" + _STYLE_MARKERS + "]")
 
 
 # --set style "key=value" strings, or (key, value) pairs
@@ -375,6 +378,16 @@ class Scene:
             problem = _mathtext_problem(text)
             if problem:
                 self._fail(key, problem)
+        styles = full["styles"]
+        if not isinstance(styles, list) or not all(isinstance(v, str) and _STYLE.fullmatch(v) for v in styles):
+            self._fail("output.figure.styles", "must be a list of a line style and a marker per curve, "
+                                               f"like [\"-o\", \"--^\"] (lines -, --, :, -.; markers {_STYLE_MARKERS})")
+        if full["kind"] not in FIGURE_KINDS:
+            self._fail("output.figure.kind", f"must be one of {', '.join(FIGURE_KINDS)}, got {full['kind']!r}")
+        if full["kind"] == "validity":
+            self._validity_figure(fig, full)
+            out["figure"] = full
+            return
         if full["x"] not in FIGURE_X:
             self._fail("output.figure.x", f"must be one of {', '.join(FIGURE_X)}, got {full['x']!r}")
         if not isinstance(full["panels"], list) or not 1 <= len(full["panels"]) <= 4:
@@ -386,10 +399,11 @@ class Scene:
                 self._fail(f"output.figure.panels[{k}]", "must be a table like { y = \"gamma\" }")
             for key in p:
                 if key not in _PANEL_DEFAULTS:
-                    self._fail(f"output.figure.panels[{k}].{key}", "unknown key (a panel takes: y, log_y)")
+                    self._fail(f"output.figure.panels[{k}].{key}", "unknown key (a panel takes: y, log_y, marks)")
             p = dict(_PANEL_DEFAULTS, **p)
             if not isinstance(p["log_y"], bool):
                 self._fail(f"output.figure.panels[{k}].log_y", f"must be true or false, got {p['log_y']!r}")
+            self._marks(f"output.figure.panels[{k}].marks", p["marks"])
             if p["y"] not in observed:
                 self._fail(f"output.figure.panels[{k}].y", f"{p['y']!r} is not observed (observe.quantities)")
             panels.append(p)
@@ -397,6 +411,33 @@ class Scene:
         if full["x"] == "time" and not self.data["observe"]["time_series"]:
             self._fail("output.figure.x", "x = 'time' needs observe.time_series")
         out["figure"] = full
+
+    def _marks(self, where: str, marks) -> None:
+        if not isinstance(marks, list):
+            self._fail(where, "must be a list like [{ x = 0.75, value = 0.498, label = \"paper\" }]")
+        for j, mark in enumerate(marks):
+            if not isinstance(mark, dict) or set(mark) != {"x", "value", "label"}:
+                self._fail(f"{where}[{j}]", "must be a table of x, value and label")
+            for key in ("x", "value"):
+                v = mark[key]
+                if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                    self._fail(f"{where}[{j}].{key}", f"must be a number, got {v!r}")
+            if not isinstance(mark["label"], str) or _mathtext_problem(mark["label"]):
+                self._fail(f"{where}[{j}].label", "must be a string that draws (even $ count)")
+
+    def _validity_figure(self, fig: dict, full: dict) -> None:
+        """kind = "validity" compares theory rows with DSMC rows: it needs both
+        methods, and draws every observed quantity (no x, no panels)."""
+        for k in ("x", "panels", "log_x"):
+            if k in fig:
+                self._fail(f"output.figure.{k}", "not with kind = \"validity\" (it draws every quantity against alpha)")
+        methods = self.data["methods"]
+        if "dsmc" not in methods or "theory" not in methods:
+            self._fail("output.figure.kind", "\"validity\" compares the theory with DSMC: it needs "
+                                             "[methods.theory] and [methods.dsmc]")
+        if self.data["flow"]["kind"] != "shear":
+            self._fail("output.figure.kind", "\"validity\" is drawn for the shear flow")
+        full["x"], full["panels"] = "alpha", []
 
     # -- views ----------------------------------------------------------------------------------
     @property
@@ -443,8 +484,10 @@ def _spec_of(d: dict) -> SceneSpec:
                           float(t["tolerance"]), {k: tuple(t[k]) for k in SWEEPABLE if k in t},
                           t["seed_per_task"], t["start"])
     fig = d["output"].get("figure")
-    figure = None if fig is None else Figure(fig["x"], tuple(Panel(p["y"], p["log_y"]) for p in fig["panels"]),
-                                             fig["format"], fig["log_x"], fig["title"], fig["caption"])
+    figure = None if fig is None else Figure(fig["x"], tuple(Panel(p["y"], p["log_y"], tuple(
+        Mark(float(m["x"]), float(m["value"]), m["label"]) for m in p["marks"])) for p in fig["panels"]),
+                                             fig["format"], fig["log_x"], fig["title"], fig["caption"], fig["kind"],
+                                             tuple(fig["styles"]))
     obs = d["observe"]
     mix = d["mixture"]
     return SceneSpec(d["description"], MixtureSweep({k: tuple(mix[k]) for k in SWEEPABLE if k in mix}, mix["zip"]),

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-__all__ = ["MixtureSweep", "Observe", "TheoryMethod", "SeriesMethod", "DSMCMethod", "Methods", "Panel", "Figure",
+__all__ = ["Mark", "MixtureSweep", "Observe", "TheoryMethod", "SeriesMethod", "DSMCMethod", "Methods", "Panel", "Figure",
            "Output", "SceneSpec"]
 
 
@@ -89,14 +89,26 @@ class Methods:
 
 
 @dataclass(frozen=True)
+class Mark:
+    """A value printed elsewhere (the paper's text), drawn as a cross on a panel."""
+
+    x: float
+    value: float
+    label: str
+
+
+@dataclass(frozen=True)
 class Panel:
     y: str
     log_y: bool = False
+    marks: tuple[Mark, ...] = ()
 
 
 @dataclass(frozen=True)
 class Figure:
-    """[output.figure]: x is one of schema.FIGURE_X."""
+    """[output.figure]: x is one of schema.FIGURE_X. kind "curves": the
+    panels against x; "validity": every theory's relative error against the
+    DSMC point of the same mixture (granf.scenes.validity; x and panels unused)."""
 
     x: str
     panels: tuple[Panel, ...]
@@ -104,6 +116,8 @@ class Figure:
     log_x: bool = False
     title: str = ""
     caption: str = ""
+    kind: str = "curves"
+    styles: tuple[str, ...] = ()    # per curve, in the sweep's order: line style then marker ("-o", "--^")
 
 
 @dataclass(frozen=True)

@@ -165,8 +165,11 @@ def all_roots(lane: Lane) -> tuple[list[tuple[float, bool]], float]:
     grid, r = scan(lane, lo, hi)
     s_lo, s_hi = selected_bracket(lane, grid, r)
     selected = float(s_lo) if s_lo == s_hi else _refine(lane, float(s_lo), float(s_hi))
-    roots = [(_refine(lane, float(grid[k]), float(grid[k + 1])), bool(r[k] > 0))
-             for k in range(len(grid) - 1) if (r[k] > 0) != (r[k + 1] > 0)]
+    positive = r > 0
+    cells = np.flatnonzero(positive[:-1] != positive[1:])
+    if cells.size == 1 and grid[cells[0]] <= selected <= grid[cells[0] + 1]:
+        return [(selected, True)], selected      # an ordinary mixture: the one root is the selected one
+    roots = [(_refine(lane, float(grid[k]), float(grid[k + 1])), bool(positive[k])) for k in cells]
     # The selected root is the same root as one of these, found from a
     # sub-bracket; keep one copy (two roots inside one cell are both kept).
     roots = [(lg, st) for lg, st in roots if abs(lg - selected) > 1e-9 * max(1.0, abs(selected))]

@@ -1,0 +1,72 @@
+"""The built-in figures draw what the paper draws and what the table says:
+the paper's styles per curve, residual panels whose points are the table's
+DSMC/theory - 1, and figure keys refused with their name when wrong."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from granf import scenes
+from granf.scenes import figures
+from granf_cli import granf_in_process
+
+
+@pytest.mark.parametrize("name,expected", [
+    ("fig2", [(10.0,), (2.0,), (1.0,)]),                   # mu = 10 solid, circles (the paper's captions)
+    ("fig5", [(1 / 3,), (3.0,)]),                          # delta = 1/3 solid, circles
+    ("fig7", [(2.0,), (1.0,)]),                            # w = 2 solid, circles; w = 1 dashed, triangles
+])
+def test_curves_follow_the_order_the_scene_lists(name, expected):
+    scene = scenes.load(name)
+    key = {"fig2": "mass_ratio", "fig5": "concentration_ratio", "fig7": "size_ratio"}[name]
+    got = figures._curve_order(scene, [key], set(expected[::-1]))
+    assert got == expected
+
+
+def test_fig7_takes_the_paper_s_triangles_for_w_1():
+    assert scenes.load("fig7").output.figure.styles == ("-o", "--^")
+
+
+def test_residuals_are_dsmc_over_the_interpolated_theory():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots()
+    t_raw = np.linspace(0.4, 1.0, 200)
+    t_ys = 1 + t_raw**2                        # a theory line
+    raw = np.array([0.5, 0.75, 0.95])
+    ys = (1 + raw**2) * np.array([1.01, 0.98, 1.0])
+    err = np.array([0.002, 0.003, 0.001])
+    figures._residuals(ax, raw, raw, ys, err, {"theory:two-temperature": (t_raw, t_ys)}, "o")
+    (container,) = ax.containers
+    line = container.lines[0]
+    np.testing.assert_allclose(line.get_ydata(), [1.0, -2.0, 0.0], atol=2e-3)   # percent; interpolation 1e-5
+    bars = container.lines[2][0].get_segments()
+    np.testing.assert_allclose([s[1, 1] - s[0, 1] for s in bars], 2 * 100 * err / (1 + raw**2), rtol=1e-5)
+    plt.close(fig)
+
+
+def test_a_figure_with_dsmc_and_theory_has_its_residual_panels(tmp_path):
+    result = scenes.run_scene(scenes.load("fig4"), quick=True, out=str(tmp_path), progress=False)
+    svg = (tmp_path / "fig4.svg").read_text()
+    assert svg.count('<g id="axes_') == 8        # four panels, four residual panels
+    assert "DSMC/th." in svg or "DSMC/th" in svg.replace("<!-- ", "")
+    assert {r["method"] for r in result.rows} >= {"theory:two-temperature", "theory:quadratic",
+                                                  "theory:quadratic-a2", "dsmc"}
+
+
+@pytest.mark.parametrize("value", ['["-x"]', '["o-"]', '"-o"', '[1]'])
+def test_bad_styles_are_refused_naming_the_key(capsys, value):
+    r = granf_in_process(capsys, "plan", "fig7", "--set", f"output.figure.styles={value}")
+    assert r.returncode == 2 and "output.figure.styles" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_a_sized_scene_run_takes_the_scene_s_replicas(tmp_path):
+    """methods.dsmc.replicas above the sizing's 4 is the sized run's (the
+    figures ask for 8: their error bars are then surer)."""
+    scene = scenes.load("fig3", overrides=["mixture.mass_ratio=1", "methods.dsmc.alpha=[0.8]",
+                                           "methods.dsmc.tolerance=0.02", "methods.theory.closures=[\"sonine\"]"])
+    result = scenes.run_scene(scene, out=str(tmp_path), progress=False)
+    (r,) = result.dsmc_results.values()
+    assert r.settings["replicas"] == 8

@@ -1,0 +1,122 @@
+"""The validity map (granf.scenes.validity, the built-in scene `validity`,
+`granf validity`): its grid is the one asked for, its summary is the
+relative error recomputed here from the table it writes, and a scene that
+cannot draw it is refused with the key named."""
+
+from __future__ import annotations
+
+import csv
+import itertools
+import json
+import math
+from pathlib import Path
+
+import pytest
+
+from granf import scenes
+from granf.scenes import validity
+from granf_cli import granf_in_process
+
+SMALL = Path(__file__).parent / "scenes" / "validity-small.toml"
+
+
+def test_builtin_scene_is_the_grid_of_the_issue():
+    scene = scenes.load("validity")
+    p = scenes.plan(scene)
+    got = sorted((q["mass_ratio"], q["concentration_ratio"], q["size_ratio"], q["alpha"]) for q in p.points)
+    alphas = (0.5, 0.6, 0.7, 0.8, 0.9, 0.95)
+    want = [(mu, 1, 1, a) for mu, a in itertools.product((1, 2, 4, 10), alphas)]
+    want += [(4, d, 1, a) for d, a in itertools.product((0.1, 1 / 3, 3), alphas)]
+    want += [(1, 1, 2, a) for a in alphas] + [(10, 0.1, 1, 0.75), (10, 0.01, 1, 0.75)]
+    assert got == sorted(want)
+    ds = scene.methods.dsmc
+    assert ds.tolerance == 0.002
+    dsmc_tasks = [t for t in p.tasks if t.kind == "dsmc"]
+    assert len(dsmc_tasks) == 50 and all(len(t.points) == 1 for t in dsmc_tasks)   # --workers spreads them
+    assert set(dsmc_tasks[0].settings["observables"]) == set(validity.OBSERVABLES)
+    assert scene.methods.theory.closures == ("sonine", "quadratic", "quadratic-a2")
+    assert scene.output.figure.kind == "validity"
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    out = tmp_path_factory.mktemp("validity")
+    result = scenes.run_scene(scenes.load(SMALL), out=str(out), progress=False)
+    return result, out
+
+
+def test_summary_is_the_relative_error_of_the_table(small):
+    """Recomputed from validity-small.csv alone: the largest |theory/DSMC - 1|
+    at alpha >= 0.6 (the alpha = 0.5 point apart) over families sampled in
+    alpha (the single mu = 10, delta = 0.1 point apart), and N2 from P_zz - P_yy."""
+    _, out = small
+    rows = list(csv.DictReader(open(out / "validity-small.csv")))
+    name = {"theory:two-temperature": "sonine", "theory:quadratic": "quadratic",
+            "theory:quadratic-a2": "quadratic-a2"}
+    key = lambda r: (float(r["mass_ratio"]), float(r["concentration_ratio"]), float(r["alpha_12"]))  # noqa: E731
+    dsmc = {key(r): r for r in rows if r["method"] == "dsmc"}
+    sampled = [k for k in dsmc if k[0] != 10 and k[2] >= 0.6]
+    summary = json.loads((out / "validity-small-summary.json").read_text())["summary"]
+    assert set(summary) == set(name.values())
+    for method, closure in name.items():
+        theory = {key(r): r for r in rows if r["method"] == method}
+        for q in validity.OBSERVABLES:
+            worst = max(abs(float(theory[k][q]) / float(dsmc[k][q]) - 1) for k in sampled)
+            assert summary[closure][q] == pytest.approx(worst, rel=1e-12), (closure, q)
+        n2 = max(abs((float(theory[k]["P_zz"]) - float(theory[k]["P_yy"]))
+                     / (float(dsmc[k]["P_zz"]) - float(dsmc[k]["P_yy"])) - 1) for k in sampled)
+        assert summary[closure]["N2"] == pytest.approx(n2, rel=1e-12)
+    assert summary["sonine"]["N2"] == pytest.approx(1.0, abs=1e-12)    # first Sonine: P_zz = P_yy
+
+
+def test_errors_carry_the_dsmc_uncertainty(small):
+    result, out = small
+    pts = validity.points(result.rows)
+    assert [p.sampled_in_alpha for p in pts] == [True, True, True, True, True, False]
+    p = pts[0]
+    for q in validity.OBSERVABLES:
+        rel, err = p.relative_error("quadratic-a2", q)
+        t, d, e = p.theory["quadratic-a2"][q], p.dsmc[q], p.dsmc_error[q]
+        assert err == pytest.approx(abs(t / d) * e / abs(d), rel=1e-12) and 0 < err < 0.05
+    points = json.loads((out / "validity-small-summary.json").read_text())["points"]
+    assert len(points) == 6 and points[-1]["family"] == "mu=10, delta=0.1, w=1"
+
+
+def test_figure_has_a_panel_per_theory_and_quantity(small):
+    _, out = small
+    svg = (out / "validity-small.svg").read_text()
+    assert svg.count('<g id="axes_') == 3 * len(validity.OBSERVABLES)
+    for c in ("sonine", "quadratic", "quadratic-a2"):
+        assert f"<!-- {c} -->" in svg
+    assert (out / "validity-small-caption.txt").read_text().strip() == "small"
+
+
+@pytest.mark.parametrize("override,flag", [
+    ("output.figure.kind=bars", "output.figure.kind"),
+    ("output.figure.x=alpha", "output.figure.x"),
+])
+def test_bad_validity_figures_are_refused_naming_the_key(capsys, override, flag):
+    r = granf_in_process(capsys, "plan", str(SMALL), "--set", override)
+    assert r.returncode == 2 and flag in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_validity_figure_needs_dsmc(tmp_path, capsys):
+    text = SMALL.read_text().replace("[methods.dsmc]\ntolerance = 0.05\nseed = 3\n", "")
+    path = tmp_path / "nodsmc.toml"
+    path.write_text(text)
+    r = granf_in_process(capsys, "plan", str(path))
+    assert r.returncode == 2 and "output.figure.kind" in r.stderr and "[methods.dsmc]" in r.stderr
+
+
+def test_validity_command_refuses_a_bad_tolerance_before_running(capsys, tmp_path):
+    r = granf_in_process(capsys, "validity", "--tolerance", "0.5", "--out", str(tmp_path / "v"))
+    assert r.returncode == 2 and "tolerance" in r.stderr and not (tmp_path / "v").exists()
+
+
+def test_summary_of_a_point_without_a_state_is_nan():
+    p = validity.ValidityPoint({"mass_ratio": 1, "concentration_ratio": 1, "size_ratio": 1, "alpha_11": 0.7,
+                                "alpha_22": 0.7, "alpha_12": 0.7}, "f", True,
+                               {q: 1.0 + 0.1 * k for k, q in enumerate(validity.OBSERVABLES)},
+                               {q: 0.01 for q in validity.OBSERVABLES},
+                               {"quadratic": {q: math.nan for q in validity.OBSERVABLES}})
+    assert all(math.isnan(v) for v in validity.summary([p, p])["quadratic"].values())
