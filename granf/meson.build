@@ -13,6 +13,7 @@ py.install_sources(
   '__main__.py',
   'atomic.py',
   'errors.py',
+  'figure_bytes.py',
   'jsonio.py',
   'mixture.py',
   'py.typed',

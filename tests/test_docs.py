@@ -37,3 +37,15 @@ def test_the_gallery_shows_every_built_in_scene_with_its_figure():
     # the figures' tables are committed beside them, and say what the figure shows
     for folder, name in re.findall(r"\]\(((?:gallery/)?\w+)/(\w+)\.\w+\)", text):
         assert (DOCS / folder / f"{name}.csv").exists(), folder
+
+
+def test_the_scenes_guide_csv_excerpt_is_what_the_scene_writes(tmp_path):
+    """docs/guide/scenes.md quotes the first lines of the cooling-gamma
+    scene's table: the header, the first theory row and the first DSMC row,
+    as `granf run docs/scenes/cooling-gamma.toml` writes them."""
+    text = (DOCS / "guide" / "scenes.md").read_text(encoding="utf-8")
+    excerpt = re.search(r"```\n(method,.*?)\n```", text, re.S).group(1).splitlines()
+    scenes.run_scene(scenes.load(DOCS / "scenes" / "cooling-gamma.toml"), out=str(tmp_path), progress=False)
+    lines = (tmp_path / "cooling-gamma.csv").read_text().splitlines()
+    first = {kind: next(line for line in lines if line.startswith(kind)) for kind in ("theory", "dsmc")}
+    assert excerpt == [lines[0], first["theory"], first["dsmc"]]

@@ -70,3 +70,13 @@ def test_a_sized_scene_run_takes_the_scene_s_replicas(tmp_path):
     result = scenes.run_scene(scene, out=str(tmp_path), progress=False)
     (r,) = result.dsmc_results.values()
     assert r.settings["replicas"] == 8
+
+
+def test_a_figure_drawn_again_is_the_same_bytes(tmp_path):
+    """No creation date and fixed SVG ids: a regenerated figure differs from
+    the committed one only where what it shows does."""
+    scene = scenes.load("fig7")
+    scenes.run_scene(scene, quick=True, out=str(tmp_path), progress=False)
+    first = (tmp_path / "fig7.svg").read_bytes()
+    scenes.run_scene(scene, quick=True, out=str(tmp_path), progress=False)     # DSMC from the cache
+    assert (tmp_path / "fig7.svg").read_bytes() == first and b"<dc:date>" not in first

@@ -11,9 +11,10 @@ biases as bands of their uncertainty. Log-log, 1e-5 to 1, with a grid."""
 
 from __future__ import annotations
 
-import io
 import math
 from typing import Any
+
+from ..figure_bytes import figure_bytes
 
 __all__ = ["draw"]
 
@@ -87,7 +88,6 @@ def draw(report, fmt: str = "png") -> bytes:
     fig.suptitle(f"What accuracy costs: $\\mu={m.mass_ratio:g}$, $\\delta={m.concentration_ratio:g}$, "
                  f"$w={m.size_ratio:g}$, $\\alpha={m.alpha_12:g}$", fontsize=10)
     fig.tight_layout()
-    buf = io.BytesIO()
-    fig.savefig(buf, format=fmt, dpi=300)
+    out = figure_bytes(fig, fmt)
     plt.close(fig)
-    return buf.getvalue()
+    return out

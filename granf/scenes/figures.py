@@ -7,10 +7,11 @@ grid labelled (a)-(d). matplotlib is imported here only, with Agg."""
 
 from __future__ import annotations
 
-import io
 from fractions import Fraction
 
 import numpy as np
+
+from ..figure_bytes import figure_bytes
 
 __all__ = ["draw", "LABELS"]
 
@@ -249,10 +250,9 @@ def draw(result) -> bytes:
     w, h = fig.get_size_inches()      # margins in inches: the labels fit whatever the panel count
     fig.subplots_adjust(left=0.8 / w, right=1 - 0.15 / w, top=1 - (0.62 if offset_note else 0.45) / h,
                         bottom=(1.05 if residuals and len(axes) == 1 else 0.85 if residuals else 0.55) / h)
-    buf = io.BytesIO()
-    fig.savefig(buf, format=spec.format, dpi=300)
+    out = figure_bytes(fig, spec.format)
     plt.close(fig)
-    return buf.getvalue()
+    return out
 
 
 def _name(method: str, both: bool) -> str:

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from ..figure_bytes import figure_bytes
 from ..vocabulary import CLOSURES
 
 __all__ = ["OBSERVABLES", "TARGETS", "ALPHA_MIN", "ValidityPoint", "points", "summary", "summary_dict", "draw"]
@@ -115,8 +116,6 @@ def draw(result) -> bytes:
     """Relative error against DSMC, one panel per quantity (rows) and closure
     (columns), one marker per family, DSMC's uncertainty as error bars and
     the targets as a grey band."""
-    import io
-
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -153,7 +152,6 @@ def draw(result) -> bytes:
     fig.legend(loc="lower center", ncol=3, fontsize=8, frameon=False)
     fig.tight_layout(rect=(0, 0.07, 1, 1))
     spec = result.scene.output.figure
-    buf = io.BytesIO()
-    fig.savefig(buf, format=spec.format, dpi=300)
+    out = figure_bytes(fig, spec.format)
     plt.close(fig)
-    return buf.getvalue()
+    return out
