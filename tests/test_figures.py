@@ -80,3 +80,18 @@ def test_a_figure_drawn_again_is_the_same_bytes(tmp_path):
     first = (tmp_path / "fig7.svg").read_bytes()
     scenes.run_scene(scene, quick=True, out=str(tmp_path), progress=False)     # DSMC from the cache
     assert (tmp_path / "fig7.svg").read_bytes() == first and b"<dc:date>" not in first
+
+
+def test_a_time_series_starts_at_the_starting_state():
+    """Fig. 1 starts from Maxwellians at one T(0) (Eq. 4.2): the series'
+    first row is t = 0 and that state as sampled, gamma = 1 and
+    T* = T(0)/T_s x T*_s within the sampling noise of N R = 2 x 10^4 particles."""
+    from granf import Mixture, dsmc, theory
+    m = Mixture.common_alpha(4, 1, 1, 0.75)
+    r = dsmc.run(m, "shear", particles=10_000, replicas=2, seed=5, measure_time=5.0, initial_temperature=0.2,
+                 start="maxwellian", time_series=True)
+    ts = r.time_series
+    assert ts["reduced_time"][0] == 0.0 and ts["reduced_time"][1] > 0
+    assert abs(ts["gamma"][0] - 1) < 0.05                          # noise about 1.2%
+    assert ts["T_star"][0] / (0.2 * theory.solve(m).T_star) == pytest.approx(1, abs=0.03)
+    assert abs(ts["gamma"][1] - 1) < abs(ts["gamma"][-1] - 1)      # it then moves to the steady gamma

@@ -28,7 +28,7 @@ from .checkpoint import write as write_checkpoint
 from .distribution import distribution as velocity_distribution
 from .record import LoopState
 from ..theory.relaxation import SLOW_QUANTITIES, check_relaxation, relaxation_time
-from .reduced import steady_statistics
+from .reduced import reduced_observables, steady_statistics
 from .state import EFFECTS, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, check_composition
 from .stepping import run_to_steady
 from .units import SimulationUnits
@@ -503,6 +503,13 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
         measured_keys = [k for k in _TIME_SERIES_KEYS
                          if not (k.startswith("P_") and not st.tensor) and not (k == "zeta_star" and not st.energy)]
         ts.update({k: v for k, v in series.items() if k in measured_keys})
+        if loop.initial_moments is not None:
+            # the first row: the starting state itself, t = 0 (its moments; no
+            # collision has happened yet, so no cooling rate: NaN, written empty)
+            start = reduced_observables(units, loop.initial_moments.mean(axis=0), np.zeros(2))
+            start["zeta_star"] = math.nan
+            ts = {k: np.concatenate([[0.0 if k in ("reduced_time", "time_paper_units") else start[k]],
+                                     np.asarray(v, dtype=float)]) for k, v in ts.items()}
     return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
                       sim.velocities.copy() if keep_velocities else None, units,
                       velocity_distribution(kept) if st.distribution else None)

@@ -69,11 +69,14 @@ class LoopState:
     """Where stepping to the steady state stands: with the Simulation, all a
     checkpoint needs to continue the run to exactly the uninterrupted result."""
 
-    def __init__(self, record=None, reduced_time=0.0, t_ref=None, histograms=None):
+    def __init__(self, record=None, reduced_time=0.0, t_ref=None, histograms=None, initial_moments=None):
         self.record = record if record is not None else SampleRecord()
         self.reduced_time = reduced_time
         self.t_ref = t_ref
         self.histograms = histograms if histograms is not None else []
+        # (replicas, 2, 6) second moments m_i <V V>_i of the velocities at t = 0,
+        # kept for a time series, whose first row is then the starting state
+        self.initial_moments = initial_moments
 
     def snapshot(self) -> tuple[dict, dict]:
         """(header, arrays) for a checkpoint (granf.dsmc.checkpoint.write)."""
@@ -84,6 +87,8 @@ class LoopState:
         if r.n:
             arrays.update(moments=r.moments, energy=r.energy, intervals=r.intervals, sample_steps=r.steps,
                           reduced_times=r.reduced_times, times=r.times)
+        if self.initial_moments is not None:
+            arrays["initial_moments"] = self.initial_moments
         for k, (t, counts, sums) in enumerate(self.histograms):
             arrays[f"hist_{k}_time"] = np.array(t)
             arrays[f"hist_{k}_counts"] = counts
@@ -101,4 +106,4 @@ class LoopState:
                 raise ValueError("sample count")
         histograms = [(float(arrays[f"hist_{k}_time"]), arrays[f"hist_{k}_counts"], arrays[f"hist_{k}_sums"])
                       for k in range(header["histograms"])]
-        return cls(record, header["reduced_time"], header["t_ref"], histograms)
+        return cls(record, header["reduced_time"], header["t_ref"], histograms, arrays.get("initial_moments"))

@@ -19,6 +19,20 @@ from .statistics import mser_truncation
 __all__ = ["run_to_steady"]
 
 
+def second_moments(sim: Simulation) -> np.ndarray:
+    """(replicas, 2, 6) m_i <V_a V_b>_i of each species, components in
+    vocabulary.TENSOR_COMPONENTS order: what the kernel accumulates, of the
+    velocities as they are now."""
+    v = sim.velocities                     # (3, N, replicas)
+    n1 = sim.units.n1
+    out = np.empty((v.shape[2], 2, 6))
+    for i, (sl, m) in enumerate(((slice(0, n1), sim.units.masses[0]), (slice(n1, None), sim.units.masses[1]))):
+        vs = v[:, sl, :]
+        for k, (a, b) in enumerate(((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))):
+            out[:, i, k] = m * np.mean(vs[a] * vs[b], axis=0)
+    return out
+
+
 def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, after_chunk=None):
     """Advance in chunks until MSER finds the end of the transient, the slow
     temperature mode has had the time it needs (granf.theory.relaxation), and
@@ -30,6 +44,9 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
     measure_time, max_time = settings.measure_time, settings.max_time
     if loop.t_ref is None:
         loop.t_ref = float(sim.temperatures().max())
+    if settings.time_series and loop.reduced_time == 0.0 and loop.initial_moments is None \
+            and getattr(sim, "velocities", None) is not None:     # (replica blocks on a cluster keep theirs)
+        loop.initial_moments = second_moments(sim)
     record = loop.record
     energy_on = bool(bits & MEASURE_ENERGY)
     slowest = shortest_transient(sim.mixture, flow, settings.initial_temperature)

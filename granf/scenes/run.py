@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import math
 import io
 import sys
 import time
@@ -380,6 +381,12 @@ def _row(method, point, values, errors, t0) -> dict:
     return row
 
 
+def _cell(v) -> str:
+    """A number as the CSV holds it; a value not measured (NaN) is left empty."""
+    v = float(v)
+    return repr(v) if math.isfinite(v) else ""
+
+
 def _write_outputs(result: SceneResult, folder: Path) -> None:
     scene = result.scene
     folder.mkdir(parents=True, exist_ok=True)
@@ -397,7 +404,7 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
         w.writerow(["run", "initial_temperature", *keys])
         for n, ts in enumerate(result.time_series):
             for i in range(len(ts[keys[0]])):
-                w.writerow([n, ts["initial_temperature"], *(repr(float(ts[k][i])) for k in keys)])
+                w.writerow([n, ts["initial_temperature"], *(_cell(ts[k][i]) for k in keys)])
         path = folder / f"{scene.name}-time-series.csv"
         write_atomic(path, buf.getvalue())
         out.append(str(path))
