@@ -464,8 +464,12 @@ def test_fig1_starts_from_maxwellians_at_one_temperature_and_writes_only_what_it
     does not measure the tensor: the kernel's P there is the trace alone)."""
     result = scenes.run_scene(scenes.load("fig1"), quick=True, progress=False, out=str(tmp_path))
     assert len(result.time_series) == 3
+    (r, *_) = result.dsmc_results.values()
+    n1, n2 = r.settings["N1"], r.settings["N2"]
+    sigma = (2 / (3 * n1) + 2 / (3 * n2)) ** 0.5                   # of a sampled gamma: 7.7% at N = 600
     for ts in result.time_series:
-        assert abs(ts["gamma"][0] - 1) < 0.15, ts["gamma"][:3]        # 600 particles: a few % noise
+        assert ts["reduced_time"][0] == 0.0                         # the first row is the starting state
+        assert abs(ts["gamma"][0] - 1) < 4 * sigma, ts["gamma"][:3]  # the theory's start had gamma = 1.8
         assert not any(k.startswith("P_") for k in ts) and "zeta_star" not in ts
     header = (tmp_path / "fig1-time-series.csv").read_text().splitlines()[0].split(",")
     assert "T_star" in header and not any(h.startswith("P_") for h in header)

@@ -507,7 +507,7 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
             # the first row: the starting state itself, t = 0 (its moments; no
             # collision has happened yet, so no cooling rate: NaN, written empty)
             start = reduced_observables(units, loop.initial_moments.mean(axis=0), np.zeros(2))
-            start["zeta_star"] = math.nan
+            start["zeta_star"] = np.array(math.nan)
             ts = {k: np.concatenate([[0.0 if k in ("reduced_time", "time_paper_units") else start[k]],
                                      np.asarray(v, dtype=float)]) for k, v in ts.items()}
     return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
