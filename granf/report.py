@@ -54,14 +54,19 @@ def theory_table(state) -> str:
             ["P_xy*", f(state.P_xy), f(s1.P_xy), f(s2.P_xy)]]
     text = "\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows) + \
         "\n(partial P_i* = P_i/(x_i p), total P* = P/p)"
-    if len(state.steady_states) > 1:
-        text += (f"\n\n{len(state.steady_states)} steady states; shown: the one reached from equipartition "
-                 "T1 = T2 (marked *)\n")
-        srows = [[("* " if b.selected else "  ") + f"{b.gamma:.6g}", f"{b.a_star:.6g}", f"{b.T_star:.6g}",
-                  f"{b.P_xy:.6g}", f"{b.P_yy:.6g}", f"{b.P_xx:.6g}", "stable" if b.stable else "unstable"]
-                 for b in state.steady_states]
-        text += format_table(["gamma", "a*", "T*", "P_xy*", "P_yy*", "P_xx*", "relaxation"], srows)
-    return text
+    return text + _steady_states_text(state.steady_states, "the one reached from equipartition T1 = T2", "P_xx",
+                                      "relaxation")
+
+
+def _steady_states_text(branches, shown: str, third: str, stability: str) -> str:
+    """Several steady states as a table (the one shown marked *); nothing for one."""
+    if len(branches) <= 1:
+        return ""
+    rows = [[("* " if b.selected else "  ") + f"{b.gamma:.6g}", f"{b.a_star:.6g}", f"{b.T_star:.6g}",
+             f"{b.P_xy:.6g}", f"{b.P_yy:.6g}", f"{getattr(b, third):.6g}", "stable" if b.stable else "unstable"]
+            for b in branches]
+    return (f"\n\n{len(branches)} steady states; shown: {shown} (marked *)\n"
+            + format_table(["gamma", "a*", "T*", "P_xy*", "P_yy*", f"{third}*", stability], rows))
 
 
 def closure_table(state) -> str:
@@ -88,14 +93,8 @@ def closure_table(state) -> str:
             + (f"linearly stable: the slowest perturbation decays at the rate {-state.growth_rate:.3g} nu"
                if state.stable else f"linearly UNSTABLE: a perturbation grows at the rate {state.growth_rate:.3g} "
                "nu, so a simulation leaves this state"))
-    if len(state.steady_states) > 1:
-        text += (f"\n\n{len(state.steady_states)} steady states; shown: the one continued from the "
-                 "first-Sonine state reached from equipartition (marked *)\n")
-        srows = [[("* " if b.selected else "  ") + f"{b.gamma:.6g}", f"{b.a_star:.6g}", f"{b.T_star:.6g}",
-                  f"{b.P_xy:.6g}", f"{b.P_yy:.6g}", f"{b.P_zz:.6g}", "stable" if b.stable else "unstable"]
-                 for b in state.steady_states]
-        text += format_table(["gamma", "a*", "T*", "P_xy*", "P_yy*", "P_zz*", "linear stability"], srows)
-    return text
+    return text + _steady_states_text(state.steady_states, "the one continued from the first-Sonine state reached "
+                                      "from equipartition", "P_zz", "linear stability")
 
 
 def precision_table(errors: dict) -> str:
