@@ -19,7 +19,6 @@ import warnings
 import numpy as np
 import pytest
 
-import golden
 from golden import ALPHAS, DELTAS, MUS, WS
 from granf.mixture import Mixture
 from granf.theory import solve, solve_curve
@@ -105,7 +104,6 @@ def test_the_second_state_is_unstable_by_the_nonlinear_dynamics_too(closure):
     assert math.exp(z[-1]) == pytest.approx(states[1].gamma, rel=1e-12)
     G = _dynamics(lane, closure, z[-2])
     Y = _steady_Y(lane, closure, z)
-    n = Y.size
     A = np.column_stack([(G(Y + e) - G(Y - e)) / (2 * e[k]) for k, e in
                          enumerate(np.diag(1e-6 * np.abs(Y) + 1e-9))])
     assert np.max(np.linalg.eigvals(A).real) == pytest.approx(states[1].growth_rate, rel=1e-4)

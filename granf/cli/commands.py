@@ -390,7 +390,6 @@ def _execute(scene, out, *, quick=False, quiet=False, workers=None, scheduler=No
 
 
 def cmd_run(args) -> int:
-    from .. import scenes
     from ..errors import writable_folder
     _empty_out(args)
     if args.out is not None:

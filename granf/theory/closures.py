@@ -31,8 +31,8 @@ from .equations import Lane, kinematics, steady_terms
 from .shear import TheoryResult, solve, solve_curve
 from .roots import SCAN_POINTS, brentq, physical_range
 
-__all__ = ["CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "closure_steady_states", "growth_rate", "ClosureCurve", "ClosureCooling", "solve_closure",
-           "solve_closure_curve", "cooling_closure"]
+__all__ = ["CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "ClosureCurve", "ClosureCooling", "solve_closure",
+           "solve_closure_curve", "closure_steady_states", "growth_rate", "cooling_closure"]
 
 BEST = BEST_CLOSURE
 _MAX_ITERATIONS = 40
@@ -161,7 +161,7 @@ def _moments(lane: Lane, closure: str, z: np.ndarray, a_star: float) -> np.ndarr
 
 def _moment_jacobian(lane: Lane, closure: str, z: np.ndarray) -> np.ndarray:
     """d_moments/dz at the steady state z (T = 1 there), differentiated by hand
-    (tests/test_closures.py checks it against differences of _moments)."""
+    (tests/test_closures_stability.py checks it against differences of _moments)."""
     m = lane.m
     g1, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
     dlog_g = (1 - m.x1 * g1, -m.x1 * g1)            # d ln gamma_i / d ln gamma, from (2.25)
