@@ -8,10 +8,19 @@ delta = w = 1, alpha = 0.75 in steady shear, on this machine, in one run:
   command line (`granf dsmc --tolerance 0.001 --quantities P_xy`);
 * the new user's command of the issue, `granf dsmc --particles 5000
   --replicas 8`: its wall time and its P_xy error;
+* from the shell over seeds 1-10 (issue 22's targets): `granf dsmc
+  --tolerance 0.001 --quantities P_xy` and the same for P_xy,gamma,T_star,
+  median and worst wall seconds and how many seeds land within [0.8, 1.0] of
+  the tolerance, and the start-up (seconds from the interpreter's start to the
+  first kernel call). --python picks the interpreter that runs granf (an
+  installed wheel: `make wheel`; the editable build pays a rebuild check and,
+  here, uncached bytecode at every start), --baseline-python an older build,
+  run seed by seed alternately with it so that the machine's load falls on both;
 * the kernel's cost per candidate pair with the shear and measurement stages
   on, at N = 1e4, 1e5, 1e6, one thread and two threads over four replicas,
   with the plain NumPy engine in the same run as the ratio baseline.
 Medians of repeats. Run: python benchmarks/bench_accuracy.py [--repeats 3] [--json out.json]
+[--only cli] [--seeds 10] [--python PY] [--baseline-python PY]
 """
 
 import argparse
@@ -56,6 +65,77 @@ def cli_seconds(args, repeats):
     return statistics.median(times), last
 
 
+# Seconds from the interpreter's start to the first kernel call of a command:
+# the kernel entry is wrapped before the CLI runs, and the run stops there.
+_STARTUP = """
+import sys, time
+t0 = time.perf_counter()
+import granf.dsmc.state as st
+def first(self, *a, **k):
+    print(time.perf_counter() - t0)
+    raise SystemExit(0)
+st.Simulation.advance = first
+from granf.cli import main
+sys.argv = ["granf", *sys.argv[1:]]
+main()
+"""
+
+
+def startup_seconds(python, args, repeats=5):
+    """Median over repeats: the interpreter's own start (python -c pass) plus
+    the time from it to the first kernel call of `granf args`."""
+    bare = []
+    to_kernel = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        subprocess.run([python, "-c", "pass"], check=True)
+        bare.append(time.perf_counter() - t)
+        out = subprocess.run([python, "-c", _STARTUP, *args], capture_output=True, text=True, check=True)
+        to_kernel.append(float(out.stdout.split()[-1]))
+    return statistics.median(bare) + statistics.median(to_kernel)
+
+
+def cli_over_seeds(pythons, args, seeds, tolerance):
+    """{label: [(wall seconds, worst achieved / tolerance, extensions), ...]}
+    for `granf dsmc args --seed s` over the seeds, the interpreters alternated seed by seed."""
+    out = {label: [] for label in pythons}
+    for seed in seeds:
+        for label, python in pythons.items():
+            t = time.perf_counter()
+            res = subprocess.run([python, "-m", "granf", "dsmc", *args, "--seed", str(seed), "--json", "--quiet"],
+                                 capture_output=True, text=True, check=True)
+            wall = time.perf_counter() - t
+            tol = json.loads(res.stdout)["counters"]["tolerance"]
+            out[label].append((wall, max(tol["achieved"].values()) / tolerance, tol["extensions"]))
+    return out
+
+
+def cli_section(args):
+    pythons = {"this build": args.python}
+    if args.baseline_python:
+        pythons["baseline"] = args.baseline_python
+    rows, payload = [], {}
+    for quantities in ("P_xy", "P_xy,gamma,T_star"):
+        runs = cli_over_seeds(pythons, ["--tolerance", "0.001", "--quantities", quantities],
+                              range(1, args.seeds + 1), 0.001)
+        payload[quantities] = runs
+        for label, r in runs.items():
+            walls = [w for w, _, _ in r]
+            inside = sum(0.8 <= a <= 1.0 for _, a, _ in r)
+            rows.append((f"granf dsmc --tolerance 0.001 --quantities {quantities} ({label}), seeds 1-{args.seeds}",
+                         f"median {statistics.median(walls):.2f} s, worst {max(walls):.2f} s; achieved/tolerance "
+                         f"{min(a for _, a, _ in r):.2f}-{max(a for _, a, _ in r):.2f}, within [0.8, 1.0] for "
+                         f"{inside} of {len(r)}"))
+        if "baseline" in runs:
+            ratio = statistics.median(runs["this build"][k][0] / runs["baseline"][k][0] for k in range(args.seeds))
+            rows.append((f"  this build / baseline, median over seeds ({quantities})", f"{ratio:.2f}"))
+    for label, python in pythons.items():
+        sec = startup_seconds(python, ["dsmc", "--tolerance", "0.001", "--quiet"])
+        payload[f"startup {label}"] = sec
+        rows.append((f"start-up to the first kernel call ({label})", f"{sec:.3f} s (median of 5)"))
+    return rows, payload
+
+
 def per_candidate(n, engine="fortran", threads=1, replicas=1, candidates=3e6):
     """Kernel seconds per candidate pair at the default step (0.01), sampling
     every 0.25 reduced times as dsmc.run does; each call long enough
@@ -82,7 +162,16 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--json")
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--seeds", type=int, default=10)
+    ap.add_argument("--only", choices=("all", "cli"), default="all")
+    ap.add_argument("--python", default=sys.executable, help="the interpreter whose granf the shell runs")
+    ap.add_argument("--baseline-python", help="an older build's interpreter, alternated with --python")
     args = ap.parse_args()
+    cli_rows, cli_payload = cli_section(args)
+    if args.only == "cli":
+        report("granf accuracy benchmark from the shell: mu = 10, delta = w = 1, alpha = 0.75, steady shear",
+               cli_rows, {"cli": cli_payload}, args.json)
+        return
     fits = ladder(args.repeats)
     sized = []
     for seed in range(1, args.repeats + 1):
@@ -96,7 +185,7 @@ def main():
         cost[f"fortran 1 thread N={n}"] = per_candidate(n)
         cost[f"fortran 2 threads, 4 replicas N={n}"] = per_candidate(n, threads=2, replicas=4)
     cost["numpy N=100000"] = per_candidate(100_000, engine="numpy", candidates=3e5)
-    rows = []
+    rows = list(cli_rows)
     for k in ("P_xy", "gamma"):
         f = fits[k]
         rows.append((f"{k}: ladder fit", f"error = {f['fit']['constant']:.3g} s^({f['fit']['exponent']:.3f} "
@@ -117,7 +206,7 @@ def main():
         rows.append((f"per candidate, {name}", f"{sec * 1e9:.1f} ns wall{extra}"))
     report("granf accuracy benchmark: mu = 10, delta = w = 1, alpha = 0.75, steady shear", rows,
            {"fits": fits, "sized": sized, "cli_tolerance_seconds": cli_tol, "cli_user_seconds": cli_user,
-            "per_candidate_seconds": cost}, args.json)
+            "per_candidate_seconds": cost, "cli": cli_payload}, args.json)
 
 
 if __name__ == "__main__":

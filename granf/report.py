@@ -158,7 +158,9 @@ def dsmc_table(result) -> str:
         achieved = ", ".join(f"{k} {v:.3%}" for k, v in tol["achieved"].items())
         out += (f"\ntolerance {tol['requested']:g} requested; achieved {achieved} in "
                 f"{result.counters['wall_seconds']:.2f} s (predicted {tol['prediction']['predicted_seconds']:.2g} s, "
-                f"{tol['extensions']} extension(s)) after a pilot of {tol['pilot']['wall_seconds']:.2f} s")
+                f"{tol['extensions']} extension(s)) "
+                + ("continuing its pilot" if tol["pilot"].get("reused") else
+                   f"after a pilot of {tol['pilot']['wall_seconds']:.2f} s"))
     return out
 
 

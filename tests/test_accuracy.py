@@ -144,7 +144,9 @@ def test_a_scene_with_a_tolerance_sizes_its_runs(tmp_path):
     (r,) = result.dsmc_results.values()
     t = r.counters["tolerance"]
     assert t["requested"] == 0.004 and set(t["observables"]) == {"P_xy", "gamma"}
-    assert 0.004 / 1.5 <= max(t["achieved"].values()) <= 1.5 * 0.004
+    # the budget fits in the pilot's particles, so the pilot is the run: its
+    # fixed length for gamma (240 reduced times) may land below the tolerance
+    assert t["pilot"]["reused"] and max(t["achieved"].values()) <= 0.004
     (row,) = [x for x in result.rows if x["method"] == "dsmc"]
     assert row["P_xy_err"] / abs(row["P_xy"]) == pytest.approx(t["achieved"]["P_xy"])
     with pytest.raises(scenes.SceneError, match="methods.dsmc.tolerance: needs one of"):
@@ -159,6 +161,46 @@ def test_granf_cost_takes_a_scene_first_point_and_its_quantities():
     m = d["mixture"]
     assert (m["mass_ratio"], m["alpha_12"]) == (10.0, 0.4)              # the first point of its sweep
     assert {x["observable"] for x in d["methods"] if x["name"] == "dsmc"} == set(d["observables"])
+
+
+def test_a_budget_within_the_pilots_particles_continues_the_pilot():
+    """At 1% on P_xy the budget is the pilot's 2000 particles and 4 replicas:
+    the pilot is continued, not repeated, so the sized result is the pilot's
+    own run to the bit (the pilot's seed, transient and samples), at the cost
+    of the pilot alone; at 0.3% it extends the pilot, whose transient is not
+    paid again."""
+    from granf.accuracy.sized import measure_for
+    from granf.seeds import derived_seed
+    r = run_to_tolerance(MIXTURE, 0.01, ("P_xy",), seed=3)
+    t = r.counters["tolerance"]
+    assert t["pilot"]["reused"] and t["extensions"] == 0 and r.settings["particles"] == 2000
+    pilot = dsmc.run(MIXTURE, particles=2000, replicas=4, seed=derived_seed(3, "pilot"), measure_time=60,
+                     collision_step=0.01, measure=measure_for(("P_xy",)))
+    assert r.values == pilot.values and r.errors == pilot.errors
+    assert t["seconds"] == t["pilot"]["wall_seconds"]
+    r = run_to_tolerance(MIXTURE, 0.003, ("P_xy",), seed=3)
+    t = r.counters["tolerance"]
+    assert t["pilot"]["reused"] and t["extensions"] >= 1 and max(t["achieved"].values()) <= 0.003
+    assert r.counters["transient_reduced_time"] == pytest.approx(t["pilot"]["transient_reduced_time"])
+
+
+def test_pooled_error_constants_scatter_less_than_one_runs():
+    """ErrorModel.pooled: K from two pilot-sized runs of 16 seed pairs. One
+    run's log K scatters by 0.4-0.6 (its correlation time is short-sampled);
+    pooled with an equal run's it must scatter about 1/sqrt(2) as much (0.69
+    and 0.54 here), which is what lets a sized run's extension trust neither
+    estimate alone. Keeping one of the two fails."""
+    import numpy as np
+    from granf.accuracy import ErrorModel
+    obs = ("P_xy", "T_star")
+    single, pooled = [], []
+    for s in range(1, 17):
+        a, b = (ErrorModel.from_run(dsmc.run(MIXTURE, particles=2000, replicas=4, measure_time=60, seed=seed,
+                                             energy=False), obs) for seed in (s, 1000 + s))
+        single.append([math.log(a.K[k]) for k in obs])
+        pooled.append([math.log(a.pooled(b).K[k]) for k in obs])
+    ratio = np.std(pooled, axis=0, ddof=1) / np.std(single, axis=0, ddof=1)
+    assert np.all(ratio < 0.85), ratio
 
 
 def test_a_sized_run_depends_only_on_its_inputs_not_the_core_count():

@@ -132,6 +132,7 @@ class ErrorModel:
     driver_fraction: float                 # wall / kernel - 1 of the run (the driver's share)
     transient: float                       # reduced time
     plateau: dict[str, bool] = field(default_factory=dict)
+    weight: float = 0.0                    # replicas x averaged reduced time behind K (pooled())
 
     @classmethod
     def from_run(cls, result: DSMCResult, observables: Iterable[str]) -> "ErrorModel":
@@ -155,7 +156,27 @@ class ErrorModel:
         sppt = c["kernel_seconds"] * threads_busy / (N * R * total_time)
         wall = c.get("wall_seconds")
         driver = (wall / c["kernel_seconds"] - 1) if wall and c["kernel_seconds"] > 0 else 0.1
-        return cls(K, tau, var, prior, sppt, max(0.0, driver), c["transient_reduced_time"], plateau)
+        return cls(K, tau, var, prior, sppt, max(0.0, driver), c["transient_reduced_time"], plateau, R * T)
+
+    def pooled(self, other: "ErrorModel") -> "ErrorModel":
+        """K pooled with another run's estimate: geometrically, in proportion
+        to the samples behind each (replicas x averaged time), since an
+        estimate's scatter is that of its correlation time, which falls with
+        the length of series, not the particles. The rest is `other`'s (the
+        later run). A K that is not positive and finite is left out."""
+        K = {}
+        for k, mine in self.K.items():
+            theirs = other.K.get(k, math.nan)
+            pairs = [(w, v) for w, v in ((self.weight, mine), (other.weight, theirs))
+                     if w > 0 and math.isfinite(v) and v > 0]
+            total = sum(w for w, _ in pairs)
+            K[k] = math.exp(sum(w * math.log(v) for w, v in pairs) / total) if pairs else theirs
+        return ErrorModel(K, other.tau_int, other.variance, other.prior, other.seconds_per_particle_time,
+                          other.driver_fraction, other.transient, other.plateau, self.weight + other.weight)
+
+    def measure_time(self, tolerance: float, observables: Iterable[str], particles: int, replicas: int) -> float:
+        """The averaging time Eq. (1) needs for `tolerance` on every observable."""
+        return max(self.K[k] for k in observables) / (tolerance ** 2 * particles * replicas)
 
     def relative_error(self, observable: str, particles: int, replicas: int, measure_time: float) -> float:
         return math.sqrt(self.K[observable] / (particles * replicas * measure_time))

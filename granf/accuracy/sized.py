@@ -42,7 +42,11 @@ _SLOW = ("T_star", "a_star", "gamma", "zeta_star")
 # shorter than the pilot's (measured over the tolerance tests: about 20 reduced times).
 _TRANSIENT_AFTER_PILOT = 20.0
 _FIRST_SHARE = 0.6        # of the predicted averaging time, before extending
-_MAX_EXTENSIONS = 3
+# Each extension adds at least a quarter of what was averaged: the error
+# estimate scatters by ~15% between nested windows (T*'s, tau ~ 6), and a
+# step of a few percent would only sample that scatter again.
+_MIN_EXTENSION = 1.25
+_MAX_EXTENSIONS = 6
 
 
 def check_observables(observables, flow: str) -> tuple[str, ...]:
@@ -105,38 +109,61 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
                          "sized; give a larger ratio, or --allow-coarse for a coarser composition")
     measure = measure_for(obs)
     pilot_time = _PILOT.slow_measure_time if any(o in _SLOW for o in obs) else _PILOT.measure_time
-    pilot = dsmc.run(mixture, flow, particles=min_n, replicas=_PILOT.replicas, seed=derived_seed(seed, "pilot"),
-                     measure_time=pilot_time, collision_step=step, measure=measure, threads=threads,
-                     allow_coarse=allow_coarse)
+    pilot_settings = dsmc.RunSettings.from_measure(measure, measure_time=pilot_time, collision_step=step)
+    pilot_run = dsmc.MeasuredRun.start(mixture, flow, min_n, _PILOT.replicas, derived_seed(seed, "pilot"),
+                                       pilot_settings, threads=threads, allow_coarse=allow_coarse)
+    pilot = pilot_run.measure()
+    pilot_info = {"particles": min_n, "replicas": pilot.settings["replicas"], "measure_time": pilot_time,
+                  "wall_seconds": pilot.counters["wall_seconds"],
+                  "transient_reduced_time": pilot.counters["transient_reduced_time"]}
     model = ErrorModel.from_run(pilot, obs)
     budget = model.budget(tol, obs, cores=cores, collision_step=step, min_particles=min_n,
                           transient=_TRANSIENT_AFTER_PILOT, replicas=n_replicas)
     if on_prediction is not None:
         on_prediction(budget)
-    start = 1.0
-    if flow == "shear":   # from the pilot's steady temperature, relative to the theory's
-        from .. import theory
-        try:
-            start = pilot.values["T_star"] / theory.solve(mixture).T_star
-        except (InputError, KeyError):
-            start = 1.0
-    # The pilot's constants are uncertain (a short run; tau of T* is ~20 reduced
-    # times), so the run is asked for a little less than predicted and then
-    # extended, from its own better estimate, until the tolerance is met.
-    settings = dsmc.RunSettings.from_measure(measure, measure_time=round(_FIRST_SHARE * budget.measure_time, 1),
-                                             collision_step=step, initial_temperature=start)
-    measured = dsmc.MeasuredRun.start(mixture, flow, budget.particles, budget.replicas, seed, settings,
-                                      threads=threads, allow_coarse=allow_coarse, client=client)
+    # Where the budget is the pilot's own particles and replicas, the pilot is
+    # the run: it is continued (its transient and samples kept), not repeated.
+    reused = client is None and budget.particles <= min_n and budget.replicas == _PILOT.replicas
+    first = round(_FIRST_SHARE * budget.measure_time, 1)
+    if reused:
+        measured, result, wall = pilot_run, pilot, float(pilot.counters["wall_seconds"])
+        if pilot.counters["measured_reduced_time"] < first:
+            result = measured.extend(first, progress=progress)
+            wall += result.counters["wall_seconds"]
+    else:
+        start = 1.0
+        if flow == "shear":   # from the pilot's steady temperature, relative to the theory's
+            from .. import theory
+            try:
+                start = pilot.values["T_star"] / theory.solve(mixture).T_star
+            except (InputError, KeyError):
+                start = 1.0
+        # The pilot's constants are uncertain (a short run; tau of T* is ~20 reduced
+        # times), so the run is asked for a little less than predicted and then
+        # extended, from its own better estimate, until the tolerance is met.
+        settings = dsmc.RunSettings.from_measure(measure, measure_time=first, collision_step=step,
+                                                 initial_temperature=start)
+        measured = dsmc.MeasuredRun.start(mixture, flow, budget.particles, budget.replicas, seed, settings,
+                                          threads=threads, allow_coarse=allow_coarse, client=client)
     try:
-        result = measured.measure(progress=progress)
-        wall = result.counters["wall_seconds"]
+        if not reused:
+            result = measured.measure(progress=progress)
+            wall = result.counters["wall_seconds"]
         extensions = 0
         while extensions < _MAX_EXTENSIONS:
             worst_ratio = max(result.errors[k] / abs(result.values[k]) / tol for k in obs)
             if worst_ratio <= 1.0:
                 break
             measured_time = result.counters["measured_reduced_time"]
-            result = measured.extend(round(measured_time * min(worst_ratio ** 2, 4.0), 1), progress=progress)
+            # the work still needed, from K learned so far: the run's own (its
+            # samples include the pilot's when it continues it), else pooled
+            # with the pilot's, so that one over-reported error does not
+            # quadruple the run (T* at mu = 10: K 3x the pilot's, once in ten seeds)
+            current = ErrorModel.from_run(result, obs)
+            learned = current if reused else model.pooled(current)
+            needed = learned.measure_time(tol, obs, result.settings["particles"], result.settings["replicas"])
+            factor = min(max(needed / measured_time, _MIN_EXTENSION), 4.0)
+            result = measured.extend(round(measured_time * factor, 1), progress=progress)
             wall += result.counters["wall_seconds"]
             extensions += 1
     finally:
@@ -146,10 +173,8 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
     result.counters["tolerance"] = {
         "requested": tol, "observables": list(obs), "achieved": achieved,
         "prediction": budget.as_dict(), "model": model.as_dict(),
-        "pilot": {"particles": min_n, "replicas": pilot.settings["replicas"],
-                  "measure_time": pilot_time, "wall_seconds": pilot.counters["wall_seconds"],
-                  "transient_reduced_time": pilot.counters["transient_reduced_time"]},
+        "pilot": dict(pilot_info, reused=reused),
         "time_step_bias": {k: floors[k] * step for k in obs}, "extensions": extensions,
-        "seconds": result.counters["wall_seconds"] + pilot.counters["wall_seconds"]}
+        "seconds": wall if reused else wall + pilot_info["wall_seconds"]}
     result.settings["tolerance"] = tol
     return result
