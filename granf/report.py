@@ -124,6 +124,12 @@ def dsmc_caveats(counters: dict) -> list[str]:
                      f"{counters['relaxation_reduced_time']:.3g} reduced times and the run stepped "
                      f"{counters['transient_reduced_time'] + counters['measured_reduced_time']:.3g}: the "
                      "starting state held, not a measurement)")
+    tol = counters.get("tolerance")
+    if tol and not tol.get("met", True):
+        lines.append(f"tolerance {tol['requested']:g} not met after {tol['extensions']} extensions (the most a "
+                     "sized run makes): " + ", ".join(f"{k} {v:.3%}" for k, v in tol["achieved"].items()
+                                                     if v > tol["requested"])
+                     + "; the error bars are right, ask for a smaller tolerance to run longer")
     if counters.get("too_short_for"):
         lines.append(f"(>e): error bar a lower bound for {', '.join(counters['too_short_for'])} (one replica, "
                      f"shorter than its correlation time allows: use two or more replicas or measure longer)")

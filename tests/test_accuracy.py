@@ -184,6 +184,24 @@ def test_a_budget_within_the_pilots_particles_continues_the_pilot():
     assert r.counters["transient_reduced_time"] == pytest.approx(t["pilot"]["transient_reduced_time"])
 
 
+def test_a_tolerance_not_met_says_so(monkeypatch):
+    """Seed 2 misses 0.1% on P_xy at its first measurement (1.05 x); with no
+    extension allowed the run must say it missed, not print its number as if
+    it were the tolerance: met False, a ResultCaveat, and the report's line."""
+    from granf.accuracy import sized
+    from granf.errors import ResultCaveat
+    from granf.report import dsmc_caveats
+    monkeypatch.setattr(sized, "_MAX_EXTENSIONS", 0)
+    with pytest.warns(ResultCaveat, match="tolerance 0.001 not met after 0 extensions: P_xy 0.1"):
+        r = run_to_tolerance(MIXTURE, 0.001, ("P_xy",), seed=2)
+    t = r.counters["tolerance"]
+    assert t["met"] is False and t["achieved"]["P_xy"] > 0.001
+    assert any(line.startswith("tolerance 0.001 not met") for line in dsmc_caveats(r.counters))
+    monkeypatch.setattr(sized, "_MAX_EXTENSIONS", 6)
+    r = run_to_tolerance(MIXTURE, 0.001, ("P_xy",), seed=2)
+    assert r.counters["tolerance"]["met"] is True and not dsmc_caveats(r.counters)
+
+
 def test_pooled_error_constants_scatter_less_than_one_runs():
     """ErrorModel.pooled: K from two pilot-sized runs of 16 seed pairs. One
     run's log K scatters by 0.4-0.6 (its correlation time is short-sampled);

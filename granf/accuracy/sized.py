@@ -177,4 +177,14 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
         "time_step_bias": {k: floors[k] * step for k in obs}, "extensions": extensions,
         "seconds": wall if reused else wall + pilot_info["wall_seconds"]}
     result.settings["tolerance"] = tol
+    missed = {k: v for k, v in achieved.items() if v > tol}
+    result.counters["tolerance"]["met"] = not missed
+    if missed:
+        import warnings
+
+        from ..errors import ResultCaveat
+        warnings.warn(f"tolerance {tol:g} not met after {extensions} extensions: "
+                      + ", ".join(f"{k} {v:.3%}" for k, v in missed.items())
+                      + " (the error bars are right; ask for a smaller tolerance to run longer)",
+                      ResultCaveat, stacklevel=2)
     return result
