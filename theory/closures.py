@@ -59,7 +59,7 @@ import sympy as sp
 from . import sonine
 from .sonine import MIXTURE_SYMBOLS, SMALL_SYMBOLS, X, Y, alpha, mu_ji, r, theta_i, theta_j
 
-__all__ = ["CLOSURES", "FULL", "Closure", "trial_deviation", "moments_of_trial", "streaming_moment", "pair_terms",
+__all__ = ["CLOSURES", "VARIANTS", "closure_named", "FULL", "Closure", "trial_deviation", "moments_of_trial", "streaming_moment", "pair_terms",
            "pair_moments", "tensor_structure", "structure_residual", "coefficient_name",
            "pair_coefficient_symbols", "pair_substitution", "unknowns", "shear_system", "cooling_system",
            "SPECIES_SYMBOLS", "ZETA_SYMBOLS", "A_STAR", "STRUCTURE", "sonine_s2", "shear_tensor"]
@@ -88,12 +88,24 @@ class Closure:
     gaussian: the second-order terms of the anisotropic Gaussian in phi_i;
     a2: the fourth cumulant a2_i S2 in phi_i and the <V^4>_i balance.
     Terms kept in every collisional moment: C to second order, a2 to first,
-    a2 C (when a2 is on); dropped: C^3, a2 C^2, a2^2."""
+    a2 C (when a2 is on); dropped: C^3, a2 C^2, a2^2.
+
+    The next orders, for VARIANTS (measured, not generated: see
+    benchmarks/closure_next_order.py): cubic keeps the Gaussian's third
+    order and C^3; a2_c2 keeps a2 C^2; metric puts S2 in the metric of the
+    anisotropic Gaussian, S2(theta V.(I + C)^-1.V), to first order in C."""
 
     name: str
     gaussian: bool
     a2: bool
     doc: str
+    cubic: bool = False
+    a2_c2: bool = False
+    metric: bool = False
+
+    def keeps(self, p: int, q: int) -> bool:
+        """Whether the term C^p a2^q is kept."""
+        return p <= (3 if self.cubic else 2) and q <= 1 and p + 2 * q <= (4 if self.a2_c2 else 3)
 
 
 CLOSURES = {
@@ -102,16 +114,31 @@ CLOSURES = {
     "quadratic-a2": Closure("quadratic-a2", gaussian=True, a2=True,
                             doc="quadratic, plus the fourth cumulant a2_i of each species and its <V^4> balance"),
 }
+# What the next order of quadratic-a2 would keep: derived on demand, never
+# generated or solved by granf (each moves P_zz* away from DSMC: docs/guide/closures.md).
+VARIANTS = {
+    "cubic-a2": Closure("cubic-a2", gaussian=True, a2=True, cubic=True,
+                        doc="quadratic-a2 with the Gaussian's third order and the C^3 terms"),
+    "quadratic-a2-c2": Closure("quadratic-a2-c2", gaussian=True, a2=True, a2_c2=True,
+                               doc="quadratic-a2 with the a2 C^2 terms"),
+    "quadratic-a2-metric": Closure("quadratic-a2-metric", gaussian=True, a2=True, metric=True,
+                                   doc="quadratic-a2 with S2 in the metric of the anisotropic Gaussian"),
+}
+
+
+def closure_named(name: str) -> Closure:
+    return CLOSURES[name] if name in CLOSURES else VARIANTS[name]
+
 
 _EC, _EA = sp.symbols("epsilon_C epsilon_a", positive=True)  # bookkeeping of the orders
 
 
-def _truncate(expr: sp.Expr) -> sp.Expr:
-    """Keep C^p a2^q with p <= 2, q <= 1, p + 2q <= 3 (see Closure)."""
+def _truncate(expr: sp.Expr, closure: Closure) -> sp.Expr:
+    """Keep the terms C^p a2^q the closure keeps (Closure.keeps)."""
     poly = sp.Poly(sp.expand(expr), _EC, _EA)
     kept = sp.Integer(0)
     for (p, q), coeff in poly.terms():
-        if p <= 2 and q <= 1 and p + 2 * q <= 3:
+        if closure.keeps(p, q):
             kept += coeff
     return kept
 
@@ -129,8 +156,14 @@ def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure) -> 
     phi = q
     if closure.gaussian:
         phi += q**2 / 2 - theta * (V.T * c * c * V)[0] + (c * c).trace() / 4
+    if closure.cubic:   # exp(E) - 1 to third order, E = q - theta V.C^2.V + tr C^2/4 + theta V.C^3.V - tr C^3/6
+        phi += (q**3 / 6 + q * (-theta * (V.T * c * c * V)[0] + (c * c).trace() / 4)
+                + theta * (V.T * c * c * c * V)[0] - (c * c * c).trace() / 6)
     if closure.a2:
-        phi += _EA * a2 * sonine_s2(theta * (V.T * V)[0])
+        x = theta * (V.T * V)[0]
+        phi += _EA * a2 * sonine_s2(x)
+        if closure.metric:   # S2(x - q) (1 + q) to first order in q: the a2 C term of one particle
+            phi += _EA * a2 * q * (sonine_s2(x) - (x - sp.Rational(5, 2)))
     return phi
 
 
@@ -155,11 +188,11 @@ def moments_of_trial(closure_name: str) -> dict[str, sp.Expr]:
     """<V V>, <V^4> and <V^2 V_x V_y> of the trial function of species i, to the
     closure's order: the checks that C_i and a2_i mean what they say, and the
     streaming moment of (Q2)."""
-    closure = CLOSURES[closure_name]
+    closure = closure_named(closure_name)
     phi = trial_deviation(theta_i, C_I, A2_I, _v, closure)
 
     def avg(h):
-        return sp.simplify(_truncate(_maxwell_average(h * (1 + phi), theta_i)).subs({_EC: 1, _EA: 1}))
+        return sp.simplify(_truncate(_maxwell_average(h * (1 + phi), theta_i), closure).subs({_EC: 1, _EA: 1}))
 
     w2 = (_v.T * _v)[0]
     return {"M_" + k: avg(_v[_INDEX[k][0]] * _v[_INDEX[k][1]]) for k in COMPONENTS} | {
@@ -257,7 +290,7 @@ def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, s
     hemisphere integrals, Gaussian moments), done in a sparse polynomial
     ring: the second-order trial functions make the integrands a hundred
     times longer."""
-    closure = CLOSURES[closure_name]
+    closure = closure_named(closure_name)
     th_j = theta_i if same_species else theta_j
     c_j, a_j = (C_I, A2_I) if same_species else (C_J, A2_J)
     state = _state_symbols(same_species)
@@ -288,7 +321,7 @@ def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, s
         return out
 
     def truncate(p):
-        return R({m: c for m, c in p.items() if m[ic] <= 2 and m[ia] <= 1 and m[ic] + 2 * m[ia] <= 3})
+        return R({m: c for m, c in p.items() if closure.keeps(m[ic], m[ia])})
 
     u = G[_U]
     V1 = [(G[Y[k]] + G[th_j] * G[X[k]]) * u for k in range(3)]         # the variables (a6)
