@@ -9,7 +9,8 @@ Two balances whose mean is known in the steady state:
 * stationarity: T*(end) - T*(start) = 0 over the averaging window.
 
 For each, P_cv = mean(P_xy*) - beta mean(X), beta = Cov/Var of the two (over
-batch means for the energy balance), fitted on half of the seeds and applied to the other (Lavenberg & Welch, Manage. Sci. 27 (1981) 322).
+batch means for the energy balance), fitted on half of the seeds and applied
+to the other (Lavenberg & Welch, Manage. Sci. 27 (1981) 322).
 The work to a given error scales as (scatter of P_cv / scatter of P)^2, times
 what the variate costs to measure (the energy effect's kernel time).
 

@@ -59,9 +59,9 @@ import sympy as sp
 from . import sonine
 from .sonine import MIXTURE_SYMBOLS, SMALL_SYMBOLS, X, Y, alpha, mu_ji, r, theta_i, theta_j
 
-__all__ = ["CLOSURES", "VARIANTS", "closure_named", "FULL", "Closure", "trial_deviation", "moments_of_trial", "streaming_moment", "pair_terms",
-           "pair_moments", "tensor_structure", "structure_residual", "coefficient_name",
-           "pair_coefficient_symbols", "pair_substitution", "unknowns", "shear_system", "cooling_system",
+__all__ = ["CLOSURES", "VARIANTS", "closure_named", "FULL", "Closure", "trial_deviation", "moments_of_trial",
+           "streaming_moment", "pair_terms", "pair_moments", "tensor_structure", "structure_residual",
+           "coefficient_name", "pair_coefficient_symbols", "pair_substitution", "unknowns", "shear_system", "cooling_system",
            "SPECIES_SYMBOLS", "ZETA_SYMBOLS", "A_STAR", "STRUCTURE", "sonine_s2", "shear_tensor"]
 
 # Shear-symmetric traceless tensors: C = [[xx, xy, 0], [xy, yy, 0], [0, 0, -xx - yy]]
@@ -115,7 +115,7 @@ CLOSURES = {
                             doc="quadratic, plus the fourth cumulant a2_i of each species and its <V^4> balance"),
 }
 # What the next order of quadratic-a2 would keep: derived on demand, never
-# generated or solved by granf (each moves P_zz* away from DSMC: docs/guide/closures.md).
+# generated or solved by granf (none is closer to DSMC: docs/guide/closures.md).
 VARIANTS = {
     "cubic-a2": Closure("cubic-a2", gaussian=True, a2=True, cubic=True,
                         doc="quadratic-a2 with the Gaussian's third order and the C^3 terms"),
