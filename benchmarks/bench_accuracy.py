@@ -4,8 +4,8 @@ delta = w = 1, alpha = 0.75 in steady shear, on this machine, in one run:
 * seconds of dsmc.run wall time (transient and start-up included) to a
   relative standard error of 1% and 0.1% on P_xy* and gamma: from a ladder
   of budgets fitted as error = C seconds^p, and directly, a run sized by
-  granf.accuracy.run_to_tolerance (pilot included) and the same from the
-  command line (`granf dsmc --tolerance 0.001 --quantities P_xy`);
+  granf.accuracy.run_to_tolerance (pilot included; the same from the
+  command line is the seeds 1-10 section below);
 * the new user's command of the issue, `granf dsmc --particles 5000
   --replicas 8`: its wall time and its P_xy error;
 * from the shell over seeds 1-10 (issue 22's targets): `granf dsmc
@@ -178,7 +178,6 @@ def main():
         t = time.perf_counter()
         r = run_to_tolerance(MIXTURE, 0.001, ("P_xy",), seed=seed)
         sized.append((time.perf_counter() - t, r.counters["wall_seconds"], r.counters["tolerance"]["achieved"]["P_xy"]))
-    cli_tol, tol_json = cli_seconds(["--tolerance", "0.001", "--quantities", "P_xy"], args.repeats)
     cli_user, user_json = cli_seconds(["--particles", "5000", "--replicas", "8"], args.repeats)
     cost = {}
     for n in (10_000, 100_000, 1_000_000):
@@ -195,8 +194,6 @@ def main():
     main_run = statistics.median(s[1] for s in sized)
     rows += [("run_to_tolerance(0.001, P_xy), pilot included", f"{total:.2f} s (median; the sized run "
               f"{main_run:.2f} s), achieved {', '.join(f'{s[2]:.4%}' for s in sized)}"),
-             ("granf dsmc --tolerance 0.001 --quantities P_xy", f"{cli_tol:.2f} s wall (median of {args.repeats}), "
-              f"achieved {tol_json['counters']['tolerance']['achieved']['P_xy']:.4%}"),
              ("granf dsmc --particles 5000 --replicas 8", f"{cli_user:.2f} s wall, P_xy error "
               f"{user_json['P_xy_err'] / abs(user_json['P_xy']):.4%}, kernel {user_json['counters']['kernel_seconds']:.2f} s")]
     base = cost["numpy N=100000"]
@@ -205,7 +202,7 @@ def main():
             if "N=100000" in name else ""
         rows.append((f"per candidate, {name}", f"{sec * 1e9:.1f} ns wall{extra}"))
     report("granf accuracy benchmark: mu = 10, delta = w = 1, alpha = 0.75, steady shear", rows,
-           {"fits": fits, "sized": sized, "cli_tolerance_seconds": cli_tol, "cli_user_seconds": cli_user,
+           {"fits": fits, "sized": sized, "cli_user_seconds": cli_user,
             "per_candidate_seconds": cost, "cli": cli_payload}, args.json)
 
 
