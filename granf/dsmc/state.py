@@ -328,10 +328,14 @@ class Simulation:
         return np.stack([u.masses[0] * v[:, : u.n1, :].sum(axis=1).T,
                          u.masses[1] * v[:, u.n1:, :].sum(axis=1).T], axis=1)
 
-    def time_step(self, collision_fraction: float, shear_fraction: float) -> float:
+    def time_step(self, collision_fraction: float, shear_fraction: float,
+                  temperatures: np.ndarray | None = None) -> float:
         """dt from the fastest collision frequency of any species pair at the
-        current temperatures and from the shear rate (both as fractions)."""
-        nu_max = float(np.max(self.units.pair_frequencies(self.temperatures())))
+        current temperatures (computed unless given) and from the shear rate
+        (both as fractions)."""
+        if temperatures is None:
+            temperatures = self.temperatures()
+        nu_max = float(np.max(self.units.pair_frequencies(temperatures)))
         dt = collision_fraction / nu_max
         if self.units.shear_rate > 0:
             dt = min(dt, shear_fraction / self.units.shear_rate)

@@ -42,8 +42,11 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
     boundary (checkpoints, stops)."""
     units, flow, bits = sim.units, sim.flow, settings.bits
     measure_time, max_time = settings.measure_time, settings.max_time
+    # The temperatures are computed once per chunk, after it (a pass over
+    # every velocity: three per chunk were 2.5% of a run's wall time).
+    temps = sim.temperatures()
     if loop.t_ref is None:
-        loop.t_ref = float(sim.temperatures().max())
+        loop.t_ref = float(temps.max())
     if settings.time_series and loop.reduced_time == 0.0 and loop.initial_moments is None \
             and getattr(sim, "velocities", None) is not None:     # (replica blocks on a cluster keep theirs)
         loop.initial_moments = second_moments(sim)
@@ -67,15 +70,16 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
             if loop.reduced_time > max_time:
                 raise InputError(f"no steady state detected within max_time = {max_time:g} reduced times; "
                                  "raise max_time or check the parameters")
-        nu = units.collision_frequency(sim.temperatures())
-        dt = sim.time_step(settings.collision_step, settings.shear_step)
+        nu = units.collision_frequency(temps)
+        dt = sim.time_step(settings.collision_step, settings.shear_step, temps)
         every = max(1, int(round(settings.sample_interval / (nu * dt))))
         nsteps = every * max(1, int(math.ceil(settings.chunk_time / (nu * dt * every))))
         m, e = sim.advance(nsteps, dt, every, bits)
         # Bounds follow the thermal speed through a transient, so they (and the
         # rejection rate) do not stay at their initial height; within 25% of
         # the last reference they are left to the kernel's own raising.
-        t_now = float(sim.temperatures().max())
+        temps = sim.temperatures()
+        t_now = float(temps.max())
         if not 0.8 < t_now / loop.t_ref < 1.25:
             sim.g_max *= math.sqrt(t_now / loop.t_ref)
             loop.t_ref = t_now
