@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import os
 from contextlib import contextmanager
-from pathlib import Path
 
 __all__ = ["atomic_open", "write_atomic"]
 
@@ -15,6 +14,7 @@ __all__ = ["atomic_open", "write_atomic"]
 def atomic_open(path, mode: str = "w", **kwargs):
     """A file object on a temporary next to `path`; on a clean exit it
     replaces `path`, on an exception it is removed and `path` is untouched."""
+    from pathlib import Path     # here, not at import: a command's start-up
     path = Path(path)
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:

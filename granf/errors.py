@@ -9,7 +9,10 @@ from __future__ import annotations
 import math
 import numbers
 import os
-from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:           # pathlib loads where a path is checked (start-up)
+    from pathlib import Path
 
 __all__ = ["InputError", "ClusterLost", "GranfWarning", "ResultCaveat", "writable_folder", "writable_file", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
            "fraction"]
@@ -115,6 +118,7 @@ def _check_path_text(name: str, path) -> Path:
     raw = os.fsencode(text)
     if len(raw) >= 4096 or any(len(part) > 255 for part in raw.split(b"/")):
         raise InputError(f"{name} {str(text)[:60]}...: a name longer than 255 bytes (or a path beyond 4096)")
+    from pathlib import Path
     return Path(text)
 
 

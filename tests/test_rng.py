@@ -74,3 +74,23 @@ def test_unit_vectors_are_isotropic():
     assert np.all(np.abs(second - np.eye(3) / 3) < 5 * np.sqrt(4 / 45 / n))
     # z = cos(theta) uniform in [-1, 1] (Archimedes).
     assert stats.kstest(e[:, 2], "uniform", args=(-1, 2)).pvalue > 1e-3
+
+
+def test_derived_seeds_are_numpys_seed_sequence_bit_for_bit():
+    """granf.seeds writes SeedSequence out in plain integers (so a command need
+    not import numpy.random): the same words as numpy's, for one- and
+    multi-word seeds, empty, short and long spawn keys, one and several words."""
+    import hashlib
+    import random
+
+    from granf.seeds import derived_seed, seed_sequence_state
+
+    rng = random.Random(5)
+    seeds = [0, 1, 2**32 - 1, 2**32, 2**63, 2**64 - 1, 2**100 + 7] + [rng.getrandbits(64) for _ in range(40)]
+    for seed in seeds:
+        for key in [(), (0,), (2**40,), tuple(rng.getrandbits(32) for _ in range(rng.randint(1, 7)))]:
+            want = np.random.SeedSequence(seed, spawn_key=key).generate_state(3, np.uint64)
+            assert seed_sequence_state(seed, key, 3) == [int(w) for w in want], (seed, key)
+    digest = hashlib.sha256(b"pilot").digest()
+    words = tuple(int.from_bytes(digest[4 * k: 4 * k + 4], "little") for k in range(4))
+    assert derived_seed(9, "pilot") == int(np.random.SeedSequence(9, spawn_key=words).generate_state(1, np.uint64)[0])

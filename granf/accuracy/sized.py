@@ -6,7 +6,6 @@ error beside the requested one."""
 from __future__ import annotations
 
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from ..errors import InputError, bounded_positive, fraction, positive_int
@@ -24,12 +23,11 @@ OBSERVABLES = {name: flow.sizable for name, flow in FLOWS.items()}   # what a ru
 TOLERANCE_RANGE = (1e-5, 0.5)
 # The pilot: long enough for the slow observables' correlation times (T*,
 # a*, gamma: 2-20 reduced times at mu = 10) when they are asked for.
-@dataclass(frozen=True)
-class _Pilot:
-    particles: int = 2000
-    replicas: int = 4
-    measure_time: float = 60.0
-    slow_measure_time: float = 240.0
+class _Pilot:             # (a plain class: a dataclass costs a command ~1.5 ms of start-up)
+    particles = 2000
+    replicas = 4
+    measure_time = 60.0
+    slow_measure_time = 240.0
 
 
 _PILOT = _Pilot()

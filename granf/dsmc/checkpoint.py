@@ -14,14 +14,16 @@ from __future__ import annotations
 
 import json
 import os
-import zipfile
-from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ..atomic import atomic_open
 from ..errors import InputError
 from ..jsonio import dumps
+
+if TYPE_CHECKING:     # pathlib and zipfile load where a checkpoint is (start-up)
+    from pathlib import Path
 
 __all__ = ["write", "read", "FORMAT"]
 
@@ -42,6 +44,7 @@ def write(path, header: dict, arrays: dict) -> None:
     new one, never part of one."""
     header = dict(header, format=FORMAT, granf=_version())
     payload = dict(arrays, header=np.frombuffer(dumps(header).encode(), dtype=np.uint8))
+    from pathlib import Path
     path = Path(path)
     with atomic_open(path, "wb") as fh:
         np.savez(fh, **payload)
@@ -66,6 +69,7 @@ def _remove_stale(path: Path) -> None:
 
 def read(path) -> tuple[dict, dict]:
     """(header, arrays) of a checkpoint written by this granf version."""
+    import zipfile
     try:
         with np.load(path, allow_pickle=False) as z:
             arrays = {k: z[k] for k in z.files}
