@@ -63,6 +63,21 @@ def test_import_granf_loads_neither_sympy_nor_matplotlib():
     assert out.stdout.strip() == "False", out.stderr
 
 
+def test_a_sized_dsmc_command_loads_no_module_it_does_not_use():
+    """`granf dsmc --tolerance ...` up to its first kernel call leaves out
+    numpy.random (granf.seeds writes SeedSequence out), zipfile (checkpoints
+    only) and scipy: its start-up
+    (benchmarks/bench_accuracy.py --only cli)."""
+    code = ("import sys; import granf.dsmc.state as st\n"
+            "def first(self, *a, **k):\n"
+            "    print('LOADED', sorted(m for m in ('numpy.random', 'zipfile', 'scipy', 'sympy') if m in sys.modules))\n"
+            "    raise SystemExit(0)\n"
+            "st.Simulation.advance = first\n"
+            "from granf.cli import main; main(['dsmc', '--tolerance', '0.01', '--quiet'])")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert out.stdout.strip() == "LOADED []", (out.stdout, out.stderr[-2000:])
+
+
 SERIES_SCENE = scene_text("series_without_sympy")
 
 NO_SYMPY = """
@@ -270,6 +285,25 @@ def test_every_command_that_reports_progress_takes_quiet():
     sub = next(a for a in build_parser()._actions if a.dest == "command").choices
     for name in ("dsmc", "cost", "derive", "run"):
         assert "--quiet" in sub[name]._option_string_actions, name
+
+
+def test_a_command_line_builds_only_its_command_and_parses_the_same():
+    """main() builds only the subcommand the command line names (start-up):
+    that parser's help and parse are the full parser's, and the full one
+    lists exactly COMMANDS."""
+    from granf.cli.parser import COMMANDS, build_parser
+
+    def sub(parser):
+        return next(a for a in parser._actions if a.dest == "command").choices
+
+    full = sub(build_parser())
+    assert tuple(full) == COMMANDS
+    for name in COMMANDS:
+        alone = sub(build_parser(name))
+        assert list(alone) == [name]
+        assert alone[name].format_help() == full[name].format_help(), name
+    argv = ["dsmc", "--tolerance", "0.001", "--quantities", "P_xy", "--seed", "9", "--quiet"]
+    assert vars(build_parser("dsmc").parse_args(argv)) == vars(build_parser().parse_args(argv))
 
 
 def test_numbers_keep_their_significant_digits(capsys):

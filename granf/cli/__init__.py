@@ -11,7 +11,7 @@ import re
 import sys
 
 from ..errors import ClusterLost, InputError
-from .parser import build_parser
+from .parser import COMMANDS, build_parser
 
 __all__ = ["main", "build_parser"]
 
@@ -60,8 +60,9 @@ def main(argv: list[str] | None = None) -> int:
     import signal
     if getattr(signal.getsignal(signal.SIGINT), "__name__", "") == "_interrupted_while_starting":
         signal.signal(signal.SIGINT, signal.default_int_handler)     # from here on, KeyboardInterrupt below
-    parser = build_parser()
-    args = parser.parse_args(_join_negative_words(sys.argv[1:] if argv is None else list(argv)))
+    words = _join_negative_words(sys.argv[1:] if argv is None else list(argv))
+    parser = build_parser(words[0] if words and words[0] in COMMANDS else None)
+    args = parser.parse_args(words)
     if args.command is None:
         parser.print_help()
         return 0

@@ -8,7 +8,9 @@ from ..vocabulary import APPROXIMATIONS, BEST_CLOSURE, CLOSURES, DISCUSSION_MIXT
 from .commands import (cmd_validity, cmd_compare, cmd_cost, cmd_derive, cmd_dsmc, cmd_figure, cmd_plan, cmd_run,
                        cmd_scenes, cmd_series, cmd_theory)
 
-__all__ = ["build_parser"]
+__all__ = ["build_parser", "COMMANDS"]
+
+COMMANDS = ("theory", "validity", "dsmc", "cost", "compare", "series", "derive", "figure", "scenes", "plan", "run")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -106,12 +108,26 @@ def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> Non
                         "with a warning, instead of refusing it")
 
 
-def build_parser() -> argparse.ArgumentParser:
+class _Unbuilt:
+    """The parser of a subcommand the command line does not name: whatever is
+    asked of it (flags, groups, defaults) is not built."""
+
+    def __getattr__(self, name):
+        return lambda *args, **kwargs: self
+
+
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The whole parser, or with `command` (one of COMMANDS) only that
+    subcommand's: building the dozen subparsers is ~15 ms of every
+    command's start-up, and a command line names one."""
     parser = _Parser(prog="granf", description="Kinetic theory and DSMC of low-density granular mixtures.")
     parser.add_argument("--version", action=_Version, nargs=0, help="print granf's version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
 
-    p = sub.add_parser("theory", help="steady shear or cooling state of the kinetic theory (Sec. III and beyond)",
+    def add_parser(name: str, **kwargs):
+        return sub.add_parser(name, **kwargs) if command in (None, name) else _Unbuilt()
+
+    p = add_parser("theory", help="steady shear or cooling state of the kinetic theory (Sec. III and beyond)",
                        description="Steady simple shear flow (or the homogeneous cooling state) of the mixture "
                                    "in the first-Sonine approximation or a closure beyond it.")
     _add_mixture_arguments(p)
@@ -127,7 +143,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=cmd_theory)
 
-    p = sub.add_parser("validity", help="every closure against DSMC over a grid of mixtures",
+    p = add_parser("validity", help="every closure against DSMC over a grid of mixtures",
                        description="The validity map, the built-in scene validity (granf scenes --show "
                                    "validity): DSMC sized to a tolerance on gamma, T*, P_xy*, P_yy*, P_zz* at "
                                    "every grid point, each closure's relative error beside it (docs/validity/ "
@@ -143,7 +159,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--fresh", action="store_true", help="ignore the cached DSMC results under --out")
     p.set_defaults(run=cmd_validity)
 
-    p = sub.add_parser("dsmc", help="Direct Simulation Monte Carlo (Sec. IV)",
+    p = add_parser("dsmc", help="Direct Simulation Monte Carlo (Sec. IV)",
                        description="DSMC of the mixture in simple shear flow or homogeneous cooling, "
                                    "with standard errors.")
     _add_mixture_arguments(p)
@@ -171,7 +187,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_quiet(p, "the --tolerance prediction")
     p.set_defaults(run=cmd_dsmc)
 
-    p = sub.add_parser("cost", help="what accuracy costs in time: error against seconds for every method",
+    p = add_parser("cost", help="what accuracy costs in time: error against seconds for every method",
                        description="For one mixture (or a scene's first point): DSMC statistical error over a "
                                    "ladder of budgets with its fit, the time-step and finite-N biases, the "
                                    "transient, the series and Pade against the exact first-Sonine solution, and "
@@ -195,7 +211,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_quiet(p, "the ladder's progress lines")
     p.set_defaults(run=cmd_cost)
 
-    p = sub.add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
+    p = add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
                        description="The paper's Discussion comparison: DSMC with error bars beside the "
                                    "two-temperature and single-temperature (same a*) first-Sonine theories.")
     _add_mixture_arguments(p)
@@ -204,7 +220,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=cmd_compare)
 
-    p = sub.add_parser("series", help="low-dissipation series to any order (Appendix C)",
+    p = add_parser("series", help="low-dissipation series to any order (Appendix C)",
                        description="Coefficients of the steady shear state in powers of a* = a/nu near the "
                                    "elastic limit, common alpha, computed exactly (decimal inputs are read as "
                                    "the rationals they spell).")
@@ -218,7 +234,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=cmd_series)
 
-    p = sub.add_parser("derive", help="regenerate everything SymPy produces (code, appendix formulas)",
+    p = add_parser("derive", help="regenerate everything SymPy produces (code, appendix formulas)",
                        description="Rerun the derivations in theory/ and rewrite the generated code and "
                                    "docs/formulas/; --check only reports stale files.")
     p.add_argument("--check", action="store_true", help="exit 1 when a committed generated file is out of date")
@@ -226,7 +242,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_quiet(p, "the per-file progress")
     p.set_defaults(run=cmd_derive)
 
-    p = sub.add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7; the built-in scenes)",
+    p = add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7; the built-in scenes)",
                        description="The paper's Figs. 1-7 (the built-in scenes fig1-fig7): first-Sonine curves, "
                                    "DSMC symbols with --dsmc (fig1 is DSMC only). The data go next to FILE as CSV.")
     p.add_argument("name", choices=("fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"))
@@ -236,7 +252,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_quick(p)
     p.set_defaults(run=cmd_figure)
 
-    p = sub.add_parser("scenes", help="list the built-in scenes (the paper's figures and its Discussion)",
+    p = add_parser("scenes", help="list the built-in scenes (the paper's figures and its Discussion)",
                        description="List the built-in scenes with a one-line description; --show NAME prints "
                                    "one as TOML, to copy and edit.")
     p.add_argument("--show", metavar="NAME", help="print this built-in scene's TOML")
@@ -244,7 +260,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     for name, helptext in (("plan", "print what a scene would run, with its predicted cost"),
                            ("run", "run a scene: tables (CSV, JSON) and its figure")):
-        p = sub.add_parser(name, help=helptext, description=helptext[0].upper() + helptext[1:] +
+        p = add_parser(name, help=helptext, description=helptext[0].upper() + helptext[1:] +
                            ". SCENE is a built-in scene's name (granf scenes) or a TOML file.")
         p.add_argument("scene", metavar="SCENE")
         p.add_argument("--set", action="append", metavar="KEY=VALUE",
