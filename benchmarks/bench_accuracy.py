@@ -12,7 +12,10 @@ delta = w = 1, alpha = 0.75 in steady shear, on this machine, in one run:
   --tolerance 0.001 --quantities P_xy` and the same for P_xy,gamma,T_star,
   median and worst wall seconds and how many seeds land within [0.8, 1.0] of
   the tolerance, and the start-up (seconds from the interpreter's start to the
-  first kernel call). --python picks the interpreter that runs granf (an
+  first kernel call), the kernel's ns per candidate at N = 1e5 (the day's
+  speed: this machine's host shares its cores, 17.6-19.5 ns on quiet days)
+  and --threads 2 against one thread beside two independent one-thread runs
+  at once (what the host gives two jobs then). --python picks the interpreter that runs granf (an
   installed wheel: `make wheel`; the editable build pays a rebuild check and,
   here, uncached bytecode at every start), --baseline-python an older build,
   run seed by seed alternately with it so that the machine's load falls on both;
@@ -25,6 +28,7 @@ Medians of repeats. Run: python benchmarks/bench_accuracy.py [--repeats 3] [--js
 
 import argparse
 import json
+import os
 import statistics
 import subprocess
 import sys
@@ -110,6 +114,37 @@ def cli_over_seeds(pythons, args, seeds, tolerance):
     return out
 
 
+# One dsmc.run of N = 2e4, 4 replicas, 100 reduced times: its wall seconds.
+_RUN = """
+import sys
+from granf import Mixture, dsmc
+r = dsmc.run(Mixture(10, 1, 1, 0.75, 0.75, 0.75), particles=20000, replicas=4, measure_time=100,
+             seed=int(sys.argv[2]), threads=int(sys.argv[1]), measure={"tensor": True, "energy": False})
+print(r.counters["wall_seconds"])
+"""
+
+
+def two_cores(python, repeats=3):
+    """(two threads / one thread, two one-thread runs at once / one alone):
+    the speed-up of --threads 2 beside what this machine gives two
+    independent jobs at that moment (its ceiling, below 2 where the host
+    shares the cores), medians of `repeats` alternated rounds."""
+    def run(threads, seed=1):
+        return subprocess.Popen([python, "-c", _RUN, str(threads), str(seed)], stdout=subprocess.PIPE, text=True)
+
+    def seconds(*procs):
+        return [float(p.communicate()[0].split()[-1]) for p in procs]
+
+    threads, ceiling = [], []
+    for _ in range(repeats):
+        one = seconds(run(1))[0]
+        two = seconds(run(2))[0]
+        pair = seconds(run(1, 1), run(1, 2))
+        threads.append(one / two)
+        ceiling.append(2 * one / max(pair))
+    return statistics.median(threads), statistics.median(ceiling)
+
+
 def cli_section(args):
     pythons = {"this build": args.python}
     if args.baseline_python:
@@ -129,11 +164,30 @@ def cli_section(args):
         if "baseline" in runs:
             ratio = statistics.median(runs["this build"][k][0] / runs["baseline"][k][0] for k in range(args.seeds))
             rows.append((f"  this build / baseline, median over seeds ({quantities})", f"{ratio:.2f}"))
+    speed = _kernel_speed(args.python)
+    payload["ns_per_candidate"] = speed
+    rows.append(("the kernel today: per candidate at N = 1e5, one thread (quiet days: 17.6-19.5 ns)",
+                 f"{speed:.1f} ns"))
+    for label, python in pythons.items():
+        ratio, ceiling = two_cores(python)
+        payload[f"two cores {label}"] = {"threads": ratio, "ceiling": ceiling}
+        rows.append((f"--threads 2 / 1, N = 2e4, 4 replicas ({label})",
+                     f"{ratio:.2f}x (two independent one-thread runs at once: {ceiling:.2f}x, the machine's "
+                     "ceiling now)"))
     for label, python in pythons.items():
         sec = startup_seconds(python, ["dsmc", "--tolerance", "0.001", "--quiet"])
         payload[f"startup {label}"] = sec
         rows.append((f"start-up to the first kernel call ({label})", f"{sec:.3f} s (median of 5)"))
     return rows, payload
+
+
+def _kernel_speed(python):
+    """per_candidate(1e5) in the interpreter whose granf the shell runs, ns."""
+    code = "import sys; sys.path.insert(0, sys.argv[1]); from bench_accuracy import per_candidate; " \
+           "print(per_candidate(100_000))"
+    out = subprocess.run([python, "-c", code, os.path.dirname(os.path.abspath(__file__))], capture_output=True,
+                         text=True, check=True)
+    return float(out.stdout.split()[-1]) * 1e9
 
 
 def per_candidate(n, engine="fortran", threads=1, replicas=1, candidates=3e6):
