@@ -93,3 +93,26 @@ def test_a_near_elastic_scene_leaves_t_star_empty_and_says_why(capsys, tmp_path,
     import csv
     rows = {r["method"]: r for r in csv.DictReader((tmp_path / "out" / "ne.csv").open())}
     assert rows["dsmc"]["T_star"] == "" and rows["dsmc"]["T_star_err"] == "" and float(rows["dsmc"]["P_xy"]) < 0
+
+
+def test_a_start_measured_by_a_pilot_waits_for_the_pilots_error_not_the_theorys():
+    """A sized run starts at its pilot's T*: its transient is the time the
+    pilot's uncertainty (three standard errors plus the Gaussian start's 1%)
+    takes to decay, not the theory's 12.5% at alpha = 0.75 (35 reduced
+    times), and it says which offset it waited for."""
+    import math
+
+    from granf.accuracy import run_to_tolerance
+    from granf.theory.relaxation import RESIDUAL, shortest_transient
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    tau = relaxation_time(m, "shear")
+    assert shortest_transient(m, "shear", 0.5, offset=0.02) == pytest.approx(tau * math.log(0.02 / RESIDUAL))
+    theory_floor = shortest_transient(m, "shear", 0.866)
+    assert theory_floor == pytest.approx(tau * math.log((abs(math.log(0.866)) + 0.125) / RESIDUAL))
+    r = run_to_tolerance(m, 0.002, ("P_xy",), seed=2)
+    pilot = r.counters["tolerance"]["pilot"]
+    assert not pilot["reused"]
+    offset = r.settings["start_offset"]
+    assert 0.01 < offset < 0.1
+    floor = shortest_transient(m, "shear", r.settings["initial_temperature"], offset)
+    assert floor <= r.counters["transient_reduced_time"] < theory_floor - 5

@@ -5,6 +5,7 @@ error beside the requested one."""
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING, Any
 
@@ -45,6 +46,26 @@ _FIRST_SHARE = 0.6        # of the predicted averaging time, before extending
 # step of a few percent would only sample that scatter again.
 _MIN_EXTENSION = 1.25
 _MAX_EXTENSIONS = 6
+
+
+# A start at the pilot's temperature is off the steady one by the pilot's
+# error, and by what the Gaussian start's missing fourth cumulant does to the
+# cooling rate while it builds up (about 1% of T over the first 5 reduced
+# times at mu = 10, alpha = 0.75, averaged over 64 replicas). Waiting for
+# that instead of the theory's error shortens the transient from 35 to about
+# 23 reduced times there, with the same error bars and values (24 fixed runs
+# and 40 sized ones, each way).
+_GAUSSIAN_START_OFFSET = 0.01
+
+
+def _start_offset(pilot) -> float | None:
+    """How far a start at the pilot's T* can be from the steady T: three of
+    the pilot's standard errors plus the Gaussian start's own drift; None
+    (the theory's error) where the pilot has no error bar on T*."""
+    err = pilot.errors.get("T_star", math.nan) / abs(pilot.values["T_star"])
+    if not math.isfinite(err) or err <= 0:
+        return None
+    return 3 * err + _GAUSSIAN_START_OFFSET
 
 
 def check_observables(observables, flow: str) -> tuple[str, ...]:
@@ -129,18 +150,19 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
             result = measured.extend(first, progress=progress)
             wall += result.counters["wall_seconds"]
     else:
-        start = 1.0
+        start, offset = 1.0, None
         if flow == "shear":   # from the pilot's steady temperature, relative to the theory's
             from .. import theory
             try:
                 start = pilot.values["T_star"] / theory.solve(mixture).T_star
+                offset = _start_offset(pilot)
             except (InputError, KeyError):
-                start = 1.0
+                start, offset = 1.0, None
         # The pilot's constants are uncertain (a short run; tau of T* is ~20 reduced
         # times), so the run is asked for a little less than predicted and then
         # extended, from its own better estimate, until the tolerance is met.
         settings = dsmc.RunSettings.from_measure(measure, measure_time=first, collision_step=step,
-                                                 initial_temperature=start)
+                                                 initial_temperature=start, start_offset=offset)
         measured = dsmc.MeasuredRun.start(mixture, flow, budget.particles, budget.replicas, seed, settings,
                                           threads=threads, allow_coarse=allow_coarse, client=client)
     try:

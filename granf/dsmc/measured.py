@@ -153,7 +153,11 @@ class RunSettings:
     units otherwise. start: in shear, "theory" (each species an anisotropic
     Gaussian of the theory's pressure tensor and temperature: a short
     transient) or "maxwellian" (Maxwellians at one common temperature, the
-    paper's Eq. 4.2). time_series: keep the per-sample series.
+    paper's Eq. 4.2). start_offset: in shear, how far initial_temperature
+    is known to lie from the steady temperature, relative (a start measured
+    by a pilot run); None: as far as the theory can be off, so that the
+    transient waits for that (granf.theory.relaxation.shortest_transient).
+    time_series: keep the per-sample series.
     tensor, energy, distribution: the effects to simulate and measure (the
     pressure tensor; the collisional energy, hence the cooling rates;
     velocity histograms and the fourth cumulants a2_i)."""
@@ -166,6 +170,7 @@ class RunSettings:
     chunk_time: float = 5.0
     initial_temperature: float = 1.0
     start: str = "theory"
+    start_offset: float | None = None
     time_series: bool = False
     tensor: bool = True
     energy: bool = True
@@ -178,6 +183,8 @@ class RunSettings:
         check(self, "shear_step", fraction("shear_step", self.shear_step))
         for name in ("measure_time", "max_time", "sample_interval", "chunk_time", "initial_temperature"):
             check(self, name, positive_finite(name, getattr(self, name)))
+        if self.start_offset is not None:
+            check(self, "start_offset", positive_finite("start_offset", self.start_offset))
         for name in ("time_series", "tensor", "energy", "distribution"):
             check(self, name, bool(getattr(self, name)))
         if self.start not in STARTS:
@@ -242,7 +249,8 @@ class MeasuredRun:
         if flow == "cooling" and mixture.elastic:
             raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
         check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)
-        check_relaxation(mixture, flow, settings.initial_temperature, settings.measure_time, settings.max_time)
+        check_relaxation(mixture, flow, settings.initial_temperature, settings.measure_time, settings.max_time,
+                         settings.start_offset)
         t_start, pressures = _starting_state(mixture, flow, settings.initial_temperature, settings.start)
         sim: Any
         if client is not None:
@@ -494,7 +502,7 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
                 "x1_simulated": units.n1 / n_total, "replicas": sim.replicas,
                 "seed": sim.seed, "engine": sim.engine, "collision_step": st.collision_step,
                 "shear_step": st.shear_step, "measure_time": st.measure_time,
-                "initial_temperature": st.initial_temperature, "start": st.start}
+                "initial_temperature": st.initial_temperature, "start": st.start, "start_offset": st.start_offset}
     ts = None
     if st.time_series:
         ts = {"reduced_time": rt, "time_paper_units": record.times / measured.time_unit}

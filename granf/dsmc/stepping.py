@@ -52,7 +52,7 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
         loop.initial_moments = second_moments(sim)
     record = loop.record
     energy_on = bool(bits & MEASURE_ENERGY)
-    slowest = shortest_transient(sim.mixture, flow, settings.initial_temperature)
+    slowest = shortest_transient(sim.mixture, flow, settings.initial_temperature, settings.start_offset)
     while True:
         if record.n:
             rate_t = loss_temperatures(flow, record.moments, record.energy, record.steps)

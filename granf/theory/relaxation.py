@@ -47,24 +47,28 @@ def relaxation_time(mixture: Mixture, flow: str) -> float | None:
     return 1.0 / zeta if zeta > 0 else None
 
 
-def shortest_transient(mixture: Mixture, flow: str, initial_temperature: float) -> float:
+def shortest_transient(mixture: Mixture, flow: str, initial_temperature: float,
+                       offset: float | None = None) -> float:
     """The reduced time after which the starting temperature's offset has
     decayed below RESIDUAL: tau ln(offset / RESIDUAL), the offset being
     |ln T(0)/T_theory| plus the theory's own error in T*, taken as
     (1 - alpha_min)/2 (22% at alpha = 0.5, 0.7% at alpha = 0.99 against
-    DSMC: granf compare). 0 without a slow mode."""
+    DSMC: granf compare); or `offset` where the start's distance from the
+    steady temperature is known (a start measured by a pilot run). 0
+    without a slow mode."""
     tau = relaxation_time(mixture, flow)
     if tau is None:
         return 0.0
-    offset = abs(math.log(initial_temperature)) + 0.5 * (1.0 - min(mixture.alphas))
+    if offset is None:
+        offset = abs(math.log(initial_temperature)) + 0.5 * (1.0 - min(mixture.alphas))
     return tau * math.log(offset / RESIDUAL) if offset > RESIDUAL else 0.0
 
 
 def check_relaxation(mixture: Mixture, flow: str, initial_temperature: float, measure_time: float,
-                     max_time: float) -> None:
+                     max_time: float, offset: float | None = None) -> None:
     """Refuse, before anything is simulated, a shear run whose temperature
     cannot relax from its start and be averaged within max_time."""
-    need = shortest_transient(mixture, flow, initial_temperature)
+    need = shortest_transient(mixture, flow, initial_temperature, offset)
     if need + measure_time > max_time:
         raise InputError(
             f"initial_temperature = {initial_temperature:g}: the temperature relaxes over 1/zeta* = "
