@@ -105,6 +105,21 @@ def test_correlated_error_matches_the_scatter_of_the_mean(rng, phi, replicas):
     assert 0.95 < np.sqrt(np.mean(errors ** 2)) / scatter < 1.15
 
 
+def test_stacked_errors_are_each_series_own(rng):
+    """correlated_errors (one FFT and one window search for a run's thirty
+    observables) gives each stacked series what it gives that series alone:
+    correlation times 1-99 samples, one without a window, scales 1e-3-1e3."""
+    from granf.dsmc.statistics import correlated_errors, integrated_time
+    series = [scale * _ar1(rng, phi, 4, 600) for phi, scale in ((0.0, 1.0), (0.5, 1e3), (0.9, 1e-3), (0.98, 2.0))]
+    stacked = correlated_errors(np.stack(series))
+    for x, (error, tau, reliable) in zip(series, stacked):
+        alone = integrated_time(x)
+        assert tau == pytest.approx(alone[0], rel=1e-12)
+        assert error == pytest.approx(np.std(x, ddof=1) / np.sqrt(x.size) * np.sqrt(alone[0]), rel=1e-12)
+        assert reliable == (alone[1] >= 0 and 2 * (2 * alone[1] + 1) < x.shape[-1])
+    assert [r[2] for r in stacked] == [True, True, True, False]
+
+
 def test_correlated_error_is_never_below_the_uncorrelated_one(rng):
     from granf.dsmc.statistics import correlated_error
     x = _ar1(rng, -0.6, 1, 4000)     # anticorrelated: tau_int = 0.25

@@ -10,7 +10,7 @@ import numpy as np
 
 from ..vocabulary import TENSOR_COMPONENTS
 from .units import SimulationUnits, collision_frequency
-from .statistics import WINDOW_C, correlated_error
+from .statistics import WINDOW_C, correlated_errors
 
 __all__: list[str] = []     # package-private: granf.dsmc.measured and .stepping use these
 
@@ -97,9 +97,9 @@ def steady_statistics(units: SimulationUnits, flow: str, record, transient: int,
     replica = reduced_observables(units, post_m.mean(axis=1), post_rate.mean(axis=1), post_tr.mean(axis=1))
     values = {k: float(whole[k]) for k in whole}
     errors, estimate = {}, {}
-    for k in values:
-        series = per_sample[k]
-        error, tau, reliable = correlated_error(series)
+    names = list(values)
+    stack = np.stack([np.broadcast_to(per_sample[k], (R, S)) for k in names])
+    for k, series, (error, tau, reliable) in zip(names, stack, correlated_errors(stack)):
         floor = (slow or {}).get(k, 0.0) / interval
         if tau < floor:     # then the series must also be long enough for the floor's window
             error, tau = error * math.sqrt(floor / tau), floor

@@ -8,7 +8,7 @@ import math
 import numpy as np
 
 __all__ = ["mser_truncation", "batch_means", "optimal_block_level", "autocorrelation", "integrated_time",
-           "correlated_error", "WINDOW_C"]
+           "correlated_error", "correlated_errors", "WINDOW_C"]
 
 # Sokal's window: the autocorrelation sum stops at lag M >= WINDOW_C tau(M).
 WINDOW_C = 5.0
@@ -77,14 +77,19 @@ def autocorrelation(series: np.ndarray) -> np.ndarray:
     replica's autocovariance about its own mean, averaged over the replicas
     before normalising, as emcee's autocorr does for walkers
     (Foreman-Mackey et al., PASP 125 (2013) 306). By FFT, zero-padded
-    against wrap-around."""
-    x = np.atleast_2d(np.asarray(series, dtype=float))
+    against wrap-around. A stack (K, R, n) of K observables' series gives
+    (K, n), one transform for all of them."""
+    x = np.asarray(series, dtype=float)
+    if x.ndim < 2:
+        x = np.atleast_2d(x)
     n = x.shape[-1]
     d = x - x.mean(axis=-1, keepdims=True)
     size = 1 << (2 * n - 1).bit_length()
     f = np.fft.rfft(d, n=size, axis=-1)
-    acov = np.fft.irfft(f * np.conjugate(f), n=size, axis=-1)[..., :n].mean(axis=0)
-    return acov / acov[0] if acov[0] > 0 else np.zeros(n)
+    acov = np.fft.irfft(f * np.conjugate(f), n=size, axis=-1)[..., :n].mean(axis=-2)
+    zero = acov[..., :1]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(zero > 0, acov / np.where(zero > 0, zero, 1.0), 0.0)
 
 
 def integrated_time(series: np.ndarray, c: float = WINDOW_C) -> tuple[float, int]:
@@ -103,16 +108,25 @@ def integrated_time(series: np.ndarray, c: float = WINDOW_C) -> tuple[float, int
     scatter between seeds). Returns (tau, M), tau at least 1; M = -1 when
     no window fits in the series: too short for its own correlation time."""
     x = np.atleast_2d(np.asarray(series, dtype=float))
-    rho = autocorrelation(x)
-    lags = np.arange(rho.size)
-    short = 1.0 - (2 * lags + 1) / x.shape[-1]
+    return _windows(autocorrelation(x)[None], x.shape[-1], c)[0]
+
+
+def _windows(rho: np.ndarray, n: int, c: float) -> list[tuple[float, int]]:
+    """(tau, M) of integrated_time for each row of rho (K, n), the
+    autocorrelations of series of n samples, in one pass."""
+    lags = np.arange(rho.shape[-1])
+    short = 1.0 - (2 * lags + 1) / n
     with np.errstate(divide="ignore", invalid="ignore"):
-        taus = np.where(short > 0, (2.0 * np.cumsum(rho) - 1.0) / short, np.inf)
+        taus = np.where(short > 0, (2.0 * np.cumsum(rho, axis=-1) - 1.0) / short, np.inf)
     inside = lags < c * taus
-    if inside.all():    # the lower bound from the longest sum corrected by at most 2
-        return max(1.0, float(taus[short >= 0.5][-1])), -1
-    window = int(np.argmin(inside))
-    return max(1.0, float(taus[window])), window
+    out = []
+    for k in range(rho.shape[0]):
+        if inside[k].all():    # the lower bound from the longest sum corrected by at most 2
+            out.append((max(1.0, float(taus[k][short >= 0.5][-1])), -1))
+        else:
+            window = int(np.argmin(inside[k]))
+            out.append((max(1.0, float(taus[k, window])), window))
+    return out
 
 
 def correlated_error(series: np.ndarray, c: float = WINDOW_C, shortest: float = 2.0) -> tuple[float, float, bool]:
@@ -122,10 +136,20 @@ def correlated_error(series: np.ndarray, c: float = WINDOW_C, shortest: float = 
     reliable is False when no window was found or the window's 2M + 1 lags
     cover more than 1/shortest of a replica's samples; the error is then
     only a lower bound."""
-    x = np.atleast_2d(np.asarray(series, dtype=float))
-    if x.size < 2:
-        return 0.0, 1.0, False
-    tau, window = integrated_time(x, c)
-    naive = float(np.std(x, ddof=1)) / math.sqrt(x.size)
-    reliable = window >= 0 and (2 * window + 1) * shortest < x.shape[-1]
-    return naive * math.sqrt(tau), tau, reliable
+    return correlated_errors(np.atleast_2d(np.asarray(series, dtype=float))[None], c, shortest)[0]
+
+
+def correlated_errors(stack: np.ndarray, c: float = WINDOW_C, shortest: float = 2.0) -> list[tuple[float, float, bool]]:
+    """correlated_error of each of K observables' (R, n) series, stacked
+    (K, R, n): one FFT, one window search and one variance for all (a run's
+    end of measurement computes some thirty of them)."""
+    x = np.asarray(stack, dtype=float)
+    K, n = x.shape[0], x.shape[-1]
+    if n * x.shape[-2] < 2:
+        return [(0.0, 1.0, False)] * K
+    naive = np.std(x.reshape(K, -1), axis=-1, ddof=1) / math.sqrt(x[0].size)
+    out = []
+    for k, (tau, window) in enumerate(_windows(autocorrelation(x), n, c)):
+        reliable = window >= 0 and (2 * window + 1) * shortest < n
+        out.append((float(naive[k]) * math.sqrt(tau), tau, reliable))
+    return out
