@@ -86,3 +86,26 @@ def test_progress_is_a_bool_or_a_callable_as_in_run_scene(capsys):
     called = dsmc.run(m, particles=600, replicas=2, measure_time=10, seed=4, progress=seen.append)
     assert seen == sorted(seen) and seen[-1] >= 10
     assert quiet.values == shown.values == called.values
+
+
+@pytest.mark.parametrize("flow", ["shear", "cooling"])
+def test_the_series_grown_chunk_by_chunk_is_the_whole_records(flow):
+    """The stepping loop reduces each chunk's new samples only (O(chunk) a
+    chunk): its series, which the time series report, equal the whole
+    record's reduced at once, bit for bit, through an extension too."""
+    from granf.dsmc.reduced import loss_temperatures, reduced_observables
+    m = Mixture(10, 1, 1, 0.75, 0.75, 0.75) if flow == "shear" else Mixture(4, 1 / 3, 1, 0.8, 0.8, 0.8)
+    run = dsmc.MeasuredRun.start(m, flow, 1000, 2, 3, dsmc.RunSettings(measure_time=12, time_series=True))
+    key = "T_star" if flow == "shear" else "zeta_star"
+    before, r = 0, run.measure()
+    for step in (0, 1):
+        if step:
+            r = run.extend(r.counters["measured_reduced_time"] + 15)
+        rec = run.loop.record
+        whole = reduced_observables(run.sim.units, rec.moments.mean(axis=0),
+                                    (rec.energy / rec.intervals[None, :, None]).mean(axis=0),
+                                    loss_temperatures(flow, rec.moments, rec.energy, rec.steps).mean(axis=0))
+        got = np.asarray(r.time_series[key])[1:]          # after the t = 0 row, the starting state
+        assert rec.n > before + 40 and got.shape == (rec.n,) and np.array_equal(got, whole[key])
+        before = rec.n
+    run.close()

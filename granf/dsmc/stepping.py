@@ -33,6 +33,33 @@ def second_moments(sim: Simulation) -> np.ndarray:
     return out
 
 
+class _Series:
+    """The replica-averaged reduced series of a record, extended by each
+    chunk's new samples only (every quantity is per sample, so this is the
+    whole record's series, bit for bit, at O(chunk) a chunk)."""
+
+    def __init__(self, units, flow: str):
+        self.units, self.flow, self.n = units, flow, 0
+        self.parts: list[dict[str, np.ndarray]] = []
+
+    def extend(self, record) -> None:
+        if record.n == self.n:
+            return
+        new = slice(self.n, record.n)
+        m, e = record.moments[:, new], record.energy[:, new]
+        rate_t = loss_temperatures(self.flow, m, e, record.steps[new])
+        self.parts.append(reduced_observables(self.units, m.mean(axis=0),
+                                              (e / record.intervals[new][None, :, None]).mean(axis=0),
+                                              rate_t.mean(axis=0)))
+        self.n = record.n
+
+    def __getitem__(self, key: str) -> np.ndarray:
+        return np.concatenate([p[key] for p in self.parts])
+
+    def whole(self) -> dict[str, np.ndarray]:
+        return {k: self[k] for k in self.parts[0]}
+
+
 def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, after_chunk=None):
     """Advance in chunks until MSER finds the end of the transient, the slow
     temperature mode has had the time it needs (granf.theory.relaxation), and
@@ -53,20 +80,19 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
     record = loop.record
     energy_on = bool(bits & MEASURE_ENERGY)
     slowest = shortest_transient(sim.mixture, flow, settings.initial_temperature, settings.start_offset)
+    reduced = _Series(units, flow)
     while True:
         if record.n:
-            rate_t = loss_temperatures(flow, record.moments, record.energy, record.steps)
-            series = reduced_observables(units, record.moments.mean(axis=0),
-                              (record.energy / record.intervals[None, :, None]).mean(axis=0), rate_t.mean(axis=0))
-            watch = [series["T_star"]] if flow == "shear" else \
-                ([series["gamma"], series["zeta_star"]] if energy_on else [series["gamma"]])
+            reduced.extend(record)
+            watch = [reduced["T_star"]] if flow == "shear" else \
+                ([reduced["gamma"], reduced["zeta_star"]] if energy_on else [reduced["gamma"]])
             cuts = [mser_truncation(w) for w in watch]
             rt = record.reduced_times
             if all(c is not None for c in cuts) and rt[-1] >= slowest:
                 # not before the slow temperature mode has relaxed (granf.dsmc.relaxation)
                 transient = max(int(np.searchsorted(rt, slowest)), *(c for c in cuts if c is not None))
                 if rt[-1] - rt[transient] >= measure_time:
-                    return record, transient, series, loop.histograms
+                    return record, transient, reduced.whole(), loop.histograms
             if loop.reduced_time > max_time:
                 raise InputError(f"no steady state detected within max_time = {max_time:g} reduced times; "
                                  "raise max_time or check the parameters")
