@@ -238,3 +238,22 @@ def test_the_budget_ignores_the_core_count_except_in_its_seconds():
     one, many = (model.budget(0.002, ("P_xy",), cores=c, collision_step=0.01) for c in (1, 64))
     assert (one.particles, one.replicas, one.measure_time) == (many.particles, many.replicas, many.measure_time)
     assert one.predicted_seconds > many.predicted_seconds
+
+
+def test_a_budget_for_t_star_averages_long_enough_for_its_slow_mode():
+    """T* decorrelates up to 2.1 times more slowly than 1/zeta* says
+    (benchmarks/slow_mode.py: Sokal tau 23.5 reduced times at mu = 10 against
+    2/zeta* = 12.5), and a pilot cannot see it: the model takes tau_int(T*)
+    at least SLOW_TAU_FACTOR/zeta*, so a run sized for T* averages 40 of
+    those (530 reduced times here), long enough for its own window, whose
+    error bar then needs no floor; P_xy's tau stays the pilot's."""
+    from granf.accuracy import ErrorModel
+    from granf.accuracy.model import SLOW_TAU_FACTOR
+    from granf.theory.relaxation import relaxation_time
+    pilot = dsmc.run(MIXTURE, particles=2000, replicas=4, seed=2, measure_time=60)
+    model = ErrorModel.from_run(pilot, ("P_xy", "T_star"))
+    relax = relaxation_time(MIXTURE, "shear")
+    assert SLOW_TAU_FACTOR == 2.1 and model.tau_int["T_star"] >= SLOW_TAU_FACTOR * relax
+    assert model.tau_int["P_xy"] < 0.5 * SLOW_TAU_FACTOR * relax          # not floored
+    assert model.budget(0.002, ("T_star",), cores=2, collision_step=0.01).measure_time >= 0.999 * 40 * 2.1 * relax
+    assert model.budget(0.002, ("P_xy",), cores=2, collision_step=0.01).measure_time < 200

@@ -36,6 +36,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
+from ..theory.relaxation import SLOW_QUANTITIES
+
 if TYPE_CHECKING:                  # the DSMC package loads only where a run is made
     from ..dsmc import DSMCResult
 
@@ -120,6 +122,13 @@ class Budget:
                 f"about {self.predicted_seconds:.2g} s")
 
 
+# T* (and a*) decorrelate 1.0-2.1 times more slowly than the theory's
+# relaxation time 1/zeta* says (Sokal tau over 2/zeta*, one run of 3000
+# reduced times each at eleven mixtures); a pilot cannot see that, so the
+# budget takes 2.1/zeta* (in this model's half convention) as their tau.
+SLOW_TAU_FACTOR = 2.1
+
+
 @dataclass
 class ErrorModel:
     """The constants of Eq. (1) for each observable, from one measured run."""
@@ -141,6 +150,7 @@ class ErrorModel:
         T = c["measured_reduced_time"]
         dt = c["sample_interval"]
         K, tau, var, prior, plateau = {}, {}, {}, {}, {}
+        relax = c.get("relaxation_reduced_time")
         for k in observables:
             x, se = result.values[k], result.errors[k]
             est = c["error_estimate"][k]
@@ -148,6 +158,8 @@ class ErrorModel:
             rel = se / abs(x)
             K[k] = rel * rel * N * R * T
             tau[k] = 0.5 * dt * (se / se0) ** 2 if se0 > 0 else math.nan
+            if k in SLOW_QUANTITIES and relax and SLOW_TAU_FACTOR:
+                tau[k] = max(tau[k], SLOW_TAU_FACTOR * relax) if math.isfinite(tau[k]) else SLOW_TAU_FACTOR * relax
             var[k] = K[k] / (2 * tau[k]) if tau[k] > 0 else math.nan
             prior[k] = prior_variance(k, result)
             plateau[k] = bool(est["reliable"])

@@ -4,7 +4,12 @@ In steady shear the temperature is the slow mode: linearising the energy
 balance dT/dt = -(2/3n) a P_xy - zeta T about the steady state, with
 P_xy* a function of a* = a/nu and nu, zeta proportional to sqrt(T), gives
 a relaxation rate zeta* nu, so the reduced relaxation time is 1/zeta*
-(about 6 at alpha = 0.75, 1e6 at alpha = 0.999999). The anisotropy and
+(about 6 at alpha = 0.75, 1e6 at alpha = 0.999999): a start 14% above
+the steady T at mu = 10 decays with 6.9 reduced times there, where 1/zeta*
+is 6.3. T*'s fluctuations in the steady state decorrelate more slowly, 1.0
+to 2.1 times what a mode relaxing at zeta* would give
+(benchmarks/slow_mode.py), which is what granf.accuracy.model's
+SLOW_TAU_FACTOR takes into sized runs. The anisotropy and
 T1/T2 relax at the collision rate itself. MSER, which looks only at the
 noise, cannot tell a transient this slow from a steady state: a run
 started at 1/5 of the steady temperature near alpha = 1 drifts by less than
