@@ -124,7 +124,7 @@ class Budget:
 
 # T* (and a*) decorrelate 1.0-2.1 times more slowly than the theory's
 # relaxation time 1/zeta* says (Sokal tau over 2/zeta*, one run of 3000
-# reduced times each at eleven mixtures); a pilot cannot see that, so the
+# reduced times each at twelve mixtures); a pilot cannot see that, so the
 # budget takes 2.1/zeta* (in this model's half convention) as their tau.
 SLOW_TAU_FACTOR = 2.1
 
