@@ -36,7 +36,9 @@ def second_moments(sim: Simulation) -> np.ndarray:
 class _Series:
     """The replica-averaged reduced series of a record, extended by each
     chunk's new samples only (every quantity is per sample, so this is the
-    whole record's series, bit for bit, at O(chunk) a chunk)."""
+    whole record's series, bit for bit): the reduction is O(chunk) a chunk;
+    what is watched (one or two keys) is joined into one array for MSER,
+    which reads the whole series anyway."""
 
     def __init__(self, units, flow: str):
         self.units, self.flow, self.n = units, flow, 0
