@@ -69,6 +69,8 @@ __all__ = ["CLOSURES", "VARIANTS", "closure_named", "FULL", "Closure", "trial_de
 _CI = sp.symbols("ci_xx ci_yy ci_xy", real=True)
 _CJ = sp.symbols("cj_xx cj_yy cj_xy", real=True)
 A2_I, A2_J = sp.symbols("a2_i a2_j", real=True)
+_BI = sp.symbols("bi_xx bi_yy bi_xy", real=True)
+_BJ = sp.symbols("bj_xx bj_yy bj_xy", real=True)
 
 
 def shear_tensor(c) -> sp.Matrix:
@@ -77,6 +79,7 @@ def shear_tensor(c) -> sp.Matrix:
 
 
 C_I, C_J = shear_tensor(_CI), shear_tensor(_CJ)
+B_I, B_J = shear_tensor(_BI), shear_tensor(_BJ)
 COMPONENTS = ("xx", "yy", "zz", "xy")
 _INDEX = {"xx": (0, 0), "yy": (1, 1), "zz": (2, 2), "xy": (0, 1)}
 
@@ -93,7 +96,11 @@ class Closure:
     The next orders, for VARIANTS (measured, not generated: see
     benchmarks/closure_next_order.py): cubic keeps the Gaussian's third
     order and C^3; a2_c2 keeps a2 C^2; metric puts S2 in the metric of the
-    anisotropic Gaussian, S2(theta V.(I + C)^-1.V), to first order in C."""
+    anisotropic Gaussian, S2(theta V.(I + C)^-1.V), to first order in C;
+    b adds the traceless fourth-moment tensor b_i (trial_deviation) with the
+    balance of <V^2 V V>_i, kept to first order with b C and b a2 (counted
+    as C, so b C is second order); squares keeps, besides, a2^2, b^2, a2 b
+    and a2 C^2 (every term of order 4 with b and C of order 1, a2 of 2)."""
 
     name: str
     gaussian: bool
@@ -102,9 +109,15 @@ class Closure:
     cubic: bool = False
     a2_c2: bool = False
     metric: bool = False
+    b: bool = False
+    squares: bool = False
 
-    def keeps(self, p: int, q: int) -> bool:
-        """Whether the term C^p a2^q is kept."""
+    def keeps(self, p: int, q: int, s: int = 0) -> bool:
+        """Whether the term C^p a2^q b^s is kept."""
+        if self.squares:
+            return p + s <= 2 and q <= 2 and p + s + 2 * q <= 4
+        if s:
+            return s == 1 and q <= 1 and p + s <= 2 and p + s + 2 * q <= 3
         return p <= (3 if self.cubic else 2) and q <= 1 and p + 2 * q <= (4 if self.a2_c2 else 3)
 
 
@@ -123,6 +136,10 @@ VARIANTS = {
                                doc="quadratic-a2 with the a2 C^2 terms"),
     "quadratic-a2-metric": Closure("quadratic-a2-metric", gaussian=True, a2=True, metric=True,
                                    doc="quadratic-a2 with S2 in the metric of the anisotropic Gaussian"),
+    "quadratic-a2-b": Closure("quadratic-a2-b", gaussian=True, a2=True, b=True,
+                              doc="quadratic-a2 with the traceless fourth-moment tensor b_i and its balance"),
+    "quadratic-a2-b-squares": Closure("quadratic-a2-b-squares", gaussian=True, a2=True, b=True, squares=True,
+                                      doc="quadratic-a2-b with a2^2, b^2, a2 b and a2 C^2 kept"),
 }
 
 
@@ -130,15 +147,15 @@ def closure_named(name: str) -> Closure:
     return CLOSURES[name] if name in CLOSURES else VARIANTS[name]
 
 
-_EC, _EA = sp.symbols("epsilon_C epsilon_a", positive=True)  # bookkeeping of the orders
+_EC, _EA, _EB = sp.symbols("epsilon_C epsilon_a epsilon_b", positive=True)  # bookkeeping of the orders
 
 
 def _truncate(expr: sp.Expr, closure: Closure) -> sp.Expr:
-    """Keep the terms C^p a2^q the closure keeps (Closure.keeps)."""
-    poly = sp.Poly(sp.expand(expr), _EC, _EA)
+    """Keep the terms C^p a2^q b^s the closure keeps (Closure.keeps)."""
+    poly = sp.Poly(sp.expand(expr), _EC, _EA, _EB)
     kept = sp.Integer(0)
-    for (p, q), coeff in poly.terms():
-        if closure.keeps(p, q):
+    for (p, q, s), coeff in poly.terms():
+        if closure.keeps(p, q, s):
             kept += coeff
     return kept
 
@@ -148,9 +165,12 @@ def sonine_s2(x: sp.Expr) -> sp.Expr:
     return x**2 / 2 - sp.Rational(5, 2) * x + sp.Rational(15, 8)
 
 
-def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure) -> sp.Expr:
+def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure, b: sp.Matrix | None = None) -> sp.Expr:
     """phi of the trial function f = f_M (1 + phi), with the bookkeeping
-    symbols epsilon_C (one per C) and epsilon_a (one per a2) attached."""
+    symbols epsilon_C (one per C), epsilon_a (one per a2) and epsilon_b (one
+    per b) attached. b: the traceless tensor of the closures with b, whose
+    term b:psi, psi = theta (V V - V^2 I/3)(theta V^2 - 7/2), is orthogonal
+    to <V V> and <V^4> and adds 7 b/(4 theta^2) to <V^2 V V>."""
     c = _EC * C
     q = theta * (V.T * c * V)[0]
     phi = q
@@ -164,6 +184,8 @@ def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure) -> 
         phi += _EA * a2 * sonine_s2(x)
         if closure.metric:   # S2(x - q) (1 + q) to first order in q: the a2 C term of one particle
             phi += _EA * a2 * q * (sonine_s2(x) - (x - sp.Rational(5, 2)))
+    if closure.b:
+        phi += _EB * theta * (V.T * b * V)[0] * (theta * (V.T * V)[0] - sp.Rational(7, 2))
     return phi
 
 
@@ -187,16 +209,23 @@ def _maxwell_average(poly: sp.Expr, theta) -> sp.Expr:
 def moments_of_trial(closure_name: str) -> dict[str, sp.Expr]:
     """<V V>, <V^4> and <V^2 V_x V_y> of the trial function of species i, to the
     closure's order: the checks that C_i and a2_i mean what they say, and the
-    streaming moment of (Q2)."""
+    streaming moment of (Q2). With b, also the fourth moments of the
+    streaming term of the <V^2 V_k V_l> balance: V2_kl = <V^2 V_k V_l>,
+    XY_kl = <V_x V_y V_k V_l> (keys of COMPONENTS)."""
     closure = closure_named(closure_name)
-    phi = trial_deviation(theta_i, C_I, A2_I, _v, closure)
+    phi = trial_deviation(theta_i, C_I, A2_I, _v, closure, B_I)
 
     def avg(h):
-        return sp.simplify(_truncate(_maxwell_average(h * (1 + phi), theta_i), closure).subs({_EC: 1, _EA: 1}))
+        return sp.simplify(_truncate(_maxwell_average(h * (1 + phi), theta_i), closure).subs({_EC: 1, _EA: 1, _EB: 1}))
 
     w2 = (_v.T * _v)[0]
-    return {"M_" + k: avg(_v[_INDEX[k][0]] * _v[_INDEX[k][1]]) for k in COMPONENTS} | {
+    out = {"M_" + k: avg(_v[_INDEX[k][0]] * _v[_INDEX[k][1]]) for k in COMPONENTS} | {
         "V4": avg(w2**2), "V2VxVy": avg(w2 * _v[0] * _v[1])}
+    if closure.b:
+        for k, (a, b) in _INDEX.items():
+            out["V2_" + k] = avg(w2 * _v[a] * _v[b])
+            out["XY_" + k] = avg(_v[0] * _v[1] * _v[a] * _v[b])
+    return out
 
 
 def streaming_moment(closure_name: str) -> sp.Expr:
@@ -207,9 +236,10 @@ def streaming_moment(closure_name: str) -> sp.Expr:
 # --- the pair integrals ---------------------------------------------------------------
 
 @lru_cache(maxsize=None)
-def _angular(same_species: bool) -> dict[str, sp.Expr]:
+def _angular(same_species: bool, with_b: bool = False) -> dict[str, sp.Expr]:
     """Hemisphere integrals of Theta (s.g)(s.g)[h(V1'') - h(V1)] for h = V_k V_l
-    (the components of COMPONENTS) and h = V^4, in V1 (sonine.V1_SYMBOLS), g, |g|."""
+    (the components of COMPONENTS) and h = V^4, in V1 (sonine.V1_SYMBOLS), g, |g|;
+    with_b, also h = V^2 V_k V_l (keys B_xx, B_yy, B_zz, B_xy)."""
     mu = sp.Rational(1, 2) if same_species else mu_ji
     s = sp.Matrix(sp.symbols("s1:4", real=True))
     t = sp.Symbol("t", real=True)
@@ -223,6 +253,10 @@ def _angular(same_species: bool) -> dict[str, sp.Expr]:
     k = mu * (1 + alpha)
     v1pp2 = (v1.T * v1)[0] - 2 * k * t * (s.T * v1)[0] + k**2 * t**2
     out["V4"] = sonine.angular_integral(t * (v1pp2**2 - (v1.T * v1)[0] ** 2), t, tuple(s))
+    if with_b:
+        for key, (a, b) in _INDEX.items():
+            out["B_" + key] = sonine.angular_integral(
+                t * (v1pp2 * v1pp[a] * v1pp[b] - (v1.T * v1)[0] * v1[a] * v1[b]), t, tuple(s))
     return out
 
 
@@ -273,7 +307,7 @@ def _gaussian_moments(poly, n_params: int, n_state: int) -> dict[tuple, dict[tup
 @lru_cache(maxsize=None)
 def pair_moments(closure_name: str, same_species: bool) -> dict[str, sp.Expr]:
     """pair_terms as expressions: I2^ij_kl, I4^ij polynomials in the state."""
-    state = _state_symbols(same_species)
+    state = _state_symbols(same_species, closure_named(closure_name).b)
     return {key: sum((c * sp.Mul(*[s**e for s, e in zip(state, st)]) for st, c in terms.items()), sp.Integer(0))
             for key, terms in pair_terms(closure_name, same_species).items()}
 
@@ -281,7 +315,8 @@ def pair_moments(closure_name: str, same_species: bool) -> dict[str, sp.Expr]:
 @lru_cache(maxsize=None)
 def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, sp.Expr]]:
     """{key: {state exponents: coefficient}} with the state symbols of
-    _state_symbols: I2^ij_kl (keys of COMPONENTS) and I4^ij (key V4): the dimensionless pair
+    _state_symbols: I2^ij_kl (keys of COMPONENTS), I4^ij (key V4) and, for a closure
+    with b, the integrals of h = V^2 V_k V_l (keys B_xx, ...): the dimensionless pair
     integrals of (Q1)-(Q4), polynomials in the C's and a2's of the pair with
     coefficients in theta_i, theta_j, mu_ji, alpha_ij. A like pair has one
     species' C_i, a2_i, theta_i on both particles.
@@ -293,13 +328,14 @@ def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, s
     closure = closure_named(closure_name)
     th_j = theta_i if same_species else theta_j
     c_j, a_j = (C_I, A2_I) if same_species else (C_J, A2_J)
-    state = _state_symbols(same_species)
+    b_j = B_I if same_species else B_J
+    state = _state_symbols(same_species, closure.b)
     params = (theta_i,) + (() if same_species else (theta_j, mu_ji)) + (_U, alpha, _PI)
     w = tuple(sp.symbols("w1:4", real=True))
-    gens = (*_XYR, *params, *state, _EC, _EA, *w, *sonine.V1_SYMBOLS)
+    gens = (*_XYR, *params, *state, _EC, _EA, _EB, *w, *sonine.V1_SYMBOLS)
     R = sp.ring(gens, sp.QQ)[0]
     G = dict(zip(gens, R.gens))
-    ic, ia = gens.index(_EC), gens.index(_EA)
+    ic, ia, ib = gens.index(_EC), gens.index(_EA), gens.index(_EB)
 
     def ring(expr):
         return R(sp.expand(expr))
@@ -321,19 +357,19 @@ def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, s
         return out
 
     def truncate(p):
-        return R({m: c for m, c in p.items() if closure.keeps(m[ic], m[ia])})
+        return R({m: c for m, c in p.items() if closure.keeps(m[ic], m[ia], m[ib])})
 
     u = G[_U]
     V1 = [(G[Y[k]] + G[th_j] * G[X[k]]) * u for k in range(3)]         # the variables (a6)
     V2 = [(G[Y[k]] - G[theta_i] * G[X[k]]) * u for k in range(3)]
     wv = sp.Matrix(w)
     iw, iv = gens.index(w[0]), gens.index(sonine.V1_SYMBOLS[0])
-    dev_i = compose(ring(trial_deviation(theta_i, C_I, A2_I, wv, closure)), iw, V1)
-    dev_j = compose(ring(trial_deviation(th_j, c_j, a_j, wv, closure)), iw, V2)
+    dev_i = compose(ring(trial_deviation(theta_i, C_I, A2_I, wv, closure, B_I)), iw, V1)
+    dev_j = compose(ring(trial_deviation(th_j, c_j, a_j, wv, closure, b_j)), iw, V2)
     weight = truncate((1 + dev_i) * (1 + dev_j))
     # norm (theta_i theta_j / pi^2)^3/2 u^3 of the Maxwellians and (a6); b, d of (b4)
     out = {}
-    for key, ang in _angular(same_species).items():
+    for key, ang in _angular(same_species, closure.b).items():
         integrand = truncate(compose(ring(ang.subs(sp.pi, _PI)), iv, V1) * weight)
         by_state = _gaussian_moments(integrand, len(params), len(state))
         value = {}
@@ -349,8 +385,10 @@ def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, s
     return out
 
 
-def _state_symbols(same_species: bool):
-    return (*_CI, A2_I) if same_species else (*_CI, *_CJ, A2_I, A2_J)
+def _state_symbols(same_species: bool, with_b: bool = False):
+    """The state of a pair integral: C, a2 (then b, for the closures with b) of i, then of j."""
+    b = (_BI if same_species else (*_BI, *_BJ)) if with_b else ()
+    return ((*_CI, A2_I) if same_species else (*_CI, *_CJ, A2_I, A2_J)) + b
 
 
 # --- the tensor structure, identified --------------------------------------------------

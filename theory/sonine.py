@@ -30,6 +30,7 @@ __all__ = [
     "PairIntegrals",
     "SpeciesCoefficients",
     "hemisphere_moments",
+    "hemisphere_moments_rank3",
     "angular_integrands",
     "angular_integral",
     "gaussian_integral",
@@ -88,9 +89,26 @@ def hemisphere_moments(p: int) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
     return m0, m1, a2, b2
 
 
+@lru_cache(maxsize=None)
+def hemisphere_moments_rank3(p: int) -> tuple[sp.Expr, sp.Expr]:
+    """(a3, b3) with
+        int ds Theta (s.g)^p s_i s_j s_k = a3 (g_i d_jk + g_j d_ik + g_k d_ij) + b3 g_i g_j g_k
+    for a unit vector g, in the frame g = z as hemisphere_moments."""
+    th, ph = sp.symbols("theta phi", real=True)
+    n = (sp.sin(th) * sp.cos(ph), sp.sin(th) * sp.sin(ph), sp.cos(th))
+    weight = sp.cos(th) ** p * sp.sin(th)
+
+    def over_hemisphere(f):
+        return sp.simplify(sp.integrate(sp.integrate(f * weight, (ph, 0, 2 * sp.pi)), (th, 0, sp.pi / 2)))
+
+    a3 = over_hemisphere(n[0] ** 2 * n[2])
+    return a3, sp.simplify(over_hemisphere(n[2] ** 3) - 3 * a3)
+
+
 def angular_integral(expr: sp.Expr, t: sp.Symbol, s: tuple[sp.Symbol, ...]) -> sp.Expr:
     """int ds Theta(s.g)[expr] for expr polynomial in t = s.g and the
-    components of s, with g = x (|g| = r). The result is polynomial in x, r."""
+    components of s, with g = x (|g| = r). The result is polynomial in x, r.
+    Ranks up to 3 in s: h = V1_k V1_l and V1^4 need 2, h = V1^2 V1_k V1_l 3."""
     result = sp.Integer(0)
     for (p, *a), coeff in sp.Poly(sp.expand(expr), t, *s).terms():
         m0, m1, a2, b2 = hemisphere_moments(p)
@@ -103,8 +121,13 @@ def angular_integral(expr: sp.Expr, t: sp.Symbol, s: tuple[sp.Symbol, ...]) -> s
         elif rank == 2:
             k, l = idx
             moment = a2 * r**p * (1 if k == l else 0) + b2 * r ** (p - 2) * X[k] * X[l]
-        else:  # h is at most quadratic in V1, so ranks stay below 3
-            raise ValueError("angular moment of rank > 2 requested")
+        elif rank == 3:
+            i, j, k = idx
+            a3, b3 = hemisphere_moments_rank3(p)
+            moment = (a3 * r ** (p - 1) * (X[i] * int(j == k) + X[j] * int(i == k) + X[k] * int(i == j))
+                      + b3 * r ** (p - 3) * X[i] * X[j] * X[k])
+        else:  # h is at most quartic in V1 with s.s = 1 written out, so ranks stay below 4
+            raise ValueError("angular moment of rank > 3 requested")
         result += coeff * moment
     return sp.expand(result)
 
