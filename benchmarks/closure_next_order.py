@@ -8,20 +8,28 @@ T* = 1/a*^2 as in granf's solver) the balances Q1 (pressure tensor) and Q2
 (<V^4>) of docs/formulas/closures.md are built from theory/closures.py's
 pair_moments and moments_of_trial for quadratic-a2 and its VARIANTS (the
 next terms: C^3 with the Gaussian's third order; a2 C^2; S2 in the metric of
-the anisotropic Gaussian) and solved by Newton (scipy's fsolve) from the
-first-Sonine state, continued in alpha from 0.99. quadratic-a2 must, and
-does, give what granf theory --closure quadratic-a2 gives.
+the anisotropic Gaussian; the traceless fourth-moment tensor b with the
+balance of <V^2 V V>, alone and with the squares a2^2, b^2, a2 b) and solved
+by Newton (scipy's fsolve) from the first-Sonine state, continued in alpha
+from 0.99. quadratic-a2 must, and does, give what granf theory --closure
+quadratic-a2 gives.
 
 Then DSMC's own fourth moments at the same point (N = 40000, 4 replicas, the
 velocities at the end): a2 beyond the anisotropic Gaussian's part 2 tr C^2/15,
 and <V^2 V_x V_y>, the streaming term of the <V^4> balance, against what the
-trial function gives for DSMC's C, C_xy (7 + 2 (C_xx + C_yy)) / (4 theta^2).
+trial function gives for DSMC's C, C_xy (7 + 2 (C_xx + C_yy)) / (4 theta^2);
+b from <V^2 V V> = (5 (1 + a2) I + 7 C + 2 C.C + 7 b)/(4 theta^2), which is
+exact for the Gaussian part; and, at that simulated state (C, a2, b, a*),
+each balance's two sides: the streaming a* <V_y d h/dV_x> from the
+simulated moments against quadratic-a2-b's collisional moment. In a steady
+state they are equal, so their ratio is the collisional moment's error.
 
 Run: python benchmarks/closure_next_order.py [--alpha 0.6] [--json out.json]
 """
 
 import argparse
 import csv
+import math
 import sys
 from pathlib import Path
 
@@ -32,7 +40,12 @@ sys.path.insert(0, str(ROOT))
 
 from _common import report  # noqa: E402
 
-NAMES = ("quadratic-a2", "cubic-a2", "quadratic-a2-c2", "quadratic-a2-metric")
+NAMES = ("quadratic-a2", "cubic-a2", "quadratic-a2-c2", "quadratic-a2-metric", "quadratic-a2-b",
+         "quadratic-a2-b-squares")
+# a* <V_y dh/dV_x> for h = V^2 V_k V_l, from the fourth moments (moments_of_trial)
+# (= 2 <V_x V_y V_k V_l> + delta_kx <V^2 V_y V_l> + delta_lx <V^2 V_y V_k>), as sums of those keys
+_B_STREAM = {"xx": ("XY_xx", "XY_xx", "V2VxVy", "V2VxVy"), "yy": ("XY_yy", "XY_yy"), "zz": ("XY_zz", "XY_zz"),
+             "xy": ("XY_xy", "XY_xy", "V2_yy")}
 
 
 def solve(name, alpha):
@@ -50,14 +63,50 @@ def solve(name, alpha):
     eqs = [2 * th * (a_star * stream[k] - pm[k].subs(sub) / sp.sqrt(sp.pi)) for k in c.COMPONENTS]
     eqs.append(th**2 * (4 * a_star * mom["V2VxVy"].subs(theta_i, th) - pm["V4"].subs(sub) / sp.sqrt(sp.pi)))
     state = [*sp.symbols("ci_xx ci_yy ci_xy", real=True), c.A2_I]
+    if c.closure_named(name).b:      # the traceless part of the <V^2 V V> balance
+        # its trace is the <V^4> balance: the streaming sides must agree
+        assert sp.simplify(sum(mom[m] for k in ("xx", "yy", "zz") for m in _B_STREAM[k]) - 4 * mom["V2VxVy"]) == 0
+        e = {k: th**3 * (a_star * sum(mom[m] for m in _B_STREAM[k]).subs(theta_i, th)
+                         - pm["B_" + k].subs(sub) / sp.sqrt(sp.pi)) for k in c.COMPONENTS}
+        trace = e["xx"] + e["yy"] + e["zz"]
+        eqs += [e["xx"] - trace / 3, e["yy"] - trace / 3, e["xy"]]
+        state += list(sp.symbols("bi_xx bi_yy bi_xy", real=True))
+    n = len(state)
     f = sp.lambdify([state, a_star, al], eqs, "numpy")
-    z = np.array([0.0, 0.0, -0.05, 0.0, 0.1])
-    ok = True
+    z = np.array([0.0, 0.0, -0.05] + [0.0] * (n - 3) + [0.1])
+    ok, lost = True, None
     for a in np.linspace(0.99, alpha, 40):
-        z, info, ier, _ = fsolve(lambda v: np.array(f(v[:4], v[4], a), float), z, full_output=True, xtol=1e-13)
+        z, info, ier, _ = fsolve(lambda v: np.array(f(v[:n], v[n], a), float), z, full_output=True, xtol=1e-13)
+        if ier != 1 and ok:
+            lost = float(a)
         ok = ok and ier == 1
-    cxx, cyy, cxy, a2, a = z
-    return {"T_star": 1 / a**2, "P_yy": 1 + cyy, "P_zz": 1 - cxx - cyy, "P_xy": cxy, "a2": a2, "converged": bool(ok)}
+    cxx, cyy, cxy, a2 = z[:4]
+    a = z[n]
+    out = {"T_star": 1 / a**2, "P_yy": 1 + cyy, "P_zz": 1 - cxx - cyy, "P_xy": cxy, "a2": a2, "converged": bool(ok),
+           "lost_at_alpha": lost}
+    if n > 4:
+        out["b"] = [float(v) for v in z[4:n]]
+    return out
+
+
+def balances_at(name, alpha, state, a_star):
+    """The balances of closure `name` (with b) at a given state: for each h
+    (V_k V_l by component, V4, then B_k for V^2 V_k V_l), the streaming side
+    a* <V_y dh/dV_x> and the collisional side pi^-1/2 I^ii, one species,
+    theta = 2."""
+    import sympy as sp
+
+    from theory import closures as c
+    from theory.sonine import alpha as alpha_sym, theta_i
+
+    pm, mom = c.pair_moments(name, True), c.moments_of_trial(name)
+    symbols = [*sp.symbols("ci_xx ci_yy ci_xy", real=True), c.A2_I, *sp.symbols("bi_xx bi_yy bi_xy", real=True)]
+    sub = dict(zip(symbols, [sp.Float(v) for v in state])) | {theta_i: sp.Integer(2), alpha_sym: sp.Float(alpha)}
+    m = {k: float(v.subs(sub)) for k, v in mom.items()}
+    stream = {"xx": 2 * m["M_xy"], "xy": m["M_yy"], "V4": 4 * m["V2VxVy"]}
+    stream |= {"B_" + k: sum(m[t] for t in _B_STREAM[k]) for k in ("xx", "yy", "zz", "xy")}
+    sides = {k: (a_star * v, float(pm[k].subs(sub)) / math.sqrt(math.pi)) for k, v in stream.items()}
+    return sides, 16 * m["XY_xy"]          # and 4 theta^2 <V_x^2 V_y^2> of the trial function there
 
 
 def dsmc_reference(alpha):
@@ -74,14 +123,19 @@ def fourth_moments(alpha):
     from granf import Mixture, dsmc
     r = dsmc.run(Mixture(1, 1, 1, alpha, alpha, alpha), particles=40000, replicas=4, measure_time=30,
                  keep_velocities=True, seed=5)
-    v = r.velocities.reshape(3, -1)                  # one species: both halves alike
-    v = v - v.mean(axis=1, keepdims=True)
+    v = r.velocities - r.velocities.mean(axis=1, keepdims=True)
+    v = v.reshape(3, -1)                             # one species: both halves alike
     s = np.trace(v @ v.T / v.shape[1]) / 3           # 1/(2 theta)
     C = v @ v.T / v.shape[1] / s - np.eye(3)
     v2 = (v**2).sum(axis=0)
     a2 = (v2**2).mean() / s**2 / 15 - 1 - 2 * np.sum(C * C) / 15
     streaming = (v2 * v[0] * v[1]).mean() / s**2 / (C[0, 1] * (7 + 2 * (C[0, 0] + C[1, 1])))
-    return {"a2": float(a2), "streaming_over_trial": float(streaming)}
+    W = (v2 * v[:, None] * v[None, :]).mean(axis=2) / s**2           # 4 theta^2 <V^2 V V>
+    b = (W - 5 * (1 + a2) * np.eye(3) - 7 * C - 2 * C @ C) / 7
+    state = [C[0, 0], C[1, 1], C[0, 1], a2, b[0, 0], b[1, 1], b[0, 1]]
+    a_star = 1 / math.sqrt(r.values["T_star"])       # one species, theta = 2: T* = 1/a*^2
+    return {"a2": float(a2), "streaming_over_trial": float(streaming), "b": [float(x) for x in state[4:]],
+            "state": [float(x) for x in state], "a_star": a_star, "XY_xy": float((v[0]**2 * v[1]**2).mean() / s**2)}
 
 
 def main():
@@ -94,15 +148,25 @@ def main():
     for name in NAMES:
         q = solve(name, args.alpha)
         payload[name] = q
+        if not q["converged"]:   # a state Newton did not reach is not printed
+            rows.append((name, f"no steady state: Newton fails from alpha = {q['lost_at_alpha']:.3f} down"))
+            continue
         rel = "" if ref is None else "; against DSMC " + ", ".join(
             f"{k} {q[k] / ref[k] - 1:+.2%}" for k in ("T_star", "P_yy", "P_zz", "P_xy"))
         rows.append((name, f"T* {q['T_star']:.4f}, P_yy* {q['P_yy']:.4f}, P_zz* {q['P_zz']:.4f}, "
                            f"P_xy* {q['P_xy']:.4f}, a2 {q['a2']:.4f}{rel}"
-                           + ("" if q["converged"] else " (not converged)")))
+                           + ("" if "b" not in q else ", b " + ", ".join(f"{v:.4f}" for v in q["b"]))))
     m = fourth_moments(args.alpha)
     payload["dsmc_fourth_moments"] = m
     rows.append(("DSMC, fourth moments", f"a2 beyond the anisotropic Gaussian {m['a2']:.3f}; <V^2 V_x V_y> "
-                                         f"{m['streaming_over_trial']:.3f} x the trial function's"))
+                                         f"{m['streaming_over_trial']:.3f} x the trial function's; b "
+                                         + ", ".join(f"{k} {v:.4f}" for k, v in zip(("xx", "yy", "xy"), m["b"]))))
+    sides, xy_trial = balances_at("quadratic-a2-b", args.alpha, m["state"], m["a_star"])
+    payload["balances_at_dsmc_state"] = sides
+    payload["Vx2Vy2_trial_over_dsmc"] = xy_trial / m["XY_xy"]
+    rows.append(("quadratic-a2-b's <V_x^2 V_y^2> at DSMC's state, over DSMC's", f"{xy_trial / m['XY_xy']:.4f}"))
+    rows.append(("quadratic-a2-b's collisional moments at DSMC's state, over the streaming",
+                 ", ".join(f"{k} {coll / stream:.3f}" for k, (stream, coll) in sides.items())))
     if ref is not None:
         rows.append(("DSMC (docs/validity)", ", ".join(f"{k} {v:.4f}" for k, v in ref.items())))
     report(f"the next order of quadratic-a2, one species, alpha = {args.alpha:g}", rows, payload, args.json)
