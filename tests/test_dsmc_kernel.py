@@ -184,6 +184,24 @@ def test_a_trajectory_does_not_depend_on_how_its_steps_are_split_into_kernel_cal
         assert np.array_equal(m12, mp) and np.array_equal(e12, ep) and np.array_equal(whole.counters, part.counters)
 
 
+@pytest.mark.parametrize("flow", ["shear", "cooling"])
+@pytest.mark.parametrize("measure", [dsmc.MEASURE_ALL, 0, dsmc.MEASURE_TENSOR])
+def test_a_calls_last_sample_is_the_state_it_leaves(flow, measure):
+    """The driver takes each chunk's temperatures from its last sample
+    (stepping.run_to_steady), so a call whose steps end on a sample must
+    sample the velocities it returns: the trace of m V V over 3 is T_i of
+    each replica to rounding, with or without the tensor. Far from the
+    steady state T moves, so an earlier sample would be off by far more."""
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    sim = dsmc.Simulation(m, flow, 4000, 3, 5, initial_temperature=2.0 if flow == "shear" else 0.5)
+    dt = sim.time_step(0.05, 0.02)
+    moments, _ = sim.advance(60, dt, 20, measure)
+    trace = moments[:, :, :, :3].sum(axis=3) / 3          # (R, S, 2)
+    now = sim.replica_temperatures()
+    assert np.allclose(trace[:, -1], now, rtol=1e-13, atol=0)
+    assert np.min(np.abs(trace[:, -2] / now - 1)) > 1e-4
+
+
 @pytest.mark.parametrize("n_i", [2, 3, 7])
 def test_like_candidate_pairs_are_two_particles_uniform_over_the_distinct_pairs(n_i):
     """The class of the pair-selection defect: a like candidate may never be

@@ -28,7 +28,8 @@ from . import checkpoint
 from .units import SimulationUnits, simulation_units  # noqa: F401 (re-exported)
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "FLOW_CODES", "ENGINES", "PAIRS", "MEASURE_TENSOR",
-           "MEASURE_ENERGY", "MEASURE_ALL", "EFFECTS", "KERNEL_ERRORS", "max_threads", "default_threads", "species_counts", "check_composition", "GranfWarning"]
+           "MEASURE_ENERGY", "MEASURE_ALL", "EFFECTS", "KERNEL_ERRORS", "max_threads", "default_threads", "species_counts", "check_composition", "GranfWarning",
+           "replica_mean"]
 
 _api = _kernel.granf_api
 # Mirrors of fortran/granf_codes.f90 (tests/test_dsmc_kernel.py checks them

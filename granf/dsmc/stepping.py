@@ -13,7 +13,7 @@ from .distribution import velocity_histograms
 from .record import LoopState
 from ..theory.relaxation import shortest_transient
 from .reduced import loss_temperatures, reduced_observables
-from .state import MEASURE_ENERGY, Simulation
+from .state import MEASURE_ENERGY, Simulation, replica_mean
 from .statistics import mser_truncation
 
 __all__ = ["run_to_steady"]
@@ -71,15 +71,18 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
     boundary (checkpoints, stops)."""
     units, flow, bits = sim.units, sim.flow, settings.bits
     measure_time, max_time = settings.measure_time, settings.max_time
-    # The temperatures are computed once per chunk, after it (a pass over
-    # every velocity: three per chunk were 2.5% of a run's wall time).
-    temps = sim.temperatures()
+    # The temperatures: from each chunk's last sample (three passes over the
+    # velocities per chunk were 2.5% of a run's wall time), and so from the
+    # record's last sample when a run continues (resumed from a checkpoint, or
+    # extended), which is the state it continues from: the same bits as if
+    # it had never stopped. Only a run with no sample yet reads the velocities.
+    record = loop.record
+    temps = replica_mean(record.moments[:, -1, :, :3].sum(axis=2) / 3) if record.n else sim.temperatures()
     if loop.t_ref is None:
         loop.t_ref = float(temps.max())
     if settings.time_series and loop.reduced_time == 0.0 and loop.initial_moments is None \
             and getattr(sim, "velocities", None) is not None:     # (replica blocks on a cluster keep theirs)
         loop.initial_moments = second_moments(sim)
-    record = loop.record
     energy_on = bool(bits & MEASURE_ENERGY)
     slowest = shortest_transient(sim.mixture, flow, settings.initial_temperature, settings.start_offset)
     reduced = _Series(units, flow)
@@ -103,10 +106,13 @@ def run_to_steady(sim: Simulation, settings, loop: LoopState, *, progress=None, 
         every = max(1, int(round(settings.sample_interval / (nu * dt))))
         nsteps = every * max(1, int(math.ceil(settings.chunk_time / (nu * dt * every))))
         m, e = sim.advance(nsteps, dt, every, bits)
+        # The chunk ends on a sample, so its last sample is the state now: its
+        # trace gives the temperatures without another pass over the
+        # velocities, which no thread shares (2% of a two-thread run's wall).
+        temps = replica_mean(m[:, -1, :, :3].sum(axis=2) / 3)
         # Bounds follow the thermal speed through a transient, so they (and the
         # rejection rate) do not stay at their initial height; within 25% of
         # the last reference they are left to the kernel's own raising.
-        temps = sim.temperatures()
         t_now = float(temps.max())
         if not 0.8 < t_now / loop.t_ref < 1.25:
             sim.g_max *= math.sqrt(t_now / loop.t_ref)
