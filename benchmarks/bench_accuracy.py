@@ -15,7 +15,8 @@ delta = w = 1, alpha = 0.75 in steady shear, on this machine, in one run:
   first kernel call), the kernel's ns per candidate at N = 1e5 (the day's
   speed: this machine's host shares its cores, 17.6-19.5 ns on quiet days)
   and --threads 2 against one thread beside two independent one-thread runs
-  at once (what the host gives two jobs then). --python picks the interpreter that runs granf (an
+  at once (what the host gives two jobs then), with the two-thread run's seconds
+  outside the kernel (the serial driver). --python picks the interpreter that runs granf (an
   installed wheel: `make wheel`; the editable build pays a rebuild check and,
   here, uncached bytecode at every start), --baseline-python an older build,
   run seed by seed alternately with it so that the machine's load falls on both;
@@ -114,35 +115,39 @@ def cli_over_seeds(pythons, args, seeds, tolerance):
     return out
 
 
-# One dsmc.run of N = 2e4, 4 replicas, 100 reduced times: its wall seconds.
+# One dsmc.run of N = 2e4, 4 replicas, 100 reduced times: its wall seconds,
+# then the part of them spent outside the kernel (the driver, which no thread shares).
 _RUN = """
 import sys
 from granf import Mixture, dsmc
 r = dsmc.run(Mixture(10, 1, 1, 0.75, 0.75, 0.75), particles=20000, replicas=4, measure_time=100,
              seed=int(sys.argv[2]), threads=int(sys.argv[1]), measure={"tensor": True, "energy": False})
-print(r.counters["wall_seconds"])
+print(r.counters["wall_seconds"], r.counters["wall_seconds"] - r.counters["kernel_seconds"])
 """
 
 
 def two_cores(python, repeats=3):
-    """(two threads / one thread, two one-thread runs at once / one alone):
-    the speed-up of --threads 2 beside what this machine gives two
-    independent jobs at that moment (its ceiling, below 2 where the host
-    shares the cores), medians of `repeats` alternated rounds."""
+    """(two threads / one thread, two one-thread runs at once / one alone,
+    the two-thread run's seconds outside the kernel): the speed-up of
+    --threads 2 beside what this machine gives two independent jobs at that
+    moment (its ceiling, below 2 where the host shares the cores) and the
+    serial driver work that keeps it below that, medians of `repeats`
+    alternated rounds."""
     def run(threads, seed=1):
         return subprocess.Popen([python, "-c", _RUN, str(threads), str(seed)], stdout=subprocess.PIPE, text=True)
 
     def seconds(*procs):
-        return [float(p.communicate()[0].split()[-1]) for p in procs]
+        return [tuple(float(x) for x in p.communicate()[0].split()[-2:]) for p in procs]
 
-    threads, ceiling = [], []
+    threads, ceiling, outside = [], [], []
     for _ in range(repeats):
-        one = seconds(run(1))[0]
-        two = seconds(run(2))[0]
-        pair = seconds(run(1, 1), run(1, 2))
+        one = seconds(run(1))[0][0]
+        two, driver = seconds(run(2))[0]
+        pair = [w for w, _ in seconds(run(1, 1), run(1, 2))]
         threads.append(one / two)
         ceiling.append(2 * one / max(pair))
-    return statistics.median(threads), statistics.median(ceiling)
+        outside.append(driver)
+    return statistics.median(threads), statistics.median(ceiling), statistics.median(outside)
 
 
 def cli_section(args):
@@ -169,11 +174,11 @@ def cli_section(args):
     rows.append(("the kernel today: per candidate at N = 1e5, one thread (quiet days: 17.6-19.5 ns)",
                  f"{speed:.1f} ns"))
     for label, python in pythons.items():
-        ratio, ceiling = two_cores(python)
-        payload[f"two cores {label}"] = {"threads": ratio, "ceiling": ceiling}
+        ratio, ceiling, outside = two_cores(python)
+        payload[f"two cores {label}"] = {"threads": ratio, "ceiling": ceiling, "outside_kernel_seconds": outside}
         rows.append((f"--threads 2 / 1, N = 2e4, 4 replicas ({label})",
                      f"{ratio:.2f}x (two independent one-thread runs at once: {ceiling:.2f}x, the machine's "
-                     "ceiling now)"))
+                     f"ceiling now); {outside:.3f} s of the two-thread run outside the kernel"))
     for label, python in pythons.items():
         sec = startup_seconds(python, ["dsmc", "--tolerance", "0.001", "--quiet"])
         payload[f"startup {label}"] = sec
