@@ -149,7 +149,8 @@ def main():
         q = solve(name, args.alpha)
         payload[name] = q
         if not q["converged"]:   # a state Newton did not reach is not printed
-            rows.append((name, f"no steady state: Newton fails from alpha = {q['lost_at_alpha']:.3f} down"))
+            rows.append((name, "no steady state: Newton, continued from alpha = 0.99, first fails at "
+                               f"{q['lost_at_alpha']:.3f}"))
             continue
         rel = "" if ref is None else "; against DSMC " + ", ".join(
             f"{k} {q[k] / ref[k] - 1:+.2%}" for k in ("T_star", "P_yy", "P_zz", "P_xy"))

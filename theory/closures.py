@@ -100,7 +100,8 @@ class Closure:
     b adds the traceless fourth-moment tensor b_i (trial_deviation) with the
     balance of <V^2 V V>_i, kept to first order with b C and b a2 (counted
     as C, so b C is second order); squares keeps, besides, a2^2, b^2, a2 b
-    and a2 C^2 (every term of order 4 with b and C of order 1, a2 of 2)."""
+    and a2 C^2 (every term of order at most 4, b and C counting 1 and a2 2,
+    with at most two factors b or C)."""
 
     name: str
     gaussian: bool

@@ -65,6 +65,15 @@ C_I, C_J = _traceless(_CI), _traceless(_CJ)
 
 # --- Step 1: the hemisphere integrals --------------------------------------
 
+def _over_hemisphere(p: int, f) -> sp.Expr:
+    """int ds Theta(s.z) (s.z)^p f(s) over the unit sphere, f a function of
+    the components n of s in spherical angles about z."""
+    th, ph = sp.symbols("theta phi", real=True)
+    n = (sp.sin(th) * sp.cos(ph), sp.sin(th) * sp.sin(ph), sp.cos(th))
+    weight = sp.cos(th) ** p * sp.sin(th)
+    return sp.simplify(sp.integrate(sp.integrate(f(n) * weight, (ph, 0, 2 * sp.pi)), (th, 0, sp.pi / 2)))
+
+
 @lru_cache(maxsize=None)
 def hemisphere_moments(p: int) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
     """Moments of Theta(s.g_hat) (s.g_hat)^p over the unit sphere of s.
@@ -75,17 +84,10 @@ def hemisphere_moments(p: int) -> tuple[sp.Expr, sp.Expr, sp.Expr, sp.Expr]:
         int ds Theta (s.g)^p s_k s_l   = a2 delta_kl + b2 g_k g_l
     for a unit vector g, obtained in the frame g = z.
     """
-    th, ph = sp.symbols("theta phi", real=True)
-    n = (sp.sin(th) * sp.cos(ph), sp.sin(th) * sp.sin(ph), sp.cos(th))
-    weight = sp.cos(th) ** p * sp.sin(th)
-
-    def over_hemisphere(f):
-        return sp.simplify(sp.integrate(sp.integrate(f * weight, (ph, 0, 2 * sp.pi)), (th, 0, sp.pi / 2)))
-
-    m0 = over_hemisphere(1)
-    m1 = over_hemisphere(n[2])
-    a2 = over_hemisphere(n[0] ** 2)
-    b2 = sp.simplify(over_hemisphere(n[2] ** 2) - a2)
+    m0 = _over_hemisphere(p, lambda n: 1)
+    m1 = _over_hemisphere(p, lambda n: n[2])
+    a2 = _over_hemisphere(p, lambda n: n[0] ** 2)
+    b2 = sp.simplify(_over_hemisphere(p, lambda n: n[2] ** 2) - a2)
     return m0, m1, a2, b2
 
 
@@ -94,15 +96,8 @@ def hemisphere_moments_rank3(p: int) -> tuple[sp.Expr, sp.Expr]:
     """(a3, b3) with
         int ds Theta (s.g)^p s_i s_j s_k = a3 (g_i d_jk + g_j d_ik + g_k d_ij) + b3 g_i g_j g_k
     for a unit vector g, in the frame g = z as hemisphere_moments."""
-    th, ph = sp.symbols("theta phi", real=True)
-    n = (sp.sin(th) * sp.cos(ph), sp.sin(th) * sp.sin(ph), sp.cos(th))
-    weight = sp.cos(th) ** p * sp.sin(th)
-
-    def over_hemisphere(f):
-        return sp.simplify(sp.integrate(sp.integrate(f * weight, (ph, 0, 2 * sp.pi)), (th, 0, sp.pi / 2)))
-
-    a3 = over_hemisphere(n[0] ** 2 * n[2])
-    return a3, sp.simplify(over_hemisphere(n[2] ** 3) - 3 * a3)
+    a3 = _over_hemisphere(p, lambda n: n[0] ** 2 * n[2])
+    return a3, sp.simplify(_over_hemisphere(p, lambda n: n[2] ** 3) - 3 * a3)
 
 
 def angular_integral(expr: sp.Expr, t: sp.Symbol, s: tuple[sp.Symbol, ...]) -> sp.Expr:
