@@ -9,7 +9,9 @@ T* = 1/a*^2 as in granf's solver) the balances Q1 (pressure tensor) and Q2
 pair_moments and moments_of_trial for quadratic-a2 and its VARIANTS (the
 next terms: C^3 with the Gaussian's third order; a2 C^2; S2 in the metric of
 the anisotropic Gaussian; the traceless fourth-moment tensor b with the
-balance of <V^2 V V>, alone and with the squares a2^2, b^2, a2 b) and solved
+balance of <V^2 V V>, alone and with the squares a2^2, b^2, a2 b; the sixth
+cumulant a3 with the balance of <V^6>, alone and with a3 C; order 2
+throughout, without a2 C) and solved
 by Newton (scipy's fsolve) from the first-Sonine state, continued in alpha
 from 0.99. quadratic-a2 must, and does, give what granf theory --closure
 quadratic-a2 gives.
@@ -23,6 +25,11 @@ exact for the Gaussian part; and, at that simulated state (C, a2, b, a*),
 each balance's two sides: the streaming a* <V_y d h/dV_x> from the
 simulated moments against quadratic-a2-b's collisional moment. In a steady
 state they are equal, so their ratio is the collisional moment's error.
+
+Last, quadratic-a2-strict in the mixture at the validity map's points where
+P_zz* comes closest to its target, by granf's own solver with the a2 C pair
+coefficients set to zero (strict_in_mixture: the derivation says that is
+all strict changes).
 
 Run: python benchmarks/closure_next_order.py [--alpha 0.6] [--json out.json]
 """
@@ -41,7 +48,7 @@ sys.path.insert(0, str(ROOT))
 from _common import report  # noqa: E402
 
 NAMES = ("quadratic-a2", "cubic-a2", "quadratic-a2-c2", "quadratic-a2-metric", "quadratic-a2-b",
-         "quadratic-a2-b-squares")
+         "quadratic-a2-b-squares", "quadratic-a2-a3", "quadratic-a2-a3-c", "quadratic-a2-strict")
 # a* <V_y dh/dV_x> for h = V^2 V_k V_l, from the fourth moments (moments_of_trial)
 # (= 2 <V_x V_y V_k V_l> + delta_kx <V^2 V_y V_l> + delta_lx <V^2 V_y V_k>), as sums of those keys
 _B_STREAM = {"xx": ("XY_xx", "XY_xx", "V2VxVy", "V2VxVy"), "yy": ("XY_yy", "XY_yy"), "zz": ("XY_zz", "XY_zz"),
@@ -71,6 +78,9 @@ def solve(name, alpha):
         trace = e["xx"] + e["yy"] + e["zz"]
         eqs += [e["xx"] - trace / 3, e["yy"] - trace / 3, e["xy"]]
         state += list(sp.symbols("bi_xx bi_yy bi_xy", real=True))
+    if c.closure_named(name).a3:     # the <V^6> balance: a* <V_y d V^6/dV_x> = 6 a* <V^4 V_x V_y>
+        eqs.append(th**3 * (6 * a_star * mom["V4VxVy"].subs(theta_i, th) - pm["V6"].subs(sub) / sp.sqrt(sp.pi)))
+        state.append(c.A3_I)
     n = len(state)
     f = sp.lambdify([state, a_star, al], eqs, "numpy")
     z = np.array([0.0, 0.0, -0.05] + [0.0] * (n - 3) + [0.1])
@@ -84,8 +94,10 @@ def solve(name, alpha):
     a = z[n]
     out = {"T_star": 1 / a**2, "P_yy": 1 + cyy, "P_zz": 1 - cxx - cyy, "P_xy": cxy, "a2": a2, "converged": bool(ok),
            "lost_at_alpha": lost}
-    if n > 4:
-        out["b"] = [float(v) for v in z[4:n]]
+    if c.closure_named(name).b:
+        out["b"] = [float(v) for v in z[4:7]]
+    if c.closure_named(name).a3:
+        out["a3"] = float(z[n - 1])
     return out
 
 
@@ -134,8 +146,80 @@ def fourth_moments(alpha):
     b = (W - 5 * (1 + a2) * np.eye(3) - 7 * C - 2 * C @ C) / 7
     state = [C[0, 0], C[1, 1], C[0, 1], a2, b[0, 0], b[1, 1], b[0, 1]]
     a_star = 1 / math.sqrt(r.values["T_star"])       # one species, theta = 2: T* = 1/a*^2
-    return {"a2": float(a2), "streaming_over_trial": float(streaming), "b": [float(x) for x in state[4:]],
+    # a3 beyond what quadratic-a2's trial function gives <V^6> at DSMC's C and
+    # a2 (<V^6> = (105/8) theta^-3 (1 + 3 a2 - a3) + the Gaussian's C terms),
+    # and <V^4 V_x V_y>, the streaming term of the <V^6> balance, over the trial's
+    import sympy as sp
+
+    from theory import closures as c
+    from theory.sonine import theta_i
+    mom = c.moments_of_trial("quadratic-a2-a3")
+    sub = {theta_i: 1 / (2 * s), c.A2_I: a2, c.A3_I: 0,
+           **dict(zip(sp.symbols("ci_xx ci_yy ci_xy", real=True), (C[0, 0], C[1, 1], C[0, 1])))}
+    theta = 1 / (2 * s)
+    a3 = -((v2**3).mean() - float(mom["V6"].subs(sub))) * theta**3 * 8 / 105
+    v4xy = (v2**2 * v[0] * v[1]).mean() / float(mom["V4VxVy"].subs(sub))
+    return {"a2": float(a2), "a3": float(a3), "V4VxVy_over_trial": float(v4xy),
+            "streaming_over_trial": float(streaming), "b": [float(x) for x in state[4:]],
             "state": [float(x) for x in state], "a_star": a_star, "XY_xy": float((v[0]**2 * v[1]**2).mean() / s**2)}
+
+
+# The validity map's points where P_zz* is closest to its 1.5% target (mu, delta, w, alpha)
+MIXTURE_POINTS = ((1, 1, 2, 0.6), (1, 1, 2, 0.7), (1, 1, 1, 0.6), (4, 1, 1, 0.6), (10, 1, 1, 0.6))
+
+
+def strict_in_mixture():
+    """quadratic-a2-strict in the mixture, solved by granf's own solver. strict
+    differs from quadratic-a2 only by the a2 C monomials of the pair integrals
+    (asserted here from the derivation, both pairs; the trial moments are the
+    same), so it is granf's quadratic-a2 with the generated a2 C pair
+    coefficients set to zero."""
+    from granf import Mixture, _closures
+    from granf.theory.closures import solve_closure
+    from theory import closures as c
+
+    for same in (True, False):
+        full, strict = c.pair_terms("quadratic-a2", same), c.pair_terms("quadratic-a2-strict", same)
+        n_c = 3 if same else 6
+        for key, terms in full.items():
+            kept = {st: v for st, v in terms.items() if not (sum(st[:n_c]) and sum(st[n_c:]))}
+            assert strict[key] == kept, key
+    assert c.moments_of_trial("quadratic-a2") == c.moments_of_trial("quadratic-a2-strict")
+
+    def without_a2_c(f, names):
+        drop = [k for k, n in enumerate(names) if n.startswith("I2_a2") and "C" in n]
+
+        def g(*args):
+            out = list(f(*args))
+            for k in drop:
+                out[k] = out[k] * 0
+            return tuple(out)
+        return g
+
+    names = {"pair_like": _closures.LIKE_NAMES, "pair_like_scalar": _closures.LIKE_NAMES,
+             "pair_unlike": _closures.UNLIKE_NAMES, "pair_unlike_scalar": _closures.UNLIKE_NAMES}
+    saved = {n: getattr(_closures, n) for n in names}
+    out = {}
+    try:
+        for p in MIXTURE_POINTS:
+            out[p] = {"quadratic-a2": solve_closure(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), "quadratic-a2")}
+        for n, f in saved.items():
+            setattr(_closures, n, without_a2_c(f, names[n]))
+        for p in MIXTURE_POINTS:
+            out[p]["quadratic-a2-strict"] = solve_closure(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), "quadratic-a2")
+    finally:
+        for n, f in saved.items():
+            setattr(_closures, n, f)
+    return out
+
+
+def dsmc_row(p):
+    with open(ROOT / "docs" / "validity" / "validity.csv") as fh:
+        for row in csv.DictReader(fh):
+            if row["method"] == "dsmc" and (float(row["mass_ratio"]), float(row["concentration_ratio"]),
+                                            float(row["size_ratio"]), float(row["alpha_11"])) == tuple(map(float, p)):
+                return {k: float(row[k]) for k in ("T_star", "P_yy", "P_zz", "gamma")}
+    return None
 
 
 def main():
@@ -156,9 +240,12 @@ def main():
             f"{k} {q[k] / ref[k] - 1:+.2%}" for k in ("T_star", "P_yy", "P_zz", "P_xy"))
         rows.append((name, f"T* {q['T_star']:.4f}, P_yy* {q['P_yy']:.4f}, P_zz* {q['P_zz']:.4f}, "
                            f"P_xy* {q['P_xy']:.4f}, a2 {q['a2']:.4f}{rel}"
-                           + ("" if "b" not in q else ", b " + ", ".join(f"{v:.4f}" for v in q["b"]))))
+                           + ("" if "b" not in q else ", b " + ", ".join(f"{v:.4f}" for v in q["b"]))
+                           + ("" if "a3" not in q else f", a3 {q['a3']:.4f}")))
     m = fourth_moments(args.alpha)
     payload["dsmc_fourth_moments"] = m
+    rows.append(("DSMC, sixth moments", f"a3 beyond quadratic-a2's trial function {m['a3']:.3f}; <V^4 V_x V_y> "
+                                        f"{m['V4VxVy_over_trial']:.3f} x the trial function's"))
     rows.append(("DSMC, fourth moments", f"a2 beyond the anisotropic Gaussian {m['a2']:.3f}; <V^2 V_x V_y> "
                                          f"{m['streaming_over_trial']:.3f} x the trial function's; b "
                                          + ", ".join(f"{k} {v:.4f}" for k, v in zip(("xx", "yy", "xy"), m["b"]))))
@@ -170,6 +257,14 @@ def main():
                  ", ".join(f"{k} {coll / stream:.3f}" for k, (stream, coll) in sides.items())))
     if ref is not None:
         rows.append(("DSMC (docs/validity)", ", ".join(f"{k} {v:.4f}" for k, v in ref.items())))
+    for p, sol in strict_in_mixture().items():
+        ref = dsmc_row(p)
+        payload[f"mixture {p}"] = {n: {k: getattr(q, k) for k in ("T_star", "P_yy", "P_zz", "gamma")}
+                                   for n, q in sol.items()}
+        rows.append((f"mixture mu = {p[0]}, delta = {p[1]}, w = {p[2]}, alpha = {p[3]}: against DSMC (docs/validity)",
+                     "; ".join(f"{n} " + ", ".join(f"{k} {getattr(q, k) / ref[k] - 1:+.2%}"
+                                                   for k in ("T_star", "P_yy", "P_zz", "gamma"))
+                               for n, q in sol.items())))
     report(f"the next order of quadratic-a2, one species, alpha = {args.alpha:g}", rows, payload, args.json)
 
 

@@ -145,3 +145,38 @@ def test_the_trace_of_the_b_balance_is_the_v4_balance(same_species):
     ang = c._angular(same_species, True)
     on_shell = {sonine.r: sp.sqrt(sum(x**2 for x in sonine.X))}   # r = |g|, which the results keep apart
     assert sp.expand((ang["B_xx"] + ang["B_yy"] + ang["B_zz"] - ang["V4"]).subs(on_shell)) == 0
+
+
+def test_s3_is_the_sixth_cumulant_and_leaves_the_lower_moments():
+    """a3 S3 adds -(105/8) a3 / theta^3 to <V^6> (the convention <V^6> ~ 1 + 3 a2 - a3)
+    and nothing to <V V> or <V^4>."""
+    a3 = sp.Symbol("a3", real=True)
+    phi = c.trial_deviation(theta_i, sp.zeros(3), sp.Integer(0), V, c.closure_named("quadratic-a2-a3"), a3=a3)
+    phi = phi.subs({sp.Symbol(n, positive=True): 1 for n in ("epsilon_C", "epsilon_a", "epsilon_3")})
+    w2 = (V.T * V)[0]
+    for a, b in itertools.product(range(3), repeat=2):
+        assert maxwell_average(phi * V[a] * V[b]) == 0
+    assert maxwell_average(phi * w2**2) == 0
+    assert sp.simplify(maxwell_average(phi * w2**3) + sp.Rational(105, 8) * a3 / theta_i**3) == 0
+
+
+@pytest.mark.parametrize("same_species", [True, False])
+def test_the_v6_angular_integral_against_quadrature(same_species):
+    """The hemisphere integral of t [V1''^6 - V1^6] the <V^6> balance of the a3
+    variants needs (rank 3 in s), at a V1 and g off every axis, against a
+    quadrature of the collision rule (a3) itself."""
+    import numpy as np
+
+    from theory import sonine
+    mu, al = (0.5 if same_species else 0.3), 0.7
+    ang = c._angular(same_species, False, True)["V6"]
+    g, r, v1 = np.array([0.36, -0.48, 0.8]), 1.7, np.array([0.4, 1.1, -0.6])
+    point = {sonine.r: r, sonine.alpha: al, sonine.mu_ji: mu, **{x: r * gk for x, gk in zip(sonine.X, g)},
+             **dict(zip(sonine.V1_SYMBOLS, v1))}
+    got = float(ang.subs(point))
+
+    def h(s):
+        t = r * (s @ g)
+        vpp = v1 - mu * (1 + al) * t * s
+        return t * ((vpp @ vpp) ** 3 - (v1 @ v1) ** 3)
+    assert got == pytest.approx(_hemisphere(h, g), rel=1e-9)

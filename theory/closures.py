@@ -71,6 +71,7 @@ _CJ = sp.symbols("cj_xx cj_yy cj_xy", real=True)
 A2_I, A2_J = sp.symbols("a2_i a2_j", real=True)
 _BI = sp.symbols("bi_xx bi_yy bi_xy", real=True)
 _BJ = sp.symbols("bj_xx bj_yy bj_xy", real=True)
+A3_I, A3_J = sp.symbols("a3_i a3_j", real=True)
 
 
 def shear_tensor(c) -> sp.Matrix:
@@ -101,7 +102,9 @@ class Closure:
     balance of <V^2 V V>_i, kept to first order with b C and b a2 (counted
     as C, so b C is second order); squares keeps, besides, a2^2, b^2, a2 b
     and a2 C^2 (every term of order at most 4, b and C counting 1 and a2 2,
-    with at most two factors b or C)."""
+    with at most two factors b or C); a3 adds the sixth cumulant a3_i S3 with
+    the balance of <V^6>_i, to first order, and a3_c its a3 C terms; strict
+    drops the a2 C terms (order 2 throughout, a2 counted as C^2)."""
 
     name: str
     gaussian: bool
@@ -112,13 +115,20 @@ class Closure:
     metric: bool = False
     b: bool = False
     squares: bool = False
+    a3: bool = False
+    a3_c: bool = False
+    strict: bool = False
 
-    def keeps(self, p: int, q: int, s: int = 0) -> bool:
-        """Whether the term C^p a2^q b^s is kept."""
+    def keeps(self, p: int, q: int, s: int = 0, t: int = 0) -> bool:
+        """Whether the term C^p a2^q b^s a3^t is kept."""
+        if t:        # a3 to first order, with a3 C (the a2 C of the sixth cumulant)
+            return t == 1 and q == 0 and s == 0 and p <= (1 if self.a3_c else 0)
         if self.squares:
             return p + s <= 2 and q <= 2 and p + s + 2 * q <= 4
         if s:
             return s == 1 and q <= 1 and p + s <= 2 and p + s + 2 * q <= 3
+        if self.strict:   # one order throughout: a2 counts as C^2, and order 2 is kept
+            return p + 2 * q <= 2
         return p <= (3 if self.cubic else 2) and q <= 1 and p + 2 * q <= (4 if self.a2_c2 else 3)
 
 
@@ -141,6 +151,12 @@ VARIANTS = {
                               doc="quadratic-a2 with the traceless fourth-moment tensor b_i and its balance"),
     "quadratic-a2-b-squares": Closure("quadratic-a2-b-squares", gaussian=True, a2=True, b=True, squares=True,
                                       doc="quadratic-a2-b with a2^2, b^2, a2 b and a2 C^2 kept"),
+    "quadratic-a2-a3": Closure("quadratic-a2-a3", gaussian=True, a2=True, a3=True,
+                               doc="quadratic-a2 with the sixth cumulant a3_i S3 and its <V^6> balance"),
+    "quadratic-a2-strict": Closure("quadratic-a2-strict", gaussian=True, a2=True, strict=True,
+                                   doc="quadratic-a2 without the a2 C terms: order 2 throughout, a2 as C^2"),
+    "quadratic-a2-a3-c": Closure("quadratic-a2-a3-c", gaussian=True, a2=True, a3=True, a3_c=True,
+                                 doc="quadratic-a2-a3 with the a3 C terms"),
 }
 
 
@@ -148,15 +164,15 @@ def closure_named(name: str) -> Closure:
     return CLOSURES[name] if name in CLOSURES else VARIANTS[name]
 
 
-_EC, _EA, _EB = sp.symbols("epsilon_C epsilon_a epsilon_b", positive=True)  # bookkeeping of the orders
+_EC, _EA, _EB, _E3 = sp.symbols("epsilon_C epsilon_a epsilon_b epsilon_3", positive=True)  # bookkeeping of the orders
 
 
 def _truncate(expr: sp.Expr, closure: Closure) -> sp.Expr:
     """Keep the terms C^p a2^q b^s the closure keeps (Closure.keeps)."""
-    poly = sp.Poly(sp.expand(expr), _EC, _EA, _EB)
+    poly = sp.Poly(sp.expand(expr), _EC, _EA, _EB, _E3)
     kept = sp.Integer(0)
-    for (p, q, s), coeff in poly.terms():
-        if closure.keeps(p, q, s):
+    for (p, q, s, t), coeff in poly.terms():
+        if closure.keeps(p, q, s, t):
             kept += coeff
     return kept
 
@@ -166,7 +182,14 @@ def sonine_s2(x: sp.Expr) -> sp.Expr:
     return x**2 / 2 - sp.Rational(5, 2) * x + sp.Rational(15, 8)
 
 
-def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure, b: sp.Matrix | None = None) -> sp.Expr:
+def sonine_s3(x: sp.Expr) -> sp.Expr:
+    """The Sonine polynomial S_3 of d = 3, L_3^(1/2)(x): <S3^2>_M = 35/16, and
+    <V^6> = (105/8) theta^-3 (1 + 3 a2 - a3) for f_M (1 + a2 S2 + a3 S3)."""
+    return -x**3 / 6 + sp.Rational(7, 4) * x**2 - sp.Rational(35, 8) * x + sp.Rational(35, 16)
+
+
+def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure, b: sp.Matrix | None = None,
+                    a3=None) -> sp.Expr:
     """phi of the trial function f = f_M (1 + phi), with the bookkeeping
     symbols epsilon_C (one per C), epsilon_a (one per a2) and epsilon_b (one
     per b) attached. b: the traceless tensor of the closures with b, whose
@@ -187,6 +210,9 @@ def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure, b: 
             phi += _EA * a2 * q * (sonine_s2(x) - (x - sp.Rational(5, 2)))
     if closure.b:
         phi += _EB * theta * (V.T * b * V)[0] * (theta * (V.T * V)[0] - sp.Rational(7, 2))
+    if closure.a3:     # with a3 C: S3 times the first-order Gaussian factor q
+        x = theta * (V.T * V)[0]
+        phi += _E3 * a3 * sonine_s3(x) * ((1 + q) if closure.a3_c else 1)
     return phi
 
 
@@ -214,10 +240,11 @@ def moments_of_trial(closure_name: str) -> dict[str, sp.Expr]:
     streaming term of the <V^2 V_k V_l> balance: V2_kl = <V^2 V_k V_l>,
     XY_kl = <V_x V_y V_k V_l> (keys of COMPONENTS)."""
     closure = closure_named(closure_name)
-    phi = trial_deviation(theta_i, C_I, A2_I, _v, closure, B_I)
+    phi = trial_deviation(theta_i, C_I, A2_I, _v, closure, B_I, A3_I)
 
     def avg(h):
-        return sp.simplify(_truncate(_maxwell_average(h * (1 + phi), theta_i), closure).subs({_EC: 1, _EA: 1, _EB: 1}))
+        return sp.simplify(_truncate(_maxwell_average(h * (1 + phi), theta_i), closure)
+                           .subs({_EC: 1, _EA: 1, _EB: 1, _E3: 1}))
 
     w2 = (_v.T * _v)[0]
     out = {"M_" + k: avg(_v[_INDEX[k][0]] * _v[_INDEX[k][1]]) for k in COMPONENTS} | {
@@ -226,6 +253,9 @@ def moments_of_trial(closure_name: str) -> dict[str, sp.Expr]:
         for k, (a, b) in _INDEX.items():
             out["V2_" + k] = avg(w2 * _v[a] * _v[b])
             out["XY_" + k] = avg(_v[0] * _v[1] * _v[a] * _v[b])
+    if closure.a3:
+        out["V6"] = avg(w2**3)
+        out["V4VxVy"] = avg(w2**2 * _v[0] * _v[1])
     return out
 
 
@@ -237,7 +267,7 @@ def streaming_moment(closure_name: str) -> sp.Expr:
 # --- the pair integrals ---------------------------------------------------------------
 
 @lru_cache(maxsize=None)
-def _angular(same_species: bool, with_b: bool = False) -> dict[str, sp.Expr]:
+def _angular(same_species: bool, with_b: bool = False, with_a3: bool = False) -> dict[str, sp.Expr]:
     """Hemisphere integrals of Theta (s.g)(s.g)[h(V1'') - h(V1)] for h = V_k V_l
     (the components of COMPONENTS) and h = V^4, in V1 (sonine.V1_SYMBOLS), g, |g|;
     with_b, also h = V^2 V_k V_l (keys B_xx, B_yy, B_zz, B_xy)."""
@@ -258,6 +288,8 @@ def _angular(same_species: bool, with_b: bool = False) -> dict[str, sp.Expr]:
         for key, (a, b) in _INDEX.items():
             out["B_" + key] = sonine.angular_integral(
                 t * (v1pp2 * v1pp[a] * v1pp[b] - (v1.T * v1)[0] * v1[a] * v1[b]), t, tuple(s))
+    if with_a3:
+        out["V6"] = sonine.angular_integral(t * (v1pp2**3 - (v1.T * v1)[0] ** 3), t, tuple(s))
     return out
 
 
@@ -308,7 +340,8 @@ def _gaussian_moments(poly, n_params: int, n_state: int) -> dict[tuple, dict[tup
 @lru_cache(maxsize=None)
 def pair_moments(closure_name: str, same_species: bool) -> dict[str, sp.Expr]:
     """pair_terms as expressions: I2^ij_kl, I4^ij polynomials in the state."""
-    state = _state_symbols(same_species, closure_named(closure_name).b)
+    closure = closure_named(closure_name)
+    state = _state_symbols(same_species, closure.b, closure.a3)
     return {key: sum((c * sp.Mul(*[s**e for s, e in zip(state, st)]) for st, c in terms.items()), sp.Integer(0))
             for key, terms in pair_terms(closure_name, same_species).items()}
 
@@ -330,13 +363,14 @@ def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, s
     th_j = theta_i if same_species else theta_j
     c_j, a_j = (C_I, A2_I) if same_species else (C_J, A2_J)
     b_j = B_I if same_species else B_J
-    state = _state_symbols(same_species, closure.b)
+    state = _state_symbols(same_species, closure.b, closure.a3)
+    a3_j = A3_I if same_species else A3_J
     params = (theta_i,) + (() if same_species else (theta_j, mu_ji)) + (_U, alpha, _PI)
     w = tuple(sp.symbols("w1:4", real=True))
-    gens = (*_XYR, *params, *state, _EC, _EA, _EB, *w, *sonine.V1_SYMBOLS)
+    gens = (*_XYR, *params, *state, _EC, _EA, _EB, _E3, *w, *sonine.V1_SYMBOLS)
     R = sp.ring(gens, sp.QQ)[0]
     G = dict(zip(gens, R.gens))
-    ic, ia, ib = gens.index(_EC), gens.index(_EA), gens.index(_EB)
+    ic, ia, ib, i3 = gens.index(_EC), gens.index(_EA), gens.index(_EB), gens.index(_E3)
 
     def ring(expr):
         return R(sp.expand(expr))
@@ -358,19 +392,19 @@ def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, s
         return out
 
     def truncate(p):
-        return R({m: c for m, c in p.items() if closure.keeps(m[ic], m[ia], m[ib])})
+        return R({m: c for m, c in p.items() if closure.keeps(m[ic], m[ia], m[ib], m[i3])})
 
     u = G[_U]
     V1 = [(G[Y[k]] + G[th_j] * G[X[k]]) * u for k in range(3)]         # the variables (a6)
     V2 = [(G[Y[k]] - G[theta_i] * G[X[k]]) * u for k in range(3)]
     wv = sp.Matrix(w)
     iw, iv = gens.index(w[0]), gens.index(sonine.V1_SYMBOLS[0])
-    dev_i = compose(ring(trial_deviation(theta_i, C_I, A2_I, wv, closure, B_I)), iw, V1)
-    dev_j = compose(ring(trial_deviation(th_j, c_j, a_j, wv, closure, b_j)), iw, V2)
+    dev_i = compose(ring(trial_deviation(theta_i, C_I, A2_I, wv, closure, B_I, A3_I)), iw, V1)
+    dev_j = compose(ring(trial_deviation(th_j, c_j, a_j, wv, closure, b_j, a3_j)), iw, V2)
     weight = truncate((1 + dev_i) * (1 + dev_j))
     # norm (theta_i theta_j / pi^2)^3/2 u^3 of the Maxwellians and (a6); b, d of (b4)
     out = {}
-    for key, ang in _angular(same_species, closure.b).items():
+    for key, ang in _angular(same_species, closure.b, closure.a3).items():
         integrand = truncate(compose(ring(ang.subs(sp.pi, _PI)), iv, V1) * weight)
         by_state = _gaussian_moments(integrand, len(params), len(state))
         value = {}
@@ -386,10 +420,12 @@ def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, s
     return out
 
 
-def _state_symbols(same_species: bool, with_b: bool = False):
-    """The state of a pair integral: C, a2 (then b, for the closures with b) of i, then of j."""
+def _state_symbols(same_species: bool, with_b: bool = False, with_a3: bool = False):
+    """The state of a pair integral: C, a2 (then b, for the closures with b, and
+    a3, for those with a3) of i, then of j."""
     b = (_BI if same_species else (*_BI, *_BJ)) if with_b else ()
-    return ((*_CI, A2_I) if same_species else (*_CI, *_CJ, A2_I, A2_J)) + b
+    a3 = ((A3_I,) if same_species else (A3_I, A3_J)) if with_a3 else ()
+    return ((*_CI, A2_I) if same_species else (*_CI, *_CJ, A2_I, A2_J)) + b + a3
 
 
 # --- the tensor structure, identified --------------------------------------------------
