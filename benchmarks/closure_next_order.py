@@ -26,10 +26,9 @@ each balance's two sides: the streaming a* <V_y d h/dV_x> from the
 simulated moments against quadratic-a2-b's collisional moment. In a steady
 state they are equal, so their ratio is the collisional moment's error.
 
-Last, quadratic-a2-strict in the mixture at the validity map's points where
-P_zz* comes closest to its target, by granf's own solver with the a2 C pair
-coefficients set to zero (strict_in_mixture: the derivation says that is
-all strict changes).
+Last, quadratic-a2 and quadratic-a2-strict (registered, granf's best) in
+the mixture, at the validity map's points where P_zz* comes closest to its
+target.
 
 Run: python benchmarks/closure_next_order.py [--alpha 0.6] [--json out.json]
 """
@@ -169,12 +168,12 @@ MIXTURE_POINTS = ((1, 1, 2, 0.6), (1, 1, 2, 0.7), (1, 1, 1, 0.6), (4, 1, 1, 0.6)
 
 
 def strict_in_mixture():
-    """quadratic-a2-strict in the mixture, solved by granf's own solver. strict
-    differs from quadratic-a2 only by the a2 C monomials of the pair integrals
-    (asserted here from the derivation, both pairs; the trial moments are the
-    same), so it is granf's quadratic-a2 with the generated a2 C pair
-    coefficients set to zero."""
-    from granf import Mixture, _closures
+    """quadratic-a2 and quadratic-a2-strict in the mixture, by granf's solver.
+    Asserted first: the strict variant solved above for one species (its own
+    truncation rule, Closure.keeps) is what granf generates, quadratic-a2's
+    pair integrals without their a2 C monomials (both pairs; the trial moments
+    are the same)."""
+    from granf import Mixture
     from granf.theory.closures import solve_closure
     from theory import closures as c
 
@@ -185,32 +184,8 @@ def strict_in_mixture():
             kept = {st: v for st, v in terms.items() if not (sum(st[:n_c]) and sum(st[n_c:]))}
             assert strict[key] == kept, key
     assert c.moments_of_trial("quadratic-a2") == c.moments_of_trial("quadratic-a2-strict")
-
-    def without_a2_c(f, names):
-        drop = [k for k, n in enumerate(names) if n.startswith("I2_a2") and "C" in n]
-
-        def g(*args):
-            out = list(f(*args))
-            for k in drop:
-                out[k] = out[k] * 0
-            return tuple(out)
-        return g
-
-    names = {"pair_like": _closures.LIKE_NAMES, "pair_like_scalar": _closures.LIKE_NAMES,
-             "pair_unlike": _closures.UNLIKE_NAMES, "pair_unlike_scalar": _closures.UNLIKE_NAMES}
-    saved = {n: getattr(_closures, n) for n in names}
-    out = {}
-    try:
-        for p in MIXTURE_POINTS:
-            out[p] = {"quadratic-a2": solve_closure(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), "quadratic-a2")}
-        for n, f in saved.items():
-            setattr(_closures, n, without_a2_c(f, names[n]))
-        for p in MIXTURE_POINTS:
-            out[p]["quadratic-a2-strict"] = solve_closure(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), "quadratic-a2")
-    finally:
-        for n, f in saved.items():
-            setattr(_closures, n, f)
-    return out
+    return {p: {n: solve_closure(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), n)
+                for n in ("quadratic-a2", "quadratic-a2-strict")} for p in MIXTURE_POINTS}
 
 
 def dsmc_row(p):

@@ -14,7 +14,7 @@ from granf.theory import cooling, solve, sonine_a2
 from granf.theory.closures import cooling_closure, solve_closure, solve_closure_curve
 from granf_cli import granf_in_process
 
-CLOSURES = ("quadratic", "quadratic-a2")
+CLOSURES = ("quadratic", "quadratic-a2", "quadratic-a2-strict")
 
 
 @pytest.mark.parametrize("alpha", [0.3, 0.5, 0.75, 0.9, 0.99])
@@ -50,7 +50,7 @@ def test_elastic_limit_reduces_to_first_sonine(closure):
         gap = max(abs(c.T_star / s.T_star - 1), abs(c.gamma / s.gamma - 1), abs(c.P_yy / s.P_yy - 1))
         gaps.append(gap)
         assert abs(c.P_zz - c.P_yy) < 10 * e
-        if closure == "quadratic-a2":
+        if "a2" in closure:
             assert max(abs(x["a2"]) for x in c.species) < 10 * e
     assert gaps[1] < 0.2 * gaps[0] and gaps[2] < 0.2 * gaps[1]
 
@@ -96,7 +96,7 @@ def test_theory_command_closures_and_cooling(capsys):
     code, out, err = run_cli(["theory", "--closure", "best", "--json"])
     assert code == 0, err
     data = json.loads(out)
-    assert data["closure"] == "quadratic-a2"
+    assert data["closure"] == "quadratic-a2-strict"
     assert data["P_zz"] != data["P_yy"] and all("a2" in s for s in data["species"])
     code, out, _ = run_cli(["theory", "--json"])
     plain = json.loads(out)

@@ -26,9 +26,9 @@ from granf.theory import closures as C
 from granf.theory.equations import Lane
 from granf_cli import granf_in_process
 
-CLOSURES = ("quadratic", "quadratic-a2")
+CLOSURES = ("quadratic", "quadratic-a2", "quadratic-a2-strict")
 THREE_ROOTS = Mixture(1e3, 1e-6, 1, 0.1, 0.9999, 0.5)       # three first-Sonine states
-TWO_STATES = Mixture(1e3, 1e-6, 1, 0.5, 0.9999, 0.3)        # quadratic-a2: a second, unstable state
+TWO_STATES = Mixture(1e3, 1e-6, 1, 0.5, 0.9999, 0.3)        # quadratic-a2 (only): a second, unstable state
 
 
 def _dynamics(lane: Lane, closure: str, a_star_s: float):
@@ -94,7 +94,7 @@ def test_growth_rate_is_the_eigenvalue_of_the_nonlinear_dynamics(closure, mixtur
 
 @pytest.mark.parametrize("closure", CLOSURES)
 def test_the_second_state_is_unstable_by_the_nonlinear_dynamics_too(closure):
-    if closure == "quadratic":
+    if closure != "quadratic-a2":     # the second state is quadratic-a2's a2 C terms' own
         assert len(C.closure_steady_states(TWO_STATES, closure)) == 1
         return
     states = C.closure_steady_states(TWO_STATES, closure)
@@ -154,7 +154,7 @@ def test_three_first_sonine_states_are_one_in_the_closures(closure):
 
 def test_theory_command_lists_the_states_with_their_stability(capsys):
     flags = ["--mass-ratio", "1e3", "--concentration-ratio", "1e-6", "--alpha-11", "0.5", "--alpha-22", "0.9999",
-             "--alpha-12", "0.3", "--closure", "best"]
+             "--alpha-12", "0.3", "--closure", "quadratic-a2"]
     r = granf_in_process(capsys, "theory", *flags, "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)

@@ -214,7 +214,7 @@ def _closure_reference(closure, mixture, start, digits=50):
     return z
 
 
-@pytest.mark.parametrize("closure", ["quadratic", "quadratic-a2"])
+@pytest.mark.parametrize("closure", ["quadratic", "quadratic-a2", "quadratic-a2-strict"])
 @pytest.mark.parametrize("case", [(10.0, 1.0, 1.0, 0.75), (4.0, 0.1, 2.0, 0.6), (1.0, 3.0, 0.5, 1 - 1e-6)],
                          ids=["discussion", "dilute-large", "near-elastic"])
 def test_closures_equal_a_50_digit_solve_of_the_derivation(derived, closure, case):
@@ -230,7 +230,7 @@ def test_closures_equal_a_50_digit_solve_of_the_derivation(derived, closure, cas
     state = solve_closure(mixture, closure)
     z = [v for s in state.species for v in (s["P_xx"] / s["T_over_T"] - 1, s["P_yy"] / s["T_over_T"] - 1,
                                             s["P_xy"] / s["T_over_T"])]
-    if closure == "quadratic-a2":
+    if "a2" in closure:
         z += [s["a2"] for s in state.species]
     z += [state.a_star, math.log(state.gamma)]
     ref = _closure_reference(closure, mixture, [float(v) for v in z])
@@ -245,13 +245,13 @@ def test_closures_equal_a_50_digit_solve_of_the_derivation(derived, closure, cas
         want |= {f"{i}.P_xx": gam[i] * (1 + cxx), f"{i}.P_yy": gam[i] * (1 + cyy),
                  f"{i}.P_zz": gam[i] * (1 - cxx - cyy), f"{i}.P_xy": gam[i] * cxy,
                  f"{i}.N2": gam[i] * (-cxx - 2 * cyy)}                  # P_zz - P_yy, a small difference
-        if closure == "quadratic-a2":
+        if "a2" in closure:
             want[f"{i}.a2"] = ref[6 + i]
     got = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star}
     for i, sp_ in enumerate(state.species):
         got |= {f"{i}.{k}": sp_[k] for k in ("P_xx", "P_yy", "P_zz", "P_xy")}
         got[f"{i}.N2"] = sp_["P_zz"] - sp_["P_yy"]
-        if closure == "quadratic-a2":
+        if "a2" in closure:
             got[f"{i}.a2"] = sp_["a2"]
     near_elastic = mixture.alpha_12 > 0.999
     for k, w in want.items():
@@ -260,3 +260,38 @@ def test_closures_equal_a_50_digit_solve_of_the_derivation(derived, closure, cas
         small = near_elastic and (k.endswith("N2") or k.endswith("a2"))
         tol = 1e-15 if small else 1e-12 * abs(float(w))    # small: the last bits of the O(1) pressures
         assert abs(got[k] - float(w)) <= tol, (k, got[k], float(w))
+
+
+def test_strict_is_quadratic_a2_truncated_by_its_own_rule():
+    """granf's quadratic-a2-strict (generated from quadratic-a2's pair
+    coefficients without the a2 C terms) is the closure whose trial-function
+    products are truncated by Closure.keeps at order 2, a2 counting 2: one
+    species (theta = 2, T* = 1/a*^2) solved from the derivation's pair integrals
+    so truncated lands on granf's state. quadratic-a2's state is 1e-3 away."""
+    import numpy as np
+    from scipy.optimize import fsolve
+
+    from granf.derivation import closures as c
+    from granf.mixture import Mixture
+    from granf.theory.closures import solve_closure
+    from theory.sonine import alpha as alpha_sym, theta_i
+    name, alpha = "quadratic-a2-strict", 0.7
+    pm, mom = c.pair_moments(name, True), c.moments_of_trial(name)
+    th, a_star = sp.Integer(2), sp.Symbol("a_star")
+    sub = {theta_i: th, alpha_sym: sp.Rational(7, 10)}
+    M = {k: mom["M_" + k].subs(theta_i, th) for k in c.COMPONENTS}
+    stream = {"xx": 2 * M["xy"], "yy": 0, "zz": 0, "xy": M["yy"]}
+    eqs = [2 * th * (a_star * stream[k] - pm[k].subs(sub) / sp.sqrt(sp.pi)) for k in c.COMPONENTS]
+    eqs.append(th**2 * (4 * a_star * mom["V2VxVy"].subs(theta_i, th) - pm["V4"].subs(sub) / sp.sqrt(sp.pi)))
+    state = [*sp.symbols("ci_xx ci_yy ci_xy", real=True), c.A2_I, a_star]
+    f = sp.lambdify([state], eqs, "numpy")
+    got = solve_closure(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), name)
+    s1 = got.species[0]
+    start = [s1["P_xx"] - 1, s1["P_yy"] - 1, s1["P_xy"], s1["a2"], got.a_star]
+    root = fsolve(lambda v: np.array(f(v), float), start, xtol=1e-14)
+    assert max(abs(np.array(f(root), float))) < 1e-13
+    assert root[-1] == pytest.approx(got.a_star, rel=1e-10)
+    assert 1 + root[1] == pytest.approx(s1["P_yy"], rel=1e-10)
+    assert root[3] == pytest.approx(s1["a2"], rel=1e-9)
+    other = solve_closure(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), "quadratic-a2")
+    assert abs(other.a_star / got.a_star - 1) > 5e-4

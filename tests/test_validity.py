@@ -34,7 +34,7 @@ def test_builtin_scene_is_the_grid_of_the_issue():
     dsmc_tasks = [t for t in p.tasks if t.kind == "dsmc"]
     assert len(dsmc_tasks) == 50 and all(len(t.points) == 1 for t in dsmc_tasks)   # --workers spreads them
     assert set(dsmc_tasks[0].settings["observables"]) == set(validity.OBSERVABLES)
-    assert scene.methods.theory.closures == ("sonine", "quadratic", "quadratic-a2")
+    assert scene.methods.theory.closures == ("sonine", "quadratic", "quadratic-a2", "quadratic-a2-strict")
     assert scene.output.figure.kind == "validity"
 
 
@@ -52,7 +52,7 @@ def test_summary_is_the_relative_error_of_the_table(small):
     _, out = small
     rows = list(csv.DictReader(open(out / "validity-small.csv")))
     name = {"theory:two-temperature": "sonine", "theory:quadratic": "quadratic",
-            "theory:quadratic-a2": "quadratic-a2"}
+            "theory:quadratic-a2": "quadratic-a2", "theory:quadratic-a2-strict": "quadratic-a2-strict"}
     key = lambda r: (float(r["mass_ratio"]), float(r["concentration_ratio"]), float(r["alpha_12"]))  # noqa: E731
     dsmc = {key(r): r for r in rows if r["method"] == "dsmc"}
     sampled = [k for k in dsmc if k[0] != 10 and k[2] >= 0.6]
@@ -85,7 +85,7 @@ def test_errors_carry_the_dsmc_uncertainty(small):
 def test_figure_has_a_panel_per_theory_and_quantity(small):
     _, out = small
     svg = (out / "validity-small.svg").read_text()
-    assert svg.count('<g id="axes_') == 3 * len(validity.OBSERVABLES)
+    assert svg.count('<g id="axes_') == 4 * len(validity.OBSERVABLES)
     for c in ("sonine", "quadratic", "quadratic-a2"):
         assert f"<!-- {c} -->" in svg
     assert (out / "validity-small-caption.txt").read_text().strip() == "small"

@@ -35,6 +35,14 @@ is evaluated with richer trial functions, in the reduced units of the paper
     theory: van Noije & Ernst (Granular Matter 1 (1998) 57) for one species,
     Garzo & Dufty (Phys. Rev. E 60 (1999) 5706) for the mixture.
 
+``quadratic-a2-strict``
+    quadratic-a2 truncated at one order throughout: a2_i counted as C^2 (it is
+    ~ a*^2 in shear, like C^2), every term to second order, so the a2 C terms,
+    third order like the C^3 ones that both closures drop, go too. The pair
+    integrals are quadratic-a2's without their a2 C monomials; the trial
+    moments, the streaming closure and the cooling state are quadratic-a2's.
+    Against DSMC over the validity map it is the closest (docs/guide/closures.md).
+
 The steady simple-shear equations in these units, per species i (Eqs. Q1-Q3 of
 docs/formulas/closures.md), with M_i = <V V>_i = (I + C_i)/(2 theta_i):
 
@@ -137,6 +145,9 @@ CLOSURES = {
                          doc="anisotropic Gaussian to second order in C_i; collisional moments quadratic in C_i, C_j"),
     "quadratic-a2": Closure("quadratic-a2", gaussian=True, a2=True,
                             doc="quadratic, plus the fourth cumulant a2_i of each species and its <V^4> balance"),
+    "quadratic-a2-strict": Closure("quadratic-a2-strict", gaussian=True, a2=True, strict=True,
+                                   doc="quadratic-a2 to one order throughout: a2_i counted as C^2 and the "
+                                       "a2 C terms, third order like the C^3 ones, dropped"),
 }
 # What the next order of quadratic-a2 would keep: derived on demand, never
 # generated or solved by granf (none is closer to DSMC: docs/guide/closures.md).
@@ -153,8 +164,6 @@ VARIANTS = {
                                       doc="quadratic-a2-b with a2^2, b^2, a2 b and a2 C^2 kept"),
     "quadratic-a2-a3": Closure("quadratic-a2-a3", gaussian=True, a2=True, a3=True,
                                doc="quadratic-a2 with the sixth cumulant a3_i S3 and its <V^6> balance"),
-    "quadratic-a2-strict": Closure("quadratic-a2-strict", gaussian=True, a2=True, strict=True,
-                                   doc="quadratic-a2 without the a2 C terms: order 2 throughout, a2 as C^2"),
     "quadratic-a2-a3-c": Closure("quadratic-a2-a3-c", gaussian=True, a2=True, a3=True, a3_c=True,
                                  doc="quadratic-a2-a3 with the a3 C terms"),
 }
@@ -607,16 +616,18 @@ def pair_coefficient_symbols(same_species: bool, prefix: str) -> dict[tuple[str,
 FULL = "quadratic-a2"
 
 
-def _species_rhs(i: int, kind: str, comp: str, with_a2: bool, drop_isotropic: bool) -> sp.Expr:
+def _species_rhs(i: int, kind: str, comp: str, with_a2: bool, drop_isotropic: bool,
+                 with_a2_c: bool = True) -> sp.Expr:
     """pi^-1/2 sum_j x_j s_ij^2 I^ij for species i in the coefficient symbols:
-    kind I2 (component comp) or I4."""
+    kind I2 (component comp) or I4; with_a2_c False drops the a2 C terms."""
     out = sp.Integer(0)
     for same, wgt, prefix in zip((True, False), _weights(i), (f"L{i}", f"X{i}")):
         sym = pair_coefficient_symbols(same, prefix)
         basis = _basis(same, True)
         sub = pair_substitution(i, same)
         for (k, term), b in sym.items():
-            if k != kind or (drop_isotropic and term == "1") or (not with_a2 and "a2" in term):
+            if k != kind or (drop_isotropic and term == "1") or (not with_a2 and "a2" in term) \
+                    or (not with_a2_c and "a2" in term and "C" in term):
                 continue
             if kind == "I2":
                 a, c = _INDEX[comp]
@@ -652,7 +663,7 @@ def shear_system(closure_name: str) -> dict[str, sp.Expr]:
         stream = {"xx": 2 * M["xy"], "yy": 0, "zz": 0, "xy": M["yy"]}   # delta_kx M_yl + delta_lx M_yk
         for k in COMPONENTS:
             iso = -ZETA_SYMBOLS[i - 1] / (2 * th) if k != "xy" else 0
-            rhs = _species_rhs(i, "I2", k, closure.a2, drop_isotropic=True)
+            rhs = _species_rhs(i, "I2", k, closure.a2, drop_isotropic=True, with_a2_c=not closure.strict)
             out[f"R{i}_{k}"] = sp.expand(2 * th * (A_STAR * stream[k] - iso - rhs))
         if closure.a2:
             out[f"R{i}_4"] = sp.expand(th**2 * (4 * A_STAR * _trial_moment(closure_name, "V2VxVy", i)

@@ -174,15 +174,14 @@ def render_closures() -> str:
     cl = closures
     th_i, th_j, mu, al = cl.theta_i, cl.theta_j, cl.mu_ji, cl.alpha
     like, unlike = _pair_outputs(True), _pair_outputs(False)
+    shear_names = [f"shear_{n.replace('-', '_')}{suffix}" for n in cl.CLOSURES for suffix in ("", "_scalar")]
+    names = ["LIKE_NAMES", "UNLIKE_NAMES", "UNKNOWNS", "RESIDUALS", "pair_like", "pair_like_scalar", "pair_unlike",
+             "pair_unlike_scalar", *shear_names, "cooling_a2", "cooling_a2_scalar"]
     out = _header("theory/closures.py",
-                  "Closures beyond first Sonine (quadratic, quadratic-a2): the pair coefficients of\n"
+                  f"Closures beyond first Sonine ({', '.join(cl.CLOSURES)}): the pair coefficients of\n"
                   "the collisional moments in their isotropic form and the steady-state residuals,\n"
                   "derived in theory/closures.py from the collision integrals.",
-                  "import math\n\nimport numpy\n\n__all__ = [\"LIKE_NAMES\", \"UNLIKE_NAMES\", \"UNKNOWNS\", "
-                  "\"RESIDUALS\", \"pair_like\", \"pair_like_scalar\",\n           \"pair_unlike\", "
-                  "\"pair_unlike_scalar\", \"shear_quadratic\", \"shear_quadratic_scalar\", "
-                  "\"shear_quadratic_a2\",\n           \"shear_quadratic_a2_scalar\", \"cooling_a2\", "
-                  "\"cooling_a2_scalar\"]\n")
+                  "import math\n\nimport numpy\n\n__all__ = [" + ", ".join(f'"{n}"' for n in names) + "]\n")
     out += f"\nLIKE_NAMES = {tuple(like)!r}\nUNLIKE_NAMES = {tuple(unlike)!r}\n"
     systems = {name: cl.shear_system(name) for name in cl.CLOSURES}
     out += "UNKNOWNS = " + repr({n: tuple(str(u) for u in cl.unknowns(n)) for n in cl.CLOSURES}) + "\n"

@@ -5,6 +5,10 @@ quadratic     the anisotropic Gaussian to second order in C_i = P_i*/gamma_i - I
               the collisional moments keep every quadratic term, so P_zz != P_yy.
 quadratic-a2  the same plus the fourth cumulant a2_i of each species and the
               balance of <V^4>_i (Eqs. Q1-Q4 of docs/formulas/closures.md).
+quadratic-a2-strict
+              quadratic-a2 to one order throughout (a2_i counted as C^2): its
+              a2 C terms dropped. The same cooling state. best: the closest
+              to DSMC over the validity map.
 
 The shear equations are 8 (10) polynomial equations in C_1, C_2 (xx, yy,
 xy), a2_1, a2_2, a* and log gamma, solved by Newton's method from the
@@ -361,8 +365,8 @@ def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndar
 
 
 def solve_closure(mixture: Mixture, closure: str = BEST, *, every_state: bool = False) -> ClosureShear:
-    """The steady shear state of `mixture` in `closure` (quadratic or
-    quadratic-a2), continued by Newton's method from the first-Sonine state
+    """The steady shear state of `mixture` in `closure` (quadratic,
+    quadratic-a2 or quadratic-a2-strict), continued by Newton's method from the first-Sonine state
     that `solve` selects (the one reached from equipartition), with its
     linear stability (growth_rate). every_state=True also scans for every
     other steady state (closure_steady_states; 30-200 ms here). Raises
