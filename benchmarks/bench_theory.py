@@ -31,7 +31,8 @@ def main():
     single, _ = median_time(lambda: theory.solve(m, "single-temperature"), repeats=7, inner=200)
     from granf.theory import closures
     extra, timings = [], {}
-    for name in ("quadratic", "quadratic-a2"):
+    from granf.vocabulary import CLOSURES
+    for name in CLOSURES[1:]:
         closures.solve_closure(m, name)
         c_one, _ = median_time(lambda: closures.solve_closure(m, name), repeats=7, inner=20)
         closures.solve_closure_curve(m, alphas, closure=name)

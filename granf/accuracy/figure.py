@@ -53,7 +53,7 @@ def draw(report, fmt: str = "png") -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     obs = list(report.observables)
-    fig, axes = plt.subplots(1, len(obs), figsize=(4.8 * len(obs), 4.4), squeeze=False)
+    fig, axes = plt.subplots(1, len(obs), figsize=(4.8 * len(obs), 5.4), squeeze=False)
     for ax, k, letter in zip(axes[0], obs, "abcdefgh"):
         for m in (m for m in report.methods if m["observable"] == k):
             if m["name"] == "dsmc":
@@ -85,11 +85,16 @@ def draw(report, fmt: str = "png") -> bytes:
         ax.set_xlabel("wall seconds")
         ax.set_ylabel(f"relative error of {_LABEL.get(k, k)}")
         ax.text(0.03, 0.04, f"({letter})", transform=ax.transAxes)
-        ax.legend(fontsize=6.5, frameon=False, loc="upper right")
+    # one legend under the panels, every entry once: inside, it hid points
+    entries: dict[str, Any] = {}
+    for ax in axes[0]:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            entries.setdefault(label, handle)
+    fig.legend(list(entries.values()), list(entries), fontsize=7, frameon=False, loc="lower center", ncol=3)
     m = report.mixture
     fig.suptitle(f"What accuracy costs: $\\mu={m.mass_ratio:g}$, $\\delta={m.concentration_ratio:g}$, "
                  f"$w={m.size_ratio:g}$, $\\alpha={m.alpha_12:g}$", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.19, 1, 1))
     out = figure_bytes(fig, fmt)
     plt.close(fig)
     return out
