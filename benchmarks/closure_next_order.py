@@ -121,13 +121,8 @@ def balances_at(name, alpha, state, a_star):
 
 
 def dsmc_reference(alpha):
-    """The validity map's DSMC row at this point (docs/validity/validity.csv)."""
-    with open(ROOT / "docs" / "validity" / "validity.csv") as fh:
-        for row in csv.DictReader(fh):
-            if row["method"] == "dsmc" and float(row["mass_ratio"]) == 1 and float(row["size_ratio"]) == 1 \
-                    and float(row["concentration_ratio"]) == 1 and abs(float(row["alpha_11"]) - alpha) < 1e-9:
-                return {k: float(row[k]) for k in ("T_star", "P_yy", "P_zz", "P_xy")}
-    return None
+    """The validity map's DSMC row for one species at this alpha."""
+    return dsmc_row((1, 1, 1, alpha))
 
 
 def fourth_moments(alpha):
@@ -189,11 +184,12 @@ def strict_in_mixture():
 
 
 def dsmc_row(p):
+    """The validity map's DSMC row at (mu, delta, w, alpha) (docs/validity/validity.csv)."""
     with open(ROOT / "docs" / "validity" / "validity.csv") as fh:
         for row in csv.DictReader(fh):
             if row["method"] == "dsmc" and (float(row["mass_ratio"]), float(row["concentration_ratio"]),
                                             float(row["size_ratio"]), float(row["alpha_11"])) == tuple(map(float, p)):
-                return {k: float(row[k]) for k in ("T_star", "P_yy", "P_zz", "gamma")}
+                return {k: float(row[k]) for k in ("T_star", "P_yy", "P_zz", "P_xy", "gamma")}
     return None
 
 

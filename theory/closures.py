@@ -41,7 +41,8 @@ is evaluated with richer trial functions, in the reduced units of the paper
     third order like the C^3 ones that both closures drop, go too. The pair
     integrals are quadratic-a2's without their a2 C monomials; the trial
     moments, the streaming closure and the cooling state are quadratic-a2's.
-    Against DSMC over the validity map it is the closest (docs/guide/closures.md).
+    Against DSMC over the validity map at alpha >= 0.6 it is the closest in T*,
+    P_yy* and P_zz*; in the tracer limit quadratic-a2 is (docs/guide/closures.md).
 
 The steady simple-shear equations in these units, per species i (Eqs. Q1-Q3 of
 docs/formulas/closures.md), with M_i = <V V>_i = (I + C_i)/(2 theta_i):
@@ -177,7 +178,7 @@ _EC, _EA, _EB, _E3 = sp.symbols("epsilon_C epsilon_a epsilon_b epsilon_3", posit
 
 
 def _truncate(expr: sp.Expr, closure: Closure) -> sp.Expr:
-    """Keep the terms C^p a2^q b^s the closure keeps (Closure.keeps)."""
+    """Keep the terms C^p a2^q b^s a3^t the closure keeps (Closure.keeps)."""
     poly = sp.Poly(sp.expand(expr), _EC, _EA, _EB, _E3)
     kept = sp.Integer(0)
     for (p, q, s, t), coeff in poly.terms():
@@ -200,8 +201,8 @@ def sonine_s3(x: sp.Expr) -> sp.Expr:
 def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure, b: sp.Matrix | None = None,
                     a3=None) -> sp.Expr:
     """phi of the trial function f = f_M (1 + phi), with the bookkeeping
-    symbols epsilon_C (one per C), epsilon_a (one per a2) and epsilon_b (one
-    per b) attached. b: the traceless tensor of the closures with b, whose
+    symbols epsilon_C (one per C), epsilon_a (one per a2), epsilon_b (one
+    per b) and epsilon_3 (one per a3, the sixth cumulant of the closures with a3) attached. b: the traceless tensor of the closures with b, whose
     term b:psi, psi = theta (V V - V^2 I/3)(theta V^2 - 7/2), is orthogonal
     to <V V> and <V^4> and adds 7 b/(4 theta^2) to <V^2 V V>."""
     c = _EC * C
@@ -219,7 +220,7 @@ def trial_deviation(theta, C: sp.Matrix, a2, V: sp.Matrix, closure: Closure, b: 
             phi += _EA * a2 * q * (sonine_s2(x) - (x - sp.Rational(5, 2)))
     if closure.b:
         phi += _EB * theta * (V.T * b * V)[0] * (theta * (V.T * V)[0] - sp.Rational(7, 2))
-    if closure.a3:     # with a3 C: S3 times the first-order Gaussian factor q
+    if closure.a3:     # a3 S3, times the Gaussian's first-order factor 1 + q with a3 C
         x = theta * (V.T * V)[0]
         phi += _E3 * a3 * sonine_s3(x) * ((1 + q) if closure.a3_c else 1)
     return phi
@@ -279,7 +280,7 @@ def streaming_moment(closure_name: str) -> sp.Expr:
 def _angular(same_species: bool, with_b: bool = False, with_a3: bool = False) -> dict[str, sp.Expr]:
     """Hemisphere integrals of Theta (s.g)(s.g)[h(V1'') - h(V1)] for h = V_k V_l
     (the components of COMPONENTS) and h = V^4, in V1 (sonine.V1_SYMBOLS), g, |g|;
-    with_b, also h = V^2 V_k V_l (keys B_xx, B_yy, B_zz, B_xy)."""
+    with_b, also h = V^2 V_k V_l (keys B_xx, B_yy, B_zz, B_xy); with_a3, h = V^6 (key V6)."""
     mu = sp.Rational(1, 2) if same_species else mu_ji
     s = sp.Matrix(sp.symbols("s1:4", real=True))
     t = sp.Symbol("t", real=True)
@@ -359,7 +360,8 @@ def pair_moments(closure_name: str, same_species: bool) -> dict[str, sp.Expr]:
 def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, sp.Expr]]:
     """{key: {state exponents: coefficient}} with the state symbols of
     _state_symbols: I2^ij_kl (keys of COMPONENTS), I4^ij (key V4) and, for a closure
-    with b, the integrals of h = V^2 V_k V_l (keys B_xx, ...): the dimensionless pair
+    with b, the integrals of h = V^2 V_k V_l (keys B_xx, ...), for one with a3, that of
+    h = V^6 (key V6): the dimensionless pair
     integrals of (Q1)-(Q4), polynomials in the C's and a2's of the pair with
     coefficients in theta_i, theta_j, mu_ji, alpha_ij. A like pair has one
     species' C_i, a2_i, theta_i on both particles.
