@@ -53,7 +53,7 @@ def test_a_figure_with_dsmc_and_theory_has_its_residual_panels(tmp_path):
     assert svg.count('<g id="axes_') == 8        # four panels, four residual panels
     assert "DSMC/th." in svg or "DSMC/th" in svg.replace("<!-- ", "")
     assert {r["method"] for r in result.rows} >= {"theory:two-temperature", "theory:quadratic",
-                                                  "theory:quadratic-a2", "dsmc"}
+                                                  "theory:quadratic-a2-strict", "dsmc"}
 
 
 @pytest.mark.parametrize("value", ['["-x"]', '["o-"]', '"-o"', '[1]'])

@@ -114,7 +114,7 @@ def test_shear_alpha_line_is_one_vectorised_theory_call():
     sonine = [t for t in p.tasks if t.kind == "theory" and not t.settings.get("closure")]
     assert len(sonine) == 3 and all(t.settings["vectorised"] and len(t.points) == 200 for t in sonine)
     closures = [t for t in p.tasks if t.kind == "theory" and t.settings.get("closure")]
-    assert sorted({t.settings["closure"] for t in closures}) == ["quadratic", "quadratic-a2"] and len(closures) == 6
+    assert sorted({t.settings["closure"] for t in closures}) == ["quadratic", "quadratic-a2-strict"] and len(closures) == 6
     assert len([t for t in p.tasks if t.kind == "dsmc"]) == 18
 
 
