@@ -28,9 +28,11 @@ state they are equal, so their ratio is the collisional moment's error.
 
 Last, quadratic-a2 and quadratic-a2-strict (registered, granf's best) in
 the mixture, at the validity map's points where P_zz* comes closest to its
-target.
+target; at the closest (mu = 1, w = 2, alpha = 0.6), DSMC's a2 per species
+and strict's pressure-tensor balances with a2 held at them
+(solve_closure_given_a2). --mixture-only runs this part alone (no SymPy).
 
-Run: python benchmarks/closure_next_order.py [--alpha 0.6] [--json out.json]
+Run: python benchmarks/closure_next_order.py [--alpha 0.6] [--mixture-only] [--json out.json]
 """
 
 import argparse
@@ -183,6 +185,43 @@ def strict_in_mixture():
                 for n in ("quadratic-a2", "quadratic-a2-strict")} for p in MIXTURE_POINTS}
 
 
+def mixture_fourth_cumulants(p, seeds=12):
+    """Each species' a2 beyond its anisotropic Gaussian's part (as in
+    fourth_moments), from the velocities at the end of `seeds` runs at the
+    mixture point p (N = 40000, 4 replicas each, about 1 s): the mean over
+    seeds and its standard error. Species 1 is the first half of the particles."""
+    from granf import Mixture, dsmc
+    half = 20000
+    per_seed = []
+    for seed in range(1, seeds + 1):
+        r = dsmc.run(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), particles=2 * half, replicas=4, measure_time=30,
+                     keep_velocities=True, seed=seed)
+        row = []
+        for part in (slice(0, half), slice(half, 2 * half)):
+            v = r.velocities[:, part, :]
+            v = (v - v.mean(axis=1, keepdims=True)).reshape(3, -1)
+            s = np.trace(v @ v.T / v.shape[1]) / 3
+            C = v @ v.T / v.shape[1] / s - np.eye(3)
+            row.append(((v**2).sum(axis=0)**2).mean() / s**2 / 15 - 1 - 2 * np.sum(C * C) / 15)
+        per_seed.append(row)
+    a = np.array(per_seed)
+    return a.mean(axis=0), a.std(axis=0, ddof=1) / math.sqrt(seeds)
+
+
+def pressure_balances_at_dsmc_a2(p):
+    """quadratic-a2-strict with each species' a2 held at DSMC's
+    (solve_closure_given_a2): the pressure-tensor balances (Q1) alone, at the
+    fourth cumulants the simulation has. Against its own state, this tells
+    whether the a2 balance (Q2) or (Q1) itself carries the miss."""
+    from granf import Mixture
+    from granf.theory.closures import solve_closure, solve_closure_given_a2
+    m = Mixture(p[0], p[1], p[2], p[3], p[3], p[3])
+    a2, a2_err = mixture_fourth_cumulants(p)
+    own = solve_closure(m, "quadratic-a2-strict")
+    held = solve_closure_given_a2(m, (float(a2[0]), float(a2[1])), "quadratic-a2-strict")
+    return a2, a2_err, own, held
+
+
 def dsmc_row(p):
     """The validity map's DSMC row at (mu, delta, w, alpha) (docs/validity/validity.csv)."""
     with open(ROOT / "docs" / "validity" / "validity.csv") as fh:
@@ -197,10 +236,12 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--alpha", type=float, default=0.6)
     ap.add_argument("--json")
+    ap.add_argument("--mixture-only", action="store_true",
+                    help="only the mixture rows (no SymPy, about a minute)")
     args = ap.parse_args()
     ref = dsmc_reference(args.alpha)
     rows, payload = [], {"dsmc": ref}
-    for name in NAMES:
+    for name in () if args.mixture_only else NAMES:
         q = solve(name, args.alpha)
         payload[name] = q
         if not q["converged"]:   # a state Newton did not reach is not printed
@@ -213,14 +254,21 @@ def main():
                            f"P_xy* {q['P_xy']:.4f}, a2 {q['a2']:.4f}{rel}"
                            + ("" if "b" not in q else ", b " + ", ".join(f"{v:.4f}" for v in q["b"]))
                            + ("" if "a3" not in q else f", a3 {q['a3']:.4f}")))
-    m = fourth_moments(args.alpha)
+    if not args.mixture_only:
+        one_species(args.alpha, ref, rows, payload)
+    mixture(rows, payload)
+    report(f"the next order of quadratic-a2, alpha = {args.alpha:g}", rows, payload, args.json)
+
+
+def one_species(alpha, ref, rows, payload):
+    m = fourth_moments(alpha)
     payload["dsmc_fourth_moments"] = m
     rows.append(("DSMC, sixth moments", f"a3 beyond quadratic-a2's trial function {m['a3']:.3f}; <V^4 V_x V_y> "
                                         f"{m['V4VxVy_over_trial']:.3f} x the trial function's"))
     rows.append(("DSMC, fourth moments", f"a2 beyond the anisotropic Gaussian {m['a2']:.3f}; <V^2 V_x V_y> "
                                          f"{m['streaming_over_trial']:.3f} x the trial function's; b "
                                          + ", ".join(f"{k} {v:.4f}" for k, v in zip(("xx", "yy", "xy"), m["b"]))))
-    sides, xy_trial = balances_at("quadratic-a2-b", args.alpha, m["state"], m["a_star"])
+    sides, xy_trial = balances_at("quadratic-a2-b", alpha, m["state"], m["a_star"])
     payload["balances_at_dsmc_state"] = sides
     payload["Vx2Vy2_trial_over_dsmc"] = xy_trial / m["XY_xy"]
     rows.append(("quadratic-a2-b's <V_x^2 V_y^2> at DSMC's state, over DSMC's", f"{xy_trial / m['XY_xy']:.4f}"))
@@ -228,6 +276,9 @@ def main():
                  ", ".join(f"{k} {coll / stream:.3f}" for k, (stream, coll) in sides.items())))
     if ref is not None:
         rows.append(("DSMC (docs/validity)", ", ".join(f"{k} {v:.4f}" for k, v in ref.items())))
+
+
+def mixture(rows, payload):
     for p, sol in strict_in_mixture().items():
         ref = dsmc_row(p)
         payload[f"mixture {p}"] = {n: {k: getattr(q, k) for k in ("T_star", "P_yy", "P_zz", "gamma")}
@@ -236,7 +287,17 @@ def main():
                      "; ".join(f"{n} " + ", ".join(f"{k} {getattr(q, k) / ref[k] - 1:+.2%}"
                                                    for k in ("T_star", "P_yy", "P_zz", "gamma"))
                                for n, q in sol.items())))
-    report(f"the next order of quadratic-a2, one species, alpha = {args.alpha:g}", rows, payload, args.json)
+    p = MIXTURE_POINTS[0]
+    a2, a2_err, own, held = pressure_balances_at_dsmc_a2(p)
+    ref = dsmc_row(p)
+    payload[f"mixture {p}, DSMC's a2"] = {"a2": a2.tolist(), "a2_err": a2_err.tolist(),
+                                         "strict_a2": [own.species[i]["a2"] for i in (0, 1)],
+                                         "held": {k: getattr(held, k) for k in ("T_star", "P_yy", "P_zz", "gamma")}}
+    rows.append((f"mixture {p}: DSMC's a2 per species (12 seeds)",
+                 f"{a2[0]:.4f}({a2_err[0]:.4f}), {a2[1]:.4f}({a2_err[1]:.4f}); quadratic-a2-strict's "
+                 f"{own.species[0]['a2']:.4f}, {own.species[1]['a2']:.4f}"))
+    rows.append((f"mixture {p}: quadratic-a2-strict's (Q1) at DSMC's a2, against DSMC (docs/validity)",
+                 ", ".join(f"{k} {getattr(held, k) / ref[k] - 1:+.2%}" for k in ("T_star", "P_yy", "P_zz", "gamma"))))
 
 
 if __name__ == "__main__":

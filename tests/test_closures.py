@@ -11,7 +11,8 @@ import pytest
 
 from granf.mixture import Mixture
 from granf.theory import cooling, solve, sonine_a2
-from granf.theory.closures import cooling_closure, solve_closure, solve_closure_curve
+from granf.errors import InputError
+from granf.theory.closures import cooling_closure, solve_closure, solve_closure_curve, solve_closure_given_a2
 from granf_cli import granf_in_process
 
 CLOSURES = ("quadratic", "quadratic-a2", "quadratic-a2-strict")
@@ -86,6 +87,24 @@ def test_balances_hold_at_the_returned_state():
                                                                      c.species[1]["T_over_T"]), c.species))
     assert total == pytest.approx(c.zeta_star, rel=1e-13)
     assert (2 / 3) * c.a_star * (-c.P_xy) == pytest.approx(c.zeta_star, rel=1e-12)   # (2.28)
+
+
+@pytest.mark.parametrize("closure", ["quadratic-a2", "quadratic-a2-strict"])
+@pytest.mark.parametrize("mixture", [Mixture.common_alpha(1.0, 1.0, 2.0, 0.6), Mixture.common_alpha(10.0, 1.0, 1.0, 0.75)])
+def test_given_a2_of_zero_is_the_quadratic_closure(closure, mixture):
+    """With a2 held at zero, the pressure-tensor balances of either a2
+    closure are quadratic's (its own generated functions): the held
+    unknowns and the left-out balances are the a2 ones. At the closure's
+    own a2 it is the closure's state; at a larger a2, T* falls (more cooling)."""
+    quadratic, zero = solve_closure(mixture, "quadratic"), solve_closure_given_a2(mixture, (0.0, 0.0), closure)
+    for q in ("gamma", "a_star", "P_xx", "P_yy", "P_zz", "P_xy"):
+        assert getattr(zero, q) == pytest.approx(getattr(quadratic, q), rel=1e-11), q
+    own = solve_closure(mixture, closure)
+    a2 = (own.species[0]["a2"], own.species[1]["a2"])
+    assert solve_closure_given_a2(mixture, a2, closure).P_zz == pytest.approx(own.P_zz, rel=1e-11)
+    assert solve_closure_given_a2(mixture, (1.5 * a2[0], 1.5 * a2[1]), closure).T_star < own.T_star
+    with pytest.raises(InputError, match="must carry a2"):
+        solve_closure_given_a2(mixture, (0.0, 0.0), "quadratic")
 
 
 def test_theory_command_closures_and_cooling(capsys):

@@ -36,7 +36,8 @@ from .shear import TheoryResult, solve, solve_curve
 from .roots import SCAN_POINTS, brentq, physical_range
 
 __all__ = ["CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "ClosureCurve", "ClosureCooling", "solve_closure",
-           "solve_closure_curve", "closure_steady_states", "growth_rate", "cooling_closure"]
+           "solve_closure_curve", "solve_closure_given_a2", "closure_steady_states", "growth_rate",
+           "cooling_closure"]
 
 BEST = BEST_CLOSURE
 _MAX_ITERATIONS = 40
@@ -381,6 +382,40 @@ def solve_closure(mixture: Mixture, closure: str = BEST, *, every_state: bool = 
                         T_star=float(q["T_star"]), zeta_star=float(q["zeta_star"]), P_xx=float(q["P_xx"]),
                         P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=species,
                         growth_rate=growth_rate(lane, closure, z, jac), steady_states=branches)
+
+
+def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: str = BEST) -> ClosureShear:
+    """The steady shear state of an a2 closure with each species' fourth
+    cumulant a2_i given (from DSMC, say) instead of from its <V^4>_i balance:
+    the pressure-tensor balances (Q1) alone, by Newton's method from the
+    closure's own state. A diagnostic: it tells what (Q1) gets wrong at the
+    right a2 from what (Q2) gets wrong about a2. With a2 = (0, 0) it is the
+    quadratic closure. growth_rate is nan: a2 is held, not dynamical."""
+    if "a2" not in closure:
+        raise InputError(f"closure must carry a2 (quadratic-a2 or quadratic-a2-strict), got {closure!r}")
+    lane, z, _ = _selected(mixture, closure)
+    z[6:8] = a2
+    rows = [k for k, name in enumerate(_closures.RESIDUALS[closure]) if not name.endswith("_4")]
+    cols = [0, 1, 2, 3, 4, 5, 8, 9]          # the unknowns but a2_1, a2_2 (z[6:8])
+    final = False
+    for _ in range(_MAX_ITERATIONS):
+        R, jac = _jacobian_scalar(lane, closure, z)
+        step = np.zeros_like(z)
+        step[cols] = np.linalg.solve(jac[np.ix_(rows, cols)], -R[rows])
+        z = z + step
+        if final:
+            break
+        final = bool(np.all(np.abs(step) <= _TOL * _scale(z)))
+    else:
+        raise InputError(f"the {closure} pressure-tensor balances have no steady state at a2 = {a2} "
+                         "continued from the closure's own (Newton's method did not converge)")
+    q = _state(lane, closure, z)
+    if not _realizable(q):
+        raise InputError(f"the {closure} steady shear state at a2 = {a2} is not realizable")
+    s1, s2 = ({k: float(v) for k, v in s.items()} for s in q["species"])
+    return ClosureShear(mixture=mixture, closure=closure, gamma=float(q["gamma"]), a_star=float(q["a_star"]),
+                        T_star=float(q["T_star"]), zeta_star=float(q["zeta_star"]), P_xx=float(q["P_xx"]),
+                        P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=(s1, s2))
 
 
 def _branch(lane: Lane, closure: str, z: np.ndarray, selected: bool) -> ClosureBranch:
