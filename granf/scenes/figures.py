@@ -233,7 +233,7 @@ def draw(result) -> bytes:
             ax.text(0.98, 0.02, "DSMC error bars smaller than the symbols (see below)" if residuals else
                     "DSMC error bars smaller than the symbols", transform=ax.transAxes,
                     ha="right", va="bottom", fontsize=6.5, color="0.3")
-    if offset_note:   # under the title, clear of every panel
+    if offset_note:   # under the title, clear of every panel and of the panel letters (the top margin)
         fig.text(0.5, 1 - 0.42 / fig.get_size_inches()[1],
                  f"DSMC symbols of the curves offset by up to {100 * _OFFSET:g}% of the x range",
                  ha="center", va="top", fontsize=6, color="0.3")
@@ -250,7 +250,7 @@ def draw(result) -> bytes:
     title = spec.title or scene.description.split(":")[0]
     fig.suptitle(f"{title}: {text}" if text and title else (title or text), fontsize=9)
     w, h = fig.get_size_inches()      # margins in inches: the labels fit whatever the panel count
-    fig.subplots_adjust(left=0.8 / w, right=1 - 0.15 / w, top=1 - (0.62 if offset_note else 0.45) / h,
+    fig.subplots_adjust(left=0.8 / w, right=1 - 0.15 / w, top=1 - (0.78 if offset_note else 0.45) / h,
                         bottom=(1.05 if residuals and len(axes) == 1 else 0.85 if residuals else 0.55) / h)
     out = figure_bytes(fig, spec.format)
     plt.close(fig)
