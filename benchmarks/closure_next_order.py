@@ -189,7 +189,8 @@ def mixture_fourth_cumulants(p, seeds=12):
     """Each species' a2 beyond its anisotropic Gaussian's part (as in
     fourth_moments), from the velocities at the end of `seeds` runs at the
     mixture point p (N = 40000, 4 replicas each, about 1 s): the mean over
-    seeds and its standard error. Species 1 is the first half of the particles."""
+    seeds and its standard error. For delta = 1 only: species 1 is the first
+    half of the particles."""
     from granf import Mixture, dsmc
     half = 20000
     per_seed = []
