@@ -1,0 +1,264 @@
+"""A trial function with a tail of its own, measured over the validity map
+(issue 18: the best closure's P_zz* misses 1.5% at mu = 1, w = 2,
+alpha = 0.6). Not a speed benchmark, and not a closure granf solves: a
+measurement of where the next closure could come from. Needs SymPy (it
+derives the Gaussian pairs' <V^6> integrals: about two minutes).
+
+Each species i is a scale mixture of two anisotropic Gaussians with one
+anisotropy C_i: a fraction w_i at T_i (1 + e_a), the rest at T_i (1 + e_b),
+w_i e_a + (1 - w_i) e_b = 0, so that its isotropic part has the fourth
+cumulant a2_i = w_i e_a^2 + (1 - w_i) e_b^2 and a tail that is Gaussian, not
+a Sonine polynomial. Its collisional moments are sums over the four
+populations of Gaussian-pair integrals at unequal temperatures, theory/
+closures.py's pair_moments (the unlike pair, at a2 = a3 = 0, with the mass
+ratio of the pair: 1/2 within a species), to second order in C, as
+quadratic. The balances, each summed over a species' two populations: the
+pressure tensor (Q1), <V^4> (Q2) and <V^6> (6 a* <V^4 V_x V_y> = pi^-1/2
+I6, as quadratic-a2-a3), for C_i, a2_i, w_i, a* and gamma. With
+--fraction W, w_i = W is held and the <V^6> balance left out.
+
+Checked first: at a2_i = 0 the pressure-tensor balances are granf's
+generated quadratic's, to 1e-12 (one mixture point).
+
+Then every family of the validity map (docs/validity/validity.csv), by
+Newton's method continued in alpha from 0.97, against the map's DSMC, beside
+quadratic-a2-strict; the largest errors at alpha >= 0.6 without the two tracer
+points (mu = 10, delta = 0.1 and 0.01), as in docs/guide/closures.md.
+
+Run: python benchmarks/closure_scale_mixture.py [--fraction W] [--json out.json]
+"""
+
+import argparse
+import csv
+import math
+import sys
+from multiprocessing import Pool
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from _common import report  # noqa: E402
+
+KEYS = ("xx", "yy", "zz", "xy", "V4", "V6")
+QUANTITIES = ("gamma", "T_star", "P_xy", "P_yy", "P_zz")
+_F: dict = {}          # the derived functions, per process
+
+
+def derive() -> str:
+    """Python source of the Gaussian pairs' integrals (KEYS) and of the
+    streaming moments <V^2 V_x V_y>, <V^4 V_x V_y> of one Gaussian, from the
+    derivation (a2 = a3 = 0 in quadratic-a2-a3's)."""
+    import sympy as sp
+    from sympy.printing.pycode import pycode
+
+    from theory import closures as c
+    from theory.sonine import alpha, mu_ji, theta_i, theta_j
+
+    pm = c.pair_moments("quadratic-a2-a3", False)
+    zero = {c.A2_I: 0, c.A2_J: 0, c.A3_I: 0, c.A3_J: 0}
+    cs = sp.symbols("ci_xx ci_yy ci_xy cj_xx cj_yy cj_xy", real=True)
+    lines = ["import math"]
+    for k in KEYS:
+        rep, (red,) = sp.cse(pm[k].subs(zero))
+        lines.append(f"def pm_{k}({', '.join(map(str, (theta_i, theta_j, mu_ji, alpha, *cs)))}):")
+        lines += [f"    {s} = {pycode(v)}" for s, v in rep] + [f"    return {pycode(red)}"]
+    mom = c.moments_of_trial("quadratic-a2-a3")
+    for k in ("V2VxVy", "V4VxVy"):
+        lines.append(f"def mom_{k}(theta_i, {', '.join(map(str, cs[:3]))}):")
+        lines.append(f"    return {pycode(mom[k].subs({c.A2_I: 0, c.A3_I: 0}))}")
+    return "\n".join(lines) + "\n"
+
+
+def _load(source: str) -> None:
+    if not _F:
+        namespace: dict = {}
+        exec(compile(source, "<derived Gaussian pairs>", "exec"), namespace)
+        _F.update(namespace)
+
+
+def populations(m, u, fraction):
+    """The four Gaussians: species, theta (in the mixture's v0), C, share."""
+    gam = math.exp(u[-1])
+    g2 = 1 / (m.x2 + m.x1 * gam)
+    g1 = gam * g2
+    mu21, mu12 = 1 / (1 + m.mass_ratio), m.mass_ratio / (1 + m.mass_ratio)
+    out = []
+    for i, (g, mu) in enumerate(((g1, mu21), (g2, mu12))):
+        C, a2 = u[3 * i:3 * i + 3], u[6 + i]
+        w = u[8 + i] if fraction is None else fraction
+        for share, e in ((w, math.sqrt(a2 * (1 - w) / w)), (1 - w, -math.sqrt(a2 * w / (1 - w)))):
+            out.append((i, 1 / (g * (1 + e) * mu), C, share))
+    return out, (1 / (g1 * mu21), 1 / (g2 * mu12))
+
+
+def residuals(m, u, fraction=None, balances=6):
+    """Each species' balances (its populations' sum), scaled as granf's
+    residuals by the species' theta: 2 theta (Q1), theta^2 (Q2), theta^3 (V^6).
+    u = (C_1, C_2, a2_1, a2_2[, w_1, w_2], a*, log gamma)."""
+    a = u[-2]
+    pops, th = populations(m, u, fraction)
+    mass, x = (m.mass_ratio, 1.0), (m.x1, m.x2)
+    sig = (m.sigma11_over_sigma12, m.sigma22_over_sigma12)
+    out = []
+    for i in (0, 1):
+        total = np.zeros(6)
+        for k, t, C, share in pops:
+            if k != i:
+                continue
+            M = np.array([1 + C[0], 1 + C[1], 1 - C[0] - C[1], C[2]]) / (2 * t)
+            stream = a * np.array([2 * M[3], 0.0, 0.0, M[1], 4 * _F["mom_V2VxVy"](t, *C),
+                                   6 * _F["mom_V4VxVy"](t, *C)])
+            coll = np.zeros(6)
+            for j, t2, C2, share2 in pops:
+                s = sig[i] if j == i else 1.0
+                alpha = (m.alpha_11, m.alpha_22)[i] if j == i else m.alpha_12
+                args = (t, t2, mass[j] / (mass[i] + mass[j]), alpha, *C, *C2)
+                coll += share2 * x[j] * s**2 / math.sqrt(math.pi) * np.array([_F["pm_" + q](*args) for q in KEYS])
+            total += share * (stream - coll)
+        out += list(total[:4] * 2 * th[i]) + [total[4] * th[i] ** 2, total[5] * th[i] ** 3][:balances - 4]
+    return np.array(out)
+
+
+def state(m, u):
+    gam = math.exp(u[-1])
+    g2 = 1 / (m.x2 + m.x1 * gam)
+    per = [(g, u[3 * i:3 * i + 3]) for i, g in enumerate((gam * g2, g2))]
+    P = {"P_xx": lambda g, c: g * (1 + c[0]), "P_yy": lambda g, c: g * (1 + c[1]),
+         "P_zz": lambda g, c: g * (1 - c[0] - c[1]), "P_xy": lambda g, c: g * c[2]}
+    return {"gamma": gam, "T_star": 1 / u[-2] ** 2,
+            **{k: m.x1 * f(*per[0]) + m.x2 * f(*per[1]) for k, f in P.items()}}
+
+
+def newton(F, u, fraction, tol=1e-11, iterations=80):
+    """Newton's method with a forward-difference Jacobian, each step halved
+    until every population's temperature and share stay positive."""
+    def admissible(v):
+        for i in (0, 1):
+            w = v[8 + i] if fraction is None else fraction
+            if not (0 < w < 1 and 0 < v[6 + i] and v[6 + i] * w / (1 - w) < 0.95):
+                return False
+        return v[-2] > 0
+    for _ in range(iterations):
+        R = F(u)
+        J = np.empty((R.size, u.size))
+        for k in range(u.size):
+            v = u.copy()
+            v[k] += 1e-7 * max(abs(u[k]), 1e-3)
+            J[:, k] = (F(v) - R) / (v[k] - u[k])
+        step = np.linalg.solve(J, -R)
+        lam = 1.0
+        while not admissible(u + lam * step) and lam > 1e-4:
+            lam /= 2
+        u = u + lam * step
+        if np.max(np.abs(lam * step)) < tol:
+            return u, True
+    return u, False
+
+
+def _start(m, fraction):
+    from granf.theory.closures import solve_closure
+    s = solve_closure(m, "quadratic-a2-strict")
+    c = [(q["P_xx"] / q["T_over_T"] - 1, q["P_yy"] / q["T_over_T"] - 1, q["P_xy"] / q["T_over_T"]) for q in s.species]
+    w = [] if fraction is not None else [0.3, 0.3]
+    return np.array([*c[0], *c[1], max(s.species[0]["a2"], 1e-3), max(s.species[1]["a2"], 1e-3), *w,
+                     s.a_star, math.log(s.gamma)])
+
+
+def check_against_quadratic(source):
+    """At a2 = 0 the pressure-tensor balances are quadratic's, whatever w."""
+    from scipy.optimize import fsolve
+
+    from granf import Mixture
+    from granf.theory.closures import solve_closure
+    _load(source)
+    m = Mixture(1, 1, 2, 0.6, 0.6, 0.6)
+    u0 = _start(m, 0.5)
+    def q1(v):
+        return residuals(m, np.concatenate([v[:6], [0.0, 0.0], v[6:]]), 0.5, balances=4)
+    v = fsolve(q1, np.concatenate([u0[:6], u0[8:]]), xtol=1e-13)
+    s, q = state(m, np.concatenate([v[:6], [0.0, 0.0], v[6:]])), solve_closure(m, "quadratic")
+    worst = max(abs(s[k] / getattr(q, k) - 1) for k in ("gamma", "T_star", "P_xx", "P_yy", "P_zz", "P_xy"))
+    assert worst < 1e-12, worst
+    return worst
+
+
+def family(job):
+    """Continue one family of the map in alpha; its errors at the map's points."""
+    source, fam, rows, fraction = job
+    _load(source)
+    from granf import Mixture
+    from granf.theory.closures import solve_closure
+    grid = sorted(rows, reverse=True)
+    path = sorted(set(np.round(np.linspace(0.97, min(grid), 40), 4)) | set(grid), reverse=True)
+    out, u = {}, None
+    for al in path:
+        m = Mixture(*fam, al, al, al)
+        try:
+            u, ok = newton(lambda v: residuals(m, v, fraction, 6 if fraction is None else 5),
+                           _start(m, fraction) if u is None else u, fraction)
+        except np.linalg.LinAlgError:
+            ok = False
+        if not ok:
+            out["lost_at"] = float(al)
+            break
+        if al in rows:
+            s, d = state(m, u), rows[al]
+            strict = solve_closure(m, "quadratic-a2-strict")
+            out[al] = {"scale_mixture": {k: s[k] / d[k] - 1 for k in QUANTITIES},
+                       "quadratic-a2-strict": {k: getattr(strict, k) / d[k] - 1 for k in QUANTITIES},
+                       "a2": [float(u[6]), float(u[7])],
+                       "hot_fraction": [float(u[8]), float(u[9])] if fraction is None else [fraction] * 2}
+    return fam, out
+
+
+def map_rows():
+    fams: dict = {}
+    with open(ROOT / "docs" / "validity" / "validity.csv") as fh:
+        for r in csv.DictReader(fh):
+            if r["method"] == "dsmc":
+                fam = (float(r["mass_ratio"]), float(r["concentration_ratio"]), float(r["size_ratio"]))
+                fams.setdefault(fam, {})[float(r["alpha_11"])] = {k: float(r[k]) for k in QUANTITIES}
+    return fams
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--fraction", type=float, help="hold each species' hot share at this value (no <V^6> balance)")
+    ap.add_argument("--json")
+    args = ap.parse_args()
+    source = derive()
+    rows, payload = [], {}
+    rows.append(("at a2 = 0, against granf's quadratic (mu = 1, w = 2, alpha = 0.6)",
+                 f"largest relative difference {check_against_quadratic(source):.1e}"))
+    with Pool(2) as pool:
+        results = pool.map(family, [(source, f, r, args.fraction) for f, r in map_rows().items()])
+    worst: dict = {"scale_mixture": {}, "quadratic-a2-strict": {}}
+    for fam, out in results:
+        payload[str(fam)] = {str(k): v for k, v in out.items()}
+        label = f"mu = {fam[0]:g}, delta = {fam[1]:.3g}, w = {fam[2]:g}"
+        for al, v in out.items():
+            if al == "lost_at":
+                rows.append((label, f"no state below alpha = {v:.3f} (Newton, continued from 0.97)"))
+                continue
+            rows.append((f"{label}, alpha = {al:g}",
+                         ", ".join(f"{k} {e:+.2%}" for k, e in v["scale_mixture"].items())
+                         + f"; strict P_zz {v['quadratic-a2-strict']['P_zz']:+.2%}, T* "
+                           f"{v['quadratic-a2-strict']['T_star']:+.2%}; hot share "
+                         + ", ".join(f"{w:.2f}" for w in v["hot_fraction"])))
+            if al >= 0.6 and not (fam[0] == 10 and fam[1] < 1):      # the two tracer points apart
+                for c in worst:
+                    for k, e in v[c].items():
+                        worst[c][k] = max(worst[c].get(k, 0.0), abs(e))
+    payload["worst"] = worst
+    for c, w in worst.items():
+        rows.append((f"largest |theory/DSMC - 1| at alpha >= 0.6 (tracer apart): {c}",
+                     ", ".join(f"{k} {e:.2%}" for k, e in w.items())))
+    report("a scale mixture of Gaussians per species, over the validity map"
+           + ("" if args.fraction is None else f" (hot share held at {args.fraction:g})"), rows, payload, args.json)
+
+
+if __name__ == "__main__":
+    main()
