@@ -125,17 +125,22 @@ def _jacobian_scalar(lane: Lane, closure: str, z: np.ndarray) -> tuple[np.ndarra
     return R, jac
 
 
-def _newton_scalar(lane: Lane, closure: str, start: list) -> tuple[np.ndarray, bool, np.ndarray]:
+def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False) -> tuple[np.ndarray, bool, np.ndarray]:
     """Newton on the whole system: (z, converged, the Jacobian of the last
     step). Converged means a step within _TOL followed by one more, so that
-    Jacobian is at the root to round-off (growth_rate reuses it)."""
+    Jacobian is at the root to round-off (growth_rate reuses it). hold_a2:
+    the a2's stay at their start and the <V^4> balances are left out."""
     z = np.array(start, dtype=float)
+    held = (6, 7) if hold_a2 else ()                               # z[6:8] are a2_1, a2_2
+    rows = [k for k, name in enumerate(_closures.RESIDUALS[closure]) if not (hold_a2 and name.endswith("_4"))]
+    cols = [k for k in range(z.size) if k not in held]
     final = False
     jac = np.full((z.size, z.size), np.nan)
     for _ in range(_MAX_ITERATIONS):
         R, jac = _jacobian_scalar(lane, closure, z)
+        step = np.zeros_like(z)
         try:
-            step = np.linalg.solve(jac, -R)
+            step[cols] = np.linalg.solve(jac[np.ix_(rows, cols)], -R[rows])
         except np.linalg.LinAlgError:
             return z, False, jac
         z = z + step
@@ -375,13 +380,17 @@ def solve_closure(mixture: Mixture, closure: str = BEST, *, every_state: bool = 
     (a pressure tensor not positive definite)."""
     lane, z, jac = _selected(mixture, closure)
     branches = _every_state(lane, closure, z) if every_state else ()
+    return _shear_result(mixture, closure, lane, z, growth_rate=growth_rate(lane, closure, z, jac),
+                         steady_states=branches)
+
+
+def _shear_result(mixture: Mixture, closure: str, lane: Lane, z: np.ndarray, **extra) -> ClosureShear:
     q = _state(lane, closure, z)
     s1, s2 = ({k: float(v) for k, v in s.items()} for s in q["species"])
-    species = (s1, s2)
     return ClosureShear(mixture=mixture, closure=closure, gamma=float(q["gamma"]), a_star=float(q["a_star"]),
                         T_star=float(q["T_star"]), zeta_star=float(q["zeta_star"]), P_xx=float(q["P_xx"]),
-                        P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=species,
-                        growth_rate=growth_rate(lane, closure, z, jac), steady_states=branches)
+                        P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=(s1, s2),
+                        **extra)
 
 
 def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: str = BEST) -> ClosureShear:
@@ -395,27 +404,13 @@ def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: s
         raise InputError(f"closure must carry a2 (quadratic-a2 or quadratic-a2-strict), got {closure!r}")
     lane, z, _ = _selected(mixture, closure)
     z[6:8] = a2
-    rows = [k for k, name in enumerate(_closures.RESIDUALS[closure]) if not name.endswith("_4")]
-    cols = [0, 1, 2, 3, 4, 5, 8, 9]          # the unknowns but a2_1, a2_2 (z[6:8])
-    final = False
-    for _ in range(_MAX_ITERATIONS):
-        R, jac = _jacobian_scalar(lane, closure, z)
-        step = np.zeros_like(z)
-        step[cols] = np.linalg.solve(jac[np.ix_(rows, cols)], -R[rows])
-        z = z + step
-        if final:
-            break
-        final = bool(np.all(np.abs(step) <= _TOL * _scale(z)))
-    else:
+    z, ok, _ = _newton_scalar(lane, closure, list(z), hold_a2=True)
+    if not ok:
         raise InputError(f"the {closure} pressure-tensor balances have no steady state at a2 = {a2} "
                          "continued from the closure's own (Newton's method did not converge)")
-    q = _state(lane, closure, z)
-    if not _realizable(q):
+    if not _realizable(_state(lane, closure, z)):
         raise InputError(f"the {closure} steady shear state at a2 = {a2} is not realizable")
-    s1, s2 = ({k: float(v) for k, v in s.items()} for s in q["species"])
-    return ClosureShear(mixture=mixture, closure=closure, gamma=float(q["gamma"]), a_star=float(q["a_star"]),
-                        T_star=float(q["T_star"]), zeta_star=float(q["zeta_star"]), P_xx=float(q["P_xx"]),
-                        P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=(s1, s2))
+    return _shear_result(mixture, closure, lane, z)
 
 
 def _branch(lane: Lane, closure: str, z: np.ndarray, selected: bool) -> ClosureBranch:
