@@ -2,7 +2,8 @@
 (issue 18: the best closure's P_zz* misses 1.5% at mu = 1, w = 2,
 alpha = 0.6). Not a speed benchmark, and not a closure granf solves: a
 measurement of where the next closure could come from. Needs SymPy (it
-derives the Gaussian pairs' <V^6> integrals: about two minutes).
+derives the Gaussian pairs' <V^6> integrals, or with --split their
+<V^2 V_k V_l> ones: two to four minutes; --derived FILE caches the result).
 
 Each species i is a scale mixture of two anisotropic Gaussians with one
 anisotropy C_i: a fraction w_i at T_i (1 + e_a), the rest at T_i (1 + e_b),
@@ -14,18 +15,32 @@ closures.py's pair_moments (the unlike pair, at a2 = a3 = 0, with the mass
 ratio of the pair: 1/2 within a species), to second order in C, as
 quadratic. The balances, each summed over a species' two populations: the
 pressure tensor (Q1), <V^4> (Q2) and <V^6> (6 a* <V^4 V_x V_y> = pi^-1/2
-I6, as quadratic-a2-a3), for C_i, a2_i, w_i, a* and gamma. With
---fraction W, w_i = W is held and the <V^6> balance left out.
+I6, as quadratic-a2-a3), for C_i, a2_i, w_i, a* and gamma.
+
+The share w_i, other than from the <V^6> balance (the <V^6> balance then
+left out):
+- --fraction W: held at W;
+- --tail LAW: from a2_i, as the two-point Gauss quadrature of a mixing law
+  for the temperature with mean 1 and variance a2_i (hot_share): gamma (an
+  exponential tail) or inverse-gamma (a Student-t, power-law tail);
+  inverse-gamma-3 takes the law's three-point quadrature instead (three
+  populations per species), to see whether two points are enough;
+- --split (with one of these): the cold population has an anisotropy of its
+  own, fixed by the balances of <V^2 V_x V_x>, <V^2 V_y V_y>, <V^2 V_x V_y>
+  (quadratic-a2-b's pair integrals at a2 = b = 0); each species' pressure
+  tensor is then its populations' mean.
 
 Checked first: at a2_i = 0 the pressure-tensor balances are granf's
 generated quadratic's, to 1e-12 (one mixture point).
 
 Then every family of the validity map (docs/validity/validity.csv), by
-Newton's method continued in alpha from 0.97, against the map's DSMC, beside
-quadratic-a2-strict; the largest errors at alpha >= 0.6 without the two tracer
-points (mu = 10, delta = 0.1 and 0.01), as in docs/guide/closures.md.
+Newton's method continued in alpha from 0.97 (--split: from the family's
+highest grid alpha), against the map's DSMC, beside quadratic-a2-strict; the
+largest errors at alpha >= 0.6 without the two tracer points (mu = 10,
+delta = 0.1 and 0.01), as in docs/guide/closures.md.
 
-Run: python benchmarks/closure_scale_mixture.py [--fraction W] [--json out.json]
+Run: python benchmarks/closure_scale_mixture.py [--fraction W | --tail LAW [--split]]
+     [--derived FILE] [--json out.json]
 """
 
 import argparse
@@ -43,32 +58,36 @@ sys.path.insert(0, str(ROOT))
 from _common import report  # noqa: E402
 
 KEYS = ("xx", "yy", "zz", "xy", "V4", "V6")
+B_KEYS = ("B_xx", "B_yy", "B_xy")      # V^2 V_k V_l: the split populations' balances
 QUANTITIES = ("gamma", "T_star", "P_xy", "P_yy", "P_zz")
 _F: dict = {}          # the derived functions, per process
 
 
-def derive() -> str:
+def derive(split: bool = False) -> str:
     """Python source of the Gaussian pairs' integrals (KEYS) and of the
     streaming moments <V^2 V_x V_y>, <V^4 V_x V_y> of one Gaussian, from the
-    derivation (a2 = a3 = 0 in quadratic-a2-a3's)."""
+    derivation (a2 = a3 = 0 in quadratic-a2-a3's). split: instead the pairs'
+    integrals of V_k V_l, V^4 and V^2 V_k V_l (B_KEYS) and the streaming
+    moments of the <V^2 V_k V_l> balances, from quadratic-a2-b's at a2 = b = 0."""
     import sympy as sp
     from sympy.printing.pycode import pycode
 
     from theory import closures as c
     from theory.sonine import alpha, mu_ji, theta_i, theta_j
 
-    pm = c.pair_moments("quadratic-a2-a3", False)
-    zero = {c.A2_I: 0, c.A2_J: 0, c.A3_I: 0, c.A3_J: 0}
+    name = "quadratic-a2-b" if split else "quadratic-a2-a3"
+    pm = c.pair_moments(name, False)
+    zero = {c.A2_I: 0, c.A2_J: 0, c.A3_I: 0, c.A3_J: 0, **{b: 0 for b in c.B_I.free_symbols | c.B_J.free_symbols}}
     cs = sp.symbols("ci_xx ci_yy ci_xy cj_xx cj_yy cj_xy", real=True)
     lines = ["import math"]
-    for k in KEYS:
+    for k in (KEYS[:5] + B_KEYS if split else KEYS):
         rep, (red,) = sp.cse(pm[k].subs(zero))
         lines.append(f"def pm_{k}({', '.join(map(str, (theta_i, theta_j, mu_ji, alpha, *cs)))}):")
         lines += [f"    {s} = {pycode(v)}" for s, v in rep] + [f"    return {pycode(red)}"]
-    mom = c.moments_of_trial("quadratic-a2-a3")
-    for k in ("V2VxVy", "V4VxVy"):
+    mom = c.moments_of_trial(name)
+    for k in (("V2VxVy", "XY_xx", "XY_yy", "XY_xy", "V2_yy") if split else ("V2VxVy", "V4VxVy")):
         lines.append(f"def mom_{k}(theta_i, {', '.join(map(str, cs[:3]))}):")
-        lines.append(f"    return {pycode(mom[k].subs({c.A2_I: 0, c.A3_I: 0}))}")
+        lines.append(f"    return {pycode(mom[k].subs(zero))}")
     return "\n".join(lines) + "\n"
 
 
@@ -79,8 +98,67 @@ def _load(source: str) -> None:
         _F.update(namespace)
 
 
-def populations(m, u, fraction):
-    """The four Gaussians: species, theta (in the mixture's v0), C, share."""
+TAILS = {"gamma": lambda a2: 2 * a2, "inverse-gamma": lambda a2: 4 * a2 / (1 - a2)}
+
+
+def hot_share(a2, fraction):
+    """The hot share: held (a number), or that of the two-point Gauss
+    quadrature of a mixing law for the temperature with mean 1 and variance
+    a2 (its nodes 1 + e_a, 1 + e_b match the law's first three moments:
+    e_a + e_b = mu_3 / a2, e_a e_b = -a2). A gamma law gives the exponential
+    tail of a variance-gamma distribution, an inverse-gamma one the power-law
+    tail of a Student-t (kappa) distribution."""
+    if not isinstance(fraction, str):
+        return fraction
+    if fraction == "inverse-gamma-3":
+        return inverse_gamma_nodes(a2)[0][0]
+    r = TAILS[fraction](a2)
+    root = math.sqrt(r * r + 4 * a2)
+    return (root - r) / (2 * root)
+
+
+def inverse_gamma_nodes(a2, n=3):
+    """Shares and temperature shifts of the n-point Gauss quadrature of the
+    inverse-gamma law with mean 1 and variance a2 (shape A = 2 + 1/a2): the
+    nodes are the roots of its degree-n orthogonal polynomial, from the
+    moments E[s^k] = (A - 1)^k Gamma(A - k) / Gamma(A), k < 2n (A > 2n - 1)."""
+    A = 2 + 1 / a2
+    if A <= 2 * n - 1:
+        raise ValueError("the law's moments to order 2n - 1 do not exist")
+    m = [1.0]
+    for k in range(1, 2 * n):
+        m.append(m[-1] * (A - 1) / (A - k))
+    H = np.array([[m[i + j] for j in range(n)] for i in range(n)])
+    c = np.linalg.solve(H, -np.array(m[n:2 * n]))
+    nodes = np.sort(np.roots([1.0, *c[::-1]]).real)
+    shares = np.linalg.solve(np.vander(nodes, n, increasing=True).T, np.array(m[:n]))
+    return [(float(w), float(x - 1)) for w, x in zip(shares[::-1], nodes[::-1])]
+
+
+def check_quadrature():
+    """The inverse-gamma law's quadratures: n points match its moments to
+    order 2n - 1, and two points are hot_share's closed form."""
+    worst = 0.0
+    for a2 in (0.02, 0.15, 0.25):
+        A = 2 + 1 / a2
+        for n in (2, 3):
+            nodes = inverse_gamma_nodes(a2, n)
+            for k in range(2 * n):
+                exact = math.prod((A - 1) / (A - j) for j in range(1, k + 1))
+                worst = max(worst, abs(sum(w * (1 + e) ** k for w, e in nodes) / exact - 1))
+        worst = max(worst, abs(inverse_gamma_nodes(a2, 2)[0][0] / hot_share(a2, "inverse-gamma") - 1))
+    assert worst < 1e-10, worst
+    return worst
+
+
+def _shifts(a2, w):
+    """The hot and the cold population's temperature shifts e_a, e_b."""
+    return math.sqrt(a2 * (1 - w) / w), -math.sqrt(a2 * w / (1 - w))
+
+
+def populations(m, u, fraction, split=False):
+    """The four Gaussians: species, theta (in the mixture's v0), C, share.
+    split: the cold population has a C of its own, u[8 + 3 i: 11 + 3 i]."""
     gam = math.exp(u[-1])
     g2 = 1 / (m.x2 + m.x1 * gam)
     g1 = gam * g2
@@ -88,44 +166,65 @@ def populations(m, u, fraction):
     out = []
     for i, (g, mu) in enumerate(((g1, mu21), (g2, mu12))):
         C, a2 = u[3 * i:3 * i + 3], u[6 + i]
-        w = u[8 + i] if fraction is None else fraction
-        for share, e in ((w, math.sqrt(a2 * (1 - w) / w)), (1 - w, -math.sqrt(a2 * w / (1 - w)))):
-            out.append((i, 1 / (g * (1 + e) * mu), C, share))
+        if fraction == "inverse-gamma-3":
+            for share, e in inverse_gamma_nodes(a2):
+                out.append((i, 1 / (g * (1 + e) * mu), C, share))
+            continue
+        w = u[8 + i] if fraction is None else hot_share(a2, fraction)
+        cold = u[8 + 3 * i:11 + 3 * i] if split else C
+        for share, e, Cp in zip((w, 1 - w), _shifts(a2, w), (C, cold)):
+            out.append((i, 1 / (g * (1 + e) * mu), Cp, share))
     return out, (1 / (g1 * mu21), 1 / (g2 * mu12))
 
 
-def residuals(m, u, fraction=None, balances=6):
+def residuals(m, u, fraction=None, balances=6, split=False):
     """Each species' balances (its populations' sum), scaled as granf's
-    residuals by the species' theta: 2 theta (Q1), theta^2 (Q2), theta^3 (V^6).
-    u = (C_1, C_2, a2_1, a2_2[, w_1, w_2], a*, log gamma)."""
+    residuals by the species' theta: 2 theta (Q1), theta^2 (Q2 and, split,
+    the <V^2 V_k V_l> balances B_KEYS), theta^3 (V^6).
+    u = (C_1, C_2, a2_1, a2_2[, w_1, w_2][, cold C_1, cold C_2], a*, log gamma)."""
     a = u[-2]
-    pops, th = populations(m, u, fraction)
+    keys = KEYS[:5] + B_KEYS if split else KEYS[:balances]
+    pops, th = populations(m, u, fraction, split)
     mass, x = (m.mass_ratio, 1.0), (m.x1, m.x2)
     sig = (m.sigma11_over_sigma12, m.sigma22_over_sigma12)
     out = []
     for i in (0, 1):
-        total = np.zeros(6)
+        total = np.zeros(len(keys))
         for k, t, C, share in pops:
             if k != i:
                 continue
             M = np.array([1 + C[0], 1 + C[1], 1 - C[0] - C[1], C[2]]) / (2 * t)
-            stream = a * np.array([2 * M[3], 0.0, 0.0, M[1], 4 * _F["mom_V2VxVy"](t, *C),
-                                   6 * _F["mom_V4VxVy"](t, *C)])
-            coll = np.zeros(6)
+            stream = {"xx": 2 * M[3], "yy": 0.0, "zz": 0.0, "xy": M[1], "V4": 4 * _F["mom_V2VxVy"](t, *C)}
+            if "V6" in keys:
+                stream["V6"] = 6 * _F["mom_V4VxVy"](t, *C)
+            if split:    # <V_y d/dV_x (V^2 V_k V_l)>
+                stream |= {"B_xx": 2 * _F["mom_XY_xx"](t, *C) + 2 * _F["mom_V2VxVy"](t, *C),
+                           "B_yy": 2 * _F["mom_XY_yy"](t, *C), "B_xy": 2 * _F["mom_XY_xy"](t, *C) + _F["mom_V2_yy"](t, *C)}
+            coll = np.zeros(len(keys))
             for j, t2, C2, share2 in pops:
                 s = sig[i] if j == i else 1.0
                 alpha = (m.alpha_11, m.alpha_22)[i] if j == i else m.alpha_12
                 args = (t, t2, mass[j] / (mass[i] + mass[j]), alpha, *C, *C2)
-                coll += share2 * x[j] * s**2 / math.sqrt(math.pi) * np.array([_F["pm_" + q](*args) for q in KEYS])
-            total += share * (stream - coll)
-        out += list(total[:4] * 2 * th[i]) + [total[4] * th[i] ** 2, total[5] * th[i] ** 3][:balances - 4]
+                coll += share2 * x[j] * s**2 / math.sqrt(math.pi) * np.array([_F["pm_" + q](*args) for q in keys])
+            total += share * (a * np.array([stream[q] for q in keys]) - coll)
+        scale = {"V4": th[i] ** 2, "V6": th[i] ** 3} | {q: th[i] ** 2 for q in B_KEYS}
+        out += [v * scale.get(q, 2 * th[i]) for q, v in zip(keys, total)]
     return np.array(out)
 
 
-def state(m, u):
+def state(m, u, fraction=None, split=False):
+    """gamma, T* and the pressure tensor; each species' C_i is its
+    populations' mean, weighted by share and temperature."""
     gam = math.exp(u[-1])
     g2 = 1 / (m.x2 + m.x1 * gam)
-    per = [(g, u[3 * i:3 * i + 3]) for i, g in enumerate((gam * g2, g2))]
+    per = []
+    for i, g in enumerate((gam * g2, g2)):
+        c = np.array(u[3 * i:3 * i + 3])
+        if split:
+            w = hot_share(u[6 + i], fraction)
+            ea, eb = _shifts(u[6 + i], w)
+            c = w * (1 + ea) * c + (1 - w) * (1 + eb) * np.array(u[8 + 3 * i:11 + 3 * i])
+        per.append((g, c))
     P = {"P_xx": lambda g, c: g * (1 + c[0]), "P_yy": lambda g, c: g * (1 + c[1]),
          "P_zz": lambda g, c: g * (1 - c[0] - c[1]), "P_xy": lambda g, c: g * c[2]}
     return {"gamma": gam, "T_star": 1 / u[-2] ** 2,
@@ -137,7 +236,9 @@ def newton(F, u, fraction, tol=1e-11, iterations=80):
     until every population's temperature and share stay positive."""
     def admissible(v):
         for i in (0, 1):
-            w = v[8 + i] if fraction is None else fraction
+            if isinstance(fraction, str) and not 0 < v[6 + i] < (0.3 if fraction == "inverse-gamma-3" else 0.9):
+                return False
+            w = v[8 + i] if fraction is None else hot_share(v[6 + i], fraction)
             if not (0 < w < 1 and 0 < v[6 + i] and v[6 + i] * w / (1 - w) < 0.95):
                 return False
         return v[-2] > 0
@@ -150,8 +251,10 @@ def newton(F, u, fraction, tol=1e-11, iterations=80):
             J[:, k] = (F(v) - R) / (v[k] - u[k])
         step = np.linalg.solve(J, -R)
         lam = 1.0
-        while not admissible(u + lam * step) and lam > 1e-4:
+        while not admissible(u + lam * step):
             lam /= 2
+            if lam < 1e-4:
+                return u, False
         u = u + lam * step
         if np.max(np.abs(lam * step)) < tol:
             return u, True
@@ -187,30 +290,40 @@ def check_against_quadratic(source):
 
 def family(job):
     """Continue one family of the map in alpha; its errors at the map's points."""
-    source, fam, rows, fraction = job
+    source, fam, rows, fraction, split = job
     _load(source)
     from granf import Mixture
     from granf.theory.closures import solve_closure
     grid = sorted(rows, reverse=True)
-    path = sorted(set(np.round(np.linspace(0.97, min(grid), 40), 4)) | set(grid), reverse=True)
+    # split: from the map's highest alpha, since as a2 -> 0 the two populations
+    # merge and the difference of their C's is lost to the balances
+    top = max(grid) if split else 0.97
+    path = sorted(set(np.round(np.linspace(top, min(grid), 40), 4)) | set(grid), reverse=True)
     out, u = {}, None
     for al in path:
         m = Mixture(*fam, al, al, al)
         try:
-            u, ok = newton(lambda v: residuals(m, v, fraction, 6 if fraction is None else 5),
-                           _start(m, fraction) if u is None else u, fraction)
+            if u is None:
+                u, ok = newton(lambda v: residuals(m, v, fraction, 6 if fraction is None else 5),
+                               _start(m, fraction), fraction)
+                if split:       # the cold population's C starts at the hot one's
+                    u = np.concatenate([u[:8], u[:6], u[8:]])
+            u, ok = newton(lambda v: residuals(m, v, fraction, 6 if fraction is None else 5, split), u, fraction)
         except np.linalg.LinAlgError:
             ok = False
         if not ok:
             out["lost_at"] = float(al)
             break
         if al in rows:
-            s, d = state(m, u), rows[al]
+            s, d = state(m, u, fraction, split), rows[al]
             strict = solve_closure(m, "quadratic-a2-strict")
             out[al] = {"scale_mixture": {k: s[k] / d[k] - 1 for k in QUANTITIES},
                        "quadratic-a2-strict": {k: getattr(strict, k) / d[k] - 1 for k in QUANTITIES},
                        "a2": [float(u[6]), float(u[7])],
-                       "hot_fraction": [float(u[8]), float(u[9])] if fraction is None else [fraction] * 2}
+                       "hot_fraction": [float(u[8]), float(u[9])] if fraction is None
+                       else [hot_share(float(u[6 + i]), fraction) for i in (0, 1)]}
+            if split:
+                out[al]["cold_C_minus_hot_C"] = [float(x) for x in u[8:14] - u[0:6]]
     return fam, out
 
 
@@ -227,21 +340,41 @@ def map_rows():
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--fraction", type=float, help="hold each species' hot share at this value (no <V^6> balance)")
+    ap.add_argument("--tail", choices=sorted(TAILS) + ["inverse-gamma-3"],
+                    help="each species' hot share from its a2, by a mixing law (no <V^6> balance)")
+    ap.add_argument("--split", action="store_true",
+                    help="the cold population's C its own, with the <V^2 V_k V_l> balances (needs --tail or --fraction)")
+    ap.add_argument("--derived", help="a file caching the derived source (written if absent)")
     ap.add_argument("--json")
     args = ap.parse_args()
-    source = derive()
+    if args.tail:
+        args.fraction = args.tail
+    if args.split and args.fraction is None:
+        ap.error("--split needs --tail or --fraction")
+    banner = f"# closure_scale_mixture.derive(split={args.split})\n"
+    if args.derived and Path(args.derived).exists():
+        source = Path(args.derived).read_text()
+        if not source.startswith(banner):
+            ap.error(f"--derived {args.derived}: not derived with split={args.split}")
+    else:
+        source = banner + derive(args.split)
+        if args.derived:
+            Path(args.derived).write_text(source)
     rows, payload = [], {}
+    if isinstance(args.fraction, str):
+        rows.append(("inverse-gamma quadratures: moments to order 2n - 1, two points against the closed form",
+                     f"largest relative difference {check_quadrature():.1e}"))
     rows.append(("at a2 = 0, against granf's quadratic (mu = 1, w = 2, alpha = 0.6)",
                  f"largest relative difference {check_against_quadratic(source):.1e}"))
     with Pool(2) as pool:
-        results = pool.map(family, [(source, f, r, args.fraction) for f, r in map_rows().items()])
+        results = pool.map(family, [(source, f, r, args.fraction, args.split) for f, r in map_rows().items()])
     worst: dict = {"scale_mixture": {}, "quadratic-a2-strict": {}}
     for fam, out in results:
         payload[str(fam)] = {str(k): v for k, v in out.items()}
         label = f"mu = {fam[0]:g}, delta = {fam[1]:.3g}, w = {fam[2]:g}"
         for al, v in out.items():
             if al == "lost_at":
-                rows.append((label, f"no state below alpha = {v:.3f} (Newton, continued from 0.97)"))
+                rows.append((label, f"no state below alpha = {v:.3f} (Newton, continued in alpha)"))
                 continue
             rows.append((f"{label}, alpha = {al:g}",
                          ", ".join(f"{k} {e:+.2%}" for k, e in v["scale_mixture"].items())
@@ -257,7 +390,7 @@ def main():
         rows.append((f"largest |theory/DSMC - 1| at alpha >= 0.6 (tracer apart): {c}",
                      ", ".join(f"{k} {e:.2%}" for k, e in w.items())))
     report("a scale mixture of Gaussians per species, over the validity map"
-           + ("" if args.fraction is None else f" (hot share held at {args.fraction:g})"), rows, payload, args.json)
+           + ("" if args.fraction is None else f" (hot share: {args.fraction})"), rows, payload, args.json)
 
 
 if __name__ == "__main__":
