@@ -98,6 +98,62 @@ def _load(source: str) -> None:
         _F.update(namespace)
 
 
+# --- exact Gaussian pairs (--exact): every order in C ------------------------------------
+
+def _directions(n_cos=48, n_phi=96):
+    """Unit vectors and weights of a product rule on the sphere: Gauss-Legendre
+    in cos(theta), uniform in phi (the integrands are smooth and periodic)."""
+    x, w = np.polynomial.legendre.leggauss(n_cos)
+    phi = np.linspace(0, 2 * math.pi, n_phi, endpoint=False)
+    ct, ph = np.meshgrid(x, phi, indexing="ij")
+    st = np.sqrt(1 - ct**2)
+    n = np.stack([st * np.cos(ph), st * np.sin(ph), ct]).reshape(3, -1)
+    return n, np.outer(w, np.full(n_phi, 2 * math.pi / n_phi)).reshape(-1)
+
+
+_DIRECTIONS = _directions()
+
+
+def covariance(theta, C):
+    """<V V> of an anisotropic Gaussian: (I + C)/(2 theta), C = (xx, yy, xy)."""
+    return np.array([[1 + C[0], C[2], 0], [C[2], 1 + C[1], 0], [0, 0, 1 - C[0] - C[1]]]) / (2 * theta)
+
+
+def _radial(d, q):
+    """int_0^inf r^(2 + d) exp(-q r^2 / 2) dr."""
+    return 0.5 * (2 / q) ** ((d + 3) / 2) * math.gamma((d + 3) / 2)
+
+
+def exact_pair(ti, tj, mu, alpha, Ci, Cj, directions=None):
+    """The pair integrals of V_k V_l (xx, yy, zz, xy) and of V^4, as pm_*, but
+    exact for two anisotropic Gaussians (every order in C). Given g = V1 - V2,
+    V1 = A g + xi with xi ~ N(0, B) (A = S1 Sg^-1, B = S1 - S1 Sg^-1 S1,
+    Sg = S1 + S2); with V1'' = V1 - c (s.g) s, c = mu (1 + alpha) (a3), the
+    hemisphere integrals of Theta(s.g)(s.g)[h(V1'') - h(V1)] are closed forms
+    in |g|, g, A g and B, from int Theta (s.n)^k s_a s_b ds = 2 pi (delta_ab +
+    k n_a n_b)/((k + 1)(k + 3)) and its lower ranks; the mean over g is a
+    quadrature over directions of the radial integral of each power of |g|."""
+    n, w = _DIRECTIONS if directions is None else directions
+    S1, S2 = covariance(ti, Ci), covariance(tj, Cj)
+    Sgi = np.linalg.inv(S1 + S2)
+    A, B = S1 @ Sgi, S1 - S1 @ Sgi @ S1
+    c, pi = mu * (1 + alpha), math.pi
+    q = np.einsum("ki,kl,li->i", n, Sgi, n)
+    norm = w / ((2 * pi) ** 1.5 * math.sqrt(np.linalg.det(S1 + S2)))
+    R3, R5 = _radial(3, q) * norm, _radial(5, q) * norm
+    An = A @ n
+    nAn, An2 = np.einsum("ki,ki->i", n, An), np.einsum("ki,ki->i", An, An)
+    nBAn, nBn, trB = np.einsum("ki,kl,li->i", n, B, An), np.einsum("ki,kl,li->i", n, B, n), np.trace(B)
+    # V_k V_l: -c pi/2 |g| (g (A g)^T + (A g) g^T) + c^2 pi/12 (|g|^3 I + 3 |g| g g^T)
+    nAnR = np.einsum("ki,li,i->kl", n, An, R3)
+    T = -c * pi / 2 * (nAnR + nAnR.T) + c * c * pi / 12 * (np.sum(R3) * np.eye(3) + 3 * np.einsum("ki,li,i->kl", n, n, R3))
+    # V^4: 2 V1^2 D + D^2, D = V1''^2 - V1^2, by powers of |g|
+    deg5 = (-2 * pi * c * An2 * nAn + 4 * pi / 3 * c * c * An2 + pi * c * c * nAn**2
+            - 4 * pi / 3 * c**3 * nAn + pi / 3 * c**4)
+    deg3 = -2 * pi * c * (trB * nAn + 2 * nBAn) + 4 * pi / 3 * c * c * trB + pi * c * c * nBn
+    return np.array([T[0, 0], T[1, 1], T[2, 2], T[0, 1], np.sum(deg5 * R5) + np.sum(deg3 * R3)])
+
+
 TAILS = {"gamma": lambda a2: 2 * a2, "inverse-gamma": lambda a2: 4 * a2 / (1 - a2)}
 
 
@@ -133,6 +189,44 @@ def inverse_gamma_nodes(a2, n=3):
     nodes = np.sort(np.roots([1.0, *c[::-1]]).real)
     shares = np.linalg.solve(np.vander(nodes, n, increasing=True).T, np.array(m[:n]))
     return [(float(w), float(x - 1)) for w, x in zip(shares[::-1], nodes[::-1])]
+
+
+def check_exact_pair(samples=2_000_000, chunks=15, seed=7):
+    """exact_pair against (1) pm_* at C = 0, where both are exact; (2) pm_* at
+    C / 20, where they differ at third order in C (relative 1e-4); (3) a Monte
+    Carlo estimate of the same integrals at the heavy species of mu = 10,
+    alpha = 0.6 (C_xx = 0.78) with the hot light one, within 4 standard
+    errors; (4) a finer direction rule. Returns the four largest deviations
+    (relative; (3) in standard errors), and how far second order is off at C."""
+    keys = ("xx", "yy", "zz", "xy", "V4")
+    Ci, Cj = np.array([0.782, -0.417, -0.590]), np.array([0.250, -0.136, -0.368])
+    pair = (3.54, 1.52, 1 / 11, 0.6)
+
+    def pm(scale):
+        return np.array([_F["pm_" + k](*pair, *(scale * Ci), *(scale * Cj)) for k in keys])
+
+    zero = np.max(np.abs(exact_pair(*pair, 0 * Ci, 0 * Cj) - pm(0.0))) / np.max(np.abs(pm(0.0)))  # xy is 0 there
+    small = np.max(np.abs(exact_pair(*pair, Ci / 20, Cj / 20) / pm(1 / 20) - 1))
+    rng = np.random.default_rng(seed)
+    Li, Lj = np.linalg.cholesky(covariance(pair[0], Ci)), np.linalg.cholesky(covariance(pair[1], Cj))
+    c = pair[2] * (1 + pair[3])
+    acc = []
+    for _ in range(chunks):
+        V1, V2 = Li @ rng.standard_normal((3, samples)), Lj @ rng.standard_normal((3, samples))
+        s = rng.standard_normal((3, samples))
+        s /= np.linalg.norm(s, axis=0)
+        sg = np.einsum("ij,ij->j", s, V1 - V2)
+        w = np.where(sg > 0, sg, 0.0) * 4 * math.pi          # s uniform: the solid angle 4 pi
+        Vp = V1 - c * sg * s
+        acc.append([np.mean(w * (Vp[a] * Vp[b] - V1[a] * V1[b])) for a, b in ((0, 0), (1, 1), (2, 2), (0, 1))]
+                   + [np.mean(w * ((Vp**2).sum(0) ** 2 - (V1**2).sum(0) ** 2))])
+    acc = np.array(acc)
+    mc, se = acc.mean(axis=0), acc.std(axis=0, ddof=1) / math.sqrt(chunks)
+    ex = exact_pair(*pair, Ci, Cj)
+    monte_carlo = np.max(np.abs(ex - mc) / se)
+    finer = np.max(np.abs(exact_pair(*pair, Ci, Cj, _directions(96, 192)) / ex - 1))
+    assert zero < 1e-12 and small < 1e-3 and monte_carlo < 4 and finer < 1e-12, (zero, small, monte_carlo, finer)
+    return zero, small, monte_carlo, finer, np.max(np.abs(pm(1.0) / ex - 1))
 
 
 def check_quadrature():
@@ -177,10 +271,11 @@ def populations(m, u, fraction, split=False):
     return out, (1 / (g1 * mu21), 1 / (g2 * mu12))
 
 
-def residuals(m, u, fraction=None, balances=6, split=False):
+def residuals(m, u, fraction=None, balances=6, split=False, exact=False):
     """Each species' balances (its populations' sum), scaled as granf's
     residuals by the species' theta: 2 theta (Q1), theta^2 (Q2 and, split,
-    the <V^2 V_k V_l> balances B_KEYS), theta^3 (V^6).
+    the <V^2 V_k V_l> balances B_KEYS), theta^3 (V^6). exact: the pairs'
+    integrals of the pressure tensor and <V^4> from exact_pair, not pm_*.
     u = (C_1, C_2, a2_1, a2_2[, w_1, w_2][, cold C_1, cold C_2], a*, log gamma)."""
     a = u[-2]
     keys = KEYS[:5] + B_KEYS if split else KEYS[:balances]
@@ -205,7 +300,9 @@ def residuals(m, u, fraction=None, balances=6, split=False):
                 s = sig[i] if j == i else 1.0
                 alpha = (m.alpha_11, m.alpha_22)[i] if j == i else m.alpha_12
                 args = (t, t2, mass[j] / (mass[i] + mass[j]), alpha, *C, *C2)
-                coll += share2 * x[j] * s**2 / math.sqrt(math.pi) * np.array([_F["pm_" + q](*args) for q in keys])
+                pair = (exact_pair(*args[:4], C, C2)[:len(keys)] if exact
+                        else np.array([_F["pm_" + q](*args) for q in keys]))
+                coll += share2 * x[j] * s**2 / math.sqrt(math.pi) * pair
             total += share * (a * np.array([stream[q] for q in keys]) - coll)
         scale = {"V4": th[i] ** 2, "V6": th[i] ** 3} | {q: th[i] ** 2 for q in B_KEYS}
         out += [v * scale.get(q, 2 * th[i]) for q, v in zip(keys, total)]
@@ -229,6 +326,26 @@ def state(m, u, fraction=None, split=False):
          "P_zz": lambda g, c: g * (1 - c[0] - c[1]), "P_xy": lambda g, c: g * c[2]}
     return {"gamma": gam, "T_star": 1 / u[-2] ** 2,
             **{k: m.x1 * f(*per[0]) + m.x2 * f(*per[1]) for k, f in P.items()}}
+
+
+def fourth_cumulants(m, u, fraction=None, split=False):
+    """Each species' a2 as DSMC measures it (benchmarks/closure_next_order.py's
+    fourth_moments): <V^4>/(15 s^2) - 1 - 2 tr(C.C)/15, with s = <V^2>/3 and C
+    of the species' pressure tensor, from its populations' Gaussian moments
+    <V V> = s_p (I + C_p), <V^4> = s_p^2 (15 + 2 tr(C_p.C_p))."""
+    pops, _ = populations(m, u, fraction, split)
+    out = []
+    for i in (0, 1):
+        VV, V4 = np.zeros((3, 3)), 0.0
+        for k, t, C, share in pops:
+            if k == i:
+                Cm = np.array([[C[0], C[2], 0], [C[2], C[1], 0], [0, 0, -C[0] - C[1]]])
+                VV += share / (2 * t) * (np.eye(3) + Cm)
+                V4 += share / (2 * t) ** 2 * (15 + 2 * np.sum(Cm * Cm))
+        s = np.trace(VV) / 3
+        Ce = VV / s - np.eye(3)
+        out.append(float(V4 / (15 * s * s) - 1 - 2 * np.sum(Ce * Ce) / 15))
+    return out
 
 
 def newton(F, u, fraction, tol=1e-11, iterations=80):
@@ -290,7 +407,7 @@ def check_against_quadratic(source):
 
 def family(job):
     """Continue one family of the map in alpha; its errors at the map's points."""
-    source, fam, rows, fraction, split = job
+    source, fam, rows, fraction, split, exact = job
     _load(source)
     from granf import Mixture
     from granf.theory.closures import solve_closure
@@ -308,7 +425,7 @@ def family(job):
                                _start(m, fraction), fraction)
                 if split:       # the cold population's C starts at the hot one's
                     u = np.concatenate([u[:8], u[:6], u[8:]])
-            u, ok = newton(lambda v: residuals(m, v, fraction, 6 if fraction is None else 5, split), u, fraction)
+            u, ok = newton(lambda v: residuals(m, v, fraction, 6 if fraction is None else 5, split, exact), u, fraction)
         except np.linalg.LinAlgError:
             ok = False
         if not ok:
@@ -317,14 +434,43 @@ def family(job):
         if al in rows:
             s, d = state(m, u, fraction, split), rows[al]
             strict = solve_closure(m, "quadratic-a2-strict")
-            out[al] = {"scale_mixture": {k: s[k] / d[k] - 1 for k in QUANTITIES},
-                       "quadratic-a2-strict": {k: getattr(strict, k) / d[k] - 1 for k in QUANTITIES},
-                       "a2": [float(u[6]), float(u[7])],
+            n2 = d["P_zz"] - d["P_yy"]          # the second normal stress difference, N2
+            th = {"scale_mixture": s, "quadratic-a2-strict": {k: getattr(strict, k) for k in QUANTITIES}}
+            out[al] = {c: {k: v[k] / d[k] - 1 for k in QUANTITIES} | {"N2": (v["P_zz"] - v["P_yy"]) / n2 - 1}
+                       for c, v in th.items()}
+            out[al] |= {"a2": [float(u[6]), float(u[7])],
+                       "a2_as_dsmc_measures": fourth_cumulants(m, u, fraction, split),
                        "hot_fraction": [float(u[8]), float(u[9])] if fraction is None
                        else [hot_share(float(u[6 + i]), fraction) for i in (0, 1)]}
             if split:
                 out[al]["cold_C_minus_hot_C"] = [float(x) for x in u[8:14] - u[0:6]]
     return fam, out
+
+
+A2_POINTS = ((1.0, 1.0, 1.0), (1.0, 1.0, 2.0), (10.0, 1.0, 1.0))   # delta = 1: mixture_fourth_cumulants
+
+
+def fourth_cumulant_rows(results, payload, alpha=0.6):
+    """Each species' a2 as DSMC measures it (closure_next_order.py's
+    mixture_fourth_cumulants: the end velocities of 12 runs, N = 40000, 4
+    replicas) beside this trial function's and quadratic-a2-strict's."""
+    from closure_next_order import mixture_fourth_cumulants
+
+    from granf import Mixture
+    from granf.theory.closures import solve_closure
+    out, rows = {}, []
+    for fam, res in results:
+        if fam in A2_POINTS and alpha in res:
+            mean, se = mixture_fourth_cumulants((*fam, alpha))
+            strict = [q["a2"] for q in solve_closure(Mixture(*fam, alpha, alpha, alpha), "quadratic-a2-strict").species]
+            mine = res[alpha]["a2_as_dsmc_measures"]
+            out[str(fam)] = {"dsmc": mean.tolist(), "dsmc_err": se.tolist(), "scale_mixture": mine, "strict": strict}
+            rows.append((f"a2 per species at mu = {fam[0]:g}, w = {fam[2]:g}, alpha = {alpha:g}",
+                         "DSMC " + ", ".join(f"{m:.4f}({e:.4f})" for m, e in zip(mean, se))
+                         + "; this " + ", ".join(f"{m:.4f}" for m in mine)
+                         + "; strict " + ", ".join(f"{m:.4f}" for m in strict)))
+    payload["a2_against_dsmc"] = out
+    return rows
 
 
 def map_rows():
@@ -344,6 +490,9 @@ def main():
                     help="each species' hot share from its a2, by a mixing law (no <V^6> balance)")
     ap.add_argument("--split", action="store_true",
                     help="the cold population's C its own, with the <V^2 V_k V_l> balances (needs --tail or --fraction)")
+    ap.add_argument("--exact", action="store_true",
+                    help="the Gaussian pairs' integrals at every order in C (exact_pair), not to second order "
+                         "(needs --tail or --fraction, not --split)")
     ap.add_argument("--derived", help="a file caching the derived source (written if absent)")
     ap.add_argument("--json")
     args = ap.parse_args()
@@ -351,6 +500,8 @@ def main():
         args.fraction = args.tail
     if args.split and args.fraction is None:
         ap.error("--split needs --tail or --fraction")
+    if args.exact and (args.fraction is None or args.split):
+        ap.error("--exact needs --tail or --fraction, and not --split")
     banner = f"# closure_scale_mixture.derive(split={args.split})\n"
     if args.derived and Path(args.derived).exists():
         source = Path(args.derived).read_text()
@@ -364,10 +515,16 @@ def main():
     if isinstance(args.fraction, str):
         rows.append(("inverse-gamma quadratures: moments to order 2n - 1, two points against the closed form",
                      f"largest relative difference {check_quadrature():.1e}"))
+    if args.exact:
+        _load(source)
+        z, sm, mc, fine, trunc = check_exact_pair()
+        rows.append(("exact_pair: against pm_* at C = 0, at C/20; Monte Carlo at C_xx = 0.78; a finer rule",
+                     f"{z:.1e}, {sm:.1e} (third order), {mc:.1f} standard errors, {fine:.1e}; "
+                     f"second order there is {trunc:.2%} off"))
     rows.append(("at a2 = 0, against granf's quadratic (mu = 1, w = 2, alpha = 0.6)",
                  f"largest relative difference {check_against_quadratic(source):.1e}"))
     with Pool(2) as pool:
-        results = pool.map(family, [(source, f, r, args.fraction, args.split) for f, r in map_rows().items()])
+        results = pool.map(family, [(source, f, r, args.fraction, args.split, args.exact) for f, r in map_rows().items()])
     worst: dict = {"scale_mixture": {}, "quadratic-a2-strict": {}}
     for fam, out in results:
         payload[str(fam)] = {str(k): v for k, v in out.items()}
@@ -386,6 +543,8 @@ def main():
                     for k, e in v[c].items():
                         worst[c][k] = max(worst[c].get(k, 0.0), abs(e))
     payload["worst"] = worst
+    if args.exact:
+        rows += fourth_cumulant_rows(results, payload)
     for c, w in worst.items():
         rows.append((f"largest |theory/DSMC - 1| at alpha >= 0.6 (tracer apart): {c}",
                      ", ".join(f"{k} {e:.2%}" for k, e in w.items())))
