@@ -84,11 +84,61 @@ def derive(split: bool = False) -> str:
         rep, (red,) = sp.cse(pm[k].subs(zero))
         lines.append(f"def pm_{k}({', '.join(map(str, (theta_i, theta_j, mu_ji, alpha, *cs)))}):")
         lines += [f"    {s} = {pycode(v)}" for s, v in rep] + [f"    return {pycode(red)}"]
+    lines += derive_exact_pair()
     mom = c.moments_of_trial(name)
     for k in (("V2VxVy", "XY_xx", "XY_yy", "XY_xy", "V2_yy") if split else ("V2VxVy", "V4VxVy")):
         lines.append(f"def mom_{k}(theta_i, {', '.join(map(str, cs[:3]))}):")
         lines.append(f"    return {pycode(mom[k].subs(zero))}")
     return "\n".join(lines) + "\n"
+
+
+def gaussian_expectation(expr, xi, B):
+    """E over xi ~ N(0, B) of a polynomial in xi: Isserlis' sum over pairings."""
+    import sympy as sp
+
+    def pairings(idx):
+        if not idx:
+            return sp.Integer(1)
+        rest = idx[1:]
+        return sum((B[idx[0]][rest[k]] * pairings(rest[:k] + rest[k + 1:]) for k in range(len(rest))),
+                   sp.Integer(0))
+    out = sp.Integer(0)
+    for exps, coeff in sp.Poly(sp.expand(expr), *xi).terms():
+        idx = [k for k in range(3) for _ in range(exps[k])]
+        if len(idx) % 2 == 0:
+            out += coeff * pairings(idx)
+    return sp.expand(out)
+
+
+def derive_exact_pair() -> list[str]:
+    """Source of ex_KEY(n, An, B, mu_ji, alpha_ij) -> {power p of |g|: its
+    coefficient}, for the keys of PAIR_KEYS: the hemisphere integrals of
+    theory/closures.py (int ds Theta(s.g)(s.g)[h(V1'') - h(V1)], polynomial
+    in V1, g, |g|) with V1 = A g + xi averaged over xi ~ N(0, B), and
+    g = |g| n. exact_pair takes the mean over g from them."""
+    import sympy as sp
+    from sympy.printing.pycode import pycode
+
+    from theory import closures as c
+    from theory import sonine
+
+    xi = sp.symbols("xi0:3", real=True)
+    n, An = sp.symbols("n0:3", real=True), sp.symbols("An0:3", real=True)
+    b = sp.symbols("B00 B01 B02 B11 B12 B22", real=True)
+    B = [[b[0], b[1], b[2]], [b[1], b[3], b[4]], [b[2], b[4], b[5]]]
+    g = sp.Symbol("g", positive=True)
+    args = ", ".join(map(str, (*n, *An, *b, sonine.mu_ji, sonine.alpha)))
+    lines = []
+    for key, e in c.hemisphere_integrals(False).items():
+        e = e.subs({v: An[k] * g + xi[k] for k, v in enumerate(sonine.V1_SYMBOLS)}, simultaneous=True)
+        e = e.subs({**{sonine.X[k]: g * n[k] for k in range(3)}, sonine.r: g}, simultaneous=True)
+        by_power = sp.collect(gaussian_expectation(e, xi, B), g, evaluate=False)
+        powers = [sp.degree(k, g) for k in by_power]
+        rep, reduced = sp.cse(list(by_power.values()))
+        lines.append(f"def ex_{key}({args}):")
+        lines += [f"    {x} = {pycode(v)}" for x, v in rep]
+        lines.append("    return {" + ", ".join(f"{d}: {pycode(v)}" for d, v in zip(powers, reduced)) + "}")
+    return lines
 
 
 def _load(source: str) -> None:
@@ -124,34 +174,29 @@ def _radial(d, q):
     return 0.5 * (2 / q) ** ((d + 3) / 2) * math.gamma((d + 3) / 2)
 
 
+PAIR_KEYS = ("xx", "yy", "zz", "xy", "V4")
+
+
 def exact_pair(ti, tj, mu, alpha, Ci, Cj, directions=None):
     """The pair integrals of V_k V_l (xx, yy, zz, xy) and of V^4, as pm_*, but
     exact for two anisotropic Gaussians (every order in C). Given g = V1 - V2,
     V1 = A g + xi with xi ~ N(0, B) (A = S1 Sg^-1, B = S1 - S1 Sg^-1 S1,
-    Sg = S1 + S2); with V1'' = V1 - c (s.g) s, c = mu (1 + alpha) (a3), the
-    hemisphere integrals of Theta(s.g)(s.g)[h(V1'') - h(V1)] are closed forms
-    in |g|, g, A g and B, from int Theta (s.n)^k s_a s_b ds = 2 pi (delta_ab +
-    k n_a n_b)/((k + 1)(k + 3)) and its lower ranks; the mean over g is a
-    quadrature over directions of the radial integral of each power of |g|."""
+    Sg = S1 + S2); the hemisphere integrals averaged over xi are derived
+    (ex_KEY: each power p of |g| with its coefficient, in n = g/|g|, A n and
+    B); the mean over g is a rule over directions n of the radial integrals
+    int r^(2 + p) exp(-r^2 n.Sg^-1.n / 2) dr."""
     n, w = _DIRECTIONS if directions is None else directions
     S1, S2 = covariance(ti, Ci), covariance(tj, Cj)
     Sgi = np.linalg.inv(S1 + S2)
     A, B = S1 @ Sgi, S1 - S1 @ Sgi @ S1
-    c, pi = mu * (1 + alpha), math.pi
     q = np.einsum("ki,kl,li->i", n, Sgi, n)
-    norm = w / ((2 * pi) ** 1.5 * math.sqrt(np.linalg.det(S1 + S2)))
-    R3, R5 = _radial(3, q) * norm, _radial(5, q) * norm
-    An = A @ n
-    nAn, An2 = np.einsum("ki,ki->i", n, An), np.einsum("ki,ki->i", An, An)
-    nBAn, nBn, trB = np.einsum("ki,kl,li->i", n, B, An), np.einsum("ki,kl,li->i", n, B, n), np.trace(B)
-    # V_k V_l: -c pi/2 |g| (g (A g)^T + (A g) g^T) + c^2 pi/12 (|g|^3 I + 3 |g| g g^T)
-    nAnR = np.einsum("ki,li,i->kl", n, An, R3)
-    T = -c * pi / 2 * (nAnR + nAnR.T) + c * c * pi / 12 * (np.sum(R3) * np.eye(3) + 3 * np.einsum("ki,li,i->kl", n, n, R3))
-    # V^4: 2 V1^2 D + D^2, D = V1''^2 - V1^2, by powers of |g|
-    deg5 = (-2 * pi * c * An2 * nAn + 4 * pi / 3 * c * c * An2 + pi * c * c * nAn**2
-            - 4 * pi / 3 * c**3 * nAn + pi / 3 * c**4)
-    deg3 = -2 * pi * c * (trB * nAn + 2 * nBAn) + 4 * pi / 3 * c * c * trB + pi * c * c * nBn
-    return np.array([T[0, 0], T[1, 1], T[2, 2], T[0, 1], np.sum(deg5 * R5) + np.sum(deg3 * R3)])
+    norm = w / ((2 * math.pi) ** 1.5 * math.sqrt(np.linalg.det(S1 + S2)))
+    args = (*n, *(A @ n), B[0, 0], B[0, 1], B[0, 2], B[1, 1], B[1, 2], B[2, 2], mu, alpha)
+    out = []
+    for key in PAIR_KEYS:
+        terms = _F["ex_" + key](*args)
+        out.append(sum(np.sum(coef * _radial(p, q) * norm) for p, coef in terms.items()))
+    return np.array(out)
 
 
 TAILS = {"gamma": lambda a2: 2 * a2, "inverse-gamma": lambda a2: 4 * a2 / (1 - a2)}
@@ -197,13 +242,13 @@ def check_exact_pair(samples=2_000_000, chunks=15, seed=7):
     Carlo estimate of the same integrals at the heavy species of mu = 10,
     alpha = 0.6 (C_xx = 0.78) with the hot light one, within 4 standard
     errors; (4) a finer direction rule. Returns the four largest deviations
-    (relative; (3) in standard errors), and how far second order is off at C."""
-    keys = ("xx", "yy", "zz", "xy", "V4")
+    (relative; (3) in standard errors), how far second order is off at C,
+    and how far its yy integral is off for the heavy species' own pair."""
     Ci, Cj = np.array([0.782, -0.417, -0.590]), np.array([0.250, -0.136, -0.368])
     pair = (3.54, 1.52, 1 / 11, 0.6)
 
     def pm(scale):
-        return np.array([_F["pm_" + k](*pair, *(scale * Ci), *(scale * Cj)) for k in keys])
+        return np.array([_F["pm_" + k](*pair, *(scale * Ci), *(scale * Cj)) for k in PAIR_KEYS])
 
     zero = np.max(np.abs(exact_pair(*pair, 0 * Ci, 0 * Cj) - pm(0.0))) / np.max(np.abs(pm(0.0)))  # xy is 0 there
     small = np.max(np.abs(exact_pair(*pair, Ci / 20, Cj / 20) / pm(1 / 20) - 1))
@@ -226,7 +271,10 @@ def check_exact_pair(samples=2_000_000, chunks=15, seed=7):
     monte_carlo = np.max(np.abs(ex - mc) / se)
     finer = np.max(np.abs(exact_pair(*pair, Ci, Cj, _directions(96, 192)) / ex - 1))
     assert zero < 1e-12 and small < 1e-3 and monte_carlo < 4 and finer < 1e-12, (zero, small, monte_carlo, finer)
-    return zero, small, monte_carlo, finer, np.max(np.abs(pm(1.0) / ex - 1))
+    # the heavy species' hot and cold populations there (a like pair: mu = 1/2)
+    like = (3.54, 8.27, 0.5, 0.6)
+    yy = (_F["pm_yy"](*like, *Ci, *Ci) / exact_pair(*like, Ci, Ci)[1] - 1)
+    return zero, small, monte_carlo, finer, np.max(np.abs(pm(1.0) / ex - 1)), yy
 
 
 def check_quadrature():
@@ -502,7 +550,7 @@ def main():
         ap.error("--split needs --tail or --fraction")
     if args.exact and (args.fraction is None or args.split):
         ap.error("--exact needs --tail or --fraction, and not --split")
-    banner = f"# closure_scale_mixture.derive(split={args.split})\n"
+    banner = f"# closure_scale_mixture.derive(split={args.split}), with ex_* (exact pairs)\n"
     if args.derived and Path(args.derived).exists():
         source = Path(args.derived).read_text()
         if not source.startswith(banner):
@@ -517,10 +565,11 @@ def main():
                      f"largest relative difference {check_quadrature():.1e}"))
     if args.exact:
         _load(source)
-        z, sm, mc, fine, trunc = check_exact_pair()
+        z, sm, mc, fine, trunc, yy = check_exact_pair()
         rows.append(("exact_pair: against pm_* at C = 0, at C/20; Monte Carlo at C_xx = 0.78; a finer rule",
                      f"{z:.1e}, {sm:.1e} (third order), {mc:.1f} standard errors, {fine:.1e}; "
-                     f"second order there is {trunc:.2%} off"))
+                     f"second order there is {trunc:.2%} off, and {yy:+.1%} in the yy integral of the "
+                     f"heavy species' own pair"))
     rows.append(("at a2 = 0, against granf's quadratic (mu = 1, w = 2, alpha = 0.6)",
                  f"largest relative difference {check_against_quadratic(source):.1e}"))
     with Pool(2) as pool:

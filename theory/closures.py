@@ -69,6 +69,7 @@ from . import sonine
 from .sonine import MIXTURE_SYMBOLS, SMALL_SYMBOLS, X, Y, alpha, mu_ji, r, theta_i, theta_j
 
 __all__ = ["CLOSURES", "VARIANTS", "closure_named", "FULL", "Closure", "trial_deviation", "moments_of_trial",
+           "hemisphere_integrals",
            "streaming_moment", "pair_terms", "pair_moments", "tensor_structure", "structure_residual",
            "coefficient_name", "pair_coefficient_symbols", "pair_substitution", "unknowns", "shear_system", "cooling_system",
            "SPECIES_SYMBOLS", "ZETA_SYMBOLS", "A_STAR", "STRUCTURE", "sonine_s2", "shear_tensor"]
@@ -301,6 +302,14 @@ def _angular(same_species: bool, with_b: bool = False, with_a3: bool = False) ->
     if with_a3:
         out["V6"] = sonine.angular_integral(t * (v1pp2**3 - (v1.T * v1)[0] ** 3), t, tuple(s))
     return out
+
+
+def hemisphere_integrals(same_species: bool, with_b: bool = False, with_a3: bool = False) -> dict[str, sp.Expr]:
+    """The hemisphere integrals int ds Theta(s.g)(s.g)[h(V1'') - h(V1)] of _angular,
+    polynomials in V1 (sonine.V1_SYMBOLS), g (sonine.X) and |g| (sonine.r), for
+    the benchmarks that average them over other distributions than granf's
+    trial functions (benchmarks/closure_scale_mixture.py --exact)."""
+    return dict(_angular(same_species, with_b, with_a3))
 
 
 _PI = sp.Symbol("PI", positive=True)       # pi as a ring generator while integrating
