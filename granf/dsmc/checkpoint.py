@@ -47,7 +47,7 @@ def write(path, header: dict, arrays: dict) -> None:
     from pathlib import Path
     path = Path(path)
     with atomic_open(path, "wb") as fh:
-        np.savez(fh, **payload)
+        np.savez(fh, allow_pickle=False, **payload)
     _remove_stale(path)
 
 

@@ -35,7 +35,7 @@ def distribution(kept) -> dict:
     approximation assumes it small), over the steady snapshots."""
     if not kept:
         return {"edges": HIST_EDGES.tolist(), "density": [], "a2": [math.nan, math.nan], "snapshots": 0}
-    counts = sum(h[1] for h in kept)
+    counts = np.sum([h[1] for h in kept], axis=0)
     sums = np.mean([h[2] for h in kept], axis=0)
     width = np.diff(HIST_EDGES)
     density = counts / (counts.sum(axis=-1, keepdims=True) * width)
