@@ -63,12 +63,13 @@ QUANTITIES = ("gamma", "T_star", "P_xy", "P_yy", "P_zz")
 _F: dict = {}          # the derived functions, per process
 
 
-def derive(split: bool = False) -> str:
+def derive(split: bool = False, exact: bool = False) -> str:
     """Python source of the Gaussian pairs' integrals (KEYS) and of the
     streaming moments <V^2 V_x V_y>, <V^4 V_x V_y> of one Gaussian, from the
     derivation (a2 = a3 = 0 in quadratic-a2-a3's). split: instead the pairs'
     integrals of V_k V_l, V^4 and V^2 V_k V_l (B_KEYS) and the streaming
-    moments of the <V^2 V_k V_l> balances, from quadratic-a2-b's at a2 = b = 0."""
+    moments of the <V^2 V_k V_l> balances, from quadratic-a2-b's at a2 = b = 0.
+    exact: also the integrands of exact_pair (derive_exact_pair)."""
     import sympy as sp
     from sympy.printing.pycode import pycode
 
@@ -84,7 +85,8 @@ def derive(split: bool = False) -> str:
         rep, (red,) = sp.cse(pm[k].subs(zero))
         lines.append(f"def pm_{k}({', '.join(map(str, (theta_i, theta_j, mu_ji, alpha, *cs)))}):")
         lines += [f"    {s} = {pycode(v)}" for s, v in rep] + [f"    return {pycode(red)}"]
-    lines += derive_exact_pair()
+    if exact:
+        lines += derive_exact_pair()
     mom = c.moments_of_trial(name)
     for k in (("V2VxVy", "XY_xx", "XY_yy", "XY_xy", "V2_yy") if split else ("V2VxVy", "V4VxVy")):
         lines.append(f"def mom_{k}(theta_i, {', '.join(map(str, cs[:3]))}):")
@@ -550,13 +552,13 @@ def main():
         ap.error("--split needs --tail or --fraction")
     if args.exact and (args.fraction is None or args.split):
         ap.error("--exact needs --tail or --fraction, and not --split")
-    banner = f"# closure_scale_mixture.derive(split={args.split}), with ex_* (exact pairs)\n"
+    banner = f"# closure_scale_mixture.derive(split={args.split}, exact={args.exact})\n"
     if args.derived and Path(args.derived).exists():
         source = Path(args.derived).read_text()
         if not source.startswith(banner):
-            ap.error(f"--derived {args.derived}: not derived with split={args.split}")
+            ap.error(f"--derived {args.derived}: not derived with split={args.split}, exact={args.exact}")
     else:
-        source = banner + derive(args.split)
+        source = banner + derive(args.split, args.exact)
         if args.derived:
             Path(args.derived).write_text(source)
     rows, payload = [], {}
