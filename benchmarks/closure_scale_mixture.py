@@ -382,16 +382,16 @@ def fourth_cumulants(m, u, fraction=None, split=False):
     """Each species' a2 as DSMC measures it (benchmarks/closure_next_order.py's
     fourth_moments): <V^4>/(15 s^2) - 1 - 2 tr(C.C)/15, with s = <V^2>/3 and C
     of the species' pressure tensor, from its populations' Gaussian moments
-    <V V> = s_p (I + C_p), <V^4> = s_p^2 (15 + 2 tr(C_p.C_p))."""
+    <V V> = S_p (covariance) and <V^4> = (tr S_p)^2 + 2 tr(S_p.S_p) (Isserlis)."""
     pops, _ = populations(m, u, fraction, split)
     out = []
     for i in (0, 1):
         VV, V4 = np.zeros((3, 3)), 0.0
         for k, t, C, share in pops:
             if k == i:
-                Cm = np.array([[C[0], C[2], 0], [C[2], C[1], 0], [0, 0, -C[0] - C[1]]])
-                VV += share / (2 * t) * (np.eye(3) + Cm)
-                V4 += share / (2 * t) ** 2 * (15 + 2 * np.sum(Cm * Cm))
+                S = covariance(t, C)
+                VV += share * S
+                V4 += share * (np.trace(S) ** 2 + 2 * np.sum(S * S))
         s = np.trace(VV) / 3
         Ce = VV / s - np.eye(3)
         out.append(float(V4 / (15 * s * s) - 1 - 2 * np.sum(Ce * Ce) / 15))
