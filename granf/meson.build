@@ -45,6 +45,7 @@ py.install_sources(
   'theory/closures.py',
   'theory/cooling.py',
   'theory/equations.py',
+  'theory/gaussian_pairs.py',
   'theory/relaxation.py',
   'theory/roots.py',
   'theory/shear.py',
@@ -106,6 +107,7 @@ py.install_sources(
 
 py.install_sources(
   '_closures.py',
+  '_gaussian_pairs.py',
   '_series.py',
   '_sonine.py',
   subdir: 'granf',
@@ -117,6 +119,7 @@ py.install_sources(
   '../theory/__init__.py',
   '../theory/closures.py',
   '../theory/codegen.py',
+  '../theory/gaussian_pairs.py',
   '../theory/printed.py',
   '../theory/series.py',
   '../theory/sonine.py',

@@ -21,7 +21,7 @@ import sympy as sp
 from sympy.printing.numpy import NumPyPrinter
 from sympy.printing.pycode import PythonCodePrinter
 
-from . import closures, series, sonine
+from . import closures, gaussian_pairs, series, sonine
 
 __all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "main"]
 
@@ -225,6 +225,23 @@ def render_closures() -> str:
 
 
 @lru_cache(maxsize=None)
+@lru_cache(maxsize=None)
+def render_gaussian_pairs() -> str:
+    """granf/_gaussian_pairs.py: the integrands E_u[P] of Eq. (G1), exact
+    collision integrals of two anisotropic Gaussians."""
+    gp = gaussian_pairs
+    args = [gp.LAMBDA[a, b] for a, b in gp.LAMBDA_ENTRIES] + [gp.K]
+    doc = ("E_u[P] of Eq. (G1) for h = " + ", ".join(gp.KEYS) + ": the tilted covariance's entries\n"
+           "    L_ab of (V1, g) (Eq. G2; 0-2 V1, 3-5 g) and k = mu_ji (1 + alpha_ij). (NumPy, broadcasting)\n    ")
+    out = _header("theory/gaussian_pairs.py",
+                  "Integrands of the exact collision integrals of two anisotropic Gaussians\n"
+                  "(Eqs. G1-G2), derived in theory/gaussian_pairs.py.",
+                  "import numpy\n\n__all__ = [\"KEYS\", \"LAMBDA_ENTRIES\", \"tilted_integrands\"]\n")
+    out += f"\nKEYS = {gp.KEYS!r}\nLAMBDA_ENTRIES = {gp.LAMBDA_ENTRIES!r}\n\n\n"
+    out += function_source("tilted_integrands", args, gp.tilted_integrands(), doc, flavour="numpy")
+    return out
+
+
 def _latex_sections():
     """(title, [(label, latex)]) for Appendices A, B and C."""
     like, unlike = sonine.species_coefficients(True), sonine.species_coefficients(False)
@@ -339,6 +356,7 @@ GENERATORS: dict[str, Callable[[], str]] = {
     "granf/_sonine.py": render_sonine,
     "granf/_series.py": render_series,
     "granf/_closures.py": render_closures,
+    "granf/_gaussian_pairs.py": render_gaussian_pairs,
     "docs/formulas/closures.md": render_closures_md,
     "docs/formulas/formulas.tex": render_formulas_tex,
     "docs/formulas/formulas.md": render_formulas_md,

@@ -1,0 +1,114 @@
+"""Collision integrals of two anisotropic Gaussians, exact in the anisotropy.
+
+The closures of :mod:`.closures` expand every pair integral (a3) to second
+order in C_i, C_j. Where the anisotropy is large (C_xx = 0.78 for the heavy
+species at mu = 10, alpha = 0.6) that truncation is 1% off for the unlike
+pair and 6% for the heavy species' own yy integral
+(benchmarks/closure_scale_mixture.py). Here the same integrals,
+
+    I[h] = E_{V1 ~ N(0, S1), V2 ~ N(0, S2)} int ds Theta(s.g)(s.g)[h(V1'') - h(V1)]   (a3)
+
+for h = V_k V_l and h = V^4, are derived for any covariances S1, S2 (an
+anisotropic Gaussian of each particle; a species made of several Gaussians
+sums them). The hemisphere integral (:func:`.closures.hemisphere_integrals`)
+is a polynomial in V1, g and |g| with only odd powers of |g|, so
+
+    |g| int ds ... = P(V1, g)  (a polynomial: |g|^2 = g.g),
+
+and 1/|g| = (2/sqrt(pi)) int_0^oo exp(-u^2 g.g) du turns the average into
+
+    I[h] = (2/sqrt(pi)) int_0^oo du det(I + 2 u^2 Sg)^(-1/2) E_u[P],          (G1)
+
+where Sg = S1 + S2 and E_u is the mean over (V1, g) jointly Gaussian with the
+covariance tilted by exp(-u^2 g.g):
+
+    Lambda = [[S1, S1], [S1, Sg]],
+    Lambda_u = Lambda - [S1; Sg] 2u^2 (I + 2u^2 Sg)^-1 [S1, Sg].              (G2)
+
+E_u[P] is Isserlis' theorem: a polynomial in the entries of Lambda_u, derived
+here once (:func:`tilted_integrands`). The u-integral is left to the numeric
+side (granf/theory/gaussian_pairs.py): with u = tan(phi)/sqrt(2 tr(Sg)/3) its
+integrand is analytic on [0, pi/2], and Gauss-Legendre converges
+exponentially (16 nodes: 1e-14 against an independent direction rule).
+
+In simple shear the covariances have no xz, yz entries; the z components of
+V1 and g then decouple from x, y, which leaves 13 entries of Lambda_u
+(:data:`LAMBDA_ENTRIES`). The collision rule enters only through
+k = mu_ji (1 + alpha_ij): V1'' = V1 - k (s.g) s.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+from . import closures, sonine
+
+__all__ = ["KEYS", "LAMBDA_ENTRIES", "LAMBDA", "K", "Z", "isserlis", "tilted_integrands"]
+
+KEYS = ("xx", "yy", "zz", "xy", "V4")          # h = V_k V_l (the components), h = V^4
+
+Z = sp.symbols("v1_x v1_y v1_z g_x g_y g_z", real=True)     # (V1, g)
+K = sp.Symbol("k", positive=True)                           # mu_ji (1 + alpha_ij)
+
+
+def _block(a: int, b: int) -> bool:
+    """Whether Lambda_ab can be nonzero in simple shear: z pairs only with z."""
+    return (a % 3 == 2) == (b % 3 == 2)
+
+
+LAMBDA_ENTRIES = tuple((a, b) for a in range(6) for b in range(a, 6) if _block(a, b))
+LAMBDA = sp.Matrix(6, 6, lambda a, b: sp.Symbol(f"L{min(a, b)}{max(a, b)}", real=True) if _block(a, b) else 0)
+
+
+def isserlis(expr: sp.Expr, z: tuple[sp.Symbol, ...], cov: sp.Matrix) -> sp.Expr:
+    """E over z ~ N(0, cov) of a polynomial in z (Isserlis' theorem, 1918):
+    each monomial's mean is the sum over its pairings of the products of
+    covariances; odd monomials vanish."""
+    memo: dict[tuple[int, ...], sp.Expr] = {}
+
+    def pairings(idx: tuple[int, ...]) -> sp.Expr:
+        if not idx:
+            return sp.Integer(1)
+        if idx not in memo:
+            first, rest = idx[0], idx[1:]
+            memo[idx] = sp.Add(*(cov[first, rest[k]] * pairings(rest[:k] + rest[k + 1:]) for k in range(len(rest))))
+        return memo[idx]
+
+    out = []
+    for exps, coeff in sp.Poly(sp.expand(expr), *z).terms():
+        idx = tuple(k for k, e in enumerate(exps) for _ in range(e))
+        if len(idx) % 2 == 0:
+            out.append(coeff * pairings(idx))
+    return sp.expand(sp.Add(*out))
+
+
+def _polynomial_part(expr: sp.Expr) -> sp.Expr:
+    """|g| times a hemisphere integral, with V1, g as Z and |g|^2 as g.g."""
+    e = sp.expand(expr * sonine.r)
+    e = e.subs({**{v: Z[k] for k, v in enumerate(sonine.V1_SYMBOLS)},
+                **{sonine.X[k]: Z[3 + k] for k in range(3)}}, simultaneous=True)
+    g2 = Z[3] ** 2 + Z[4] ** 2 + Z[5] ** 2
+    out = sp.Integer(0)
+    for (p,), coeff in sp.Poly(e, sonine.r).terms():
+        if p % 2:
+            raise ValueError(f"|g|^{p - 1} in a hemisphere integral: not odd, so (G1) does not apply")
+        out += coeff * g2 ** (p // 2)
+    return out
+
+
+@lru_cache(maxsize=None)
+def tilted_integrands() -> dict[str, sp.Expr]:
+    """E_u[P] of (G1) for each of KEYS: polynomials in the entries of
+    Lambda_u (LAMBDA's symbols) and k."""
+    alpha_of_k = K / sonine.mu_ji - 1
+    out = {}
+    for key, e in closures.hemisphere_integrals(False).items():
+        if key not in KEYS:
+            continue
+        e = sp.expand(e.subs(sonine.alpha, alpha_of_k))
+        if sonine.mu_ji in e.free_symbols:
+            raise ValueError(f"{key}: the collision rule enters through more than mu (1 + alpha)")
+        out[key] = isserlis(_polynomial_part(e), Z, LAMBDA)
+    return out
