@@ -47,6 +47,7 @@ py.install_sources(
   'theory/equations.py',
   'theory/gaussian_pairs.py',
   'theory/relaxation.py',
+  'theory/scale_mixture.py',
   'theory/roots.py',
   'theory/shear.py',
   subdir: 'granf/theory',

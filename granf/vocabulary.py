@@ -57,8 +57,8 @@ TIME_SERIES = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
 # The theory's closures (granf.theory.closures, derived in theory/closures.py):
 # the paper's first Sonine (the default), then the ones beyond it; "best" is
 # the most accurate against DSMC over the validity map (docs/validity/).
-CLOSURES = ("sonine", "quadratic", "quadratic-a2", "quadratic-a2-strict")
-BEST_CLOSURE = "quadratic-a2-strict"
+CLOSURES = ("sonine", "quadratic", "quadratic-a2", "quadratic-a2-strict", "scale-mixture-a2")
+BEST_CLOSURE = "scale-mixture-a2"
 APPROXIMATIONS = ("two-temperature", "single-temperature")
 
 # The paper's Sec. VI example, every command's default mixture: mass_ratio,

@@ -15,7 +15,7 @@ from granf.errors import InputError
 from granf.theory.closures import cooling_closure, solve_closure, solve_closure_curve, solve_closure_given_a2
 from granf_cli import granf_in_process
 
-CLOSURES = ("quadratic", "quadratic-a2", "quadratic-a2-strict")
+CLOSURES = ("quadratic", "quadratic-a2", "quadratic-a2-strict", "scale-mixture-a2")
 
 
 @pytest.mark.parametrize("alpha", [0.3, 0.5, 0.75, 0.9, 0.99])
@@ -115,7 +115,7 @@ def test_theory_command_closures_and_cooling(capsys):
     code, out, err = run_cli(["theory", "--closure", "best", "--json"])
     assert code == 0, err
     data = json.loads(out)
-    assert data["closure"] == "quadratic-a2-strict"
+    assert data["closure"] == "scale-mixture-a2"
     assert data["P_zz"] != data["P_yy"] and all("a2" in s for s in data["species"])
     code, out, _ = run_cli(["theory", "--json"])
     plain = json.loads(out)

@@ -23,10 +23,11 @@ from golden import ALPHAS, DELTAS, MUS, WS
 from granf.mixture import Mixture
 from granf.theory import solve, solve_curve
 from granf.theory import closures as C
+from granf.theory import scale_mixture
 from granf.theory.equations import Lane
 from granf_cli import granf_in_process
 
-CLOSURES = ("quadratic", "quadratic-a2", "quadratic-a2-strict")
+CLOSURES = ("quadratic", "quadratic-a2", "quadratic-a2-strict", "scale-mixture-a2")
 THREE_ROOTS = Mixture(1e3, 1e-6, 1, 0.1, 0.9999, 0.5)       # three first-Sonine states
 TWO_STATES = Mixture(1e3, 1e-6, 1, 0.5, 0.9999, 0.3)        # quadratic-a2 (only): a second, unstable state
 
@@ -54,7 +55,11 @@ def _dynamics(lane: Lane, closure: str, a_star_s: float):
             for i in range(2):
                 cxx, cyy, cxy = c[i]
                 v4 = y[i][4] / T**2
-                z.append((v4 * th[i] ** 2 - (cxx * cxx + cxx * cyy + cxy * cxy + cyy * cyy) - 3.75) / 3.75)
+                cc = cxx * cxx + cxx * cyy + cxy * cxy + cyy * cyy
+                if closure == "scale-mixture-a2":   # <V^4> = (1 + a2)(3.75 + c.c)/theta^2
+                    z.append(v4 * th[i] ** 2 / (3.75 + cc) - 1)
+                else:                               # <V^4> = (3.75 (1 + a2) + c.c)/theta^2
+                    z.append((v4 * th[i] ** 2 - cc - 3.75) / 3.75)
         return np.array(z + [a_star_s / math.sqrt(T), math.log(s[0] / s[1])]), T, th
 
     def G(Y):
@@ -118,7 +123,7 @@ def test_near_elastic_slow_mode_relaxes_at_minus_zeta(closure, mu, delta, w):
     slowest rate is -zeta* (1 + O(1 - alpha)). A factor in the time
     scaling of the equations, or a sign, shows here."""
     gaps = []
-    for eps in (1e-4, 1e-6):
+    for eps in ((1e-3, 1e-5) if closure == "scale-mixture-a2" else (1e-4, 1e-6)):   # scale_mixture.NEAR_ELASTIC
         s = C.solve_closure(Mixture.common_alpha(mu, delta, w, 1 - eps), closure)
         gaps.append((s.growth_rate / s.zeta_star + 1) / eps)
     assert 0 < gaps[1] < 5
@@ -195,6 +200,15 @@ def test_closures_over_the_grid_are_realizable_or_missing(closure, mu):
         # Measured: quadratic solves all 945 points; quadratic-a2 845, every
         # one with alpha >= 0.999999 or mu = 1, the misses at |log mu| >= 1 and
         # alpha <= 0.99, where Newton from first Sonine does not converge.
+        if closure == "scale-mixture-a2":
+            # Not evaluated within NEAR_ELASTIC of elastic: said by NaN. Elsewhere it continues
+            # quadratic-a2-strict's states: measured, 526 of strict's 528 points with alpha < 1 - 1e-6
+            # (the misses at alpha = 0.5, mu = 1e-3, delta = 1e3, w = 0.1 and its mirror image).
+            near = alphas > 1 - scale_mixture.NEAR_ELASTIC
+            strict = C.solve_closure_curve(base, alphas, closure="quadratic-a2-strict").ok
+            assert near.sum() == 3 and not c.ok[near].any(), (mu, delta, w)
+            assert c.ok[strict & ~near & (alphas >= 0.9)].all(), (mu, delta, w)
+            continue
         if closure == "quadratic" or mu == 1:
             assert c.ok.all(), (mu, delta, w, alphas[~c.ok])
         assert c.ok[alphas >= 1 - 1e-6].all(), (mu, delta, w)

@@ -99,8 +99,10 @@ def _covariances(case, scale=1.0):
 @pytest.mark.parametrize("case", sorted(PAIRS))
 def test_exact_pairs_match_an_independent_nested_quadrature(case):
     S1, S2, k = _covariances(case)
-    got, ref = pair_integrals(S1, S2, k), nested_reference(S1, S2, k)
-    assert np.max(np.abs(got / ref - 1)) < 1e-11, dict(zip(KEYS, got / ref - 1))
+    ref = nested_reference(S1, S2, k)
+    got, fine = pair_integrals(S1, S2, k), pair_integrals(S1, S2, k, nodes=24)
+    assert np.max(np.abs(fine / ref - 1)) < 1e-12, dict(zip(KEYS, fine / ref - 1))
+    assert np.max(np.abs(got / ref - 1)) < 1e-10, dict(zip(KEYS, got / ref - 1))       # granf's NODES
 
 
 def _second_order(case, scale):
@@ -137,10 +139,10 @@ def test_exact_pairs_agree_with_the_closures_through_second_order(case):
     assert big.sum() >= 3 and np.all(np.abs(ratios / 8 - 1) < 0.05), ratios
 
 
-def test_sixteen_nodes_are_converged_and_the_rule_batches():
+def test_the_default_rule_is_converged_and_batches():
     S1, S2, k = _covariances("unlike")
     base = pair_integrals(S1, S2, k)
-    assert np.max(np.abs(pair_integrals(S1, S2, k, nodes=40) / base - 1)) < 1e-13
+    assert np.max(np.abs(pair_integrals(S1, S2, k, nodes=40) / base - 1)) < 1e-12
     assert np.max(np.abs(pair_integrals(S1, S2, k, nodes=8) / base - 1)) > 1e-8     # the check can see a coarse rule
     batch = pair_integrals(np.stack([S1, S2]), S2, np.array([k, 0.5 * 1.6]))
     assert np.array_equal(batch[:, 0], base)

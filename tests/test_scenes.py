@@ -125,7 +125,7 @@ def test_closures_in_a_scene_are_rows_of_their_own(tmp_path):
     from granf.theory.closures import cooling_closure, solve_closure
     p = scenes.plan(scenes.load("fig3", overrides=['methods.theory.closures=["sonine", "best"]']))
     kinds = sorted({t.key.split("/")[1] for t in p.tasks if t.kind == "theory"})
-    assert kinds == ["quadratic-a2-strict", "two-temperature"]
+    assert kinds == ["scale-mixture-a2", "two-temperature"]
     cool = scenes.load(scene_file(tmp_path, COOLING_GAMMA), overrides=['methods.theory.closures=["quadratic-a2"]'])
     rows = scenes.run_scene(cool, quick=True, progress=False, write=False).rows
     mine = [r for r in rows if r["method"] == "theory:quadratic-a2"]
@@ -194,7 +194,7 @@ BAD = [
      "description: cannot typeset"),
     ("quantity twice", COOLING_GAMMA.replace('["gamma"]', '["gamma", "gamma"]'), "gamma given more than once"),
     ("unknown closure", COOLING_GAMMA.replace("[methods.theory]", '[methods.theory]\nclosures = ["cubic"]'),
-     "methods.theory.closures: must be a non-empty list drawn from sonine, quadratic, quadratic-a2, quadratic-a2-strict, best"),
+     "methods.theory.closures: must be a non-empty list drawn from sonine, quadratic, quadratic-a2, quadratic-a2-strict, scale-mixture-a2, best"),
     ("1e10-point grid", COOLING_GAMMA.replace("mass_ratio = 4", "mass_ratio = { from = 1, to = 10, points = 100000 }")
      .replace("points = 10 }", "points = 100000 }"), "a grid of 2e+10 points"),     # refused before it is built
 ]

@@ -34,7 +34,7 @@ def test_builtin_scene_is_the_grid_of_the_issue():
     dsmc_tasks = [t for t in p.tasks if t.kind == "dsmc"]
     assert len(dsmc_tasks) == 50 and all(len(t.points) == 1 for t in dsmc_tasks)   # --workers spreads them
     assert set(dsmc_tasks[0].settings["observables"]) == set(validity.OBSERVABLES)
-    assert scene.methods.theory.closures == ("sonine", "quadratic", "quadratic-a2", "quadratic-a2-strict")
+    assert scene.methods.theory.closures == ("sonine", "quadratic", "quadratic-a2", "quadratic-a2-strict", "scale-mixture-a2")
     assert scene.output.figure.kind == "validity"
 
 

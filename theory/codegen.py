@@ -238,7 +238,9 @@ def render_gaussian_pairs() -> str:
                   "(Eqs. G1-G2), derived in theory/gaussian_pairs.py.",
                   "import numpy\n\n__all__ = [\"KEYS\", \"LAMBDA_ENTRIES\", \"tilted_integrands\"]\n")
     out += f"\nKEYS = {gp.KEYS!r}\nLAMBDA_ENTRIES = {gp.LAMBDA_ENTRIES!r}\n\n\n"
-    out += function_source("tilted_integrands", args, gp.tilted_integrands(), doc, flavour="numpy")
+    # Horner's form in k halves the operations (681 -> 313 after CSE)
+    horner = {key: sp.horner(sp.Poly(v, gp.K).as_expr(), wrt=gp.K) for key, v in gp.tilted_integrands().items()}
+    out += function_source("tilted_integrands", args, horner, doc, flavour="numpy")
     return out
 
 
@@ -351,6 +353,46 @@ def render_closures_md() -> str:
     return "\n".join(lines)
 
 
+def render_scale_mixture_md() -> str:
+    """docs/formulas/scale-mixture.md: the scale-mixture-a2 closure's trial
+    function, equations and exact pair integrands, from theory/gaussian_pairs.py."""
+    gp = gaussian_pairs
+    tex = sp.latex
+    lines = ["<!-- " + BANNER.format(source="theory/gaussian_pairs.py", version=sp.__version__).strip().lstrip("# ")
+             + " -->", "", "# scale-mixture-a2: exact Gaussian pairs, regenerated from the derivation", "",
+             "Written by `granf derive` from `theory/gaussian_pairs.py` (the derivation) and solved by "
+             "`granf/theory/scale_mixture.py`; the choices and the measurements are in "
+             "`docs/guide/closures.md`. Units as in [the closures' formulas](closures.md).", "",
+             "## Trial function", "",
+             "Species $i$ is a scale mixture of two anisotropic Gaussians with one anisotropy $C_i$, "
+             "$M_i = (I + C_i)/(2\\theta_i)$: a share $w_i$ with covariance $(1 + e_a) M_i$, the rest "
+             "with $(1 + e_b) M_i$. The two points are the Gauss quadrature of the inverse-gamma law for "
+             "the temperature with mean 1 and variance $a_{2,i}$:", "", "$$",
+             "e_{a,b} = \\tfrac{1}{2}\\big(r \\pm \\sqrt{r^2 + 4a_{2,i}}\\big),\\quad "
+             "r = \\frac{4a_{2,i}}{1 - a_{2,i}},\\quad w_i = \\frac{-e_b}{\\sqrt{r^2 + 4a_{2,i}}},"
+             "\\qquad \\langle V^4\\rangle_i = (1 + a_{2,i})\\,\\frac{15 + 2\\,\\mathrm{tr}\\,C_i^2}"
+             "{4\\theta_i^2}", "$$", "",
+             "For $a_{2,i} < 0$ the nodes are a complex-conjugate pair and the moments the analytic "
+             "continuation (real). The equations are (Q1), (Q2) of [the closures](closures.md), with every "
+             "pair integral summed over the four populations' pairs; in homogeneous cooling (Q3) and (Q4) "
+             "not linearised.", "",
+             "## The pair integrals, exact in the anisotropy", "",
+             "For two Gaussians with covariances $S_1$, $S_2$, $S_g = S_1 + S_2$, and "
+             "$k = \\mu_{ji}(1 + \\alpha_{ij})$:", "", "$$",
+             "I[h] = \\frac{2}{\\sqrt{\\pi}}\\int_0^\\infty du\\,\\det(I + 2u^2S_g)^{-1/2}\\,"
+             "E_u[P_h] \\quad (G1),\\qquad \\Lambda_u = \\begin{pmatrix}S_1 & S_1\\\\ S_1 & S_g"
+             "\\end{pmatrix} - \\begin{pmatrix}S_1\\\\ S_g\\end{pmatrix} 2u^2(I + 2u^2S_g)^{-1}"
+             "\\begin{pmatrix}S_1 & S_g\\end{pmatrix} \\quad (G2)", "$$", "",
+             "$P_h = |g| \\int d\\sigma\\,\\Theta(\\sigma\\cdot g)(\\sigma\\cdot g)[h(V_1'') - h(V_1)]$ "
+             "is a polynomial in $(V_1, g)$, and $E_u$ its mean over them jointly Gaussian with covariance "
+             "$\\Lambda_u$ (indices 0-2: $V_1$, 3-5: $g$), by Isserlis' theorem:", ""]
+    for key, value in gp.tilted_integrands().items():
+        terms = len(sp.Add.make_args(value))
+        lines += [f"**E_u[P] for h = {'V^4' if key == 'V4' else 'V_' + key[0] + ' V_' + key[1]}** ({terms} terms)",
+                  "", "$$", tex(sp.collect(value, gp.K)), "$$", ""]
+    return "\n".join(lines)
+
+
 # Generated file (relative to the repository root) -> renderer.
 GENERATORS: dict[str, Callable[[], str]] = {
     "granf/_sonine.py": render_sonine,
@@ -358,6 +400,7 @@ GENERATORS: dict[str, Callable[[], str]] = {
     "granf/_closures.py": render_closures,
     "granf/_gaussian_pairs.py": render_gaussian_pairs,
     "docs/formulas/closures.md": render_closures_md,
+    "docs/formulas/scale-mixture.md": render_scale_mixture_md,
     "docs/formulas/formulas.tex": render_formulas_tex,
     "docs/formulas/formulas.md": render_formulas_md,
 }

@@ -29,7 +29,8 @@ E_u[P] is Isserlis' theorem: a polynomial in the entries of Lambda_u, derived
 here once (:func:`tilted_integrands`). The u-integral is left to the numeric
 side (granf/theory/gaussian_pairs.py): with u = tan(phi)/sqrt(2 tr(Sg)/3) its
 integrand is analytic on [0, pi/2], and Gauss-Legendre converges
-exponentially (16 nodes: 1e-14 against an independent direction rule).
+exponentially (14 nodes: 1.5e-11 at the validity map's largest anisotropy, 16:
+3e-13, against an independent nested quadrature).
 
 In simple shear the covariances have no xz, yz entries; the z components of
 V1 and g then decouple from x, y, which leaves 13 entries of Lambda_u

@@ -316,7 +316,8 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
             methods.append({"name": name, "observable": k,
                             "points": [{"value": value, "seconds": sec, "full_seconds": sec, "error": None,
                                         "error_vs_dsmc": abs(value / dsmc_best[k][0] - 1)}],
-                            "fit": None, "reference": "granf.theory.closures (derived in theory/closures.py)"})
+                            "fit": None, "reference": "granf.theory.closures (derived in theory/"
+                            + ("gaussian_pairs.py)" if name == "scale-mixture-a2" else "closures.py)")})
         d, de = dsmc_best[k]
         model_error[k] = {"first_sonine": x_exact, "dsmc": d, "dsmc_err": de,
                           "relative": x_exact / d - 1, "relative_err": abs(x_exact / d) * de / abs(d)}

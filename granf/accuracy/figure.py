@@ -27,7 +27,9 @@ _STYLE: dict[str, dict[str, Any]] = {
     "quadratic-a2": dict(marker="X", linestyle="none", color="black", ms=8,
                          label="quadratic-a2 closure (error vs DSMC)"),
     "quadratic-a2-strict": dict(marker="D", linestyle="none", color="0.45", ms=6,
-                                label="quadratic-a2-strict closure (error vs DSMC)")}
+                                label="quadratic-a2-strict closure (error vs DSMC)"),
+    "scale-mixture-a2": dict(marker="h", linestyle="none", color="0.2", mfc="white", ms=8,
+                             label="scale-mixture-a2 closure (error vs DSMC)")}
 _LABEL = {"P_xy": "$-P_{xy}^*$", "gamma": r"$\gamma=T_1/T_2$", "T_star": "$T^*$", "a_star": "$a^*$",
           "P_yy": "$P_{yy}^*$", "P_xx": "$P_{xx}^*$", "P_zz": "$P_{zz}^*$", "zeta_star": r"$\zeta^*$"}
 _Y_RANGE = (1e-5, 1.0)

@@ -75,10 +75,12 @@ _THEORY_STYLE = {   # (colour, width, residual marker fill): the curve's own lin
     "theory:quadratic": ("0.62", 1.0, "0.62"),
     "theory:quadratic-a2": ("0.3", 1.8, "k"),
     "theory:quadratic-a2-strict": ("0.45", 2.4, "0.45"),
+    "theory:scale-mixture-a2": ("0.15", 1.4, "0.8"),
 }
 _THEORY_NAME = {"theory:single-temperature": "single-temperature theory", "theory:quadratic": "quadratic closure",
                 "theory:quadratic-a2": "quadratic-a2 closure",
-                "theory:quadratic-a2-strict": "quadratic-a2-strict closure"}
+                "theory:quadratic-a2-strict": "quadratic-a2-strict closure",
+                "theory:scale-mixture-a2": "scale-mixture-a2 closure"}
 _MARK_SYMBOLS = ["x", "+", "1", "2"]
 _OFFSET = 0.006      # DSMC symbols of several curves spread by this share of the x range, so none hides another
 
@@ -265,7 +267,7 @@ def _name(method: str, both: bool) -> str:
 
 _SHORT = {"theory:two-temperature": "first Sonine", "theory:single-temperature": "single-temperature",
           "theory:quadratic": "quadratic", "theory:quadratic-a2": "quadratic-a2",
-          "theory:quadratic-a2-strict": "quadratic-a2-strict"}
+          "theory:quadratic-a2-strict": "quadratic-a2-strict", "theory:scale-mixture-a2": "scale-mixture-a2"}
 
 
 def _legends(plt, fig, axes, curve_handles, theory_handles, theories, residuals: bool, both: bool,

@@ -20,7 +20,7 @@ the file (or the --set), the key and, where it can be found, the line.
     [methods.theory]               # any of theory, series, dsmc
     approximations = ["two-temperature"]
     same_a_star = false            # every approximation at the two-temperature a*
-    closures = ["sonine", "best"]  # beyond first Sonine: quadratic, quadratic-a2, quadratic-a2-strict (= best)
+    closures = ["sonine", "best"]  # beyond first Sonine: quadratic, quadratic-a2, quadratic-a2-strict, scale-mixture-a2 (= best)
     [methods.series]
     order = 4
     [methods.dsmc]

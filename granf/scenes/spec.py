@@ -37,8 +37,8 @@ class TheoryMethod:
     """[methods.theory]: the approximations of first Sonine; same_a_star:
     every one at the two-temperature steady a* (the paper's Discussion);
     closures: the closures drawn (sonine: the approximations; quadratic,
-    quadratic-a2, quadratic-a2-strict: granf.theory.closures, two-temperature;
-    best resolved)."""
+    quadratic-a2, quadratic-a2-strict, scale-mixture-a2: granf.theory.closures,
+    two-temperature; best resolved)."""
 
     approximations: tuple[str, ...]
     same_a_star: bool = False

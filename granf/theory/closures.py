@@ -7,10 +7,15 @@ quadratic-a2  the same plus the fourth cumulant a2_i of each species and the
               balance of <V^4>_i (Eqs. Q1-Q4 of docs/formulas/closures.md).
 quadratic-a2-strict
               quadratic-a2 to one order throughout (a2_i counted as C^2): its
-              a2 C terms dropped. The same cooling state. best: the closest
-              to DSMC over the validity map.
+              a2 C terms dropped. The same cooling state.
+scale-mixture-a2
+              each species a scale mixture of two anisotropic Gaussians whose
+              share follows from a2_i (an inverse-gamma law's two-point rule),
+              the pair integrals exact at every order in C (scale_mixture.py,
+              gaussian_pairs.py); continued from quadratic-a2-strict's state.
+              best: the closest to DSMC over the validity map.
 
-The shear equations are 8 (10) polynomial equations in C_1, C_2 (xx, yy,
+The generated closures' shear equations are 8 (10) polynomial equations in C_1, C_2 (xx, yy,
 xy), a2_1, a2_2, a* and log gamma, solved by Newton's method from the
 first-Sonine state, with the derived Jacobian in every unknown but log gamma
 (a forward difference there: the Jacobian's accuracy sets only the speed of
@@ -28,6 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .. import _closures, _sonine
+from . import scale_mixture
 from ..errors import InputError
 from ..mixture import Mixture
 from ..vocabulary import BEST_CLOSURE, CLOSURES
@@ -55,6 +61,15 @@ def _scale(z):
     return scale
 
 
+SCALE_MIXTURE = "scale-mixture-a2"      # exact Gaussian pairs, not generated residuals (scale_mixture.py)
+_STRICT = "quadratic-a2-strict"          # its starting point: the state it continues
+
+
+def residual_names(closure: str) -> tuple[str, ...]:
+    """The residuals of a closure's shear equations, in order."""
+    return scale_mixture.RESIDUALS if closure == SCALE_MIXTURE else _closures.RESIDUALS[closure]
+
+
 def _functions(closure: str, scalar: bool):
     name = "shear_" + closure.replace("-", "_") + ("_scalar" if scalar else "")
     return getattr(_closures, name)
@@ -69,9 +84,14 @@ def _pairs(lane: Lane, th1, th2, scalar: bool):
     return (*like(th1, a11), *unlike(th1, th2, m.mu21, a12), *like(th2, a22), *unlike(th2, th1, m.mu12, a12))
 
 
-def _evaluate(lane: Lane, closure: str, z, scalar: bool):
-    """Residuals R (n) and their Jacobian in the unknowns but log gamma (n x n-1)
-    at z = (unknowns..., log gamma)."""
+def _evaluate(lane: Lane, closure: str, z, scalar: bool, jacobian: bool = True):
+    """Residuals R (n) and their Jacobian in the unknowns but log gamma (n x n-1,
+    flattened; None without `jacobian`) at z = (unknowns..., log gamma)."""
+    if closure == SCALE_MIXTURE:
+        if not jacobian:
+            return scale_mixture.residuals(lane, z), None
+        R, J = scale_mixture.residuals_and_jacobian(lane, z)
+        return R, J.reshape((-1,) + J.shape[2:])
     m = lane.m
     lg = z[-1]
     _, _, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
@@ -80,7 +100,7 @@ def _evaluate(lane: Lane, closure: str, z, scalar: bool):
     out = _functions(closure, scalar)(th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12,
                                        z1, z2, *_pairs(lane, th1, th2, scalar), *z[:-1])
     n = len(_closures.RESIDUALS[closure])
-    return out[:n], out[n:]
+    return out[:n], (out[n:] if jacobian else None)
 
 
 def _start(state, closure: str):
@@ -113,12 +133,14 @@ def _jacobian_scalar(lane: Lane, closure: str, z: np.ndarray) -> tuple[np.ndarra
     """Residuals and their n x n Jacobian at z: derived in every unknown, a
     forward difference in log gamma."""
     n = z.size
+    if closure == SCALE_MIXTURE:          # one batch of the pair integrals for R and every column
+        return scale_mixture.residuals_and_jacobian(lane, z, log_gamma=True)
     R, J = _evaluate(lane, closure, z, True)
     R = np.array(R)
     h = 1e-7 * (1.0 + abs(z[-1]))
     zp = z.copy()
     zp[-1] += h
-    Rp = np.array(_evaluate(lane, closure, zp, True)[0])
+    Rp = np.array(_evaluate(lane, closure, zp, True, jacobian=False)[0])
     jac = np.empty((n, n))
     jac[:, :-1] = np.reshape(J, (n, n - 1))
     jac[:, -1] = (Rp - R) / h
@@ -128,16 +150,22 @@ def _jacobian_scalar(lane: Lane, closure: str, z: np.ndarray) -> tuple[np.ndarra
 def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False) -> tuple[np.ndarray, bool, np.ndarray]:
     """Newton on the whole system: (z, converged, the Jacobian of the last
     step). Converged means a step within _TOL followed by one more, so that
-    Jacobian is at the root to round-off (growth_rate reuses it). hold_a2:
+    Jacobian is at the root to round-off (growth_rate reuses it; for
+    scale-mixture-a2 it is the Jacobian where the steps fell below 1e-3, and
+    the chord steps from there converge as fast, each at one residual). hold_a2:
     the a2's stay at their start and the <V^4> balances are left out."""
     z = np.array(start, dtype=float)
     held = (6, 7) if hold_a2 else ()                               # z[6:8] are a2_1, a2_2
-    rows = [k for k, name in enumerate(_closures.RESIDUALS[closure]) if not (hold_a2 and name.endswith("_4"))]
+    rows = [k for k, name in enumerate(residual_names(closure)) if not (hold_a2 and name.endswith("_4"))]
     cols = [k for k in range(z.size) if k not in held]
     final = False
     jac = np.full((z.size, z.size), np.nan)
-    for _ in range(_MAX_ITERATIONS):
-        R, jac = _jacobian_scalar(lane, closure, z)
+    chord = False      # scale-mixture-a2: once the steps are small, the last Jacobian is kept (growth_rate
+    for _ in range(_MAX_ITERATIONS):      # takes its own there), and each step costs one residual
+        if chord:
+            R = np.asarray(scale_mixture.residuals(lane, list(z)))
+        else:
+            R, jac = _jacobian_scalar(lane, closure, z)
         step = np.zeros_like(z)
         try:
             step[cols] = np.linalg.solve(jac[np.ix_(rows, cols)], -R[rows])
@@ -149,6 +177,7 @@ def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False)
         if final:
             return z, True, jac
         final = bool(np.all(np.abs(step) <= _TOL * _scale(z)))
+        chord = closure == SCALE_MIXTURE and bool(np.all(np.abs(step) <= 1e-3 * _scale(z)))
     return z, False, jac
 
 
@@ -163,7 +192,9 @@ def _moments(lane: Lane, closure: str, z: np.ndarray, a_star: float) -> np.ndarr
     for i, th in ((0, th1), (1, th2)):
         cxx, cyy, cxy = z[3 * i:3 * i + 3]
         out += [T * v / (2 * th) for v in (1 + cxx, 1 + cyy, 1 - cxx - cyy, cxy)]
-        if "a2" in closure:       # <V^4>_i of the trial function (docs/formulas/closures.md)
+        if closure == SCALE_MIXTURE:
+            out.append(T * T * scale_mixture.fourth_moment(th, cxx, cyy, cxy, z[6 + i]))
+        elif "a2" in closure:       # <V^4>_i of the trial function (docs/formulas/closures.md)
             v4 = (3.75 * z[6 + i] + cxx * cxx + cxx * cyy + cxy * cxy + cyy * cyy + 3.75) / th**2
             out.append(T * T * v4)
     return np.array(out)
@@ -190,6 +221,9 @@ def _moment_jacobian(lane: Lane, closure: str, z: np.ndarray) -> np.ndarray:
             r = per * i + 4
             out[r, 3 * i:3 * i + 3] = np.array([2 * cxx + cyy, cxx + 2 * cyy, 2 * cxy]) / th**2
             out[r, 6 + i] = 3.75 / th**2
+            if closure == SCALE_MIXTURE:     # (1 + a2)(3.75 + c.c)/theta^2
+                out[r, 3 * i:3 * i + 3] *= 1 + z[6 + i]
+                out[r, 6 + i] = (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / th**2
             out[r, -2] *= 2                          # T^2
             out[r, -1] = 2 * Y[r] * dlog_g[i]
     return out
@@ -209,7 +243,9 @@ def growth_rate(lane: Lane, closure: str, z: np.ndarray, jac: np.ndarray | None 
     _, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
     per = 5 if "a2" in closure else 4
     D = np.concatenate([[1 / (2 * th)] * 4 + [1 / th**2] * (per - 4) for th in (th1, th2)])
-    if jac is None:
+    if closure == SCALE_MIXTURE:          # central differences: the slow mode is O(1 - alpha)
+        jac = scale_mixture.stability_jacobian(lane, z)
+    elif jac is None:
         jac = _jacobian_scalar(lane, closure, z)[1]
     A = -D[:, None] * np.linalg.solve(_moment_jacobian(lane, closure, z).T, jac.T).T
     return float(np.max(np.linalg.eigvals(A).real))
@@ -241,22 +277,27 @@ def _newton_vector(lane: Lane, closure: str, start: list, drop: int | None = Non
     done = np.zeros(points, bool)
     final = np.zeros(points, bool)
     for _ in range(_MAX_ITERATIONS):
-        R, J = _evaluate(lane, closure, z, False)
-        R = np.array([np.broadcast_to(r, (points,)) for r in R])
-        jac = np.empty((points, n, n))
-        jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
-        if drop is None:
-            h = 1e-7 * (1.0 + np.abs(z[-1]))
-            zp = z.copy()
-            zp[-1] += h
-            Rp = np.array([np.broadcast_to(r, (points,)) for r in _evaluate(lane, closure, zp, False)[0]])
-            jac[:, :, -1] = ((Rp - R) / h).T
+        if closure == SCALE_MIXTURE and drop is None:    # R and every column from one batch of pair integrals
+            R, full = scale_mixture.residuals_and_jacobian(lane, z, log_gamma=True)
             with np.errstate(all="ignore"):
-                step = _solve_each(jac, -R.T).T
+                step = _solve_each(np.moveaxis(full, -1, 0), -R.T).T
         else:
-            step = np.zeros_like(z)
-            with np.errstate(all="ignore"):
-                step[:-1] = _solve_each(jac[:, keep, :-1], -R[keep].T).T
+            R, J = _evaluate(lane, closure, z, False)
+            R = np.array([np.broadcast_to(r, (points,)) for r in R])
+            jac = np.empty((points, n, n))
+            jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
+            if drop is None:
+                h = 1e-7 * (1.0 + np.abs(z[-1]))
+                zp = z.copy()
+                zp[-1] += h
+                Rp = np.array([np.broadcast_to(r, (points,)) for r in _evaluate(lane, closure, zp, False, jacobian=False)[0]])
+                jac[:, :, -1] = ((Rp - R) / h).T
+                with np.errstate(all="ignore"):
+                    step = _solve_each(jac, -R.T).T
+            else:
+                step = np.zeros_like(z)
+                with np.errstate(all="ignore"):
+                    step[:-1] = _solve_each(jac[:, keep, :-1], -R[keep].T).T
         step[:, done] = 0.0
         z = z + step
         done |= final
@@ -277,6 +318,8 @@ def _state(lane: Lane, closure: str, z):
     species = []
     for i, g in ((0, g1), (1, g2)):
         cxx, cyy, cxy = z[3 * i:3 * i + 3]
+        if closure == SCALE_MIXTURE:   # the fourth cumulant as DSMC measures it: <V^4>/(15 s^2) - 1 - 2 tr(C.C)/15
+            a2 = a2[:i] + (a2[i] * (1 + 4 * (cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / 15),) + a2[i + 1:]
         pxx, pyy, pzz, pxy = g * (1 + cxx), g * (1 + cyy), g * (1 - cxx - cyy), g * cxy
         species.append(dict(T_over_T=g, P_xx=pxx, P_yy=pyy, P_zz=pzz, P_xy=pxy, a2=a2[i],
                             zeta=-2 * a_star * pxy / (3 * g)))     # the partial balance (2.19)
@@ -360,7 +403,16 @@ def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndar
     _check_closure(closure)
     start = solve(mixture)
     lane = Lane(mixture, *mixture.alphas)
-    z, ok, jac = _newton_scalar(lane, closure, _start(start, closure))
+    if closure == SCALE_MIXTURE:      # continued from quadratic-a2-strict's state, whose a2 > 0 in shear
+        if scale_mixture.too_near_elastic(lane):
+            raise InputError(f"the {closure} closure is not evaluated within {scale_mixture.NEAR_ELASTIC:g} of "
+                             "elastic (every 1 - alpha_ij): in floating point its collision integrals would lose "
+                             f"their digits there; {_STRICT}, within (1 - alpha)^1/2 of it, is exact there")
+        z, ok, jac = _newton_scalar(lane, _STRICT, _start(start, _STRICT))
+        if ok:
+            z, ok, jac = _newton_scalar(lane, closure, list(z))
+    else:
+        z, ok, jac = _newton_scalar(lane, closure, _start(start, closure))
     if not ok:
         raise InputError(f"the {closure} closure has no steady shear state continued from the first-Sonine one "
                          "for this mixture (Newton's method did not converge)")
@@ -372,8 +424,9 @@ def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndar
 
 def solve_closure(mixture: Mixture, closure: str = BEST, *, every_state: bool = False) -> ClosureShear:
     """The steady shear state of `mixture` in `closure` (quadratic,
-    quadratic-a2 or quadratic-a2-strict), continued by Newton's method from the first-Sonine state
-    that `solve` selects (the one reached from equipartition), with its
+    quadratic-a2, quadratic-a2-strict or scale-mixture-a2), continued by Newton's method from the
+    first-Sonine state that `solve` selects (the one reached from equipartition; scale-mixture-a2
+    from quadratic-a2-strict's state continued from there), with its
     linear stability (growth_rate). every_state=True also scans for every
     other steady state (closure_steady_states; 30-200 ms here). Raises
     InputError when Newton does not converge or the state is not realizable
@@ -427,7 +480,18 @@ def _find_states(lane: Lane, closure: str, selected: np.ndarray) -> list[np.ndar
     R2_zz is solved at fixed gamma (vectorised Newton from the first-Sonine
     state there); R2_zz is then R(gamma), the trace of species 2's balance,
     > 0 where gamma grows. Each sign change is refined by Newton on the
-    whole system; realizable states, one copy each, with the selected one."""
+    whole system; realizable states, one copy each, with the selected one.
+    scale-mixture-a2 (no generated reduced system) continues each of
+    quadratic-a2-strict's states instead."""
+    if closure == SCALE_MIXTURE:      # each of quadratic-a2-strict's states, continued
+        base = _newton_scalar(lane, _STRICT, list(selected))[0]
+        found = [selected]
+        for y in _find_states(lane, _STRICT, base):
+            x, converged, _ = _newton_scalar(lane, closure, list(y))
+            if (converged and _realizable(_state(lane, closure, x))
+                    and all(abs(x[-1] - v[-1]) > 1e-9 * max(1.0, abs(v[-1])) for v in found)):
+                found.append(x)
+        return found
     lo, hi = physical_range(lane)
     grid = np.linspace(lo, hi, SCAN_POINTS)[1:-1]      # a* = 0 at the ends
     drop = _closures.RESIDUALS[closure].index("R2_zz")
@@ -486,7 +550,13 @@ def solve_closure_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, clo
     start = solve_curve(mixture, alpha, alpha_11=alpha_11, alpha_22=alpha_22, alpha_12=alpha_12)
     lane = Lane(mixture, start.alpha_11, start.alpha_22, start.alpha_12)
     with np.errstate(all="ignore"):      # a point that diverges ends not ok, said by NaN
-        z, ok = _newton_vector(lane, closure, _start(start, closure))
+        if closure == SCALE_MIXTURE:     # continued from quadratic-a2-strict's states
+            base, strict_ok = _newton_vector(lane, _STRICT, _start(start, _STRICT))
+            usable = np.asarray(strict_ok & ~scale_mixture.too_near_elastic(lane))
+            z, ok = _newton_vector(lane, closure, list(np.where(usable, base, np.nan)))
+            ok = ok & usable
+        else:
+            z, ok = _newton_vector(lane, closure, _start(start, closure))
         q = _state(lane, closure, z)
         ok = ok & _realizable(q)
     nan = lambda v: np.where(ok, v, np.nan)  # noqa: E731
@@ -545,6 +615,18 @@ def cooling_closure(mixture: Mixture, closure: str = BEST) -> ClosureCooling:
     def difference(lg):
         z1, z2, *_ = _cooling_terms(lane, lg)
         return z1 - z2
+
+    if closure == SCALE_MIXTURE:      # continued from quadratic-a2's state (the same to first order in a2)
+        linear = cooling_closure(mixture, "quadratic-a2")
+        start = (math.log(linear.gamma), float(linear.species[0]["a2"]), float(linear.species[1]["a2"]))
+        u, ok = scale_mixture.cooling_state(lane, start)
+        if not ok:
+            raise InputError(f"the {closure} closure has no homogeneous cooling state continued from "
+                             "quadratic-a2's for this mixture (Newton's method did not converge)")
+        g1, g2, *_ = kinematics(lane, float(u[0]), True)
+        z1, z2, _, _ = scale_mixture.cooling_balances(lane, *u)
+        sp = ({"T_over_T": g1, "zeta": float(z1), "a2": float(u[1])}, {"T_over_T": g2, "zeta": float(z2), "a2": float(u[2])})
+        return ClosureCooling(mixture, closure, math.exp(u[0]), float(z1), sp)
 
     lg0 = math.log(base.gamma)
     width = 0.05

@@ -10,7 +10,8 @@ at every order in the anisotropy: the closures of granf.theory.closures
 expand the same integrals to second order. The u-integral of (G1) runs
 over phi = atan(u sqrt(2 tr(Sg)/3)) in [0, pi/2], where its integrand is
 analytic, by Gauss-Legendre (NODES points; checked against an independent
-nested quadrature in tests/test_gaussian_pairs.py).
+nested quadrature in tests/test_gaussian_pairs.py). The error falls about
+40-fold per two nodes.
 """
 
 from __future__ import annotations
@@ -23,9 +24,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._gaussian_pairs import KEYS, LAMBDA_ENTRIES, tilted_integrands
 
-__all__ = ["KEYS", "NODES", "pair_integrals", "shear_covariance"]
+__all__ = ["KEYS", "NODES", "pair_integrals", "pair_integrals_of_components", "shear_covariance"]
 
-NODES = 16      # 1e-13 relative at C_xx = 0.78 (the validity map's largest anisotropy)
+NODES = 14      # 1.5e-11 relative at C_xx = 0.78, the validity map's largest anisotropy (16: 3e-13)
 
 
 @lru_cache(maxsize=8)
@@ -47,23 +48,44 @@ def shear_covariance(theta: ArrayLike, C_xx: ArrayLike, C_yy: ArrayLike, C_xy: A
 def pair_integrals(S1: ArrayLike, S2: ArrayLike, k: ArrayLike, nodes: int = NODES) -> NDArray[np.float64]:
     """I[h] for h in KEYS, shape (5, ...): S1, S2 covariances (..., 3, 3),
     k = mu_ji (1 + alpha_ij) (...), all broadcast together."""
-    S1, S2 = np.asarray(S1, dtype=float), np.asarray(S2, dtype=float)
-    k = np.asarray(k, dtype=float)
-    S1, S2 = np.broadcast_arrays(S1, S2)
+    S1, S2 = np.broadcast_arrays(np.asarray(S1, dtype=float), np.asarray(S2, dtype=float))
     if np.any(S1[..., :2, 2] != 0) or np.any(S2[..., :2, 2] != 0):
         raise ValueError("pair_integrals: covariances with xz or yz entries (not simple shear)")
-    Sg = S1 + S2
+    parts = [(S[..., 0, 0], S[..., 1, 1], S[..., 2, 2], S[..., 0, 1]) for S in (S1, S2)]
+    return pair_integrals_of_components(parts[0], parts[1], k, nodes)
+
+
+def pair_integrals_of_components(s1: tuple, s2: tuple, k: ArrayLike, nodes: int = NODES) -> NDArray[np.float64]:
+    """pair_integrals with each covariance given by its entries (xx, yy, zz,
+    xy), arrays that broadcast with k: the solvers' path, which never forms
+    the 3 x 3 matrices. (I + 2u^2 Sg)^-1 is written out by blocks (xy, z).
+    Complex entries are taken (the result is then complex): every step is
+    algebraic, so this is the integrals' analytic continuation."""
+    k = np.asarray(k, dtype=float)
+    axx, ayy, azz, axy = (np.asarray(v)[..., None] for v in s1)                   # S1, then a node axis
+    gxx, gyy, gzz, gxy = (np.asarray(a)[..., None] + np.asarray(b)[..., None] for a, b in zip(s1, s2))  # Sg
     phi, w = _rule(nodes)
-    c = 1 / np.sqrt(2 * np.trace(Sg, axis1=-2, axis2=-1) / 3)
-    u2 = 2 * (c[..., None] * np.tan(phi)) ** 2                     # (..., n): 2 u^2
-    du = c[..., None] / np.cos(phi) ** 2 * w
-    Mi = np.eye(3) + u2[..., None, None] * Sg[..., None, :, :]     # I + 2u^2 Sg
-    Kt = u2[..., None, None] * np.linalg.inv(Mi)
-    M = np.concatenate([S1, Sg], axis=-2)                          # cov((V1, g), g)
-    lam = np.concatenate([np.concatenate([S1, S1], -1), np.concatenate([S1, Sg], -1)], -2)
-    L = lam[..., None, :, :] - M[..., None, :, :] @ Kt @ np.swapaxes(M, -1, -2)[..., None, :, :]   # (G2)
-    weight = du / np.sqrt(np.linalg.det(Mi))
-    entries = [L[..., a, b] for a, b in LAMBDA_ENTRIES] + [k[..., None]]
+    # 1 / (2 tr(Sg)/3), better than det^(1/3) or any multiple; real, so that u stays real for the
+    # complex covariances of scale_mixture's analytic continuation to a2 < 0
+    c2 = 1.5 / np.real(gxx + gyy + gzz)
+    t = np.tan(phi) ** 2
+    u2 = 2 * c2 * t                                                               # 2 u^2
+    # P = I + 2u^2 Sg by blocks: the xy block's determinant and the z entry. Lambda_u of (G2) is
+    # Sg P^-1 for (g, g), S1 P^-1 for (V1, g) and S1 - 2u^2 S1 P^-1 S1 for (V1, V1).
+    pxx, pyy, pzz = 1 + u2 * gxx, 1 + u2 * gyy, 1 + u2 * gzz
+    det2 = pxx * pyy - (u2 * gxy) ** 2
+    inv = 1 / det2
+    D = u2 * (gxx * gyy - gxy * gxy)
+    L = {(3, 3): (gxx + D) * inv, (3, 4): gxy * inv, (4, 4): (gyy + D) * inv, (5, 5): gzz / pzz}
+    L[(0, 3)], L[(0, 4)] = (axx * pyy - axy * u2 * gxy) * inv, (axy * pxx - axx * u2 * gxy) * inv
+    L[(1, 3)], L[(1, 4)] = (axy * pyy - ayy * u2 * gxy) * inv, (ayy * pxx - axy * u2 * gxy) * inv
+    L[(2, 5)] = azz / pzz
+    L[(0, 0)] = axx - u2 * (L[(0, 3)] * axx + L[(0, 4)] * axy)
+    L[(0, 1)] = axy - u2 * (L[(0, 3)] * axy + L[(0, 4)] * ayy)
+    L[(1, 1)] = ayy - u2 * (L[(1, 3)] * axy + L[(1, 4)] * ayy)
+    L[(2, 2)] = azz - u2 * azz * L[(2, 5)]
+    weight = np.sqrt(c2) * (1 + t) * w / np.sqrt(det2 * pzz)                      # du / sqrt(det)
+    entries = [L[ab] for ab in LAMBDA_ENTRIES] + [k[..., None]]
     vals = tilted_integrands(*entries)
-    return 2 / math.sqrt(math.pi) * np.array([np.sum(np.broadcast_to(v, weight.shape) * weight, axis=-1)
-                                              for v in vals])
+    shape = np.broadcast_shapes(weight.shape, *(np.shape(v) for v in vals))
+    return 2 / math.sqrt(math.pi) * np.array([np.sum(np.broadcast_to(v * weight, shape), axis=-1) for v in vals])

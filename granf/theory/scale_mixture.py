@@ -1,0 +1,270 @@
+"""The steady-shear equations of the scale-mixture-a2 closure.
+
+Each species i is a scale mixture of two anisotropic Gaussians with one
+anisotropy C_i: a share w_i at temperature T_i (1 + e_a), the rest at
+T_i (1 + e_b). The two points are the Gauss quadrature of an inverse-gamma
+law for the temperature with mean 1 and variance a2_i, so that the
+isotropic part has the fourth cumulant a2_i and a power-law (Student-t)
+tail; w_i follows from a2_i alone, with no fitted constant (two_point_rule):
+
+    e_a, e_b = (r +- sqrt(r^2 + 4 a2_i))/2,  r = 4 a2_i/(1 - a2_i),  w_i = -e_b / sqrt(r^2 + 4 a2_i).
+
+Where a2_i < 0 (a nearly elastic species beside a dissipative one in shear,
+and the cooling state at alpha > 0.7) the two nodes are a complex-conjugate
+pair: the moments are the analytic continuation of the same formulas, and
+real. To first order in a2 the scale mixture is the Sonine one
+(sum_p w_p f_M(T_p) = f_M [1 + a2 S2] + O(a2^2)), so it shares quadratic-a2's
+a2-linear terms.
+
+The collisional moments are sums over the four populations' pairs of the
+exact Gaussian-pair integrals (granf.theory.gaussian_pairs: every order in
+C, where quadratic-a2 and quadratic-a2-strict keep the second). The
+equations are those of the other a2 closures (Q1, Q2 of
+docs/formulas/closures.md) in the same unknowns z = (C_1, C_2, a2_1, a2_2,
+a*, log gamma) and with the same scaling,
+
+    R_i,kl = 2 theta_i [a* (delta_kx M_i,yl + delta_lx M_i,yk) - coll_i,kl],
+    R_i,4  = theta_i^2 [4 a* <V^2 V_x V_y>_i - coll_i,4],
+
+M_i = (I + C_i)/(2 theta_i), <V^2 V_x V_y>_i = (1 + a2_i)(tr M_i M_i,xy +
+2 (M_i.M_i)_xy) (Isserlis, each population's M scaled by 1 + e), and
+coll_i = pi^-1/2 sum_j x_j s_ij^2 sum_pq w_p w_q I[h](S_ip, S_jq).
+Measured over the validity map (docs/guide/closures.md) before it was made
+a closure: benchmarks/closure_scale_mixture.py --tail inverse-gamma --exact.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .equations import Lane, kinematics
+from .gaussian_pairs import pair_integrals_of_components
+
+__all__ = ["NEAR_ELASTIC", "RESIDUALS", "too_near_elastic", "two_point_rule", "residuals", "residuals_and_jacobian", "stability_jacobian",
+           "fourth_moment", "cooling_balances", "cooling_state"]
+
+# Within this of elastic (every pair; 1 - 1e-5 is evaluated) the closure is not evaluated. Its pair integrals are O(1)
+# sums whose balance is O(1 - alpha), so in floating point its equations keep ~1e-16/(1 - alpha)
+# relative (1e-10 at 1 - 1e-6, checked at 50 digits), and its small unknowns (C ~ (1 - alpha)^1/2,
+# a2 ~ 1 - alpha) less: at 1 - 1e-6 Newton's steps stall at 1e-7 of them for some grid mixtures
+# (mass ratio 1e3, size ratio 10). quadratic-a2-strict, which differs from it at O((1 - alpha)^1/2),
+# has cancellation-free forms there.
+NEAR_ELASTIC = 5e-6
+RESIDUALS = ("R1_xx", "R1_yy", "R1_zz", "R1_xy", "R1_4", "R2_xx", "R2_yy", "R2_zz", "R2_xy", "R2_4")
+_ROOT_PI = math.sqrt(math.pi)
+
+
+def too_near_elastic(lane: Lane):
+    """Where every 1 - alpha_ij is below NEAR_ELASTIC (an array for a curve)."""
+    e11, e22, e12 = lane.small_args[6:]
+    return np.maximum(np.maximum(e11, e22), e12) < NEAR_ELASTIC
+
+
+def two_point_rule(a2):
+    """The share w of the hot population and the shifts e_a, e_b of the two:
+    the two-point Gauss quadrature of the inverse-gamma law with mean 1 and
+    variance a2. Its nodes 1 + e match the law's first four moments: e_a,
+    e_b are the roots of e^2 - r e - a2 (their sum is mu_3 / a2 =
+    r = 4 a2/(1 - a2), their product -a2), and w makes the mean 1.
+
+    The pair (w_p, e_p) is a symmetric function of the roots, so the rule is
+    analytic in a2 through a2 = 0 (where w = 1/2 and both shifts vanish) and
+    continues to a2 < 0, where the roots are a complex-conjugate pair: pass
+    a complex a2 there."""
+    a2 = np.asarray(a2)
+    r = 4 * a2 / (1 - a2)
+    root = np.sqrt(r * r + 4 * a2)
+    ea, eb = (r + root) / 2, (r - root) / 2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        w = np.where(root == 0, 0.5, -eb / np.where(root == 0, 1, root))
+    return w, ea, eb
+
+
+def fourth_moment(theta, cxx, cyy, cxy, a2):
+    """<V^4>_i of the trial function: (1 + a2_i) times the anisotropic
+    Gaussian's (tr M)^2 + 2 tr(M.M), M = (I + C)/(2 theta)."""
+    return (1 + a2) * (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / theta**2
+
+
+def _populations(lane: Lane, z):
+    """theta_i, the shares (w, 1 - w) of each species' two populations and
+    their covariance entries (xx, yy, zz, xy): arrays (2 species, 2 populations, ...)."""
+    _, _, th1, th2, _, _ = kinematics(lane, z[-1], False)
+    theta = np.stack(np.broadcast_arrays(th1, th2))
+    C = np.array([z[0:3], z[3:6]])                                 # (2, 3, ...)
+    a2 = np.stack([z[6], z[7]])
+    if np.any(a2 < 0):      # the nodes of the two-point rule are then a complex-conjugate pair
+        a2 = a2.astype(complex)
+    w, ea, eb = two_point_rule(a2)
+    scale = np.stack([1 + ea, 1 + eb], axis=1) / (2 * theta[:, None])        # S_p = (1 + e_p)(I + C_i)/(2 theta_i)
+    base = (1 + C[:, 0], 1 + C[:, 1], 1 - C[:, 0] - C[:, 1], C[:, 2])
+    entries = tuple(scale * v[:, None] for v in base)
+    return theta, np.stack([w, 1 - w], axis=1), entries
+
+
+# the 16 ordered pairs (species i, population p; species j, population q)
+_I, _P, _J, _Q = (np.array(v) for v in zip(*[(i, p, j, q) for i in (0, 1) for p in (0, 1) for j in (0, 1) for q in (0, 1)]))
+
+
+def _collisions(lane: Lane, z):
+    """coll_i (the 5 components of gaussian_pairs.KEYS), shape (2 species, 5, ...),
+    and _populations' output."""
+    m = lane.m
+    a11, a22, a12 = (np.asarray(v, dtype=float) for v in lane.coefficient_args[6:])
+    theta, share, entries = _populations(lane, z)
+    shape = theta.shape[1:]
+    mu = np.array([[0.5, m.mu21], [m.mu12, 0.5]])                             # mu_ji = m_j / (m_i + m_j)
+    alpha = np.stack(np.broadcast_arrays(a11, a12, a12, a22)).reshape((2, 2) + np.shape(a11))
+    factor = np.array([[m.x1 * m.sigma11_over_sigma12**2, m.x2], [m.x1, m.x2 * m.sigma22_over_sigma12**2]])
+    factor = factor / _ROOT_PI                                               # x_j s_ij^2 / sqrt(pi)
+    k = mu.reshape((2, 2) + (1,) * (alpha.ndim - 2)) * (1 + alpha)            # alphas: a curve's shape, or none
+    k = np.broadcast_to(k.reshape((2, 2) + (1,) * (len(shape) - (k.ndim - 2)) + k.shape[2:]), (2, 2) + shape)
+    weight = share[_I, _P] * share[_J, _Q] * factor[_I, _J].reshape((16,) + (1,) * len(shape))
+    I = pair_integrals_of_components(tuple(e[_I, _P] for e in entries), tuple(e[_J, _Q] for e in entries),
+                                     k[_I, _J])                                    # (5, 16, ...)
+    I = I * weight
+    # summed over conjugate populations the imaginary parts cancel to round-off
+    return np.real(np.stack([I[:, :8].sum(axis=1), I[:, 8:].sum(axis=1)])), theta
+
+
+def _streaming(theta, cxx, cyy, cxy, a2):
+    """(delta_kx M_yl + delta_lx M_yk) for xx, yy, zz, xy and 4 <V^2 V_x V_y>."""
+    mxx, myy, mzz, mxy = (1 + cxx) / (2 * theta), (1 + cyy) / (2 * theta), (1 - cxx - cyy) / (2 * theta), cxy / (2 * theta)
+    v2vxvy = (1 + a2) * ((mxx + myy + mzz) * mxy + 2 * (mxx * mxy + mxy * myy))
+    zero = 0.0 * mxx
+    return np.stack([2 * mxy, zero, zero, myy, 4 * v2vxvy])
+
+
+def residuals(lane: Lane, z) -> np.ndarray:
+    """R (RESIDUALS) at z = (C_1, C_2, a2_1, a2_2, a*, log gamma), each
+    entry of z an array of one shape (or a float); shape (10, ...)."""
+    z = [np.asarray(v, dtype=float) for v in z]
+    coll, theta = _collisions(lane, z)
+    out = []
+    for i in (0, 1):
+        th = theta[i]
+        stream = _streaming(th, z[3 * i], z[3 * i + 1], z[3 * i + 2], z[6 + i])
+        scale = np.stack([2 * th] * 4 + [th**2])
+        out.append(scale * (z[-2] * stream - coll[i]))
+    return np.concatenate(out)
+
+
+def residuals_and_jacobian(lane: Lane, z, log_gamma: bool = False) -> tuple[np.ndarray, np.ndarray]:
+    """R and dR/dz in every unknown but log gamma, shape (10, 9, ...), or with
+    `log_gamma` in every unknown, (10, 10, ...): forward differences in C,
+    a2 (and log gamma, the step of granf.theory.closures), batched into one
+    evaluation of the pair integrals; exact in a* (R is linear in it)."""
+    z = np.array([np.asarray(v, dtype=float) for v in z])            # (10, ...)
+    steps = list(1e-7 * np.maximum(np.abs(z[:8]), 1e-3))             # a2 >= 0: a forward step stays inside
+    moved = list(range(8))
+    if log_gamma:
+        steps.append(1e-7 * (1.0 + np.abs(z[-1])))
+        moved.append(9)
+    batch = np.repeat(z[:, None], len(moved) + 1, axis=1)            # (10, 1 + steps, ...): the point, then each step
+    for col, (k, h) in enumerate(zip(moved, steps)):
+        batch[k, col + 1] += h
+    R = residuals(lane, list(batch))
+    jac = np.empty((10, 10 if log_gamma else 9) + z.shape[1:])
+    for col, (k, h) in enumerate(zip(moved, steps)):
+        jac[:, k] = (R[:, col + 1] - R[:, 0]) / h
+    _, _, th1, th2, _, _ = kinematics(lane, z[-1], False)
+    for i, th in ((0, th1), (1, th2)):
+        stream = _streaming(th, z[3 * i], z[3 * i + 1], z[3 * i + 2], z[6 + i])
+        jac[5 * i:5 * i + 5, 8] = np.stack([2 * th] * 4 + [th**2]) * stream
+    return R[:, 0], jac
+
+
+# --- homogeneous cooling (C = 0) -------------------------------------------------------
+
+def cooling_balances(lane: Lane, lg: float, a2_1: float, a2_2: float) -> tuple[float, float, float, float]:
+    """(zeta_1*, zeta_2*, R_1,4, R_2,4) at log gamma lg and the a2's, for the
+    isotropic scale mixtures of the homogeneous cooling state (Q3, and Q4 kept
+    whole, not linearised):
+
+        zeta_i* = -2 theta_i pi^-1/2 sum_j x_j s_ij^2 sum_pq w_p w_q I2_one(p, q),
+        R_i,4   = theta_i^2 [2 zeta_i* <V^4>_i + pi^-1/2 sum_j x_j s_ij^2 sum_pq w_p w_q I4_one(p, q)],
+
+    with <V^4>_i = (1 + a2_i) 15/(4 theta_i^2) and I2_one, I4_one the isotropic
+    Gaussian pair's integrals (granf/_closures.py's pair_unlike at C = 0, exact
+    there). Where a2_i < 0, as it is near alpha = 1, the quadrature's two
+    nodes are a complex-conjugate pair: the moments are the analytic
+    continuation of the same formulas and come out real (the imaginary parts
+    cancel to round-off and are dropped)."""
+    from .._closures import UNLIKE_NAMES, pair_unlike     # NumPy's: it takes complex temperatures
+    m = lane.m
+    a11, a22, a12 = lane.coefficient_args[6:]
+    _, _, th1, th2, _, _ = kinematics(lane, lg, True)
+    pops = []
+    for th, a2 in ((th1, a2_1), (th2, a2_2)):
+        w, ea, eb = (complex(v) for v in two_point_rule(complex(a2)))
+        pops.append([(w, th / (1 + ea)), (1 - w, th / (1 + eb))])
+    i2, i4 = UNLIKE_NAMES.index("I2_one"), UNLIKE_NAMES.index("I4_one")
+    mu = ((0.5, m.mu21), (m.mu12, 0.5))
+    alpha = ((a11, a12), (a12, a22))
+    size = ((m.sigma11_over_sigma12, 1.0), (1.0, m.sigma22_over_sigma12))
+    out = []
+    for i, th, a2 in ((0, th1, a2_1), (1, th2, a2_2)):
+        e2 = e4 = 0j
+        for j in (0, 1):
+            f = (m.x1, m.x2)[j] * size[i][j] ** 2 / _ROOT_PI
+            for wp, tp in pops[i]:
+                for wq, tq in pops[j]:
+                    c = pair_unlike(np.complex128(tp), np.complex128(tq), mu[i][j], alpha[i][j])
+                    e2 += f * wp * wq * c[i2]
+                    e4 += f * wp * wq * c[i4]
+        zeta = -2 * th * e2.real
+        out.append((zeta, th**2 * (2 * zeta * (1 + a2) * 15 / (4 * th**2) + e4.real)))
+    return out[0][0], out[1][0], out[0][1], out[1][1]
+
+
+def cooling_state(lane: Lane, start: tuple[float, float, float], tol: float = 1e-13,
+                  iterations: int = 40) -> tuple[np.ndarray, bool]:
+    """The homogeneous cooling state: zeta_1* = zeta_2* and R_1,4 = R_2,4 = 0
+    in u = (log gamma, a2_1, a2_2), by Newton's method with a forward-
+    difference Jacobian from `start` (quadratic-a2's state, the same to first
+    order in a2). Returns (u, converged)."""
+    def F(u):
+        z1, z2, r1, r2 = cooling_balances(lane, *u)
+        return np.array([z1 - z2, r1, r2])
+    u = np.array(start, dtype=float)
+    final = False
+    for _ in range(iterations):
+        R = F(u)
+        J = np.empty((3, 3))
+        for k in range(3):
+            v = u.copy()
+            h = 1e-7 * max(abs(u[k]), 1e-3)
+            v[k] += h
+            J[:, k] = (F(v) - R) / h
+        try:
+            step = np.linalg.solve(J, -R)
+        except np.linalg.LinAlgError:
+            return u, False
+        u = u + step
+        if not np.all(np.isfinite(u)):
+            return u, False
+        if final:
+            return u, True
+        # floors: log gamma 1 and a2 1e-2, so that steps at round-off (a2 crosses 0 near alpha = 0.71) count
+        final = bool(np.all(np.abs(step) <= tol * np.maximum(np.abs(u), [1.0, 1e-2, 1e-2])))
+    return u, False
+
+
+def stability_jacobian(lane: Lane, z, relative: float = 1e-3) -> np.ndarray:
+    """dR/dz (10 x 10) by central differences, batched, for the linear
+    stability (closures.growth_rate). Newton's forward differences (steps of
+    1e-7) carry the residuals' round-off, 1e-16 absolute, divided by the
+    step: near elastic that is the size of the slow mode itself (-zeta*,
+    O(1 - alpha)). Steps of 1e-3 (relative, with Newton's floors) leave
+    1e-6 of truncation instead: the slow mode to 1% at 1 - alpha = 1e-6."""
+    z = np.asarray(z, dtype=float)
+    steps = relative * np.maximum(np.abs(z), 1e-3)
+    steps[-1] = relative * (1.0 + abs(z[-1]))
+    batch = np.repeat(z[:, None], 20, axis=1)
+    for k in range(10):
+        batch[k, 2 * k] += steps[k]
+        batch[k, 2 * k + 1] -= steps[k]
+    R = residuals(lane, list(batch))
+    return (R[:, 0::2] - R[:, 1::2]) / (2 * steps)
