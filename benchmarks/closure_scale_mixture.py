@@ -1,7 +1,9 @@
 """A trial function with a tail of its own, measured over the validity map
-(issue 18: the best closure's P_zz* misses 1.5% at mu = 1, w = 2,
-alpha = 0.6). Not a speed benchmark, and not a closure granf solves: a
-measurement of where the next closure could come from. Needs SymPy (it
+(issue 18: quadratic-a2-strict's P_zz* misses 1.5% at mu = 1, w = 2,
+alpha = 0.6). Not a speed benchmark: the measurement that led to the
+registered closure scale-mixture-a2 (granf/theory/scale_mixture.py, which is
+--tail inverse-gamma --exact, solved by granf), with the variants it was
+chosen from. Needs SymPy (it
 derives the Gaussian pairs' <V^6> integrals, or with --split their
 <V^2 V_k V_l> ones: two to four minutes; --derived FILE caches the result).
 
@@ -69,7 +71,7 @@ def derive(split: bool = False, exact: bool = False) -> str:
     derivation (a2 = a3 = 0 in quadratic-a2-a3's). split: instead the pairs'
     integrals of V_k V_l, V^4 and V^2 V_k V_l (B_KEYS) and the streaming
     moments of the <V^2 V_k V_l> balances, from quadratic-a2-b's at a2 = b = 0.
-    exact: also the integrands of exact_pair (derive_exact_pair)."""
+    exact: a banner only (exact_pair is granf's, generated from theory/gaussian_pairs.py)."""
     import sympy as sp
     from sympy.printing.pycode import pycode
 
@@ -85,62 +87,11 @@ def derive(split: bool = False, exact: bool = False) -> str:
         rep, (red,) = sp.cse(pm[k].subs(zero))
         lines.append(f"def pm_{k}({', '.join(map(str, (theta_i, theta_j, mu_ji, alpha, *cs)))}):")
         lines += [f"    {s} = {pycode(v)}" for s, v in rep] + [f"    return {pycode(red)}"]
-    if exact:
-        lines += derive_exact_pair()
     mom = c.moments_of_trial(name)
     for k in (("V2VxVy", "XY_xx", "XY_yy", "XY_xy", "V2_yy") if split else ("V2VxVy", "V4VxVy")):
         lines.append(f"def mom_{k}(theta_i, {', '.join(map(str, cs[:3]))}):")
         lines.append(f"    return {pycode(mom[k].subs(zero))}")
     return "\n".join(lines) + "\n"
-
-
-def gaussian_expectation(expr, xi, B):
-    """E over xi ~ N(0, B) of a polynomial in xi: Isserlis' sum over pairings."""
-    import sympy as sp
-
-    def pairings(idx):
-        if not idx:
-            return sp.Integer(1)
-        rest = idx[1:]
-        return sum((B[idx[0]][rest[k]] * pairings(rest[:k] + rest[k + 1:]) for k in range(len(rest))),
-                   sp.Integer(0))
-    out = sp.Integer(0)
-    for exps, coeff in sp.Poly(sp.expand(expr), *xi).terms():
-        idx = [k for k in range(3) for _ in range(exps[k])]
-        if len(idx) % 2 == 0:
-            out += coeff * pairings(idx)
-    return sp.expand(out)
-
-
-def derive_exact_pair() -> list[str]:
-    """Source of ex_KEY(n, An, B, mu_ji, alpha_ij) -> {power p of |g|: its
-    coefficient}, for the keys of PAIR_KEYS: the hemisphere integrals of
-    theory/closures.py (int ds Theta(s.g)(s.g)[h(V1'') - h(V1)], polynomial
-    in V1, g, |g|) with V1 = A g + xi averaged over xi ~ N(0, B), and
-    g = |g| n. exact_pair takes the mean over g from them."""
-    import sympy as sp
-    from sympy.printing.pycode import pycode
-
-    from theory import closures as c
-    from theory import sonine
-
-    xi = sp.symbols("xi0:3", real=True)
-    n, An = sp.symbols("n0:3", real=True), sp.symbols("An0:3", real=True)
-    b = sp.symbols("B00 B01 B02 B11 B12 B22", real=True)
-    B = [[b[0], b[1], b[2]], [b[1], b[3], b[4]], [b[2], b[4], b[5]]]
-    g = sp.Symbol("g", positive=True)
-    args = ", ".join(map(str, (*n, *An, *b, sonine.mu_ji, sonine.alpha)))
-    lines = []
-    for key, e in c.hemisphere_integrals(False).items():
-        e = e.subs({v: An[k] * g + xi[k] for k, v in enumerate(sonine.V1_SYMBOLS)}, simultaneous=True)
-        e = e.subs({**{sonine.X[k]: g * n[k] for k in range(3)}, sonine.r: g}, simultaneous=True)
-        by_power = sp.collect(gaussian_expectation(e, xi, B), g, evaluate=False)
-        powers = [sp.degree(k, g) for k in by_power]
-        rep, reduced = sp.cse(list(by_power.values()))
-        lines.append(f"def ex_{key}({args}):")
-        lines += [f"    {x} = {pycode(v)}" for x, v in rep]
-        lines.append("    return {" + ", ".join(f"{d}: {pycode(v)}" for d, v in zip(powers, reduced)) + "}")
-    return lines
 
 
 def _load(source: str) -> None:
@@ -152,53 +103,21 @@ def _load(source: str) -> None:
 
 # --- exact Gaussian pairs (--exact): every order in C ------------------------------------
 
-def _directions(n_cos=48, n_phi=96):
-    """Unit vectors and weights of a product rule on the sphere: Gauss-Legendre
-    in cos(theta), uniform in phi (the integrands are smooth and periodic)."""
-    x, w = np.polynomial.legendre.leggauss(n_cos)
-    phi = np.linspace(0, 2 * math.pi, n_phi, endpoint=False)
-    ct, ph = np.meshgrid(x, phi, indexing="ij")
-    st = np.sqrt(1 - ct**2)
-    n = np.stack([st * np.cos(ph), st * np.sin(ph), ct]).reshape(3, -1)
-    return n, np.outer(w, np.full(n_phi, 2 * math.pi / n_phi)).reshape(-1)
-
-
-_DIRECTIONS = _directions()
-
-
 def covariance(theta, C):
     """<V V> of an anisotropic Gaussian: (I + C)/(2 theta), C = (xx, yy, xy)."""
     return np.array([[1 + C[0], C[2], 0], [C[2], 1 + C[1], 0], [0, 0, 1 - C[0] - C[1]]]) / (2 * theta)
 
 
-def _radial(d, q):
-    """int_0^inf r^(2 + d) exp(-q r^2 / 2) dr."""
-    return 0.5 * (2 / q) ** ((d + 3) / 2) * math.gamma((d + 3) / 2)
-
-
 PAIR_KEYS = ("xx", "yy", "zz", "xy", "V4")
 
 
-def exact_pair(ti, tj, mu, alpha, Ci, Cj, directions=None):
+def exact_pair(ti, tj, mu, alpha, Ci, Cj, nodes=None):
     """The pair integrals of V_k V_l (xx, yy, zz, xy) and of V^4, as pm_*, but
-    exact for two anisotropic Gaussians (every order in C). Given g = V1 - V2,
-    V1 = A g + xi with xi ~ N(0, B) (A = S1 Sg^-1, B = S1 - S1 Sg^-1 S1,
-    Sg = S1 + S2); the hemisphere integrals averaged over xi are derived
-    (ex_KEY: each power p of |g| with its coefficient, in n = g/|g|, A n and
-    B); the mean over g is a rule over directions n of the radial integrals
-    int r^(2 + p) exp(-r^2 n.Sg^-1.n / 2) dr."""
-    n, w = _DIRECTIONS if directions is None else directions
-    S1, S2 = covariance(ti, Ci), covariance(tj, Cj)
-    Sgi = np.linalg.inv(S1 + S2)
-    A, B = S1 @ Sgi, S1 - S1 @ Sgi @ S1
-    q = np.einsum("ki,kl,li->i", n, Sgi, n)
-    norm = w / ((2 * math.pi) ** 1.5 * math.sqrt(np.linalg.det(S1 + S2)))
-    args = (*n, *(A @ n), B[0, 0], B[0, 1], B[0, 2], B[1, 1], B[1, 2], B[2, 2], mu, alpha)
-    out = []
-    for key in PAIR_KEYS:
-        terms = _F["ex_" + key](*args)
-        out.append(sum(np.sum(coef * _radial(p, q) * norm) for p, coef in terms.items()))
-    return np.array(out)
+    exact for two anisotropic Gaussians (every order in C): granf's
+    granf.theory.gaussian_pairs (Eqs. G1-G2 of theory/gaussian_pairs.py), which
+    the registered closure scale-mixture-a2 solves with."""
+    from granf.theory.gaussian_pairs import NODES, pair_integrals
+    return pair_integrals(covariance(ti, Ci), covariance(tj, Cj), mu * (1 + alpha), nodes or NODES)
 
 
 TAILS = {"gamma": lambda a2: 2 * a2, "inverse-gamma": lambda a2: 4 * a2 / (1 - a2)}
@@ -243,7 +162,7 @@ def check_exact_pair(samples=2_000_000, chunks=15, seed=7):
     C / 20, where they differ at third order in C (relative 1e-4); (3) a Monte
     Carlo estimate of the same integrals at the heavy species of mu = 10,
     alpha = 0.6 (C_xx = 0.78) with the hot light one, within 4 standard
-    errors; (4) a finer direction rule. Returns the four largest deviations
+    errors; (4) a finer u-rule (40 nodes). Returns the four largest deviations
     (relative; (3) in standard errors), how far second order is off at C,
     and how far its yy integral is off for the heavy species' own pair."""
     Ci, Cj = np.array([0.782, -0.417, -0.590]), np.array([0.250, -0.136, -0.368])
@@ -271,8 +190,8 @@ def check_exact_pair(samples=2_000_000, chunks=15, seed=7):
     mc, se = acc.mean(axis=0), acc.std(axis=0, ddof=1) / math.sqrt(chunks)
     ex = exact_pair(*pair, Ci, Cj)
     monte_carlo = np.max(np.abs(ex - mc) / se)
-    finer = np.max(np.abs(exact_pair(*pair, Ci, Cj, _directions(96, 192)) / ex - 1))
-    assert zero < 1e-12 and small < 1e-3 and monte_carlo < 4 and finer < 1e-12, (zero, small, monte_carlo, finer)
+    finer = np.max(np.abs(exact_pair(*pair, Ci, Cj, nodes=40) / ex - 1))
+    assert zero < 1e-12 and small < 1e-3 and monte_carlo < 4 and finer < 1e-10, (zero, small, monte_carlo, finer)
     # the heavy species' hot and cold populations there (a like pair: mu = 1/2)
     like = (3.54, 8.27, 0.5, 0.6)
     yy = (_F["pm_yy"](*like, *Ci, *Ci) / exact_pair(*like, Ci, Ci)[1] - 1)
@@ -568,7 +487,7 @@ def main():
     if args.exact:
         _load(source)
         z, sm, mc, fine, trunc, yy = check_exact_pair()
-        rows.append(("exact_pair: against pm_* at C = 0, at C/20; Monte Carlo at C_xx = 0.78; a finer rule",
+        rows.append(("exact_pair: against pm_* at C = 0, at C/20; Monte Carlo at C_xx = 0.78; a finer u-rule",
                      f"{z:.1e}, {sm:.1e} (third order), {mc:.1f} standard errors, {fine:.1e}; "
                      f"second order there is {trunc:.2%} off, and {yy:+.1%} in the yy integral of the "
                      f"heavy species' own pair"))

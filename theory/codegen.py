@@ -304,14 +304,18 @@ def render_formulas_md() -> str:
     return "\n".join(lines)
 
 
+def _md_banner(source: str) -> str:
+    """The generated-file banner as a Markdown comment (its first line)."""
+    return "<!-- " + BANNER.format(source=source, version=sp.__version__).strip().lstrip("# ") + " -->"
+
+
 @lru_cache(maxsize=None)
 def render_closures_md() -> str:
     """docs/formulas/closures.md: the closures' equations and their pair
     coefficients, from theory/closures.py."""
     cl = closures
     tex = sp.latex
-    lines = ["<!-- " + BANNER.format(source="theory/closures.py", version=sp.__version__).strip().lstrip("# ")
-             + " -->", "", "# Closures beyond first Sonine, regenerated from the derivation", "",
+    lines = [_md_banner("theory/closures.py"), "", "# Closures beyond first Sonine, regenerated from the derivation", "",
              "Written by `granf derive` from `theory/closures.py`; the module docstring gives the choices and "
              "the literature. Reduced units of the paper: velocities in $v_0$, $f_i$ normalised to one, "
              "$\\theta_i = 1/(\\gamma_i \\mu_{ji})$, $C_i = P_i^*/\\gamma_i - I$, $a^* = a/\\nu$.", "",
@@ -358,8 +362,7 @@ def render_scale_mixture_md() -> str:
     function, equations and exact pair integrands, from theory/gaussian_pairs.py."""
     gp = gaussian_pairs
     tex = sp.latex
-    lines = ["<!-- " + BANNER.format(source="theory/gaussian_pairs.py", version=sp.__version__).strip().lstrip("# ")
-             + " -->", "", "# scale-mixture-a2: exact Gaussian pairs, regenerated from the derivation", "",
+    lines = [_md_banner("theory/gaussian_pairs.py"), "", "# scale-mixture-a2: exact Gaussian pairs, regenerated from the derivation", "",
              "Written by `granf derive` from `theory/gaussian_pairs.py` (the derivation) and solved by "
              "`granf/theory/scale_mixture.py`; the choices and the measurements are in "
              "`docs/guide/closures.md`. Units as in [the closures' formulas](closures.md).", "",
