@@ -1,4 +1,4 @@
-"""The steady-shear equations of the scale-mixture-a2 closure.
+"""The equations of the scale-mixture-a2 closure: steady shear and homogeneous cooling.
 
 Each species i is a scale mixture of two anisotropic Gaussians with one
 anisotropy C_i: a share w_i at temperature T_i (1 + e_a), the rest at
@@ -9,8 +9,8 @@ tail; w_i follows from a2_i alone, with no fitted constant (two_point_rule):
 
     e_a, e_b = (r +- sqrt(r^2 + 4 a2_i))/2,  r = 4 a2_i/(1 - a2_i),  w_i = -e_b / sqrt(r^2 + 4 a2_i).
 
-Where a2_i < 0 (a nearly elastic species beside a dissipative one in shear,
-and the cooling state at alpha > 0.7) the two nodes are a complex-conjugate
+Where a2_i < 0 (in shear a heavy tracer in a nearly elastic bath; the
+cooling state at alpha > 0.71) the two nodes are a complex-conjugate
 pair: the moments are the analytic continuation of the same formulas, and
 real. To first order in a2 the scale mixture is the Sonine one
 (sum_p w_p f_M(T_p) = f_M [1 + a2 S2] + O(a2^2)), so it shares quadratic-a2's
@@ -45,12 +45,12 @@ from .gaussian_pairs import pair_integrals_of_components
 __all__ = ["NEAR_ELASTIC", "RESIDUALS", "too_near_elastic", "two_point_rule", "residuals", "residuals_and_jacobian", "stability_jacobian",
            "fourth_moment", "cooling_balances", "cooling_state"]
 
-# Within this of elastic (every pair; 1 - 1e-5 is evaluated) the closure is not evaluated. Its pair integrals are O(1)
-# sums whose balance is O(1 - alpha), so in floating point its equations keep ~1e-16/(1 - alpha)
-# relative (1e-10 at 1 - 1e-6, checked at 50 digits), and its small unknowns (C ~ (1 - alpha)^1/2,
-# a2 ~ 1 - alpha) less: at 1 - 1e-6 Newton's steps stall at 1e-7 of them for some grid mixtures
-# (mass ratio 1e3, size ratio 10). quadratic-a2-strict, which differs from it at O((1 - alpha)^1/2),
-# has cancellation-free forms there.
+# Within this of elastic (every pair; 1 - 1e-5 is evaluated) the closure is not evaluated. Its pair
+# integrals are O(1) sums whose balance is O(1 - alpha), so in floating point its equations keep
+# ~1e-16/(1 - alpha) relative (1e-10 at 1 - 1e-6, checked at 50 digits), and its small unknowns
+# (C ~ (1 - alpha)^1/2, a2 ~ 1 - alpha) less: at 1 - 1e-6 Newton's steps stall at 1e-7 of them for
+# some grid mixtures (mass ratio 1e3, size ratio 10). quadratic-a2-strict, which differs from it at
+# O((1 - alpha)^1/2), has cancellation-free forms there.
 NEAR_ELASTIC = 5e-6
 RESIDUALS = ("R1_xx", "R1_yy", "R1_zz", "R1_xy", "R1_4", "R2_xx", "R2_yy", "R2_zz", "R2_xy", "R2_4")
 _ROOT_PI = math.sqrt(math.pi)
@@ -110,7 +110,7 @@ _I, _P, _J, _Q = (np.array(v) for v in zip(*[(i, p, j, q) for i in (0, 1) for p 
 
 def _collisions(lane: Lane, z):
     """coll_i (the 5 components of gaussian_pairs.KEYS), shape (2 species, 5, ...),
-    and _populations' output."""
+    and each species' theta_i."""
     m = lane.m
     a11, a22, a12 = (np.asarray(v, dtype=float) for v in lane.coefficient_args[6:])
     theta, share, entries = _populations(lane, z)
