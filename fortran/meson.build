@@ -18,3 +18,26 @@ kernel_wrappers = custom_target('_kernelmodule',
   command: [py, '-m', 'numpy.f2py', '@INPUT0@', '-m', '_kernel', '--lower',
             '--build-dir', '@OUTDIR@', '--f2cmap', '@INPUT1@'],
 )
+
+# The theory's compiled paths (the scale-mixture closure's pair integrals):
+# another extension, so that neither boundary carries the other's concern.
+# granf_pair_integrands.f90 is generated from theory/gaussian_pairs.py.
+theory_fortran = files(
+  'granf_kinds.f90',
+  'granf_pair_integrands.f90',
+  'granf_gaussian_pairs.f90',
+  'granf_theory_api.f90',
+)
+theory_wrappers = custom_target('_theory_kernelmodule',
+  input: ['granf_theory_api.f90', '.f2py_f2cmap'],
+  output: ['_theory_kernelmodule.c', '_theory_kernel-f2pywrappers2.f90'],
+  command: [py, '-m', 'numpy.f2py', '@INPUT0@', '-m', '_theory_kernel', '--lower',
+            '--build-dir', '@OUTDIR@', '--f2cmap', '@INPUT1@'],
+)
+py.extension_module('_theory_kernel',
+  [theory_fortran, theory_wrappers],
+  fortran_args: fortran_args,
+  dependencies: [py_dep, fortranobject_dep],
+  install: true,
+  subdir: 'granf',
+)

@@ -11,8 +11,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1] / "granf"
 # Private *modules* are imported by name (the extension and the generated
-# code: granf._kernel, granf._sonine, granf._series); their names are not.
-PRIVATE_MODULES = {"granf._kernel", "granf._sonine", "granf._series", "granf.__main__"}
+# code: granf._kernel, granf._theory_kernel, granf._sonine, granf._series); their names are not.
+PRIVATE_MODULES = {"granf._kernel", "granf._theory_kernel", "granf._sonine", "granf._series", "granf.__main__"}
 
 
 def _module_name(path: Path) -> str:

@@ -139,3 +139,15 @@ def test_a_singular_point_of_a_curve_fails_alone():
     rhs = np.ones((3, 2))
     out = _solve_each(jac, rhs)
     assert np.array_equal(out[0], [1, 1]) and np.all(np.isnan(out[1])) and np.array_equal(out[2], [0.5, 0.5])
+
+
+@pytest.mark.parametrize("closure", ["quadratic-a2-strict", "scale-mixture-a2"])
+def test_a_diverging_newton_is_said_in_one_line(capsys, closure):
+    """Newton from first Sonine runs off (log gamma beyond +-60) for this
+    heavy, scarce tracer: once an OverflowError traceback from exp(log gamma),
+    now one line and exit status 2."""
+    r = granf_in_process(capsys, "theory", "--closure", closure, "--mass-ratio", "1000", "--concentration-ratio",
+                         "0.001", "--size-ratio", "0.3", "--alpha-11", "0.8", "--alpha-22", "0.6",
+                         "--alpha-12", "0.9999")
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.count("\n") == 1 and "did not converge" in r.stderr, r.stderr

@@ -201,9 +201,9 @@ def test_closures_over_the_grid_are_realizable_or_missing(closure, mu):
         # one with alpha >= 0.999999 or mu = 1, the misses at |log mu| >= 1 and
         # alpha <= 0.99, where Newton from first Sonine does not converge.
         if closure == "scale-mixture-a2":
-            # Not evaluated within NEAR_ELASTIC of elastic: said by NaN. Elsewhere it continues
-            # quadratic-a2-strict's states: measured, 526 of strict's 528 points with alpha < 1 - 1e-6
-            # (the misses at alpha = 0.5, mu = 1e-3, delta = 1e3, w = 0.1 and its mirror image).
+            # Not evaluated within NEAR_ELASTIC of elastic: said by NaN. Elsewhere, measured: 534 of
+            # the 630 points with alpha < 1 - 1e-6, strict 528; 526 of those (the misses at alpha = 0.5,
+            # mu = 1e-3, delta = 1e3, w = 0.1 and its mirror image; 8 points are its alone).
             near = alphas > 1 - scale_mixture.NEAR_ELASTIC
             strict = C.solve_closure_curve(base, alphas, closure="quadratic-a2-strict").ok
             assert near.sum() == 3 and not c.ok[near].any(), (mu, delta, w)

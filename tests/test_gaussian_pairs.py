@@ -154,3 +154,23 @@ def test_covariances_outside_simple_shear_are_refused():
     S[0, 2] = S[2, 0] = 0.01
     with pytest.raises(ValueError, match="xz or yz"):
         pair_integrals(S, S, 0.8)
+
+
+def test_the_compiled_pairs_are_numpys():
+    """fortran/granf_gaussian_pairs.f90 (the solvers' path where every a2 >= 0)
+    against pair_integrals_of_components, checked above against the nested
+    quadrature: every case here and a random batch, to round-off."""
+    from granf._theory_kernel import granf_theory_api as api
+    from granf.theory.gaussian_pairs import pair_integrals_of_components, tangent_rule
+    rng = np.random.default_rng(3)
+    n = 40
+    theta, cxx, cyy, cxy = rng.uniform(0.2, 5, (2, n)), rng.uniform(-0.5, 0.8, (2, n)), \
+        rng.uniform(-0.4, 0.3, (2, n)), rng.uniform(-0.6, 0.1, (2, n))
+    s1, s2 = (np.array([1 + cxx[i], 1 + cyy[i], 1 - cxx[i] - cyy[i], cxy[i]]) / (2 * theta[i]) for i in (0, 1))
+    cases = [_covariances(c) for c in sorted(PAIRS)]
+    s1 = np.column_stack([s1] + [[S[0, 0], S[1, 1], S[2, 2], S[0, 1]] for S, _, _ in cases])
+    s2 = np.column_stack([s2] + [[S[0, 0], S[1, 1], S[2, 2], S[0, 1]] for _, S, _ in cases])
+    k = np.r_[rng.uniform(0.05, 1.95, n), [k for _, _, k in cases]]
+    want = pair_integrals_of_components(tuple(s1), tuple(s2), k)
+    got = api.pair_integrals(s1, s2, k, *tangent_rule())
+    assert np.max(np.abs(got - want) / np.max(np.abs(want), axis=0)) < 1e-14

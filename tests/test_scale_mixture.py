@@ -257,3 +257,26 @@ def test_refused_near_elastic_and_the_reported_a2_is_the_measured_cumulant():
         v4 = sum(p * (np.trace(M) ** 2 + 2 * np.sum(M * M)) for p, M in S)
         s2 = sum(p * np.trace(M) for p, M in S) / 3
         assert s["a2"] == pytest.approx(v4 / (15 * s2**2) - 1 - 2 * np.sum(Cm * Cm) / 15, rel=1e-12)
+
+
+@pytest.mark.parametrize("curve", [False, True])
+def test_the_compiled_residuals_are_numpys(curve):
+    """residuals' compiled path (every a2 >= 0; fortran/granf_gaussian_pairs.f90)
+    against its NumPy one at random unknowns: one mixture, and a curve's
+    alphas along the last axis of a 2-d batch (as the curve's Newton has them)."""
+    rng = np.random.default_rng(5)
+    shape = (3, 7)
+    z = [rng.uniform(-0.4, 0.6, shape), rng.uniform(-0.3, 0.2, shape), rng.uniform(-0.6, 0.0, shape),
+         rng.uniform(-0.4, 0.6, shape), rng.uniform(-0.3, 0.2, shape), rng.uniform(-0.6, 0.0, shape),
+         rng.uniform(0, 0.4, shape), rng.uniform(0, 0.4, shape), rng.uniform(0.2, 1.5, shape),
+         rng.uniform(-2, 2, shape)]
+    m = Mixture(4.0, 0.5, 2.0, 0.7, 0.8, 0.9)
+    alphas = np.linspace(0.5, 0.95, shape[-1])
+    lane = Lane(m, alphas, alphas[::-1], 0.6 + 0 * alphas) if curve else Lane(m, *m.alphas)
+    want = sm.residuals(lane, z, compiled=False)
+    got = sm.residuals(lane, z)
+    assert got.shape == want.shape == (10,) + shape
+    assert np.max(np.abs(got - want)) < 1e-14 * np.max(np.abs(want))
+    # a float and arrays mixed broadcast as in NumPy
+    z[8] = 0.7
+    assert np.max(np.abs(sm.residuals(lane, z) - sm.residuals(lane, z, compiled=False))) < 1e-14 * np.max(np.abs(want))

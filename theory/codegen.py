@@ -244,6 +244,69 @@ def render_gaussian_pairs() -> str:
     return out
 
 
+def fortran_subroutine_body(args: Sequence[sp.Symbol], outputs: dict[str, sp.Expr], target: str) -> list[str]:
+    """Declarations and statements of a Fortran routine computing `outputs`
+    (in order) into target(1..n) from scalar `args`, with common
+    subexpressions eliminated; pi is granf_kinds' parameter."""
+    pi = sp.Symbol("pi")
+    names = list(outputs)
+    replacements, reduced = sp.cse([outputs[k].subs(sp.pi, pi) for k in names], symbols=sp.numbered_symbols("t"),
+                                   optimizations="basic", order="canonical")
+    def fc(expr, lhs):
+        return sp.fcode(expr, assign_to=lhs, standard=2008, source_format="free").splitlines()
+    temps = [str(sym) for sym, _ in replacements]
+    lines = []
+    for chunk in range(0, len(temps), 16):
+        lines.append("real(dp) :: " + ", ".join(temps[chunk:chunk + 16]))
+    for sym, expr in replacements:
+        lines += fc(expr, sym)
+    for n, expr in enumerate(reduced, start=1):
+        lines += fc(expr, sp.Symbol(f"{target}{n})" if target.endswith(", ") else f"{target}({n})"))
+    return lines
+
+
+@lru_cache(maxsize=None)
+def render_pair_integrands_f90() -> str:
+    """fortran/granf_pair_integrands.f90: the integrands of
+    granf/_gaussian_pairs.py as a pure Fortran routine, for the compiled
+    pair integrals of the scale-mixture closure (fortran/granf_gaussian_pairs.f90)."""
+    gp = gaussian_pairs
+    args = [gp.LAMBDA[a, b] for a, b in gp.LAMBDA_ENTRIES]
+    horner = {key: sp.horner(sp.Poly(v, gp.K).as_expr(), wrt=gp.K) for key, v in gp.tilted_integrands().items()}
+    body = fortran_subroutine_body(args + [gp.K], horner, "h(i, ")
+    names = ", ".join(str(a) for a in args)
+    lines = [BANNER.format(source="theory/gaussian_pairs.py", version=sp.__version__).replace("#", "!", 1).rstrip(),
+             "!> Integrands E_u[P] of Eq. (G1), the exact collision integrals of two",
+             "!> anisotropic Gaussians: granf/_gaussian_pairs.py's tilted_integrands, in Fortran.",
+             "module granf_pair_integrands",
+             "  use granf_kinds, only: dp, pi",
+             "  implicit none",
+             "  private",
+             "  public :: tilted_integrands, n_keys, n_entries",
+             "",
+             f"  integer, parameter :: n_keys = {len(gp.KEYS)}        ! h = " + ", ".join(gp.KEYS),
+             f"  integer, parameter :: n_entries = {len(args)}    ! L_ab of Lambda_u (Eq. G2), in the order of L below",
+             "",
+             "contains",
+             "",
+             "  !> E_u[P_h] for h in (" + ", ".join(gp.KEYS) + ") at n points (the u-rule's nodes):",
+             "  !> L(i, :) = (" + names + ")",
+             "  !> (0-2 V1, 3-5 g), k = mu_ji (1 + alpha_ij). One loop over the points, so that",
+             "  !> the compiler vectorises it.",
+             "  pure subroutine tilted_integrands(n, L, k, h)",
+             "    integer, intent(in) :: n",
+             "    real(dp), intent(in) :: L(n, n_entries), k",
+             "    real(dp), intent(out) :: h(n, n_keys)",
+             "    real(dp) :: " + names]
+    lines += ["    " + line for line in body[:next(i for i, l in enumerate(body) if not l.startswith("real("))]]
+    lines += ["    integer :: i", "    do i = 1, n"]
+    lines += [f"      {a} = L(i, {n})" for n, a in enumerate(args, start=1)]
+    lines += ["      " + line for line in body if not line.startswith("real(")]
+    lines += ["    end do"]
+    lines += ["  end subroutine tilted_integrands", "", "end module granf_pair_integrands", ""]
+    return "\n".join(lines)
+
+
 def _latex_sections():
     """(title, [(label, latex)]) for Appendices A, B and C."""
     like, unlike = sonine.species_coefficients(True), sonine.species_coefficients(False)
@@ -402,6 +465,7 @@ GENERATORS: dict[str, Callable[[], str]] = {
     "granf/_series.py": render_series,
     "granf/_closures.py": render_closures,
     "granf/_gaussian_pairs.py": render_gaussian_pairs,
+    "fortran/granf_pair_integrands.f90": render_pair_integrands_f90,
     "docs/formulas/closures.md": render_closures_md,
     "docs/formulas/scale-mixture.md": render_scale_mixture_md,
     "docs/formulas/formulas.tex": render_formulas_tex,
@@ -428,7 +492,7 @@ def generate(root: Path, only: Sequence[str] | None = None, progress: Callable[[
     return written
 
 
-GENERATED_PLACES = (("granf", "*.py"), ("docs/formulas", "*"))
+GENERATED_PLACES = (("granf", "*.py"), ("fortran", "*.f90"), ("docs/formulas", "*"))
 
 
 def generated_files(root: Path) -> set[str]:

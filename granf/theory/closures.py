@@ -12,7 +12,8 @@ scale-mixture-a2
               each species a scale mixture of two anisotropic Gaussians whose
               share follows from a2_i (an inverse-gamma law's two-point rule),
               the pair integrals exact at every order in C (scale_mixture.py,
-              gaussian_pairs.py); continued from quadratic-a2-strict's state.
+              gaussian_pairs.py, compiled in fortran/granf_gaussian_pairs.f90);
+              from the first-Sonine state, else through quadratic-a2-strict's.
               best: the closest to DSMC over the validity map.
 
 The generated closures' shear equations are 8 (10) polynomial equations in C_1, C_2 (xx, yy,
@@ -37,7 +38,7 @@ from . import scale_mixture
 from ..errors import InputError
 from ..mixture import Mixture
 from ..vocabulary import BEST_CLOSURE, CLOSURES
-from .equations import Lane, kinematics, steady_terms
+from .equations import LOG_GAMMA_LIMIT, Lane, kinematics, steady_terms
 from .shear import TheoryResult, solve, solve_curve
 from .roots import SCAN_POINTS, brentq, physical_range
 
@@ -48,6 +49,7 @@ __all__ = ["CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "ClosureCurve", 
 BEST = BEST_CLOSURE
 _MAX_ITERATIONS = 40
 _TOL = 1e-9   # a relative Newton step this small is followed by one last step, which resolves the root
+_START_TOL = 1e-4   # the same for a state that only starts another closure's Newton
 
 
 def _scale(z):
@@ -147,13 +149,16 @@ def _jacobian_scalar(lane: Lane, closure: str, z: np.ndarray) -> tuple[np.ndarra
     return R, jac
 
 
-def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False) -> tuple[np.ndarray, bool, np.ndarray]:
+def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False,
+                   tol: float = _TOL) -> tuple[np.ndarray, bool, np.ndarray]:
     """Newton on the whole system: (z, converged, the Jacobian of the last
     step). Converged means a step within _TOL followed by one more, so that
     Jacobian is at the root to round-off (growth_rate reuses it; for
     scale-mixture-a2 it is the Jacobian where the steps fell below 1e-3, and
     the chord steps from there converge as fast, each at one residual). hold_a2:
-    the a2's stay at their start and the <V^4> balances are left out."""
+    the a2's stay at their start and the <V^4> balances are left out. tol:
+    a looser one where the root is only a start (one step past a relative
+    step of 1e-4 leaves ~1e-8)."""
     z = np.array(start, dtype=float)
     held = (6, 7) if hold_a2 else ()                               # z[6:8] are a2_1, a2_2
     rows = [k for k, name in enumerate(residual_names(closure)) if not (hold_a2 and name.endswith("_4"))]
@@ -172,11 +177,11 @@ def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False)
         except np.linalg.LinAlgError:
             return z, False, jac
         z = z + step
-        if not np.all(np.isfinite(z)):
+        if not np.all(np.isfinite(z)) or abs(z[-1]) > LOG_GAMMA_LIMIT:     # diverging (exp(log gamma) would overflow)
             return z, False, jac
         if final:
             return z, True, jac
-        final = bool(np.all(np.abs(step) <= _TOL * _scale(z)))
+        final = bool(np.all(np.abs(step) <= tol * _scale(z)))
         chord = closure == SCALE_MIXTURE and bool(np.all(np.abs(step) <= 1e-3 * _scale(z)))
     return z, False, jac
 
@@ -300,7 +305,7 @@ def _newton_vector(lane: Lane, closure: str, start: list, drop: int | None = Non
                     step[:-1] = _solve_each(jac[:, keep, :-1], -R[keep].T).T
         step[:, done] = 0.0
         z = z + step
-        done |= final
+        done |= final | ~np.all(np.isfinite(z), axis=0)      # a diverged point ends there, not ok
         final = np.all(np.abs(step) <= _TOL * _scale(z), axis=0) & ~done
         if done.all():
             break
@@ -403,14 +408,19 @@ def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndar
     _check_closure(closure)
     start = solve(mixture)
     lane = Lane(mixture, *mixture.alphas)
-    if closure == SCALE_MIXTURE:      # continued from quadratic-a2-strict's state, whose a2 > 0 in shear
+    if closure == SCALE_MIXTURE:
         if scale_mixture.too_near_elastic(lane):
             raise InputError(f"the {closure} closure is not evaluated within {scale_mixture.NEAR_ELASTIC:g} of "
                              "elastic (every 1 - alpha_ij): in floating point its collision integrals would lose "
                              f"their digits there; {_STRICT}, within (1 - alpha)^1/2 of it, is exact there")
-        z, ok, jac = _newton_scalar(lane, _STRICT, _start(start, _STRICT))
-        if ok:
-            z, ok, jac = _newton_scalar(lane, closure, list(z))
+        # From the first-Sonine state (a2 = 0), and where Newton does not converge from there, through
+        # quadratic-a2-strict's state: over 1035 grid mixtures (mass ratios 0.01-1000, alphas 0.5-0.99999)
+        # each path converged where the other did not for some, and both to the same root wherever both did.
+        z, ok, jac = _newton_scalar(lane, closure, _start(start, closure))
+        if not ok:
+            z, ok, jac = _newton_scalar(lane, _STRICT, _start(start, _STRICT), tol=_START_TOL)
+            if ok:
+                z, ok, jac = _newton_scalar(lane, closure, list(z))
     else:
         z, ok, jac = _newton_scalar(lane, closure, _start(start, closure))
     if not ok:
@@ -425,8 +435,8 @@ def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndar
 def solve_closure(mixture: Mixture, closure: str = BEST, *, every_state: bool = False) -> ClosureShear:
     """The steady shear state of `mixture` in `closure` (quadratic,
     quadratic-a2, quadratic-a2-strict or scale-mixture-a2), continued by Newton's method from the
-    first-Sonine state that `solve` selects (the one reached from equipartition; scale-mixture-a2
-    from quadratic-a2-strict's state continued from there), with its
+    first-Sonine state that `solve` selects (the one reached from equipartition; scale-mixture-a2,
+    where Newton does not converge from there, through quadratic-a2-strict's state), with its
     linear stability (growth_rate). every_state=True also scans for every
     other steady state (closure_steady_states; 30-200 ms here). Raises
     InputError when Newton does not converge or the state is not realizable
@@ -550,11 +560,16 @@ def solve_closure_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, clo
     start = solve_curve(mixture, alpha, alpha_11=alpha_11, alpha_22=alpha_22, alpha_12=alpha_12)
     lane = Lane(mixture, start.alpha_11, start.alpha_22, start.alpha_12)
     with np.errstate(all="ignore"):      # a point that diverges ends not ok, said by NaN
-        if closure == SCALE_MIXTURE:     # continued from quadratic-a2-strict's states
-            base, strict_ok = _newton_vector(lane, _STRICT, _start(start, _STRICT))
-            usable = np.asarray(strict_ok & ~scale_mixture.too_near_elastic(lane))
-            z, ok = _newton_vector(lane, closure, list(np.where(usable, base, np.nan)))
-            ok = ok & usable
+        if closure == SCALE_MIXTURE:     # as _selected: from first Sonine, else through quadratic-a2-strict
+            far = np.broadcast_to(~scale_mixture.too_near_elastic(lane), np.shape(start.gamma))
+            z, ok = _newton_vector(lane, closure, [np.where(far, v, np.nan) for v in _start(start, closure)])
+            ok = ok & far
+            if not ok[far].all():
+                base, strict_ok = _newton_vector(lane, _STRICT, _start(start, _STRICT))
+                retry = far & ~ok & strict_ok
+                again, again_ok = _newton_vector(lane, closure, list(np.where(retry, base, np.nan)))
+                z = np.where(retry & again_ok, again, z)
+                ok = ok | (retry & again_ok)
         else:
             z, ok = _newton_vector(lane, closure, _start(start, closure))
         q = _state(lane, closure, z)

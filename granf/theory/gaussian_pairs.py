@@ -24,7 +24,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .._gaussian_pairs import KEYS, LAMBDA_ENTRIES, tilted_integrands
 
-__all__ = ["KEYS", "NODES", "pair_integrals", "pair_integrals_of_components", "shear_covariance"]
+__all__ = ["KEYS", "NODES", "pair_integrals", "pair_integrals_of_components", "shear_covariance", "tangent_rule"]
 
 NODES = 14      # 1.5e-11 relative at C_xx = 0.78, the validity map's largest anisotropy (16: 3e-13)
 
@@ -33,6 +33,15 @@ NODES = 14      # 1.5e-11 relative at C_xx = 0.78, the validity map's largest an
 def _rule(nodes: int) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     x, w = np.polynomial.legendre.leggauss(nodes)
     return (x + 1) * math.pi / 4, w * math.pi / 4
+
+
+@lru_cache(maxsize=8)
+def tangent_rule(nodes: int = NODES) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The u-rule as the compiled path (fortran/granf_gaussian_pairs.f90)
+    takes it: t = tan(phi)^2 at the nodes and the weights times 1 + t."""
+    phi, w = _rule(nodes)
+    t = np.tan(phi) ** 2
+    return t, w * (1 + t)
 
 
 def shear_covariance(theta: ArrayLike, C_xx: ArrayLike, C_yy: ArrayLike, C_xy: ArrayLike) -> NDArray[np.float64]:

@@ -39,8 +39,9 @@ import math
 
 import numpy as np
 
+from .._theory_kernel import granf_theory_api as _theory_api
 from .equations import Lane, kinematics
-from .gaussian_pairs import pair_integrals_of_components
+from .gaussian_pairs import pair_integrals_of_components, tangent_rule
 
 __all__ = ["NEAR_ELASTIC", "RESIDUALS", "too_near_elastic", "two_point_rule", "residuals", "residuals_and_jacobian", "stability_jacobian",
            "fourth_moment", "cooling_balances", "cooling_state"]
@@ -88,11 +89,10 @@ def fourth_moment(theta, cxx, cyy, cxy, a2):
     return (1 + a2) * (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / theta**2
 
 
-def _populations(lane: Lane, z):
-    """theta_i, the shares (w, 1 - w) of each species' two populations and
-    their covariance entries (xx, yy, zz, xy): arrays (2 species, 2 populations, ...)."""
-    _, _, th1, th2, _, _ = kinematics(lane, z[-1], False)
-    theta = np.stack(np.broadcast_arrays(th1, th2))
+def _populations(theta, z):
+    """The shares (w, 1 - w) of each species' two populations and their
+    covariance entries (xx, yy, zz, xy): arrays (2 species, 2 populations, ...);
+    complex where an a2 < 0."""
     C = np.array([z[0:3], z[3:6]])                                 # (2, 3, ...)
     a2 = np.stack([z[6], z[7]])
     if np.any(a2 < 0):      # the nodes of the two-point rule are then a complex-conjugate pair
@@ -101,32 +101,61 @@ def _populations(lane: Lane, z):
     scale = np.stack([1 + ea, 1 + eb], axis=1) / (2 * theta[:, None])        # S_p = (1 + e_p)(I + C_i)/(2 theta_i)
     base = (1 + C[:, 0], 1 + C[:, 1], 1 - C[:, 0] - C[:, 1], C[:, 2])
     entries = tuple(scale * v[:, None] for v in base)
-    return theta, np.stack([w, 1 - w], axis=1), entries
+    return np.stack([w, 1 - w], axis=1), entries
 
 
 # the 16 ordered pairs (species i, population p; species j, population q)
 _I, _P, _J, _Q = (np.array(v) for v in zip(*[(i, p, j, q) for i in (0, 1) for p in (0, 1) for j in (0, 1) for q in (0, 1)]))
 
 
-def _collisions(lane: Lane, z):
-    """coll_i (the 5 components of gaussian_pairs.KEYS), shape (2 species, 5, ...),
-    and each species' theta_i."""
+def _constants(lane: Lane) -> tuple[np.ndarray, np.ndarray]:
+    """k_ij = mu_ji (1 + alpha_ij), shape (2, 2) + the alphas' shape (a
+    curve's), and factor_ij = x_j s_ij^2 / sqrt(pi), (2, 2)."""
     m = lane.m
-    a11, a22, a12 = (np.asarray(v, dtype=float) for v in lane.coefficient_args[6:])
-    theta, share, entries = _populations(lane, z)
-    shape = theta.shape[1:]
-    mu = np.array([[0.5, m.mu21], [m.mu12, 0.5]])                             # mu_ji = m_j / (m_i + m_j)
-    alpha = np.stack(np.broadcast_arrays(a11, a12, a12, a22)).reshape((2, 2) + np.shape(a11))
+    a11, a22, a12 = lane.coefficient_args[6:]
+    if np.ndim(a11) == np.ndim(a22) == np.ndim(a12) == 0:      # one mixture: floats, no broadcasting
+        k = np.array([[0.5 * (1 + a11), m.mu21 * (1 + a12)], [m.mu12 * (1 + a12), 0.5 * (1 + a22)]], dtype=float)
+    else:
+        a11, a22, a12 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (a11, a22, a12)))
+        k = np.array([[0.5 * (1 + a11), m.mu21 * (1 + a12)], [m.mu12 * (1 + a12), 0.5 * (1 + a22)]])
     factor = np.array([[m.x1 * m.sigma11_over_sigma12**2, m.x2], [m.x1, m.x2 * m.sigma22_over_sigma12**2]])
-    factor = factor / _ROOT_PI                                               # x_j s_ij^2 / sqrt(pi)
-    k = mu.reshape((2, 2) + (1,) * (alpha.ndim - 2)) * (1 + alpha)            # alphas: a curve's shape, or none
-    k = np.broadcast_to(k.reshape((2, 2) + (1,) * (len(shape) - (k.ndim - 2)) + k.shape[2:]), (2, 2) + shape)
-    weight = share[_I, _P] * share[_J, _Q] * factor[_I, _J].reshape((16,) + (1,) * len(shape))
+    return k, factor / _ROOT_PI
+
+
+def _k_at(k: np.ndarray, shape: tuple) -> np.ndarray:
+    """k broadcast to (2, 2) + shape, its axes aligned with shape's trailing ones."""
+    return np.broadcast_to(k.reshape((2, 2) + (1,) * (len(shape) - (k.ndim - 2)) + k.shape[2:]), (2, 2) + shape)
+
+
+def _collisions(theta, z, k, factor):
+    """coll_i (the 5 components of gaussian_pairs.KEYS), shape (2 species, 5, n),
+    at n points in NumPy (complex where an a2 < 0): theta (2, n), z (10, n),
+    k (2, 2, n)."""
+    share, entries = _populations(theta, z)
+    weight = share[_I, _P] * share[_J, _Q] * factor[_I, _J][:, None]
     I = pair_integrals_of_components(tuple(e[_I, _P] for e in entries), tuple(e[_J, _Q] for e in entries),
-                                     k[_I, _J])                                    # (5, 16, ...)
+                                     k[_I, _J])                                    # (5, 16, n)
     I = I * weight
     # summed over conjugate populations the imaginary parts cancel to round-off
-    return np.real(np.stack([I[:, :8].sum(axis=1), I[:, 8:].sum(axis=1)])), theta
+    return np.real(np.stack([I[:, :8].sum(axis=1), I[:, 8:].sum(axis=1)]))
+
+
+def _numpy_residuals(z, theta, k, factor):
+    """R at n points, NumPy's path: z (10, n), theta (2, n), k (2, 2, n)."""
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):    # a wild Newton iterate: NaN, which the
+        coll = _collisions(theta, z, k, factor)                           # solvers reject (as the compiled path's)
+    out = []
+    for i in (0, 1):
+        th = theta[i]
+        stream = _streaming(th, z[3 * i], z[3 * i + 1], z[3 * i + 2], z[6 + i])
+        out.append(np.stack([2 * th] * 4 + [th**2]) * (z[-2] * stream - coll[i]))
+    return np.concatenate(out)
+
+
+def _compiled_residuals(z, theta, k, factor):
+    """R at n points, compiled (fortran/granf_gaussian_pairs.f90; every a2 >= 0):
+    k (2, 2, n) or (2, 2, 1) for all."""
+    return _theory_api.scale_mixture_residuals(z, theta, k, factor, *tangent_rule())
 
 
 def _streaming(theta, cxx, cyy, cxy, a2):
@@ -137,18 +166,31 @@ def _streaming(theta, cxx, cyy, cxy, a2):
     return np.stack([2 * mxy, zero, zero, myy, 4 * v2vxvy])
 
 
-def residuals(lane: Lane, z) -> np.ndarray:
+def residuals(lane: Lane, z, compiled: bool = True) -> np.ndarray:
     """R (RESIDUALS) at z = (C_1, C_2, a2_1, a2_2, a*, log gamma), each
-    entry of z an array of one shape (or a float); shape (10, ...)."""
-    z = [np.asarray(v, dtype=float) for v in z]
-    coll, theta = _collisions(lane, z)
-    out = []
-    for i in (0, 1):
-        th = theta[i]
-        stream = _streaming(th, z[3 * i], z[3 * i + 1], z[3 * i + 2], z[6 + i])
-        scale = np.stack([2 * th] * 4 + [th**2])
-        out.append(scale * (z[-2] * stream - coll[i]))
-    return np.concatenate(out)
+    entry of z an array (or a float; they broadcast); shape (10, ...).
+    Compiled (fortran/granf_gaussian_pairs.f90) at every point where both
+    a2 >= 0; NumPy's complex arithmetic takes the continuation to a2 < 0
+    (and every point with `compiled=False`)."""
+    if len({np.shape(v) for v in z}) > 1:
+        z = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in z))
+    Z = np.array(z, dtype=float)                                     # (10, ...)
+    shape = Z.shape[1:]
+    Z = Z.reshape(10, -1)
+    _, _, th1, th2, _, _ = kinematics(lane, Z[-1], False)
+    theta = np.array([th1, th2])
+    k, factor = _constants(lane)
+    k = k.reshape(2, 2, 1) if k.ndim == 2 else _k_at(k, shape).reshape(2, 2, -1)
+    continued = (Z[6] < 0) | (Z[7] < 0) if compiled else np.ones(Z.shape[1], bool)
+    if not continued.any():
+        return _compiled_residuals(Z, theta, k, factor).reshape((10,) + shape)
+    R = np.empty_like(Z)
+    for path, points in ((_compiled_residuals, ~continued), (_numpy_residuals, continued)):
+        if points.any():
+            kp = k if k.shape[-1] == 1 else k[..., points]
+            R[:, points] = path(Z[:, points], theta[:, points],
+                                np.broadcast_to(kp, (2, 2, points.sum())) if path is _numpy_residuals else kp, factor)
+    return R.reshape((10,) + shape)
 
 
 def residuals_and_jacobian(lane: Lane, z, log_gamma: bool = False) -> tuple[np.ndarray, np.ndarray]:
