@@ -1,7 +1,8 @@
-"""Code generation: SymPy expressions -> the NumPy/math modules granf runs.
+"""Code generation: SymPy expressions -> the NumPy/math modules granf runs
+(and the one Fortran module of the theory's compiled path).
 
-Generated files are committed next to their users in ``granf/``; each opens
-with a banner naming its source. ``python -m granf.derivation.codegen
+Generated files are committed next to their users in ``granf/`` (and
+``fortran/``); each opens with a banner naming its source. ``python -m granf.derivation.codegen
 --check`` (or ``granf derive --check``) regenerates into a temporary
 directory and fails on any difference, file lists included; ``--update``
 rewrites them.
@@ -23,7 +24,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from . import closures, gaussian_pairs, series, sonine
 
-__all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "main"]
+__all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "fortran_statements", "main"]
 
 BANNER = "# generated from {source} by theory/codegen.py (SymPy {version}) — do not edit\n"
 
@@ -244,25 +245,22 @@ def render_gaussian_pairs() -> str:
     return out
 
 
-def fortran_subroutine_body(args: Sequence[sp.Symbol], outputs: dict[str, sp.Expr], target: str) -> list[str]:
-    """Declarations and statements of a Fortran routine computing `outputs`
-    (in order) into target(1..n) from scalar `args`, with common
-    subexpressions eliminated; pi is granf_kinds' parameter."""
+def fortran_statements(outputs: dict[str, sp.Expr], target: str) -> tuple[list[str], list[str]]:
+    """(declarations, statements) of Fortran computing `outputs` in order
+    into target.format(n=1), target.format(n=2), ... with common
+    subexpressions eliminated (the temporaries real(dp)); pi is granf_kinds'."""
     pi = sp.Symbol("pi")
-    names = list(outputs)
-    replacements, reduced = sp.cse([outputs[k].subs(sp.pi, pi) for k in names], symbols=sp.numbered_symbols("t"),
+    replacements, reduced = sp.cse([v.subs(sp.pi, pi) for v in outputs.values()], symbols=sp.numbered_symbols("t"),
                                    optimizations="basic", order="canonical")
-    def fc(expr, lhs):
+
+    def assign(expr, lhs):
         return sp.fcode(expr, assign_to=lhs, standard=2008, source_format="free").splitlines()
     temps = [str(sym) for sym, _ in replacements]
-    lines = []
-    for chunk in range(0, len(temps), 16):
-        lines.append("real(dp) :: " + ", ".join(temps[chunk:chunk + 16]))
-    for sym, expr in replacements:
-        lines += fc(expr, sym)
+    declarations = ["real(dp) :: " + ", ".join(temps[c:c + 16]) for c in range(0, len(temps), 16)]
+    statements = [line for sym, expr in replacements for line in assign(expr, sym)]
     for n, expr in enumerate(reduced, start=1):
-        lines += fc(expr, sp.Symbol(f"{target}{n})" if target.endswith(", ") else f"{target}({n})"))
-    return lines
+        statements += assign(expr, sp.Symbol(target.format(n=n)))
+    return declarations, statements
 
 
 @lru_cache(maxsize=None)
@@ -273,7 +271,7 @@ def render_pair_integrands_f90() -> str:
     gp = gaussian_pairs
     args = [gp.LAMBDA[a, b] for a, b in gp.LAMBDA_ENTRIES]
     horner = {key: sp.horner(sp.Poly(v, gp.K).as_expr(), wrt=gp.K) for key, v in gp.tilted_integrands().items()}
-    body = fortran_subroutine_body(args + [gp.K], horner, "h(i, ")
+    declarations, statements = fortran_statements(horner, "h(i, {n})")
     names = ", ".join(str(a) for a in args)
     lines = [BANNER.format(source="theory/gaussian_pairs.py", version=sp.__version__).replace("#", "!", 1).rstrip(),
              "!> Integrands E_u[P] of Eq. (G1), the exact collision integrals of two",
@@ -298,11 +296,9 @@ def render_pair_integrands_f90() -> str:
              "    real(dp), intent(in) :: L(n, n_entries), k",
              "    real(dp), intent(out) :: h(n, n_keys)",
              "    real(dp) :: " + names]
-    lines += ["    " + line for line in body[:next(i for i, l in enumerate(body) if not l.startswith("real("))]]
-    lines += ["    integer :: i", "    do i = 1, n"]
+    lines += ["    " + line for line in declarations] + ["    integer :: i", "    do i = 1, n"]
     lines += [f"      {a} = L(i, {n})" for n, a in enumerate(args, start=1)]
-    lines += ["      " + line for line in body if not line.startswith("real(")]
-    lines += ["    end do"]
+    lines += ["      " + line for line in statements] + ["    end do"]
     lines += ["  end subroutine tilted_integrands", "", "end module granf_pair_integrands", ""]
     return "\n".join(lines)
 
