@@ -24,7 +24,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from . import closures, gaussian_pairs, series, sonine
 
-__all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "fortran_statements", "main"]
+__all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "fortran_statements", "horner_integrands", "main"]
 
 BANNER = "# generated from {source} by theory/codegen.py (SymPy {version}) — do not edit\n"
 
@@ -227,6 +227,15 @@ def render_closures() -> str:
 
 @lru_cache(maxsize=None)
 @lru_cache(maxsize=None)
+def horner_integrands() -> dict[str, sp.Expr]:
+    """theory/gaussian_pairs.py's integrands in Horner's form in k, the form
+    both the NumPy and the Fortran code get: it halves the operations (681 ->
+    313 after common subexpressions)."""
+    gp = gaussian_pairs
+    return {key: sp.horner(sp.Poly(v, gp.K).as_expr(), wrt=gp.K) for key, v in gp.tilted_integrands().items()}
+
+
+@lru_cache(maxsize=None)
 def render_gaussian_pairs() -> str:
     """granf/_gaussian_pairs.py: the integrands E_u[P] of Eq. (G1), exact
     collision integrals of two anisotropic Gaussians."""
@@ -239,8 +248,7 @@ def render_gaussian_pairs() -> str:
                   "(Eqs. G1-G2), derived in theory/gaussian_pairs.py.",
                   "import numpy\n\n__all__ = [\"KEYS\", \"LAMBDA_ENTRIES\", \"tilted_integrands\"]\n")
     out += f"\nKEYS = {gp.KEYS!r}\nLAMBDA_ENTRIES = {gp.LAMBDA_ENTRIES!r}\n\n\n"
-    # Horner's form in k halves the operations (681 -> 313 after CSE)
-    horner = {key: sp.horner(sp.Poly(v, gp.K).as_expr(), wrt=gp.K) for key, v in gp.tilted_integrands().items()}
+    horner = horner_integrands()
     out += function_source("tilted_integrands", args, horner, doc, flavour="numpy")
     return out
 
@@ -270,7 +278,7 @@ def render_pair_integrands_f90() -> str:
     pair integrals of the scale-mixture closure (fortran/granf_gaussian_pairs.f90)."""
     gp = gaussian_pairs
     args = [gp.LAMBDA[a, b] for a, b in gp.LAMBDA_ENTRIES]
-    horner = {key: sp.horner(sp.Poly(v, gp.K).as_expr(), wrt=gp.K) for key, v in gp.tilted_integrands().items()}
+    horner = horner_integrands()
     declarations, statements = fortran_statements(horner, "h(i, {n})")
     names = ", ".join(str(a) for a in args)
     lines = [BANNER.format(source="theory/gaussian_pairs.py", version=sp.__version__).replace("#", "!", 1).rstrip(),
