@@ -11,15 +11,20 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 # meson and ninja live in the venv; the editable rebuild looks for them on PATH.
 export PATH := $(BIN):$(PATH)
 
-.PHONY: demo test bench derive check-generated clean setup wheel sdist check-install golden check-golden docs gallery
+.PHONY: demo test test-slow bench derive check-generated clean setup wheel sdist check-install golden check-golden docs gallery
 
 demo: $(STAMP)
 	$(BIN)/granf compare
 
 # One worker per core; a test file stays on one worker, so a module's
-# fixtures (the 30-second SymPy derivation) are built once.
+# fixtures are built once. The exhaustive checks (re-deriving with SymPy,
+# 50-digit solves, the full grids, seed scatter) are marked slow: `make
+# test-slow` runs them, and CI runs both.
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -p no:cacheprovider -n auto --dist loadfile
+	$(BIN)/python -m pytest -q -p no:cacheprovider -n auto --dist loadfile -m "not slow"
+
+test-slow: $(STAMP)
+	$(BIN)/python -m pytest -q -p no:cacheprovider -n auto --dist loadfile -m slow
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_theory.py

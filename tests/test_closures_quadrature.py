@@ -169,6 +169,7 @@ def _generated(th_i, th_j, mu_ji, alpha, same):
     return dict(zip(_closures.UNLIKE_NAMES, _closures.pair_unlike_scalar(th_i, th_j, mu_ji, alpha)))
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case,same", [(CASES[0], True), (CASES[0], False), (CASES[1], False)],
                          ids=lambda c: ("like" if c else "unlike") if isinstance(c, bool) else
                          f"theta=({c[0]},{c[1]}),mu={c[2]},alpha={c[3]}")

@@ -173,6 +173,7 @@ def test_theory_command_lists_the_states_with_their_stability(capsys):
 
 # --- the grid: every point solved or said, never garbage -----------------------------------
 
+@pytest.mark.slow
 @pytest.mark.parametrize("closure", CLOSURES)
 @pytest.mark.parametrize("mu", MUS)
 def test_closures_over_the_grid_are_realizable_or_missing(closure, mu):

@@ -42,6 +42,7 @@ def mc_pair(rng, th_i, th_j, mu_ji, alpha, c_i, c_j):
     (0.2, 3.0, 0.6, (0.95, 0.5, 0.7), 0.7),
     (10.0, 1.0, 1.0, (0.75, 0.75, 0.75), 2.9),
 ])
+@pytest.mark.slow
 def test_monte_carlo_collision_integrals_agree_with_derived_coefficients(rng, mu, delta, w, alphas, gamma):
     x1 = delta / (1 + delta)
     x = (x1, 1 - x1)

@@ -28,6 +28,7 @@ def test_hemisphere_moments_are_the_known_ones():
         assert sp.simplify(a2 + b2 - 2 * sp.pi / (p + 3)) == 0
 
 
+@pytest.mark.slow
 def test_derived_coefficients_equal_appendices_a_and_b_as_printed(derived):
     """Eqs. (a7), (b8)-(b11) agree with the derivation symbolically
     (theory/ERRATA.md records that no disagreement was found there)."""
@@ -37,6 +38,7 @@ def test_derived_coefficients_equal_appendices_a_and_b_as_printed(derived):
         assert sp.simplify(derived[name] - pr[name]) == 0, name
 
 
+@pytest.mark.slow
 def test_identity_b13_holds_symbolically(derived):
     th1, th2, mu12, x1 = M["theta_1"], M["theta_2"], M["mu_12"], M["x_1"]
     gamma_1, gamma_2 = 1 / (th1 * (1 - mu12)), 1 / (th2 * mu12)
@@ -49,6 +51,7 @@ def test_identity_b13_holds_symbolically(derived):
         assert sp.simplify(lhs - rhs) == 0, z
 
 
+@pytest.mark.slow
 def test_mechanically_equivalent_moment_b12(derived):
     """A^11 + A^12 = (4/15)(1+alpha)[(2+alpha) delta - (3/2)(3-alpha) P] for
     m1 = m2, sigma11 = sigma22, common alpha (then gamma = 1, theta_i = 2, P_i = P)."""
@@ -64,11 +67,35 @@ def test_mechanically_equivalent_moment_b12(derived):
     assert d["F_11"].free_symbols <= {a, x1}
 
 
+def test_the_generated_files_are_those_the_ledger_records():
+    """The fast check (the slow one below re-derives and diffs): the theory
+    sources and each generated file hash to what granf derive recorded."""
+    assert codegen.check_lock(codegen.source_root()) == []
+
+
+def test_the_ledger_catches_an_edited_source_or_generated_file(tmp_path):
+    import shutil
+    root = codegen.source_root()
+    for rel in [codegen.LOCK, *codegen.GENERATORS, *(p.relative_to(root).as_posix() for p in (root / "theory").glob("*.py"))]:
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(root / rel, tmp_path / rel)
+    assert codegen.check_lock(tmp_path) == []
+    target = tmp_path / "granf" / "_sonine.py"
+    target.write_text(target.read_text().replace("numpy.sqrt", "numpy.cbrt", 1))
+    assert any("_sonine.py: differs" in p for p in codegen.check_lock(tmp_path))
+    shutil.copyfile(root / "granf" / "_sonine.py", target)
+    src = tmp_path / "theory" / "sonine.py"
+    src.write_text(src.read_text() + "\n# an edit\n")
+    assert any("sources changed" in p for p in codegen.check_lock(tmp_path))
+
+
+@pytest.mark.slow
 def test_generated_code_is_up_to_date_and_file_list_matches(derived):
     problems = codegen.check(codegen.source_root())
     assert problems == [], "\n".join(problems)
 
 
+@pytest.mark.slow
 def test_check_detects_a_stale_or_stray_generated_file(tmp_path, derived):
     root = tmp_path
     (root / "granf").mkdir()
@@ -111,6 +138,7 @@ def test_angular_integration_reproduces_the_integrands_of_a4_and_b2():
 # --- the series of Appendix C against the derived expression trees ----------------------
 # (here, not in test_series.py: they need the derivation this file builds once per worker)
 
+@pytest.mark.slow
 @pytest.mark.parametrize("mix", [(3, 0.5, 1.5), (10, 1, 1), (1, 2, 1), (8, 0.25, 3)])
 def test_exact_series_through_generated_code_equals_the_derivation_tree(mix):
     """The run-time path (generated code on granf's own radical field, no
@@ -214,6 +242,7 @@ def _closure_reference(closure, mixture, start, digits=50):
     return z
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("closure", ["quadratic", "quadratic-a2", "quadratic-a2-strict"])
 @pytest.mark.parametrize("case", [(10.0, 1.0, 1.0, 0.75), (4.0, 0.1, 2.0, 0.6), (1.0, 3.0, 0.5, 1 - 1e-6)],
                          ids=["discussion", "dilute-large", "near-elastic"])

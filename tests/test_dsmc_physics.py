@@ -101,6 +101,7 @@ def test_papers_simulation_values_for_mu_10():
     assert r["P_zz"] - r["P_yy"] > 5 * math.hypot(r.errors["P_zz"], r.errors["P_yy"])
 
 
+@pytest.mark.slow
 def test_fortran_and_numpy_engines_agree_statistically():
     """The kernel against the plain NumPy engine (another implementation of
     the same rules). The kernel's side is the mean of 16 seeds, its error the

@@ -142,6 +142,7 @@ CASES = {"discussion": Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), "w2": Mixture
          "near-elastic": Mixture.common_alpha(1.0, 3.0, 0.5, 1 - 1e-5)}   # sm.NEAR_ELASTIC
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_scale_mixture_equals_a_50_digit_solve_of_its_equations(integrands, case):
     mixture = CASES[case]

@@ -62,6 +62,7 @@ def _calibrated(values, errors, scale=1.0):
     return 0.8 < ratio < 1.25, ratio
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("key", ["P_xy", "P_yy", "gamma", "T_star", "zeta_star"])
 def test_reported_errors_match_the_scatter_between_seeds(seeded_runs, key):
     """T* relaxes on the slow energy time scale (about 20 reduced times): the
@@ -148,6 +149,7 @@ def one_replica_runs():
         return [dsmc.run(m, particles=500, replicas=1, seed=7000 + s, measure_time=600) for s in range(48)]
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("key", ["P_xy", "P_yy", "gamma", "T_star", "zeta_star"])
 def test_one_replica_errors_match_the_scatter_between_seeds(one_replica_runs, key):
     """Reblocking to its last levels gave T* errors 10-40 times too small

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import hashlib
+import json
 import sys
 import tempfile
 from collections.abc import Callable, Sequence
@@ -24,7 +26,7 @@ from sympy.printing.pycode import PythonCodePrinter
 
 from . import closures, gaussian_pairs, series, sonine
 
-__all__ = ["BANNER", "GENERATORS", "generate", "check", "function_source", "fortran_statements", "horner_integrands", "main"]
+__all__ = ["BANNER", "GENERATORS", "LOCK", "generate", "check", "check_lock", "write_lock", "sources_hash", "function_source", "fortran_statements", "horner_integrands", "main"]
 
 BANNER = "# generated from {source} by theory/codegen.py (SymPy {version}) — do not edit\n"
 
@@ -497,6 +499,61 @@ def generate(root: Path, only: Sequence[str] | None = None, progress: Callable[[
 
 
 GENERATED_PLACES = (("granf", "*.py"), ("fortran", "*.f90"), ("docs/formulas", "*"))
+# The generated files' ledger: the hash of the derivation's sources and of each
+# file it wrote, so a stale or hand-edited file is caught without re-deriving.
+LOCK = "theory/generated.lock.json"
+
+
+def _sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def sources_hash(root: Path) -> str:
+    """One hash over every derivation source (theory/*.py, by name)."""
+    h = hashlib.sha256()
+    for p in sorted((root / "theory").glob("*.py")):
+        h.update(p.name.encode() + b"\0" + p.read_bytes() + b"\0")
+    return h.hexdigest()
+
+
+def lock_contents(root: Path) -> dict:
+    """The ledger of the files generated under `root` from its theory/."""
+    return {"sympy": sp.__version__, "sources": sources_hash(root),
+            "files": {rel: _sha256((root / rel).read_bytes()) for rel in sorted(GENERATORS)}}
+
+
+def write_lock(root: Path) -> Path:
+    path = root / LOCK
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps(lock_contents(root), indent=1) + "\n", encoding="utf-8")
+    tmp.replace(path)
+    return path
+
+
+def check_lock(root: Path) -> list[str]:
+    """Without re-deriving: the theory sources and every generated file are
+    those the ledger recorded when `granf derive` last wrote them."""
+    path = root / LOCK
+    if not path.exists():
+        return [f"{LOCK}: missing (run granf derive)"]
+    recorded = json.loads(path.read_text(encoding="utf-8"))
+    problems = []
+    if recorded.get("sources") != sources_hash(root):
+        problems.append("theory/: the derivation's sources changed since the generated files were written "
+                        "(run granf derive)")
+    files = recorded.get("files", {})
+    for rel in sorted(set(GENERATORS) | set(files)):
+        if rel not in GENERATORS:
+            problems.append(f"{rel}: in {LOCK} but no generator writes it")
+        elif rel not in files:
+            problems.append(f"{rel}: not in {LOCK} (run granf derive)")
+        elif not (root / rel).exists():
+            problems.append(f"{rel}: missing (run granf derive)")
+        elif _sha256((root / rel).read_bytes()) != files[rel]:
+            problems.append(f"{rel}: differs from what granf derive wrote (edited by hand?)")
+    for rel in sorted(generated_files(root) - set(GENERATORS)):
+        problems.append(f"{rel}: carries the generated banner but no generator writes it")
+    return problems
 
 
 def generated_files(root: Path) -> set[str]:
@@ -533,6 +590,8 @@ def check(root: Path) -> list[str]:
             if old != new:
                 diff = difflib.unified_diff(old.splitlines(), new.splitlines(), rel, rel + " (regenerated)", lineterm="", n=1)
                 problems.append(f"{rel}: out of date\n" + "\n".join(list(diff)[:40]))
+    if (root / "theory").is_dir():     # a source checkout: its ledger must agree too
+        problems += [p for p in check_lock(root) if "generated banner" not in p]
     return problems
 
 
@@ -554,6 +613,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.update:
         for p in generate(root):
             print(f"wrote {p.relative_to(root)}")
+        print(f"wrote {write_lock(root).relative_to(root)}")
         return 0
     problems = check(root)
     for p in problems:

@@ -332,6 +332,8 @@ def cmd_derive(args) -> int:
     try:
         for p in codegen.generate(out, progress=progress):
             print(f"wrote {p}", flush=True)
+        if not args.out:
+            print(f"wrote {codegen.write_lock(out)}", flush=True)
     except OSError as exc:
         raise InputError(f"--out {out}: cannot write ({exc.strerror})") from None
     return 0
