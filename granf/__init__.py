@@ -6,8 +6,9 @@ Importing granf is cheap: SymPy and matplotlib are loaded only by the
 commands that need them (derivations, figures), Dask only when a cluster is
 asked for. The subpackages (``granf.theory``, ``granf.dsmc``,
 ``granf.series``, ``granf.scenes``, ``granf.accuracy``, ``granf.reference``)
-are imported on first attribute access, so ``import granf`` then
-``granf.theory.solve(...)`` works. ``granf.run_scene`` and
+are imported on first attribute access. ``granf.solve(mixture,
+method=..., flow=...)`` asks any registered method (``granf.methods.names()``)
+and returns a :class:`granf.state.State`. ``granf.run_scene`` and
 ``granf.load_scene`` are :func:`granf.scenes.run_scene` and
 :func:`granf.scenes.load`.
 """
@@ -43,9 +44,10 @@ def _package_version() -> str:
     except PackageNotFoundError:  # running from a source tree that is not installed
         return "0+unknown"
 
-SUBMODULES = ("theory", "dsmc", "series", "scenes", "accuracy", "reference", "report", "errors", "mixture")
+SUBMODULES = ("methods", "state", "theory", "dsmc", "series", "scenes", "accuracy", "reference", "report", "errors",
+              "mixture")
 
-__all__ = ["InputError", "Mixture", "__version__", "run_scene", "load_scene", *SUBMODULES]
+__all__ = ["InputError", "Mixture", "State", "__version__", "solve", "run_scene", "load_scene", *SUBMODULES]
 
 
 def __getattr__(name):
@@ -55,6 +57,10 @@ def __getattr__(name):
         return value
     if name in SUBMODULES:
         return importlib.import_module(f".{name}", __name__)
+    if name == "solve":
+        return importlib.import_module(".methods", __name__).solve
+    if name == "State":
+        return importlib.import_module(".state", __name__).State
     if name in ("run_scene", "load_scene"):
         scenes = importlib.import_module(".scenes", __name__)
         return scenes.run_scene if name == "run_scene" else scenes.load

@@ -20,8 +20,15 @@ py.install_sources(
   'reference.py',
   'report.py',
   'seeds.py',
+  'state.py',
   'vocabulary.py',
   subdir: 'granf',
+)
+
+py.install_sources(
+  'methods/__init__.py',
+  'methods/builtin.py',
+  subdir: 'granf/methods',
 )
 
 py.install_sources(

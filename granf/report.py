@@ -97,6 +97,46 @@ def closure_table(state) -> str:
                                       "from equipartition", "P_zz", "linear stability")
 
 
+def state_table(state) -> str:
+    """Any method's granf.state.State as text: each value with its error
+    where it has one (a model error marked ~, a standard error plain)."""
+    def cell(name: str, value) -> str:
+        if value is None or (isinstance(value, float) and math.isnan(value)):
+            return ""
+        e = state.errors.get(name)
+        if e is None:
+            return num(value)
+        return ("~" if e.kind == "model" else "") + with_error(value, e.value)
+
+    s1, s2 = state.species
+    v = state.values
+    if state.flow == "cooling":
+        head = [f"Homogeneous cooling state, {state.method}", _mixture_line(state.mixture),
+                f"gamma = T1/T2 = {cell('gamma', state.gamma)}   zeta* = {cell('zeta_star', state.zeta_star)}", "", ""]
+        rows = [["T_i/T", cell("species1.T_over_T", s1.T_over_T), cell("species2.T_over_T", s2.T_over_T)]]
+        if s1.a2 is not None:
+            rows.append(["a2_i", cell("species1.a2", s1.a2), cell("species2.a2", s2.a2)])
+        return "\n".join(head) + format_table(["", "species 1", "species 2"], rows)
+    head = [f"Steady simple shear, {state.method}", _mixture_line(state.mixture),
+            f"gamma = T1/T2 = {cell('gamma', state.gamma)}   a* = {cell('a_star', state.a_star)}   "
+            f"T* = {cell('T_star', state.T_star)}   zeta* = {cell('zeta_star', state.zeta_star)}", "", ""]
+    rows = [["T_i/T", "1", cell("species1.T_over_T", s1.T_over_T), cell("species2.T_over_T", s2.T_over_T)],
+            ["zeta_i*", cell("zeta_star", v["zeta_star"]), cell("species1.zeta", s1.zeta), cell("species2.zeta", s2.zeta)]]
+    rows += [[k + "*", cell(k, v[k]), cell(f"species1.{k}", v[f"species1.{k}"]), cell(f"species2.{k}", v[f"species2.{k}"])]
+             for k in ("P_xx", "P_yy", "P_zz", "P_xy")]
+    if s1.a2 is not None:
+        rows.append(["a2_i", "", cell("species1.a2", s1.a2), cell("species2.a2", s2.a2)])
+    text = "\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows)
+    text += "\n(partial P_i* = P_i/(x_i p), total P* = P/p)"
+    if any(e.kind == "model" for e in state.errors.values()):
+        text += "\n(~: the method's estimated model error)"
+    if state.stability is not None:
+        text += "\n" + (f"linearly stable: the slowest perturbation decays at the rate {-state.stability.growth_rate:.3g} nu"
+                        if state.stability.stable else
+                        f"linearly UNSTABLE: a perturbation grows at the rate {state.stability.growth_rate:.3g} nu")
+    return text
+
+
 def precision_table(errors: dict) -> str:
     """Relative errors against the 50-digit reference, in correct digits."""
     rows = [[k, f"{v:.1e}", "all" if v == 0 else f"{-math.log10(v):.1f}"] for k, v in errors.items()]

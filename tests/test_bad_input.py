@@ -34,7 +34,7 @@ CASES += [(["series", "--arithmetic", "fast"], "--arithmetic"), (["dsmc", "--flo
           (["theory", "--no-such-flag"], "--no-such-flag"), (["dsmc", "--particle", "5"], "--particle"),
           (["figure", "fig3", "--figure", "/nonexistent/dir/x.png"], "--figure"),
           (["figure", "fig3", "--figure", "x.gif"], "--figure"), (["figure", "fig3"], "--figure"),
-          (["figure", "fig3", "--out", "x.gif"], "--out"),       # the old name, named as typed
+          (["figure", "fig3", "--out", "x.png"], "--out"),       # no such flag of granf figure
           (["derive", "--out", "/proc/version/sub"], "--out")]
 CASES += [(["run", "fig3", "--quick", "--workers", v], "--workers") for v in BAD_COUNTS]
 CASES += [(["dsmc", "--tolerance", v], "--tolerance") for v in BAD_FLOATS + ["1e-9", "0.9"]]

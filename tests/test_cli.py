@@ -215,8 +215,8 @@ def test_figure_is_written_atomically_as_a_png(tmp_path, capsys):
 
 
 @pytest.mark.parametrize("args,needle", [
-    (("fig9", "--out", "x.png"), "fig9"), (("fig3", "--out", "x.jpg"), ".png"),
-    (("fig3", "--out", "/nonexistent/dir/x.png"), "--out"),
+    (("fig9", "--figure", "x.png"), "fig9"), (("fig3", "--figure", "x.jpg"), ".png"),
+    (("fig3", "--figure", "/nonexistent/dir/x.png"), "--figure"),
 ])
 def test_figure_bad_input_is_one_line_exit_2(args, needle, capsys):
     r = granf_in_process(capsys, "figure", *args)
@@ -262,14 +262,14 @@ def test_a_composition_off_by_more_than_one_percent_is_refused_or_run_coarse_wit
 
 
 def test_granf_theory_needs_no_scipy():
-    """The steady-state solve imports nothing heavy (start-up, issue 9)."""
+    """The steady-state solve imports nothing heavy (start-up)."""
     code = "import sys; from granf import cli; cli.main(['theory']); print('scipy' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.stdout.strip().splitlines()[-1] == "False", out.stderr
 
 
 @pytest.mark.parametrize("argv", [
-    ["dsmc", "--tolerance", "0.05", "--observables", "P_xy", "--json"],      # the prediction line
+    ["dsmc", "--tolerance", "0.05", "--quantities", "P_xy", "--json"],      # the prediction line
     ["cost", "--quick", "--json"],                                           # the ladder's progress lines
 ])
 def test_quiet_silences_progress_and_nothing_else(argv, capsys):
@@ -342,15 +342,6 @@ def test_a_seed_means_the_same_run_in_granf_compare_and_granf_dsmc(capsys):
     for k in ("gamma", "T_star", "P_xy", "P_yy"):
         assert compare[k] == run[k] and compare[k + "_err"] == run[k + "_err"], k
     assert compare["settings"]["seed"] == run["settings"]["seed"] == 5
-
-
-def test_the_old_flag_names_still_work_once_with_a_warning(capsys, tmp_path):
-    import warnings
-    with warnings.catch_warnings():
-        warnings.simplefilter("always")
-        res = granf_in_process(capsys, "figure", "fig3", "--out", str(tmp_path / "f.png"))
-    assert res.returncode == 0 and (tmp_path / "f.png").exists()
-    assert "granf figure: warning: --out is now --figure" in res.stderr
 
 
 def test_quick_means_the_same_smoke_run_on_every_command(capsys):

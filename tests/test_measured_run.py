@@ -37,14 +37,6 @@ def test_a_saved_run_taken_up_again_continues_exactly(tmp_path):
     assert a.values == b.values and np.array_equal(run.sim.velocities, again.sim.velocities)
 
 
-def test_the_deprecated_extend_still_works_and_says_so():
-    run = _start()
-    run.measure()
-    with pytest.warns(DeprecationWarning, match="MeasuredRun"):
-        r = dsmc.extend(run, 30)
-    assert r.counters["measured_reduced_time"] >= 30
-
-
 @pytest.mark.parametrize("field,value", [("measure_time", -1.0), ("collision_step", 1.5), ("shear_step", 0.0),
                                          ("chunk_time", float("nan")), ("initial_temperature", float("inf"))])
 def test_run_settings_name_the_bad_field(field, value):

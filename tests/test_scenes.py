@@ -194,7 +194,8 @@ BAD = [
      "description: cannot typeset"),
     ("quantity twice", COOLING_GAMMA.replace('["gamma"]', '["gamma", "gamma"]'), "gamma given more than once"),
     ("unknown closure", COOLING_GAMMA.replace("[methods.theory]", '[methods.theory]\nclosures = ["cubic"]'),
-     "methods.theory.closures: must be a non-empty list drawn from sonine, quadratic, quadratic-a2, quadratic-a2-strict, scale-mixture-a2, best"),
+     'methods.theory.closures: must be "all" or a non-empty list drawn from the registered theories sonine, '
+     "quadratic, quadratic-a2, quadratic-a2-strict, scale-mixture-a2, best"),
     ("1e10-point grid", COOLING_GAMMA.replace("mass_ratio = 4", "mass_ratio = { from = 1, to = 10, points = 100000 }")
      .replace("points = 10 }", "points = 100000 }"), "a grid of 2e+10 points"),     # refused before it is built
 ]

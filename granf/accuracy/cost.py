@@ -275,11 +275,11 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     dsmc_best = {k: (statistics.mean(r.values[k] for r in best),
                      math.sqrt(sum(r.errors[k] ** 2 for r in best)) / len(best)) for k in obs}
     model_error = {}
-    from ..theory.closures import solve_closure
-    from ..vocabulary import CLOSURES
-    closure_states = {name: (solve_closure(mixture, name),
-                             _median_seconds(lambda name=name: solve_closure(mixture, name), 5))
-                      for name in CLOSURES[1:]}
+    from .. import methods as registry
+    # every registered theory beyond first Sonine (timed above, with its 50-digit reference)
+    closure_states = {t.name: (registry.solve(mixture, t.name, "shear"),
+                               _median_seconds(lambda name=t.name: registry.solve(mixture, name, "shear"), 5))
+                      for t in registry.theories("shear") if t.name not in ("sonine", "single-temperature")}
     for k in obs:
         x_exact = _theory_value(exact, k)
         x_ref = float(getattr(ref, k)) if hasattr(ref, k) else None
@@ -316,8 +316,7 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
             methods.append({"name": name, "observable": k,
                             "points": [{"value": value, "seconds": sec, "full_seconds": sec, "error": None,
                                         "error_vs_dsmc": abs(value / dsmc_best[k][0] - 1)}],
-                            "fit": None, "reference": "granf.theory.closures (derived in theory/"
-                            + ("gaussian_pairs.py)" if name == "scale-mixture-a2" else "closures.py)")})
+                            "fit": None, "reference": f"granf.methods: {registry.get(name).description}"})
         d, de = dsmc_best[k]
         model_error[k] = {"first_sonine": x_exact, "dsmc": d, "dsmc_err": de,
                           "relative": x_exact / d - 1, "relative_err": abs(x_exact / d) * de / abs(d)}

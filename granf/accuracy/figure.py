@@ -35,6 +35,16 @@ _LABEL = {"P_xy": "$-P_{xy}^*$", "gamma": r"$\gamma=T_1/T_2$", "T_star": "$T^*$"
 _Y_RANGE = (1e-5, 1.0)
 
 
+def _style(name: str) -> dict:
+    """A method's marks: its own where it has them, else a registered
+    method's label on an open diamond (granf.methods)."""
+    if name in _STYLE:
+        return _STYLE[name]
+    from .. import methods
+    label = methods.get(name).label or name
+    return dict(marker="D", linestyle="none", color="0.25", mfc="none", ms=6, label=f"{label} (error vs DSMC)")
+
+
 def _dsmc_model(ax, report, k, dsmc) -> None:
     """error(seconds) from the -1/2 law over work and the seconds model,
     solid over the measured range, dashed (marked) beyond it."""
@@ -67,7 +77,7 @@ def draw(report, fmt: str = "png") -> bytes:
             pts = [p for p in m["points"] if p.get("error_vs_dsmc") is not None and p.get("full_seconds")]
             if pts:
                 ax.plot([p["full_seconds"] for p in pts], [max(p["error_vs_dsmc"], _Y_RANGE[0]) for p in pts],
-                        **_STYLE[m["name"]])
+                        **_style(m["name"]))
         me = report.model_error[k]       # the first-Sonine model error, with its uncertainty (DSMC's)
         theory = next((m for m in report.methods if m["name"] == "theory" and m["observable"] == k), None)
         if theory:

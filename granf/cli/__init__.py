@@ -67,12 +67,6 @@ def main(argv: list[str] | None = None) -> int:
         parser.print_help()
         return 0
     _one_line_warnings(args.command)
-    renamed = getattr(args, "renamed", None) or []
-    for old, new in renamed:
-        import warnings
-
-        from ..errors import GranfWarning
-        warnings.warn(f"{old} is now {new} (the old name goes in the next release)", GranfWarning, stacklevel=1)
     if sys.stdout is None:    # started with stdout closed (`granf theory >&-`): nowhere for the result
         print(f"granf {args.command}: error: standard output is closed; nothing was run", file=sys.stderr)
         return 2
@@ -92,8 +86,6 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as exc:
         from_scene = type(exc).__name__ == "SceneError" or args.command in ("run", "plan")
         message = str(exc) if from_scene else _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))
-        for old, new in renamed:       # the flag as the user typed it
-            message = message.replace(new, old)
         print(f"granf {args.command}: error: {message}", file=sys.stderr)
         return 2
     except BrokenPipeError:

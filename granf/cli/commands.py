@@ -37,16 +37,30 @@ def emit_json(obj) -> None:
 # --- granf theory -------------------------------------------------------------------
 
 def _closure(args) -> str:
-    from ..vocabulary import BEST_CLOSURE, CLOSURES
-    name = BEST_CLOSURE if args.closure == "best" else args.closure
-    if name not in CLOSURES:
-        raise InputError(f"--closure: {args.closure!r} is not one of {', '.join(CLOSURES)}, best")
+    """--closure: a registered theory (granf.methods), its alias resolved."""
+    from .. import methods
+    theories = [m.name for m in methods.theories(args.flow)]
+    aliases = [a for m in methods.theories(args.flow) for a in m.aliases]
+    try:
+        name = methods.resolve(args.closure, "--closure")
+    except InputError:
+        name = None
+    if name not in theories:
+        raise InputError(f"--closure: {args.closure!r} is not a theory of {args.flow} flow; the theories are "
+                         f"{', '.join([*theories, *aliases])}")
     return name
 
 
 def cmd_theory(args) -> int:
     from .. import theory
+    from ..vocabulary import CLOSURES
     closure = _closure(args)
+    if closure == "single-temperature":         # the same as --approximation single-temperature
+        if args.approximation != "two-temperature":
+            raise InputError("--approximation: not with --closure single-temperature (it is that approximation)")
+        args.approximation, closure = "single-temperature", "sonine"
+    if closure not in CLOSURES:                 # a registered theory with no table of its own
+        return _theory_state(args, closure)
     if closure != "sonine" or args.flow == "cooling":
         return _theory_closure(args, closure)
     state = theory.solve(_mixture(args), approximation=args.approximation, a_star=args.a_star)
@@ -68,6 +82,22 @@ def cmd_theory(args) -> int:
     print(theory_table(state))
     if precision is not None:
         print(precision_table(precision))
+    return 0
+
+
+def _theory_state(args, name: str) -> int:
+    """granf theory --closure NAME for any registered theory: its State."""
+    for flag, given in (("--a-star", args.a_star is not None), ("--check-precision", args.check_precision),
+                        ("--approximation", args.approximation != "two-temperature")):
+        if given:
+            raise InputError(f"{flag}: only for the first-Sonine shear state (not with --closure {args.closure})")
+    from .. import methods
+    state = methods.solve(_mixture(args), name, args.flow)
+    if args.json:
+        emit_json(state.as_dict())
+    else:
+        from ..report import state_table
+        print(state_table(state))
     return 0
 
 
@@ -194,9 +224,10 @@ def cmd_compare(args) -> int:
     two = next(r for r in result.rows if r["method"] == "theory:two-temperature")
     one = next(r for r in result.rows if r["method"] == "theory:single-temperature")
     keys = ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
-    from ..theory.closures import solve_closure
-    from ..vocabulary import CLOSURES
-    closures = {name: solve_closure(m, name).values for name in CLOSURES[1:]}
+    from .. import methods
+    # every registered theory beyond the two first-Sonine columns, which the scene gave
+    closures = {t.name: methods.solve(m, t.name, "shear").values for t in methods.theories("shear")
+                if t.name not in ("sonine", "single-temperature")}
     if args.json:
         emit_json({"dsmc": dsmc_result.as_dict(), "two_temperature": {k: two[k] for k in keys},
                    "single_temperature": {k: one[k] for k in keys},

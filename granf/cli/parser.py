@@ -6,7 +6,7 @@ import argparse
 import os
 import sys
 
-from ..vocabulary import APPROXIMATIONS, BEST_CLOSURE, CLOSURES, DISCUSSION_MIXTURE, FLOWS
+from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS
 from .commands import (cmd_validity, cmd_compare, cmd_cost, cmd_derive, cmd_dsmc, cmd_figure, cmd_plan, cmd_run,
                        cmd_scenes, cmd_series, cmd_theory)
 
@@ -64,27 +64,9 @@ class _Version(argparse.Action):
         parser.exit(0)
 
 
-class _Renamed(argparse.Action):
-    """An old flag name, kept for one release: it sets the new flag's value
-    and records (old, new) in namespace.renamed, which main() says once as
-    a warning and uses to name the flag as typed in an error."""
-
-    def __init__(self, option_strings, dest, new: str = "", **kwargs):
-        self.new = new
-        super().__init__(option_strings, dest, **kwargs)
-
-    def __call__(self, parser, namespace, values, option_string=None):
-        setattr(namespace, self.dest, values)
-        renamed = list(getattr(namespace, "renamed", None) or [])
-        namespace.renamed = renamed + [(option_string, self.new)]
-
-
 def _add_quantities(p, helptext: str, default=None) -> None:
-    """--quantities LIST, the scenes' word (observe.quantities); --observables,
-    its name before, for one release."""
+    """--quantities LIST, the scenes' word (observe.quantities)."""
     p.add_argument("--quantities", metavar="LIST", default=default, help=helptext)
-    p.add_argument("--observables", metavar="LIST", dest="quantities", action=_Renamed, new="--quantities",
-                   help=argparse.SUPPRESS)
 
 
 def _add_quick(p, what: str = "small, short DSMC runs") -> None:
@@ -114,6 +96,16 @@ def _add_mixture_arguments(p: argparse.ArgumentParser) -> None:
     for pair in ("11", "22", "12"):
         g.add_argument(f"--alpha-{pair}", type=float, default=None, metavar=f"A{pair}",
                        help=f"restitution coefficient alpha_{pair} (overrides --alpha)")
+
+
+def _closure_help() -> str:
+    """--closure's help: the registered theories, each with its one line."""
+    from .. import methods
+    names = []
+    for m in methods.theories():
+        alias = f" (or {', '.join(m.aliases)})" if m.aliases else ""
+        names.append(f"{m.name}{alias}: {m.description}")
+    return "a registered theory; " + "; ".join(names) + ". Default sonine, the paper's"
 
 
 def _add_quiet(p: argparse.ArgumentParser, what: str) -> None:
@@ -160,9 +152,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                                    "in the first-Sonine approximation or a closure beyond it.")
     _add_mixture_arguments(p)
     p.add_argument("--flow", choices=tuple(FLOWS), default="shear")
-    p.add_argument("--closure", default="sonine", metavar="NAME",
-                   help=f"{', '.join(CLOSURES)} or best (= {BEST_CLOSURE}, the most accurate against DSMC: "
-                        "docs/validity/); default sonine, the paper's")
+    p.add_argument("--closure", default="sonine", metavar="NAME", help=_closure_help())
     p.add_argument("--approximation", choices=APPROXIMATIONS, default=APPROXIMATIONS[0])
     p.add_argument("--a-star", type=float, default=None, metavar="X",
                    help="evaluate the pressure tensor at this reduced shear rate a* = a/nu, in [1e-100, 1e100]")
@@ -275,7 +265,6 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                                    "DSMC symbols with --dsmc (fig1 is DSMC only). The data go next to FILE as CSV.")
     p.add_argument("name", choices=("fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"))
     p.add_argument("--figure", metavar="FILE", help="the figure's file (.png, .pdf or .svg), as for granf cost")
-    p.add_argument("--out", metavar="FILE", dest="figure", action=_Renamed, new="--figure", help=argparse.SUPPRESS)
     p.add_argument("--dsmc", action="store_true", help="add the scene's DSMC points")
     _add_quick(p)
     p.set_defaults(run=cmd_figure)

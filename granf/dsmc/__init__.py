@@ -29,13 +29,13 @@ v0 = sqrt(2 T (m1 + m2)/(m1 m2)). "Reduced time" s = integral of nu dt; one
 unit is about two collisions per particle.
 """
 
-from .measured import DSMCResult, MeasuredRun, RunSettings, extend, resume, run
+from .measured import DSMCResult, MeasuredRun, RunSettings, resume, run
 from .state import (ENGINES, FLOW_CODES, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, GranfWarning, RandomStreams,
                     Simulation, check_composition, max_threads, species_counts)
 from .units import SimulationUnits
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "RunSettings", "MeasuredRun", "run",
-           "extend", "resume", "FLOW_CODES", "ENGINES", "PAIRS",
+           "resume", "FLOW_CODES", "ENGINES", "PAIRS",
            "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition",
            "GranfWarning"]
 

@@ -33,7 +33,7 @@ from .state import EFFECTS, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, c
 from .stepping import run_to_steady
 from .units import SimulationUnits
 
-__all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "extend", "resume"]
+__all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "resume"]
 
 # progress: True for a bar on stderr (as run_scene's progress=True), or a
 # callable, progress(reduced_time) after every chunk; None or False: quiet.
@@ -386,14 +386,6 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
                                 checkpoint_every=checkpoint_every)
     finally:
         measured.close()
-
-
-def extend(kept: MeasuredRun, measure_time: float, *, progress: Progress = None) -> DSMCResult:
-    """Deprecated: MeasuredRun.extend."""
-    import warnings
-    warnings.warn("granf.dsmc.extend is deprecated: start the run with MeasuredRun.start and call its extend()",
-                  DeprecationWarning, stacklevel=2)
-    return kept.extend(measure_time, progress=progress)
 
 
 def resume(path: str | os.PathLike, *, progress: Progress = None, checkpoint: str | os.PathLike | None = None,

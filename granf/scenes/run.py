@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from ..atomic import write_atomic
-from ..jsonio import dumps, plain
+from ..jsonio import dumps
 from ..errors import GranfWarning, InputError, writable_folder
 from ..report import dsmc_caveats
 from .planner import Plan, Task, resolve_point, mixture_of, plan
@@ -69,74 +69,32 @@ class SceneResult:
 
 # --- quantities of each method --------------------------------------------------------------
 
-def _theory_values(state, flow: str) -> dict:
-    """Every observable name -> value of a SteadyShear or HomogeneousCooling."""
-    if flow == "cooling":
-        g1, g2 = state.species_T_over_T
-        v = {"gamma": state.gamma, "zeta_star": state.zeta_star, "zeta_1": state.zeta_star,
-             "zeta_2": state.zeta_star, "P_xx": 1.0, "P_yy": 1.0, "P_zz": 1.0, "P_xy": 0.0, "P_xz": 0.0, "P_yz": 0.0}
-        for i, g in ((1, g1), (2, g2)):
-            v.update({f"species{i}.T_over_T": g, f"species{i}.zeta": state.zeta_star, f"species{i}.P_xx": g,
-                      f"species{i}.P_yy": g, f"species{i}.P_zz": g, f"species{i}.P_xy": 0.0})
-        return v
-    v = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star,
-         "zeta_star": state.zeta_star, "P_xx": state.P_xx, "P_yy": state.P_yy, "P_zz": state.P_zz,
-         "P_xy": state.P_xy, "P_xz": 0.0, "P_yz": 0.0,
-         "zeta_1": state.species[0].zeta, "zeta_2": state.species[1].zeta}
-    for i, s in enumerate(state.species, 1):
-        v.update({f"species{i}.T_over_T": s.T_over_T, f"species{i}.zeta": s.zeta,
-                  f"species{i}.P_xx": s.P_xx, f"species{i}.P_yy": s.P_yy, f"species{i}.P_zz": s.P_zz,
-                  f"species{i}.P_xy": s.P_xy, f"species{i}.P_xz": 0.0, f"species{i}.P_yz": 0.0})
-    return v
-
-
 def _curve_values(c, k: int) -> dict:
-    m = c.mixture
-    x = (m.x1, m.x2)
+    """Point k of a vectorised first-Sonine curve by flat name (as State.values)."""
+    from ..state import Species, State, tensor
     g, z = c.species_T_over_T[:, k], c.species_zeta[:, k]
-    v = {"gamma": c.gamma[k], "a_star": c.a_star[k], "T_star": c.T_star[k],
-         "zeta_star": x[0] * g[0] * z[0] + x[1] * g[1] * z[1], "P_xx": c.P_xx[k], "P_yy": c.P_yy[k],
-         "P_zz": c.P_zz[k], "P_xy": c.P_xy[k], "P_xz": 0.0, "P_yz": 0.0, "zeta_1": z[0], "zeta_2": z[1]}
-    for i in range(2):
-        n = f"species{i + 1}."
-        v.update({n + "T_over_T": g[i], n + "zeta": z[i], n + "P_xx": c.species_P_xx[i, k],
-                  n + "P_yy": c.species_P_yy[i, k], n + "P_zz": c.species_P_yy[i, k],
-                  n + "P_xy": c.species_P_xy[i, k], n + "P_xz": 0.0, n + "P_yz": 0.0})
-    return {key: float(val) for key, val in v.items()}
-
-
-def _closure_values(state, flow: str) -> dict:
-    """Every observable name -> value of a ClosureShear or ClosureCooling."""
-    if flow == "cooling":
-        v = {"gamma": state.gamma, "zeta_star": state.zeta_star, "zeta_1": state.zeta_star,
-             "zeta_2": state.zeta_star, "P_xx": 1.0, "P_yy": 1.0, "P_zz": 1.0, "P_xy": 0.0, "P_xz": 0.0, "P_yz": 0.0}
-        for i, s in enumerate(state.species, 1):
-            g = s["T_over_T"]
-            v.update({f"species{i}.T_over_T": g, f"species{i}.zeta": s["zeta"], f"species{i}.P_xx": g,
-                      f"species{i}.P_yy": g, f"species{i}.P_zz": g, f"species{i}.P_xy": 0.0})
-        return v
-    v = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star, "zeta_star": state.zeta_star,
-         "P_xx": state.P_xx, "P_yy": state.P_yy, "P_zz": state.P_zz, "P_xy": state.P_xy, "P_xz": 0.0, "P_yz": 0.0,
-         "zeta_1": state.species[0]["zeta"], "zeta_2": state.species[1]["zeta"]}
-    for i, s in enumerate(state.species, 1):
-        v.update({f"species{i}.{k}": s[k] for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy")})
-        v.update({f"species{i}.P_xz": 0.0, f"species{i}.P_yz": 0.0})
-    return v
+    x = (c.mixture.x1, c.mixture.x2)
+    sp = tuple(Species(float(g[i]), float(z[i]), tensor(*(float(v) for v in (
+        c.species_P_xx[i, k], c.species_P_yy[i, k], c.species_P_yy[i, k], c.species_P_xy[i, k])))) for i in range(2))
+    state = State("sonine", "shear", c.mixture, float(c.gamma[k]), float(x[0] * g[0] * z[0] + x[1] * g[1] * z[1]),
+                  tensor(*(float(v) for v in (c.P_xx[k], c.P_yy[k], c.P_zz[k], c.P_xy[k]))), sp,  # type: ignore[arg-type]
+                  a_star=float(c.a_star[k]), T_star=float(c.T_star[k]))
+    return state.values
 
 
 def _run_closure(task: Task, flow: str) -> list[dict]:
     """A closure beyond first Sonine at every point of the task; a point
     where it has no converged, realizable state is left empty and said once."""
-    from ..theory import closures
+    from .. import methods
     name = task.settings["closure"]
     out: list[dict] = []
     failed, unstable = [], []
     for p in task.points:
         m = mixture_of(p)
         try:
-            state = closures.cooling_closure(m, name) if flow == "cooling" else closures.solve_closure(m, name)
-            out.append(_closure_values(state, flow))
-            if flow != "cooling" and not state.stable:
+            state = methods.solve(m, name, flow)
+            out.append(state.values)
+            if state.stability is not None and not state.stability.stable:
                 unstable.append(resolve_point(p)["alpha_12"])
         except InputError as exc:
             failed.append((resolve_point(p)["alpha_12"], str(exc)))
@@ -163,17 +121,16 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
         arrays = {k: np.array([resolve_point(p)[k] for p in task.points]) for k in ("alpha_11", "alpha_22", "alpha_12")}
         c = theory.solve_curve(base, approximation=approx, **arrays)
         return [_curve_values(c, k) for k in range(len(task.points))]
+    from .. import methods
+    name = "sonine" if approx == "two-temperature" else approx
     out = []
     for p in task.points:
         m = mixture_of(p)
-        state: Any
-        if flow == "cooling":
-            state = theory.cooling(m)
-        elif task.settings.get("at_two_temperature_a_star"):
-            state = theory.solve(m, approx, a_star=theory.solve(m).a_star)
+        if flow != "cooling" and task.settings.get("at_two_temperature_a_star"):
+            state = methods.solve(m, name, flow, a_star=methods.solve(m, "sonine", flow).a_star)
         else:
-            state = theory.solve(m, approx)
-        out.append(_theory_values(state, flow))
+            state = methods.solve(m, name, flow)
+        out.append(state.values)
     return out
 
 
@@ -431,7 +388,3 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
     result.outputs.append(str(json_path))
     write_atomic(json_path, dumps(result.as_dict(), indent=1))
 
-
-def json_ready(obj):
-    """Deprecated alias of granf.jsonio.plain."""
-    return plain(obj)

@@ -20,7 +20,7 @@ the file (or the --set), the key and, where it can be found, the line.
     [methods.theory]               # any of theory, series, dsmc
     approximations = ["two-temperature"]
     same_a_star = false            # every approximation at the two-temperature a*
-    closures = ["sonine", "best"]  # beyond first Sonine: quadratic, quadratic-a2, quadratic-a2-strict, scale-mixture-a2 (= best)
+    closures = ["sonine", "best"]  # registered theories (granf.methods.names()), or "all" for every one
     [methods.series]
     order = 4
     [methods.dsmc]
@@ -49,7 +49,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..jsonio import dumps
-from ..vocabulary import APPROXIMATIONS, BEST_CLOSURE, CLOSURES, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
+from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
 from .spec import (DSMCMethod, Figure, Mark, Methods, MixtureSweep, Observe, Output, Panel, SceneSpec, SeriesMethod,
                    TheoryMethod)
 
@@ -308,8 +308,13 @@ class Scene:
         if not isinstance(t["same_a_star"], bool):
             self._fail("methods.theory.same_a_star", "must be true or false")
         cl = t["closures"]
-        if not isinstance(cl, list) or not cl or not all(c in (*CLOSURES, "best") for c in cl):
-            self._fail("methods.theory.closures", f"must be a non-empty list drawn from {', '.join(CLOSURES)}, best")
+        choices = scene_theories(self.data["flow"]["kind"])
+        aliases = [a for m in _methods().theories() for a in m.aliases if m.name in choices]
+        if cl == "all":
+            return
+        if not isinstance(cl, list) or not cl or not all(isinstance(c, str) and c in (*choices, *aliases) for c in cl):
+            self._fail("methods.theory.closures", f"must be \"all\" or a non-empty list drawn from the registered "
+                       f"theories {', '.join([*choices, *aliases])}")
 
     def _validate_series(self, t):
         self._number("methods.series.order", t["order"], 0, 12, integer=True)
@@ -468,12 +473,26 @@ class Scene:
         return self.text if self.text is not None else _to_toml(self.data)
 
 
+def _methods():
+    from .. import methods
+    return methods
+
+
+def scene_theories(flow: str) -> tuple[str, ...]:
+    """The registered theories a scene's methods.theory.closures may name
+    ("all" names every one): all of the flow's but single-temperature, which
+    a scene asks for as one of its approximations."""
+    return tuple(m.name for m in _methods().theories(flow) if m.name != "single-temperature")
+
+
 def _spec_of(d: dict) -> SceneSpec:
     """The typed, frozen form of validated scene data."""
     m = d["methods"]
     theory = series = dsmc = None
     if "theory" in m:
-        closures = tuple(dict.fromkeys(BEST_CLOSURE if c == "best" else c for c in m["theory"]["closures"]))
+        given = m["theory"]["closures"]
+        names = scene_theories(d["flow"]["kind"]) if given == "all" else given
+        closures = tuple(dict.fromkeys(_methods().resolve(c) for c in names))
         theory = TheoryMethod(tuple(m["theory"]["approximations"]), m["theory"]["same_a_star"], closures)
     if "series" in m:
         series = SeriesMethod(m["series"]["order"], m["series"]["pade"])

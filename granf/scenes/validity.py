@@ -10,7 +10,6 @@ import math
 from dataclasses import dataclass
 
 from ..figure_bytes import figure_bytes
-from ..vocabulary import CLOSURES
 
 __all__ = ["OBSERVABLES", "TARGETS", "ALPHA_MIN", "ValidityPoint", "points", "summary", "summary_dict", "draw"]
 
@@ -78,9 +77,11 @@ def points(rows: list[dict]) -> list[ValidityPoint]:
 
 
 def _closures(pts: list[ValidityPoint]) -> list[str]:
-    """The theories present, in the vocabulary's order (sonine first)."""
+    """The theories present, in the registry's order (sonine first)."""
+    from .. import methods
+    order = methods.names(kind="theory")
     present = list(dict.fromkeys(c for p in pts for c in p.theory))
-    return sorted(present, key=lambda c: (CLOSURES.index(c) if c in CLOSURES else len(CLOSURES), present.index(c)))
+    return sorted(present, key=lambda c: (order.index(c) if c in order else len(order), present.index(c)))
 
 
 def summary(pts: list[ValidityPoint], alpha_min: float = ALPHA_MIN) -> dict[str, dict[str, float]]:

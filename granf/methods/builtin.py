@@ -1,0 +1,124 @@
+"""The built-in methods: first Sonine with two temperatures (the paper's) and
+with one, the closures beyond it, and DSMC. Each is a small function from
+the solver's own result to a :class:`granf.state.State`; the solvers are
+imported when first called."""
+
+from __future__ import annotations
+
+from ..errors import InputError
+from ..mixture import Mixture
+from ..state import Error, Species, Stability, State, species_key, tensor
+from . import Method, register
+
+__all__ = ["BEST", "CLOSURES_WITH_A2"]
+
+BEST = "scale-mixture-a2"                 # the closest to DSMC over the validity map (docs/validity/)
+CLOSURES_WITH_A2 = ("quadratic-a2", "quadratic-a2-strict", "scale-mixture-a2")
+
+
+def _cooling_species(gammas, zeta: float, a2=(None, None)) -> tuple[Species, Species]:
+    return tuple(Species(g, zeta, tensor(g, g, g), a) for g, a in zip(gammas, a2))  # type: ignore[return-value]
+
+
+def _sonine_shear_state(name: str, m: Mixture, s) -> State:
+    species = tuple(Species(x.T_over_T, x.zeta, tensor(x.P_xx, x.P_yy, x.P_zz, x.P_xy)) for x in s.species)
+    details = {"approximation": s.approximation, "prescribed_a_star": s.prescribed_a_star,
+               "steady_states": s.steady_states}
+    return State(name, "shear", m, s.gamma, s.zeta_star, tensor(s.P_xx, s.P_yy, s.P_zz, s.P_xy),
+                 species, a_star=s.a_star, T_star=s.T_star, details=details)  # type: ignore[arg-type]
+
+
+def _sonine(m: Mixture, flow: str, *, a_star: float | None = None) -> State:
+    from .. import theory
+    if flow == "cooling":
+        if a_star is not None:
+            raise InputError("a_star: only for the shear flow")
+        c = theory.cooling(m)
+        return State("sonine", "cooling", m, c.gamma, c.zeta_star, tensor(1.0, 1.0, 1.0),
+                     _cooling_species(c.species_T_over_T, c.zeta_star))
+    return _sonine_shear_state("sonine", m, theory.solve(m, "two-temperature", a_star=a_star))
+
+
+def _single_temperature(m: Mixture, flow: str, *, a_star: float | None = None) -> State:
+    from .. import theory
+    return _sonine_shear_state("single-temperature", m, theory.solve(m, "single-temperature", a_star=a_star))
+
+
+def _closure(name: str):
+    def solve(m: Mixture, flow: str, *, every_state: bool = False) -> State:
+        from ..theory import closures
+        a2_of = (lambda s: s["a2"]) if name in CLOSURES_WITH_A2 else (lambda s: None)
+        if flow == "cooling":
+            if every_state:
+                raise InputError("every_state: only for the shear flow")
+            c = closures.cooling_closure(m, name)
+            gammas = [s["T_over_T"] for s in c.species]
+            species = tuple(Species(s["T_over_T"], s["zeta"], tensor(g, g, g), a2_of(s) if "a2" in s else None)
+                            for s, g in zip(c.species, gammas))
+            return State(name, "cooling", m, c.gamma, c.zeta_star, tensor(1.0, 1.0, 1.0), species)  # type: ignore[arg-type]
+        if not isinstance(every_state, bool):
+            raise InputError(f"every_state must be True or False, got {every_state!r}")
+        c = closures.solve_closure(m, name, every_state=every_state)
+        species = tuple(Species(s["T_over_T"], s["zeta"], tensor(s["P_xx"], s["P_yy"], s["P_zz"], s["P_xy"]), a2_of(s))
+                        for s in c.species)
+        return State(name, "shear", m, c.gamma, c.zeta_star, tensor(c.P_xx, c.P_yy, c.P_zz, c.P_xy),
+                     species, a_star=c.a_star, T_star=c.T_star,  # type: ignore[arg-type]
+                     stability=Stability(c.growth_rate, c.steady_states))
+    return solve
+
+
+def dsmc_state(result) -> State:
+    """A DSMC result as a State: each value with its standard error; a value
+    the run did not measure, or that is its starting state held
+    (counters["unrelaxed"]), is NaN, and an error that is only a lower bound
+    (counters["too_short_for"]) is left out."""
+    import math
+    held = set(result.counters.get("unrelaxed", ()))
+    short = set(result.counters.get("too_short_for", ()))
+    v = {k: (math.nan if k in held else x) for k, x in result.values.items()}
+    nan = math.nan
+    errors = {k: Error(e, "statistical") for k, e in result.errors.items() if k not in held and k not in short}
+    species = []
+    for i, sp in enumerate(result.species, 1):
+        P = tensor(*(sp.get(f"P_{c}", nan) for c in ("xx", "yy", "zz", "xy", "xz", "yz")))
+        species.append(Species(sp.get("T_over_T", nan), sp.get("zeta", nan), P, sp.get("a2")))
+        for k, e in sp.items():
+            if k.endswith("_err"):
+                errors[species_key(i, k[:-4])] = Error(e, "statistical")
+    P = tensor(*(v.get(f"P_{c}", nan) for c in ("xx", "yy", "zz", "xy", "xz", "yz")))
+    shear = result.flow == "shear"
+    return State("dsmc", result.flow, result.mixture, v.get("gamma", nan), v.get("zeta_star", nan), P,
+                 tuple(species), a_star=v.get("a_star", nan) if shear else None,  # type: ignore[arg-type]
+                 T_star=v.get("T_star", nan) if shear else None, errors=errors,
+                 details={"counters": result.counters, "settings": result.settings, "result": result})
+
+
+def _dsmc(m: Mixture, flow: str, **options) -> State:
+    from .. import dsmc
+    tolerance = options.pop("tolerance", None)
+    if tolerance is not None:
+        from ..accuracy.sized import run_to_tolerance
+        quantities = options.pop("quantities", ("P_xy",) if flow == "shear" else ("gamma",))
+        return dsmc_state(run_to_tolerance(m, tolerance, quantities, flow=flow, **options))
+    if "quantities" in options:
+        raise InputError("quantities: only with tolerance (the quantities a run is sized for)")
+    return dsmc_state(dsmc.run(m, flow, **options))
+
+
+register(Method("sonine", ("shear", "cooling"), "first Sonine with two temperatures (the paper's, Sec. III)",
+                _sonine, label="first Sonine"))
+register(Method("single-temperature", ("shear",), "first Sonine with one temperature, T_1 = T_2 (earlier work)",
+                _single_temperature, label="single temperature"))
+register(Method("quadratic", ("shear", "cooling"),
+                "anisotropic Gaussians to second order in the anisotropy (P_zz != P_yy)",
+                _closure("quadratic"), label="quadratic"))
+register(Method("quadratic-a2", ("shear", "cooling"),
+                "quadratic with each species' fourth cumulant a2 and its <V^4> balance",
+                _closure("quadratic-a2"), label="quadratic-a2"))
+register(Method("quadratic-a2-strict", ("shear", "cooling"), "quadratic-a2 to one order throughout",
+                _closure("quadratic-a2-strict"), label="quadratic-a2-strict"))
+register(Method(BEST, ("shear", "cooling"),
+                "each species two anisotropic Gaussians from a2, the pair integrals exact (the best)",
+                _closure(BEST), label="scale-mixture-a2", aliases=("best",)))
+register(Method("dsmc", ("shear", "cooling"), "Direct Simulation Monte Carlo of the Boltzmann equation (Sec. IV)",
+                _dsmc, kind="simulation", label="DSMC"))

@@ -1,0 +1,180 @@
+"""One result type for every method and both flows: :class:`State`.
+
+A theory's state and a DSMC run's carry the same fields under the paper's
+names: the temperature ratio gamma = T1/T2, the reduced shear rate a* = a/nu
+and temperature T* = nu^2/a^2 (shear only), the reduced cooling rate zeta*,
+the total pressure tensor P (3x3, reduced by p = nT) and, per species,
+:class:`Species` (T_i/T, zeta_i*, the partial tensor P_i/(x_i p), a2_i).
+`errors` maps an observable to an :class:`Error` (a standard error, or a
+model error, with its kind); it is empty for an exact theory. A curve is a
+sequence of States.
+
+The flat names (`State.values`, a scene table's columns, `--json` keys) are
+the vocabulary's: the totals by their own names, a species' field as
+``species<i>.<field>``. They are spelled here and nowhere else.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any
+
+from .mixture import Mixture
+from .vocabulary import TENSOR_COMPONENTS
+
+__all__ = ["Error", "Species", "Stability", "State", "ERROR_KINDS", "tensor", "species_key"]
+
+ERROR_KINDS = ("statistical", "model")
+_INDEX = {"x": 0, "y": 1, "z": 2}
+
+
+def tensor(xx: float, yy: float, zz: float, xy: float = 0.0, xz: float = 0.0, yz: float = 0.0) -> tuple:
+    """A symmetric 3x3 tensor from its six components, as nested tuples."""
+    return ((xx, xy, xz), (xy, yy, yz), (xz, yz, zz))
+
+
+def _component(P, c: str) -> float:
+    return P[_INDEX[c[0]]][_INDEX[c[1]]]
+
+
+def species_key(i: int, name: str) -> str:
+    """The flat name of species i's (1 or 2) field `name`: species1.P_xy."""
+    return f"species{i}.{name}"
+
+
+@dataclass(frozen=True)
+class Error:
+    """The error of one value: `value` in the observable's own units, `kind`
+    statistical (a standard error) or model (an estimated bound on a
+    theory's departure from the Boltzmann equation's answer)."""
+
+    value: float
+    kind: str
+
+    def __post_init__(self):
+        if self.kind not in ERROR_KINDS:
+            raise ValueError(f"an error's kind is one of {', '.join(ERROR_KINDS)}, got {self.kind!r}")
+
+
+@dataclass(frozen=True)
+class Species:
+    """The partial quantities of one species: T_over_T = T_i/T, zeta =
+    zeta_i*, P = P_i/(x_i p) (3x3), a2 its fourth cumulant (None where the
+    method has none)."""
+
+    T_over_T: float
+    zeta: float
+    P: tuple
+    a2: float | None = None
+
+    def __getattr__(self, name: str) -> float:
+        if name.startswith("P_") and name[2:] in TENSOR_COMPONENTS:
+            return _component(self.P, name[2:])
+        raise AttributeError(f"'Species' object has no attribute {name!r}")
+
+    def __getitem__(self, name: str) -> float:
+        """species[0]["P_xy"], as attributes."""
+        return getattr(self, name)
+
+    def values(self) -> dict[str, float]:
+        out = {"T_over_T": self.T_over_T, "zeta": self.zeta}
+        out.update({f"P_{c}": _component(self.P, c) for c in TENSOR_COMPONENTS})
+        if self.a2 is not None:
+            out["a2"] = self.a2
+        return out
+
+
+@dataclass(frozen=True)
+class Stability:
+    """The linear stability of a steady state: the largest real part of the
+    linearised moment equations' eigenvalues (in units of nu), and every
+    steady state found (method-specific records, the reported one among them)."""
+
+    growth_rate: float
+    steady_states: tuple = ()
+
+    @property
+    def stable(self) -> bool:
+        return self.growth_rate < 0
+
+
+@dataclass(frozen=True)
+class State:
+    """The answer of one method for one mixture and flow.
+
+    Attributes: method, flow, mixture, gamma, a_star and T_star (None in
+    cooling), zeta_star, P (3x3; P_xx ... P_yz name its components),
+    species (two :class:`Species`), errors (observable -> :class:`Error`),
+    stability (:class:`Stability` or None) and `details`, what the method
+    adds of its own (a DSMC run's counters, a first-Sonine state's branches).
+    """
+
+    method: str
+    flow: str
+    mixture: Mixture
+    gamma: float
+    zeta_star: float
+    P: tuple
+    species: tuple[Species, Species]
+    a_star: float | None = None
+    T_star: float | None = None
+    errors: Mapping[str, Error] = field(default_factory=dict)
+    stability: Stability | None = None
+    details: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
+
+    def __getattr__(self, name: str) -> float:
+        if name.startswith("P_") and name[2:] in TENSOR_COMPONENTS:
+            return _component(self.P, name[2:])
+        raise AttributeError(f"'State' object has no attribute {name!r}")
+
+    @property
+    def values(self) -> dict[str, float]:
+        """Every observable by its flat name: the totals, zeta_1 and zeta_2,
+        then each species' fields as species<i>.<field>."""
+        out: dict[str, float] = {"gamma": self.gamma}
+        if self.flow == "shear":
+            out["a_star"] = self.a_star    # type: ignore[assignment]
+            out["T_star"] = self.T_star    # type: ignore[assignment]
+        out["zeta_star"] = self.zeta_star
+        out.update({f"P_{c}": _component(self.P, c) for c in TENSOR_COMPONENTS})
+        out["zeta_1"], out["zeta_2"] = self.species[0].zeta, self.species[1].zeta
+        for i, s in enumerate(self.species, 1):
+            out.update({species_key(i, k): v for k, v in s.values().items()})
+        return out
+
+    def __getitem__(self, name: str) -> float:
+        return self.values[name]
+
+    def error(self, name: str) -> float:
+        """The error of observable `name` (NaN where the method gives none)."""
+        e = self.errors.get(name)
+        return e.value if e is not None else math.nan
+
+    def as_dict(self) -> dict:
+        """The JSON form: values, `<name>_err` and `<name>_err_kind` beside each
+        value that has an error, and the stability where known."""
+        out: dict[str, Any] = {"method": self.method, "flow": self.flow, "mixture": self.mixture.as_dict()}
+        for k, v in self.values.items():
+            if k.startswith("species"):
+                continue
+            out[k] = v
+            if k in self.errors:
+                out[k + "_err"] = self.errors[k].value
+                out[k + "_err_kind"] = self.errors[k].kind
+        species = []
+        for i, s in enumerate(self.species, 1):
+            rec: dict[str, Any] = {}
+            for k, v in s.values().items():
+                rec[k] = v
+                e = self.errors.get(species_key(i, k))
+                if e is not None:
+                    rec[k + "_err"] = e.value
+                    rec[k + "_err_kind"] = e.kind
+            species.append(rec)
+        out["species"] = species
+        if self.stability is not None:
+            out["growth_rate"] = self.stability.growth_rate
+            out["stable"] = self.stability.stable
+        return out
