@@ -1,4 +1,4 @@
-"""What accuracy costs, measured (issue 9), for the paper's mixture mu = 10,
+"""What accuracy costs, measured, for the paper's mixture mu = 10,
 delta = w = 1, alpha = 0.75 in steady shear, on this machine, in one run:
 
 * seconds of dsmc.run wall time (transient and start-up included) to a
@@ -6,9 +6,9 @@ delta = w = 1, alpha = 0.75 in steady shear, on this machine, in one run:
   of budgets fitted as error = C seconds^p, and directly, a run sized by
   granf.accuracy.run_to_tolerance (pilot included; the same from the
   command line is the seeds 1-10 section below);
-* the new user's command of the issue, `granf dsmc --particles 5000
+* a new user's first command, `granf dsmc --particles 5000
   --replicas 8`: its wall time and its P_xy error;
-* from the shell over seeds 1-10 (issue 22's targets): `granf dsmc
+* from the shell over seeds 1-10 (the targets): `granf dsmc
   --tolerance 0.001 --quantities P_xy` and the same for P_xy,gamma,T_star,
   median and worst wall seconds and how many seeds land within [0.8, 1.0] of
   the tolerance, and the start-up (seconds from the interpreter's start to the
@@ -171,7 +171,7 @@ def cli_section(args):
             rows.append((f"  this build / baseline, median over seeds ({quantities})", f"{ratio:.2f}"))
     speed = _kernel_speed(args.python)
     payload["ns_per_candidate"] = speed
-    rows.append(("the kernel today: per candidate at N = 1e5, one thread (quiet days: 17.6-19.5 ns)",
+    rows.append(("the kernel in this run: per candidate at N = 1e5, one thread",
                  f"{speed:.1f} ns"))
     for label, python in pythons.items():
         ratio, ceiling, outside = two_cores(python)

@@ -1,4 +1,4 @@
-"""A scene's sweep on Dask distributed (issue 12): wall time of the same
+"""A scene's sweep on Dask distributed: wall time of the same
 seeded sweep run serially (one process, the kernel's OpenMP threads over the
 replicas), on a LocalCluster of 1 worker and of 2 workers (cores/N kernel
 threads each), medians of repeats measured in one run; and the scheduling

@@ -3,10 +3,10 @@ steady shear, one thread: accepted collisions per second per core and cost
 per candidate at N = 1e4, 1e5, 1e6, including the shear and measurement
 stages; the NumPy baseline at N = 1e5 in the same run; scaling with N; memory.
 
-Targets (issue 4): >= 5e6 collisions/s per core at N = 1e5, >= 10 x NumPy,
-cost linear in N up to 1e6, O(N) memory and no allocation per step; (issue
-9) at most 20 ns per candidate pair at N = 1e5 with the shear and
-measurement stages on.
+Targets: >= 5e6 collisions/s per core at N = 1e5, >= 10 x NumPy,
+cost linear in N up to 1e6, O(N) memory and no allocation per step, and at
+most 20 ns per candidate pair at N = 1e5 with the shear and measurement
+stages on.
 Run: python benchmarks/bench_dsmc.py [--quick] [--json out.json]
 """
 

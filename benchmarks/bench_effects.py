@@ -1,4 +1,4 @@
-"""What simulating only the needed effects buys (issue 8): accepted collisions
+"""What simulating only the needed effects buys accepted collisions
 per second of a gamma-only homogeneous-cooling run (temperatures only, no
 energy accounting, sampled every step) against the full-measurement run of
 the same mixture (tensor and collisional energy), measured in one process,

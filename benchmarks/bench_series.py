@@ -1,8 +1,8 @@
 """Series speed: exact orders k = 0..K for the paper's mu = 10 mixture, the
 50-digit floating-point path at order 12 (mu = 10 and the extreme mixture
-mu = 1e-3, delta = 1e-6, w = 0.1, whose exact rationals had not finished in
-25 minutes), and the generated closed forms of order 0. Targets: exact K = 8
-in under a minute (issue 5), order 12 for any mixture in under a minute (issue 10).
+mu = 1e-3, delta = 1e-6, w = 0.1, whose exact rationals grow too large to
+finish), and the generated closed forms of order 0. Targets: exact K = 8
+in under a minute, order 12 for any mixture in under a minute.
 Run: python benchmarks/bench_series.py [--max-order 8] [--json out.json]
 """
 

@@ -1,7 +1,7 @@
 """Theory speed: one mixture after import, and a curve of 1000 alphas.
 
-Targets (issue 3): one mixture well under 1 ms, 1000 alphas under 0.1 s.
-Closures beyond first Sonine (issue 18): one mixture in at most 5 ms each,
+Targets: one mixture well under 1 ms, 1000 alphas under 0.1 s.
+Closures beyond first Sonine: one mixture in at most 5 ms each,
 and a curve of 1000 alphas vectorised.
 Run: python benchmarks/bench_theory.py [--json out.json]
 """

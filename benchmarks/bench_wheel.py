@@ -1,4 +1,4 @@
-"""The repaired wheel's DSMC speed against the editable build's (issue 21):
+"""The repaired wheel's DSMC speed against the editable build's:
 the same kernel workload as bench_dsmc.py (paper's mu = 10 mixture, steady
 shear, one thread, N = 1e5), run by two interpreters, this one (the editable
 build) and a fresh virtual environment with the wheel installed, alternating

@@ -1,4 +1,4 @@
-"""Do DSMC's error bars mean what they say? (issue 20: one replica.)
+"""Do DSMC's error bars mean what they say? (one replica too)
 
 Seeded runs of the paper's mu = 10 shear flow; for each observable, the
 reported standard errors against the scatter of the values between seeds:

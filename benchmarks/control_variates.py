@@ -1,4 +1,4 @@
-"""Control variates for DSMC's P_xy* from exact steady-state balances (issue 22):
+"""Control variates for DSMC's P_xy* from exact steady-state balances:
 do they cut the work to a given error? Not a speed benchmark: a measurement,
 over seeds, of the scatter they leave, like the error bars' calibration.
 

@@ -36,8 +36,8 @@ from .mixture import Mixture
 
 def _package_version() -> str:
     """The installed version (from meson.build through the package metadata);
-    read on first use of granf.__version__: importlib.metadata costs every
-    command 17 ms of start-up otherwise."""
+    read on first use of granf.__version__, as importing importlib.metadata
+    would slow every command's start-up."""
     from importlib.metadata import PackageNotFoundError, version
     try:
         return version("granf")

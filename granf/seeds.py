@@ -7,9 +7,9 @@ things run, and the same on every machine.
 The SeedSequence hash is written out here in plain integers (O'Neill's
 seed_seq_fe as numpy implements it, numpy/random/bit_generator.pyx), the
 same bits as ``np.random.SeedSequence(seed, spawn_key=words)
-.generate_state(1, np.uint64)``: importing numpy.random costs a command
-about 20 ms of start-up for this one call (tests/test_rng.py compares the
-two over seeds and keys).
+.generate_state(1, np.uint64)``: importing numpy.random would slow every
+command's start-up for this one call (tests/test_rng.py compares the two
+over seeds and keys).
 """
 
 from __future__ import annotations

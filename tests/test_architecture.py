@@ -147,3 +147,44 @@ def test_json_is_written_by_granf_jsonio_alone():
     assert _json_writers(ast.parse("import json\njson.dumps({})\n")) == [2]      # the check sees one
     from granf.jsonio import dumps
     assert json.loads(dumps({"x": float("nan"), "y": [np.float64("inf"), np.int64(3)]})) == {"x": None, "y": [None, 3]}
+
+
+# --- comments say why, not when --------------------------------------------------------------
+
+import re  # noqa: E402
+
+_REPO = ROOT.parent
+_HISTORY = [re.compile(p) for p in (r"\b20\d\d-\d\d-\d\d\b", r"\bissues? ?#?\d+", r"\(was\b", r"\bwas \d")]
+# A measured time in the code's own words (benchmarks/ print theirs, with the command, when run).
+_TIMING = re.compile(r"\b\d+(\.\d+)? ?(ms|us|µs|ns)\b|~\d+(\.\d+)? ?s\b|\babout \d+(\.\d+)? ?s\b|\d+ s here\b")
+
+
+def _comment_text(path: Path) -> list[tuple[int, str]]:
+    """The comments and docstrings of a Python or Fortran file, by line."""
+    if path.suffix == ".f90":
+        return [(n, line.split("!", 1)[1]) for n, line in enumerate(path.read_text().splitlines(), 1) if "!" in line]
+    import io
+    import tokenize
+    out = []
+    for tok in tokenize.generate_tokens(io.StringIO(path.read_text()).readline):
+        if tok.type == tokenize.COMMENT or (tok.type == tokenize.STRING and tok.string.lstrip("rbuf").startswith(('"""', "'''"))):
+            out += [(tok.start[0] + k, line) for k, line in enumerate(tok.string.splitlines())]
+    return out
+
+
+def _sources(*folders: str) -> list[Path]:
+    generated = set(json.loads((_REPO / "theory" / "generated.lock.json").read_text())["files"])
+    return [p for f in folders for p in sorted((_REPO / f).rglob("*")) if p.suffix in (".py", ".f90")
+            and p.relative_to(_REPO).as_posix() not in generated]
+
+
+def test_comments_carry_no_dates_issue_numbers_or_history():
+    found = [f"{p.relative_to(_REPO)}:{n}: {text.strip()}" for p in _sources("granf", "theory", "fortran", "benchmarks")
+             for n, text in _comment_text(p) if any(r.search(text) for r in _HISTORY)]
+    assert found == [], "\n".join(found)
+
+
+def test_comments_carry_no_timings():
+    found = [f"{p.relative_to(_REPO)}:{n}: {text.strip()}" for p in _sources("granf", "theory", "fortran")
+             for n, text in _comment_text(p) if _TIMING.search(text)]
+    assert found == [], "\n".join(found)

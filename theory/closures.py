@@ -68,7 +68,7 @@ import sympy as sp
 from . import sonine
 from .sonine import MIXTURE_SYMBOLS, SMALL_SYMBOLS, X, Y, alpha, mu_ji, r, theta_i, theta_j
 
-__all__ = ["CLOSURES", "VARIANTS", "closure_named", "FULL", "Closure", "trial_deviation", "moments_of_trial",
+__all__ = ["CLOSURES", "closure_named", "FULL", "Closure", "trial_deviation", "moments_of_trial",
            "hemisphere_integrals",
            "streaming_moment", "pair_terms", "pair_moments", "tensor_structure", "structure_residual",
            "coefficient_name", "pair_coefficient_symbols", "pair_substitution", "unknowns", "shear_system", "cooling_system",
@@ -104,8 +104,8 @@ class Closure:
     Terms kept in every collisional moment: C to second order, a2 to first,
     a2 C (when a2 is on); dropped: C^3, a2 C^2, a2^2.
 
-    The next orders, for VARIANTS (measured, not generated: see
-    benchmarks/closure_next_order.py): cubic keeps the Gaussian's third
+    The next orders, for research/variants.py (measured, never generated:
+    research/README.md): cubic keeps the Gaussian's third
     order and C^3; a2_c2 keeps a2 C^2; metric puts S2 in the metric of the
     anisotropic Gaussian, S2(theta V.(I + C)^-1.V), to first order in C;
     b adds the traceless fourth-moment tensor b_i (trial_deviation) with the
@@ -151,28 +151,10 @@ CLOSURES = {
                                    doc="quadratic-a2 to one order throughout: a2_i counted as C^2 and the "
                                        "a2 C terms, third order like the C^3 ones, dropped"),
 }
-# What the next order of quadratic-a2 would keep: derived on demand, never
-# generated or solved by granf (none is closer to DSMC: docs/guide/closures.md).
-VARIANTS = {
-    "cubic-a2": Closure("cubic-a2", gaussian=True, a2=True, cubic=True,
-                        doc="quadratic-a2 with the Gaussian's third order and the C^3 terms"),
-    "quadratic-a2-c2": Closure("quadratic-a2-c2", gaussian=True, a2=True, a2_c2=True,
-                               doc="quadratic-a2 with the a2 C^2 terms"),
-    "quadratic-a2-metric": Closure("quadratic-a2-metric", gaussian=True, a2=True, metric=True,
-                                   doc="quadratic-a2 with S2 in the metric of the anisotropic Gaussian"),
-    "quadratic-a2-b": Closure("quadratic-a2-b", gaussian=True, a2=True, b=True,
-                              doc="quadratic-a2 with the traceless fourth-moment tensor b_i and its balance"),
-    "quadratic-a2-b-squares": Closure("quadratic-a2-b-squares", gaussian=True, a2=True, b=True, squares=True,
-                                      doc="quadratic-a2-b with a2^2, b^2, a2 b and a2 C^2 kept"),
-    "quadratic-a2-a3": Closure("quadratic-a2-a3", gaussian=True, a2=True, a3=True,
-                               doc="quadratic-a2 with the sixth cumulant a3_i S3 and its <V^6> balance"),
-    "quadratic-a2-a3-c": Closure("quadratic-a2-a3-c", gaussian=True, a2=True, a3=True, a3_c=True,
-                                 doc="quadratic-a2-a3 with the a3 C terms"),
-}
-
-
-def closure_named(name: str) -> Closure:
-    return CLOSURES[name] if name in CLOSURES else VARIANTS[name]
+def closure_named(closure: str | Closure) -> Closure:
+    """A generated closure by name, or a Closure given as it is (research/
+    derives its next-order variants through the same functions)."""
+    return closure if isinstance(closure, Closure) else CLOSURES[closure]
 
 
 _EC, _EA, _EB, _E3 = sp.symbols("epsilon_C epsilon_a epsilon_b epsilon_3", positive=True)  # bookkeeping of the orders
@@ -244,7 +226,7 @@ def _maxwell_average(poly: sp.Expr, theta) -> sp.Expr:
 
 
 @lru_cache(maxsize=None)
-def moments_of_trial(closure_name: str) -> dict[str, sp.Expr]:
+def moments_of_trial(closure_name: str | Closure) -> dict[str, sp.Expr]:
     """<V V>, <V^4> and <V^2 V_x V_y> of the trial function of species i, to the
     closure's order: the checks that C_i and a2_i mean what they say, and the
     streaming moment of (Q2). With b, also the fourth moments of the
@@ -308,7 +290,7 @@ def hemisphere_integrals(same_species: bool, with_b: bool = False, with_a3: bool
     """The hemisphere integrals int ds Theta(s.g)(s.g)[h(V1'') - h(V1)] of _angular,
     polynomials in V1 (sonine.V1_SYMBOLS), g (sonine.X) and |g| (sonine.r), for
     the benchmarks that average them over other distributions than granf's
-    trial functions (benchmarks/closure_scale_mixture.py --exact)."""
+    trial functions (research/closure_scale_mixture.py --exact)."""
     return dict(_angular(same_species, with_b, with_a3))
 
 
@@ -357,7 +339,7 @@ def _gaussian_moments(poly, n_params: int, n_state: int) -> dict[tuple, dict[tup
 
 
 @lru_cache(maxsize=None)
-def pair_moments(closure_name: str, same_species: bool) -> dict[str, sp.Expr]:
+def pair_moments(closure_name: str | Closure, same_species: bool) -> dict[str, sp.Expr]:
     """pair_terms as expressions: I2^ij_kl, I4^ij polynomials in the state."""
     closure = closure_named(closure_name)
     state = _state_symbols(same_species, closure.b, closure.a3)
@@ -366,7 +348,7 @@ def pair_moments(closure_name: str, same_species: bool) -> dict[str, sp.Expr]:
 
 
 @lru_cache(maxsize=None)
-def pair_terms(closure_name: str, same_species: bool) -> dict[str, dict[tuple, sp.Expr]]:
+def pair_terms(closure_name: str | Closure, same_species: bool) -> dict[str, dict[tuple, sp.Expr]]:
     """{key: {state exponents: coefficient}} with the state symbols of
     _state_symbols: I2^ij_kl (keys of COMPONENTS), I4^ij (key V4) and, for a closure
     with b, the integrals of h = V^2 V_k V_l (keys B_xx, ...), for one with a3, that of

@@ -481,7 +481,7 @@ GENERATORS: dict[str, Callable[[], str]] = {
 
 def generate(root: Path, only: Sequence[str] | None = None, progress: Callable[[str], None] | None = None) -> list[Path]:
     """Write every generated file under `root`; returns the paths written.
-    progress(rel) is called before each file is derived (minutes in all)."""
+    progress(rel) is called before each file is derived."""
     written = []
     for rel, render in GENERATORS.items():
         if only and rel not in only:

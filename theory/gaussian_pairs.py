@@ -4,7 +4,7 @@ The closures of :mod:`.closures` expand every pair integral (a3) to second
 order in C_i, C_j. Where the anisotropy is large (C_xx = 0.78 for the heavy
 species at mu = 10, alpha = 0.6) that truncation is 1% off for the unlike
 pair and 6% for the heavy species' own yy integral
-(benchmarks/closure_scale_mixture.py). Here the same integrals,
+(research/closure_scale_mixture.py). Here the same integrals,
 
     I[h] = E_{V1 ~ N(0, S1), V2 ~ N(0, S2)} int ds Theta(s.g)(s.g)[h(V1'') - h(V1)]   (a3)
 

@@ -246,7 +246,7 @@ def leading_steps() -> list[tuple[sp.Symbol, sp.Expr]]:
 @lru_cache(maxsize=None)
 def leading_closed_forms() -> dict[str, sp.Expr]:
     """Every step of :func:`leading_steps` written out in the mixture symbols
-    alone (unsimplified: simplifying the composites takes minutes). The
+    alone (unsimplified: simplifying the composites is slow). The
     building blocks F0_ij, F2_ij (first-order terms with alpha_0, gamma_0 kept
     as symbols), A_i, B_i are small; alpha_0, gamma_0, P1_xy_i, ... are large."""
     out, env = {}, {}

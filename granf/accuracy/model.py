@@ -52,8 +52,8 @@ TIME_STEP_BIAS = {"gamma": 0.031, "T_star": 0.018, "a_star": 0.009, "P_xy": 0.00
 _DEFAULT_BIAS = 0.031   # an observable not in the table: the largest measured
 # A sized run's replicas: 4, for error bars from replica means with 3 degrees
 # of freedom; fixed, never taken from the machine, so the same inputs give the
-# same run anywhere. (8 was 30% slower on this 2-core machine for the same
-# N R T: the per-candidate cost grows with the replicas' total memory.)
+# same run anywhere. More replicas cost more per candidate for the same
+# N R T: the per-candidate cost grows with the replicas' total memory.
 SIZED_REPLICAS = 4
 _MIN_MEASURE_TIME = 100.0
 

@@ -24,7 +24,7 @@ OBSERVABLES = {name: flow.sizable for name, flow in FLOWS.items()}   # what a ru
 TOLERANCE_RANGE = (1e-5, 0.5)
 # The pilot: long enough for the slow observables' correlation times (T*,
 # a*, gamma: 2-20 reduced times at mu = 10) when they are asked for.
-class _Pilot:             # (a plain class: a dataclass costs a command ~1.5 ms of start-up)
+class _Pilot:             # a plain class: a dataclass would slow every command's start-up
     particles = 2000
     replicas = 4
     measure_time = 60.0

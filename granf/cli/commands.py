@@ -133,7 +133,7 @@ def _theory_closure(args, closure: str) -> int:
 
 # --- granf dsmc ---------------------------------------------------------------------
 
-MAX_MEASURE_TIME = 1e5   # reduced times; a run to it takes hours here
+MAX_MEASURE_TIME = 1e5   # reduced times
 
 
 def _dsmc_run(args):

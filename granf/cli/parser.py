@@ -32,8 +32,8 @@ def _terminal_columns() -> int:
 
 class _Formatter(argparse.HelpFormatter):
     """argparse's, its width found without importing shutil: argparse makes
-    a formatter for every flag it adds, and the first one's import of shutil
-    was 7 ms of every command's start-up."""
+    a formatter for every flag it adds, and importing shutil would slow
+    every command's start-up."""
 
     def __init__(self, prog, indent_increment=2, max_help_position=24, width=None):
         super().__init__(prog, indent_increment, max_help_position,
@@ -138,8 +138,8 @@ class _Unbuilt:
 
 def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     """The whole parser, or with `command` (one of COMMANDS) only that
-    subcommand's: building the dozen subparsers is ~15 ms of every
-    command's start-up, and a command line names one."""
+    subcommand's: building the dozen subparsers would slow every command's
+    start-up, and a command line names one."""
     parser = _Parser(prog="granf", description="Kinetic theory and DSMC of low-density granular mixtures.")
     parser.add_argument("--version", action=_Version, nargs=0, help="print granf's version and exit")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
@@ -209,8 +209,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                        description="For one mixture (or a scene's first point): DSMC statistical error over a "
                                    "ladder of budgets with its fit, the time-step and finite-N biases, the "
                                    "transient, the series and Pade against the exact first-Sonine solution, and "
-                                   "the first-Sonine model error against DSMC. Default ladder a few minutes, "
-                                   "--quick about 10 s.")
+                                   "the first-Sonine model error against DSMC; --quick for a short ladder.")
     p.add_argument("scene", nargs="?", metavar="SCENE", help="take the mixture and observables from this scene")
     _add_mixture_arguments(p)
     # None: not typed (a scene's mixture may not be mixed with flags; cmd_cost fills the defaults)
@@ -220,7 +219,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     p.add_argument("--target", type=float, default=None, metavar="ERR",
                    help="a relative standard error in [1e-5, 0.5]: print the run (N, R, T, step) that reaches it "
                         "and its predicted seconds")
-    _add_quick(p, "a short ladder (about 10 s here)")
+    _add_quick(p, "a short ladder")
     p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed (default 1)")
     p.add_argument("--allow-coarse", action="store_true",
                    help="a scarce species at the usual particle counts, its composition coarse (else the ladder "

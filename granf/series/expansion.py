@@ -36,8 +36,8 @@ MAX_ORDER = 12
 ARITHMETICS = ("auto", "exact", "float")
 # auto: exact arithmetic while it stays small (low orders, ratios with few
 # digits), otherwise floating point at `digits` digits with a measured number
-# of correct digits. Exact orders 0..4 of mu = 10 take ~2.5 s here, 0..8
-# ~17 s; the rationals grow with the order and with the digits of the inputs.
+# of correct digits. The exact rationals grow with the order and with the
+# digits of the inputs (benchmarks/bench_series.py times them).
 _EXACT_MAX_ORDER = 4
 _EXACT_MAX_BITS = 40
 

@@ -438,7 +438,7 @@ def solve_closure(mixture: Mixture, closure: str = BEST, *, every_state: bool = 
     first-Sonine state that `solve` selects (the one reached from equipartition; scale-mixture-a2,
     where Newton does not converge from there, through quadratic-a2-strict's state), with its
     linear stability (growth_rate). every_state=True also scans for every
-    other steady state (closure_steady_states; 30-200 ms here). Raises
+    other steady state (closure_steady_states, a scan that costs tens of solves). Raises
     InputError when Newton does not converge or the state is not realizable
     (a pressure tensor not positive definite)."""
     lane, z, jac = _selected(mixture, closure)

@@ -29,8 +29,8 @@ a*, log gamma) and with the same scaling,
 M_i = (I + C_i)/(2 theta_i), <V^2 V_x V_y>_i = (1 + a2_i)(tr M_i M_i,xy +
 2 (M_i.M_i)_xy) (Isserlis, each population's M scaled by 1 + e), and
 coll_i = pi^-1/2 sum_j x_j s_ij^2 sum_pq w_p w_q I[h](S_ip, S_jq).
-Measured over the validity map (docs/guide/closures.md) before it was made
-a closure: benchmarks/closure_scale_mixture.py --tail inverse-gamma --exact.
+Its accuracy over the validity map is in docs/guide/closures.md; the
+exploration that chose it is research/closure_scale_mixture.py.
 """
 
 from __future__ import annotations

@@ -41,7 +41,7 @@ highest grid alpha), against the map's DSMC, beside quadratic-a2-strict; the
 largest errors at alpha >= 0.6 without the two tracer points (mu = 10,
 delta = 0.1 and 0.01), as in docs/guide/closures.md.
 
-Run: python benchmarks/closure_scale_mixture.py [--fraction W | --tail LAW [--split]]
+Run: python research/closure_scale_mixture.py [--fraction W | --tail LAW [--split]]
      [--derived FILE] [--json out.json]
 """
 
@@ -56,8 +56,10 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from _common import report  # noqa: E402
+from variants import closure_named  # noqa: E402
 
 KEYS = ("xx", "yy", "zz", "xy", "V4", "V6")
 B_KEYS = ("B_xx", "B_yy", "B_xy")      # V^2 V_k V_l: the split populations' balances
@@ -79,7 +81,7 @@ def derive(split: bool = False, exact: bool = False) -> str:
     from theory.sonine import alpha, mu_ji, theta_i, theta_j
 
     name = "quadratic-a2-b" if split else "quadratic-a2-a3"
-    pm = c.pair_moments(name, False)
+    pm = c.pair_moments(closure_named(name), False)
     zero = {c.A2_I: 0, c.A2_J: 0, c.A3_I: 0, c.A3_J: 0, **{b: 0 for b in c.B_I.free_symbols | c.B_J.free_symbols}}
     cs = sp.symbols("ci_xx ci_yy ci_xy cj_xx cj_yy cj_xy", real=True)
     lines = ["import math"]
@@ -87,7 +89,7 @@ def derive(split: bool = False, exact: bool = False) -> str:
         rep, (red,) = sp.cse(pm[k].subs(zero))
         lines.append(f"def pm_{k}({', '.join(map(str, (theta_i, theta_j, mu_ji, alpha, *cs)))}):")
         lines += [f"    {s} = {pycode(v)}" for s, v in rep] + [f"    return {pycode(red)}"]
-    mom = c.moments_of_trial(name)
+    mom = c.moments_of_trial(closure_named(name))
     for k in (("V2VxVy", "XY_xx", "XY_yy", "XY_xy", "V2_yy") if split else ("V2VxVy", "V4VxVy")):
         lines.append(f"def mom_{k}(theta_i, {', '.join(map(str, cs[:3]))}):")
         lines.append(f"    return {pycode(mom[k].subs(zero))}")
@@ -298,7 +300,7 @@ def state(m, u, fraction=None, split=False):
 
 
 def fourth_cumulants(m, u, fraction=None, split=False):
-    """Each species' a2 as DSMC measures it (benchmarks/closure_next_order.py's
+    """Each species' a2 as DSMC measures it (research/closure_next_order.py's
     fourth_moments): <V^4>/(15 s^2) - 1 - 2 tr(C.C)/15, with s = <V^2>/3 and C
     of the species' pressure tensor, from its populations' Gaussian moments
     <V V> = S_p (covariance) and <V^4> = (tr S_p)^2 + 2 tr(S_p.S_p) (Isserlis)."""

@@ -1,5 +1,5 @@
 """The next-order trial functions of theory/closures.py's VARIANTS (measured
-by benchmarks/closure_next_order.py, never generated) mean what they say:
+by research/closure_next_order.py, never generated) mean what they say:
 
 * cubic-a2 expands the anisotropic Gaussian to third order in C, so its
   sixth moments, cubic polynomials in the covariance (I + C)/(2 theta) by
@@ -26,6 +26,7 @@ sp = pytest.importorskip("sympy")
 
 from theory import closures as c            # noqa: E402
 from theory.sonine import theta_i           # noqa: E402
+from variants import closure_named          # noqa: E402
 
 V = sp.Matrix(sp.symbols("v_x v_y v_z", real=True))
 CXX, CYY, CXY = sp.symbols("ci_xx ci_yy ci_xy", real=True)
@@ -45,7 +46,7 @@ def maxwell_average(expr):
 
 
 def trial_average(name, h):
-    phi = c.trial_deviation(theta_i, C, sp.Integer(0), V, c.closure_named(name))
+    phi = c.trial_deviation(theta_i, C, sp.Integer(0), V, closure_named(name))
     eps = {sp.Symbol("epsilon_C", positive=True): 1, sp.Symbol("epsilon_a", positive=True): 1}
     return maxwell_average((h * (1 + phi)).subs(eps))  # a2 = 0: the Gaussian part alone
 
@@ -78,13 +79,13 @@ def test_the_cubic_trial_function_has_the_gaussians_sixth_moments(indices):
 
 
 def test_s2_in_the_gaussians_metric_keeps_the_second_moments():
-    m = c.moments_of_trial("quadratic-a2-metric")
+    m = c.moments_of_trial(closure_named("quadratic-a2-metric"))
     for (a, b), want in zip(itertools.product(range(3), repeat=2), (sp.eye(3) + C).reshape(9, 1)):
         key = {(0, 0): "xx", (1, 1): "yy", (2, 2): "zz", (0, 1): "xy"}.get((a, b))
         if key is not None:
             assert sp.simplify(m["M_" + key] - want / (2 * theta_i)) == 0
     # and its <V^2 V_x V_y> gains the a2 C_xy term the plain S2 lacks
-    plain, metric = c.moments_of_trial("quadratic-a2")["V2VxVy"], m["V2VxVy"]
+    plain, metric = c.moments_of_trial(closure_named("quadratic-a2"))["V2VxVy"], m["V2VxVy"]
     assert sp.diff(plain, c.A2_I) == 0 and sp.simplify(sp.diff(metric, c.A2_I) - 7 * CXY / (4 * theta_i**2)) == 0
 
 
@@ -96,7 +97,7 @@ B = sp.Matrix([[BXX, BXY, 0], [BXY, BYY, 0], [0, 0, -BXX - BYY]])
 
 def test_b_is_the_traceless_fourth_moment_and_leaves_the_lower_moments():
     """b:psi adds 7 b/(4 theta^2) to <V^2 V V> and nothing to <V V> or <V^4>."""
-    phi = c.trial_deviation(theta_i, sp.zeros(3), sp.Integer(0), V, c.closure_named("quadratic-a2-b"), B)
+    phi = c.trial_deviation(theta_i, sp.zeros(3), sp.Integer(0), V, closure_named("quadratic-a2-b"), B)
     phi = phi.subs({sp.Symbol(n, positive=True): 1 for n in ("epsilon_C", "epsilon_a", "epsilon_b")})
     w2 = (V.T * V)[0]
     for a, b in itertools.product(range(3), repeat=2):
@@ -151,7 +152,7 @@ def test_s3_is_the_sixth_cumulant_and_leaves_the_lower_moments():
     """a3 S3 adds -(105/8) a3 / theta^3 to <V^6> (the convention <V^6> ~ 1 + 3 a2 - a3)
     and nothing to <V V> or <V^4>."""
     a3 = sp.Symbol("a3", real=True)
-    phi = c.trial_deviation(theta_i, sp.zeros(3), sp.Integer(0), V, c.closure_named("quadratic-a2-a3"), a3=a3)
+    phi = c.trial_deviation(theta_i, sp.zeros(3), sp.Integer(0), V, closure_named("quadratic-a2-a3"), a3=a3)
     phi = phi.subs({sp.Symbol(n, positive=True): 1 for n in ("epsilon_C", "epsilon_a", "epsilon_3")})
     w2 = (V.T * V)[0]
     for a, b in itertools.product(range(3), repeat=2):

@@ -32,7 +32,7 @@ target; at the closest (mu = 1, w = 2, alpha = 0.6), DSMC's a2 per species
 and strict's pressure-tensor balances with a2 held at them
 (solve_closure_given_a2). --mixture-only runs this part alone (no SymPy).
 
-Run: python benchmarks/closure_next_order.py [--alpha 0.6] [--mixture-only] [--json out.json]
+Run: python research/closure_next_order.py [--alpha 0.6] [--mixture-only] [--json out.json]
 """
 
 import argparse
@@ -45,8 +45,10 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from _common import report  # noqa: E402
+from variants import closure_named  # noqa: E402
 
 NAMES = ("quadratic-a2", "cubic-a2", "quadratic-a2-c2", "quadratic-a2-metric", "quadratic-a2-b",
          "quadratic-a2-b-squares", "quadratic-a2-a3", "quadratic-a2-a3-c", "quadratic-a2-strict")
@@ -63,7 +65,7 @@ def solve(name, alpha):
     from theory import closures as c
     from theory.sonine import alpha as alpha_sym, theta_i
 
-    pm, mom = c.pair_moments(name, True), c.moments_of_trial(name)
+    pm, mom = c.pair_moments(closure_named(name), True), c.moments_of_trial(closure_named(name))
     th, a_star, al = sp.Integer(2), sp.Symbol("a_star"), sp.Symbol("al")
     sub = {theta_i: th, alpha_sym: al}
     M = {k: mom["M_" + k].subs(theta_i, th) for k in c.COMPONENTS}
@@ -71,7 +73,7 @@ def solve(name, alpha):
     eqs = [2 * th * (a_star * stream[k] - pm[k].subs(sub) / sp.sqrt(sp.pi)) for k in c.COMPONENTS]
     eqs.append(th**2 * (4 * a_star * mom["V2VxVy"].subs(theta_i, th) - pm["V4"].subs(sub) / sp.sqrt(sp.pi)))
     state = [*sp.symbols("ci_xx ci_yy ci_xy", real=True), c.A2_I]
-    if c.closure_named(name).b:      # the traceless part of the <V^2 V V> balance
+    if closure_named(name).b:      # the traceless part of the <V^2 V V> balance
         # its trace is the <V^4> balance: the streaming sides must agree
         assert sp.simplify(sum(mom[m] for k in ("xx", "yy", "zz") for m in _B_STREAM[k]) - 4 * mom["V2VxVy"]) == 0
         e = {k: th**3 * (a_star * sum(mom[m] for m in _B_STREAM[k]).subs(theta_i, th)
@@ -79,7 +81,7 @@ def solve(name, alpha):
         trace = e["xx"] + e["yy"] + e["zz"]
         eqs += [e["xx"] - trace / 3, e["yy"] - trace / 3, e["xy"]]
         state += list(sp.symbols("bi_xx bi_yy bi_xy", real=True))
-    if c.closure_named(name).a3:     # the <V^6> balance: a* <V_y d V^6/dV_x> = 6 a* <V^4 V_x V_y>
+    if closure_named(name).a3:     # the <V^6> balance: a* <V_y d V^6/dV_x> = 6 a* <V^4 V_x V_y>
         eqs.append(th**3 * (6 * a_star * mom["V4VxVy"].subs(theta_i, th) - pm["V6"].subs(sub) / sp.sqrt(sp.pi)))
         state.append(c.A3_I)
     n = len(state)
@@ -95,9 +97,9 @@ def solve(name, alpha):
     a = z[n]
     out = {"T_star": 1 / a**2, "P_yy": 1 + cyy, "P_zz": 1 - cxx - cyy, "P_xy": cxy, "a2": a2, "converged": bool(ok),
            "lost_at_alpha": lost}
-    if c.closure_named(name).b:
+    if closure_named(name).b:
         out["b"] = [float(v) for v in z[4:7]]
-    if c.closure_named(name).a3:
+    if closure_named(name).a3:
         out["a3"] = float(z[n - 1])
     return out
 
@@ -112,7 +114,7 @@ def balances_at(name, alpha, state, a_star):
     from theory import closures as c
     from theory.sonine import alpha as alpha_sym, theta_i
 
-    pm, mom = c.pair_moments(name, True), c.moments_of_trial(name)
+    pm, mom = c.pair_moments(closure_named(name), True), c.moments_of_trial(closure_named(name))
     symbols = [*sp.symbols("ci_xx ci_yy ci_xy", real=True), c.A2_I, *sp.symbols("bi_xx bi_yy bi_xy", real=True)]
     sub = dict(zip(symbols, [sp.Float(v) for v in state])) | {theta_i: sp.Integer(2), alpha_sym: sp.Float(alpha)}
     m = {k: float(v.subs(sub)) for k, v in mom.items()}
@@ -149,7 +151,7 @@ def fourth_moments(alpha):
 
     from theory import closures as c
     from theory.sonine import theta_i
-    mom = c.moments_of_trial("quadratic-a2-a3")
+    mom = c.moments_of_trial(closure_named("quadratic-a2-a3"))
     sub = {theta_i: 1 / (2 * s), c.A2_I: a2, c.A3_I: 0,
            **dict(zip(sp.symbols("ci_xx ci_yy ci_xy", real=True), (C[0, 0], C[1, 1], C[0, 1])))}
     theta = 1 / (2 * s)
@@ -175,12 +177,12 @@ def strict_in_mixture():
     from theory import closures as c
 
     for same in (True, False):
-        full, strict = c.pair_terms("quadratic-a2", same), c.pair_terms("quadratic-a2-strict", same)
+        full, strict = c.pair_terms(closure_named("quadratic-a2"), same), c.pair_terms(closure_named("quadratic-a2-strict"), same)
         n_c = 3 if same else 6
         for key, terms in full.items():
             kept = {st: v for st, v in terms.items() if not (sum(st[:n_c]) and sum(st[n_c:]))}
             assert strict[key] == kept, key
-    assert c.moments_of_trial("quadratic-a2") == c.moments_of_trial("quadratic-a2-strict")
+    assert c.moments_of_trial(closure_named("quadratic-a2")) == c.moments_of_trial(closure_named("quadratic-a2-strict"))
     return {p: {n: solve_closure(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), n)
                 for n in ("quadratic-a2", "quadratic-a2-strict")} for p in MIXTURE_POINTS}
 
