@@ -42,7 +42,7 @@ from .equations import LOG_GAMMA_LIMIT, Lane, kinematics, steady_terms
 from .shear import TheoryResult, solve, solve_curve
 from .roots import SCAN_POINTS, brentq, physical_range
 
-__all__ = ["CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "ClosureCurve", "ClosureCooling", "solve_closure",
+__all__ = ["A2_RANGE", "CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "ClosureCurve", "ClosureCooling", "solve_closure",
            "solve_closure_curve", "solve_closure_given_a2", "closure_steady_states", "growth_rate",
            "cooling_closure"]
 
@@ -333,12 +333,32 @@ def _state(lane: Lane, closure: str, z):
     return dict(gamma=np.exp(lg), a_star=a_star, T_star=1 / a_star**2, zeta_star=zeta, species=species, **tot)
 
 
+# The fourth cumulants a velocity distribution admits: a2 >= -2/5 for any
+# (Cauchy-Schwarz, <V^4> >= <V^2>^2, and <V^4>/<V^2>^2 = 5/3 for a Maxwellian),
+# and a2 <= 4/5, above which the first-Sonine trial function f_M (1 + a2 S2)
+# is negative at c^2 = 5/2 (S2 = -5/4). Every closure is held to the same range.
+A2_RANGE = (-0.4, 0.8)
+
+
 def _realizable(q) -> np.ndarray:
-    """Every species' pressure tensor positive definite and a* > 0."""
-    ok = np.asarray(q["a_star"] > 0)
+    """a* > 0 and, for every species, a positive definite pressure tensor
+    (P_xy^2 < P_xx P_yy) and a2 within A2_RANGE; all finite."""
+    ok = np.asarray((q["a_star"] > 0) & np.isfinite(q["gamma"]) & (q["gamma"] > 0))
     for s in q["species"]:
         ok = ok & (s["P_xx"] > 0) & (s["P_yy"] > 0) & (s["P_zz"] > 0) & (s["P_xx"] * s["P_yy"] > s["P_xy"] ** 2)
+        ok = ok & (s["a2"] >= A2_RANGE[0]) & (s["a2"] <= A2_RANGE[1])
     return ok
+
+
+def _why_unrealizable(q) -> str:
+    """What makes a scalar state unrealizable, in words."""
+    for i, s in enumerate(q["species"], 1):
+        if not (s["P_xx"] > 0 and s["P_yy"] > 0 and s["P_zz"] > 0 and s["P_xx"] * s["P_yy"] > s["P_xy"] ** 2):
+            return f"species {i}'s pressure tensor is not positive definite"
+        if not A2_RANGE[0] <= s["a2"] <= A2_RANGE[1]:
+            return (f"species {i}'s fourth cumulant a2 = {s['a2']:.4g} is outside [{A2_RANGE[0]:g}, {A2_RANGE[1]:g}], "
+                    "the range a velocity distribution admits")
+    return "a* or gamma is not positive and finite"
 
 
 @dataclass(frozen=True)
@@ -403,16 +423,20 @@ def _check_closure(closure: str) -> None:
         raise InputError(f"closure must be one of {', '.join(CLOSURES)}, got {closure!r}")
 
 
+def _refuse_near_elastic(lane: Lane, closure: str) -> None:
+    if scale_mixture.too_near_elastic(lane):
+        raise InputError(f"the {closure} closure is not evaluated within {scale_mixture.NEAR_ELASTIC:g} of "
+                         "elastic (every 1 - alpha_ij): in floating point its collision integrals would lose "
+                         f"their digits there; {_STRICT}, within (1 - alpha)^1/2 of it, is exact there")
+
+
 def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndarray]:
     """Newton's method from the first-Sonine state that `solve` selects."""
     _check_closure(closure)
     start = solve(mixture)
     lane = Lane(mixture, *mixture.alphas)
     if closure == SCALE_MIXTURE:
-        if scale_mixture.too_near_elastic(lane):
-            raise InputError(f"the {closure} closure is not evaluated within {scale_mixture.NEAR_ELASTIC:g} of "
-                             "elastic (every 1 - alpha_ij): in floating point its collision integrals would lose "
-                             f"their digits there; {_STRICT}, within (1 - alpha)^1/2 of it, is exact there")
+        _refuse_near_elastic(lane, closure)
         # From the first-Sonine state (a2 = 0), and where Newton does not converge from there, through
         # quadratic-a2-strict's state: over 1035 grid mixtures (mass ratios 0.01-1000, alphas 0.5-0.99999)
         # each path converged where the other did not for some, and both to the same root wherever both did.
@@ -426,9 +450,9 @@ def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndar
     if not ok:
         raise InputError(f"the {closure} closure has no steady shear state continued from the first-Sonine one "
                          "for this mixture (Newton's method did not converge)")
-    if not _realizable(_state(lane, closure, z)):
-        raise InputError(f"the {closure} steady shear state of this mixture is not realizable "
-                         "(a pressure tensor is not positive definite)")
+    q = _state(lane, closure, z)
+    if not _realizable(q):
+        raise InputError(f"the {closure} steady shear state of this mixture is not realizable: {_why_unrealizable(q)}")
     return lane, z, jac
 
 
@@ -471,8 +495,9 @@ def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: s
     if not ok:
         raise InputError(f"the {closure} pressure-tensor balances have no steady state at a2 = {a2} "
                          "continued from the closure's own (Newton's method did not converge)")
-    if not _realizable(_state(lane, closure, z)):
-        raise InputError(f"the {closure} steady shear state at a2 = {a2} is not realizable")
+    q = _state(lane, closure, z)
+    if not _realizable(q):
+        raise InputError(f"the {closure} steady shear state at a2 = {a2} is not realizable: {_why_unrealizable(q)}")
     return _shear_result(mixture, closure, lane, z)
 
 
@@ -632,7 +657,12 @@ def cooling_closure(mixture: Mixture, closure: str = BEST) -> ClosureCooling:
         return z1 - z2
 
     if closure == SCALE_MIXTURE:      # continued from quadratic-a2's state (the same to first order in a2)
-        linear = cooling_closure(mixture, "quadratic-a2")
+        _refuse_near_elastic(lane, closure)
+        try:
+            linear = cooling_closure(mixture, "quadratic-a2")
+        except InputError as exc:
+            raise InputError(f"the {closure} closure has no homogeneous cooling state for this mixture: it is "
+                             f"continued from quadratic-a2's, and {exc}") from None
         start = (math.log(linear.gamma), float(linear.species[0]["a2"]), float(linear.species[1]["a2"]))
         u, ok = scale_mixture.cooling_state(lane, start)
         if not ok:
@@ -641,7 +671,7 @@ def cooling_closure(mixture: Mixture, closure: str = BEST) -> ClosureCooling:
         g1, g2, *_ = kinematics(lane, float(u[0]), True)
         z1, z2, _, _ = scale_mixture.cooling_balances(lane, *u)
         sp = ({"T_over_T": g1, "zeta": float(z1), "a2": float(u[1])}, {"T_over_T": g2, "zeta": float(z2), "a2": float(u[2])})
-        return ClosureCooling(mixture, closure, math.exp(u[0]), float(z1), sp)
+        return _checked_cooling(ClosureCooling(mixture, closure, math.exp(u[0]), float(z1), sp))
 
     lg0 = math.log(base.gamma)
     width = 0.05
@@ -655,6 +685,27 @@ def cooling_closure(mixture: Mixture, closure: str = BEST) -> ClosureCooling:
     lg = brentq(difference, lo, hi)
     z1, z2, a1, a2, g1, g2 = _cooling_terms(lane, lg)
     sp = ({"T_over_T": g1, "zeta": z1, "a2": a1}, {"T_over_T": g2, "zeta": z2, "a2": a2})
-    return ClosureCooling(mixture, closure, math.exp(lg), z1, sp)
+    return _checked_cooling(ClosureCooling(mixture, closure, math.exp(lg), z1, sp))
+
+
+def _checked_cooling(c: ClosureCooling) -> ClosureCooling:
+    """The cooling state, or InputError when it is not one: gamma and the
+    cooling rates positive and finite, zeta_1* = zeta_2* (to 1e-8), each a2
+    within A2_RANGE."""
+    z1, z2 = (s["zeta"] for s in c.species)
+    why = None
+    if not (math.isfinite(c.gamma) and c.gamma > 0 and all(math.isfinite(s["T_over_T"]) for s in c.species)):
+        why = f"gamma = {c.gamma:.4g} is not a finite positive temperature ratio"
+    elif not (math.isfinite(z1) and math.isfinite(z2) and z1 > 0 and z2 > 0 and abs(z1 - z2) <= 1e-8 * abs(z1)):
+        why = f"the cooling rates zeta_1* = {z1:.6g} and zeta_2* = {z2:.6g} are not one positive rate"
+    else:
+        for i, s in enumerate(c.species, 1):
+            if not A2_RANGE[0] <= s["a2"] <= A2_RANGE[1]:
+                why = (f"species {i}'s fourth cumulant a2 = {s['a2']:.4g} is outside [{A2_RANGE[0]:g}, "
+                       f"{A2_RANGE[1]:g}], the range a velocity distribution admits")
+                break
+    if why is not None:
+        raise InputError(f"the {c.closure} homogeneous cooling state of this mixture is not realizable: {why}")
+    return c
 
 
