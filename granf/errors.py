@@ -15,7 +15,7 @@ if TYPE_CHECKING:           # pathlib loads where a path is checked (start-up)
     from pathlib import Path
 
 __all__ = ["InputError", "ClusterLost", "GranfWarning", "ResultCaveat", "writable_folder", "writable_file", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
-           "fraction"]
+           "fraction", "boolean", "finite_real"]
 
 
 class InputError(ValueError):
@@ -38,11 +38,34 @@ class ResultCaveat(GranfWarning):
 
 def _real(name: str, value) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise InputError(f"{name} must be a real number, got {value!r}")
-    x = float(value)
+        raise InputError(f"{name} must be a real number, got {_shown(value)}")
+    try:
+        x = float(value)
+    except OverflowError:           # an int beyond double precision (10**400)
+        raise InputError(f"{name} must be finite in double precision, got {_shown(value)}") from None
     if not math.isfinite(x):
         raise InputError(f"{name} must be finite, got {value!r}")
     return x
+
+
+def _shown(value) -> str:
+    """A value as a message shows it: repr, cut short (10**400 has 401 digits)."""
+    text = repr(value)
+    return text if len(text) <= 40 else text[:20] + "..." + text[-8:]
+
+
+def boolean(name: str, value) -> bool:
+    """True or False, and nothing read as one ("false" is not False)."""
+    if isinstance(value, bool):
+        return value
+    if type(value).__name__ == "bool_":            # numpy's bool
+        return bool(value)
+    raise InputError(f"{name} must be True or False, got {_shown(value)}")
+
+
+def finite_real(name: str, value) -> float:
+    """A real number, finite in double precision."""
+    return _real(name, value)
 
 
 def positive_finite(name: str, value) -> float:

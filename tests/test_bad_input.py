@@ -162,3 +162,38 @@ def test_a_service_that_is_not_a_dask_scheduler_is_one_line(reply, needle, capsy
         close()
     assert code == 2 and err.count("\n") == 1 and needle in err and "Traceback" not in err, err
     assert list(tmp_path.iterdir()) == []
+
+
+# --- the Python API: the same one-line InputError, naming the parameter ----------------------
+
+def _api_cases():
+    import granf
+    from granf import Mixture, dsmc, theory
+    from granf.theory import closures
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    return [
+        ("Mixture(10**400)", lambda: Mixture(10**400), "mass_ratio must be finite in double precision"),
+        ("Mixture(nan)", lambda: Mixture(float("nan")), "mass_ratio must be finite"),
+        ("Mixture(alpha '0.5')", lambda: Mixture(1, 1, 1, "0.5"), "alpha_11 must be a real number"),
+        ("theory.solve(dict)", lambda: theory.solve({"mass_ratio": 10}), "mixture must be a granf.Mixture, got dict"),
+        ("theory.solve(None)", lambda: theory.solve(None), "mixture must be a granf.Mixture, got NoneType"),
+        ("theory.cooling(None)", lambda: theory.cooling(None), "mixture must be a granf.Mixture"),
+        ("granf.solve(None)", lambda: granf.solve(None), "mixture must be a granf.Mixture"),
+        ("a2 a 1-tuple", lambda: closures.solve_closure_given_a2(m, (0.1,), "quadratic-a2"), "a2 must be a pair"),
+        ("a2 = -2", lambda: closures.solve_closure_given_a2(m, (-2, 0.1), "quadratic-a2"), r"a2\[0\] must lie in"),
+        ("closure sonine", lambda: closures.solve_closure(m, "sonine"), "first Sonine is granf.theory.solve"),
+        ("tensor='false'", lambda: dsmc.run(m, tensor="false"), "tensor must be True or False, got 'false'"),
+        ("measure tensor 'yes'", lambda: dsmc.run(m, measure={"tensor": "yes"}), "tensor must be True or False"),
+        ("allow_coarse 1", lambda: dsmc.run(m, allow_coarse=1), "allow_coarse must be True or False"),
+        ("checkpoint nodir/x", lambda: dsmc.run(m, checkpoint="nodir/x"), "does not exist"),
+        ("dsmc.run(dict)", lambda: dsmc.run({}, particles=100), "mixture must be a granf.Mixture"),
+    ]
+
+
+@pytest.mark.parametrize("index", range(15))
+def test_the_api_refuses_bad_input_in_one_line_before_running(index):
+    from granf import InputError
+    name, call, message = _api_cases()[index]
+    with pytest.raises(InputError, match=message) as info:
+        call()
+    assert "\n" not in str(info.value), name

@@ -98,11 +98,15 @@ def test_growth_rate_is_the_eigenvalue_of_the_nonlinear_dynamics(closure, mixtur
 
 
 @pytest.mark.parametrize("closure", CLOSURES)
-def test_the_second_state_is_unstable_by_the_nonlinear_dynamics_too(closure):
+def test_the_second_state_is_unstable_by_the_nonlinear_dynamics_too(closure, monkeypatch):
     if closure != "quadratic-a2":     # the second state is quadratic-a2's a2 C terms' own
         assert len(C.closure_steady_states(TWO_STATES, closure)) == 1
         return
+    # Its a2_2 = 57.7 is no distribution's: not listed. Its dynamics, with the range lifted:
+    assert len(C.closure_steady_states(TWO_STATES, closure)) == 1
+    monkeypatch.setattr(C, "A2_RANGE", (-math.inf, math.inf))
     states = C.closure_steady_states(TWO_STATES, closure)
+    assert states[1].gamma > 1e5
     assert [(s.stable, s.selected) for s in states] == [(True, True), (False, False)]
     lane, selected, _ = C._selected(TWO_STATES, closure)
     z = max(C._find_states(lane, closure, selected), key=lambda x: x[-1])
@@ -157,9 +161,12 @@ def test_three_first_sonine_states_are_one_in_the_closures(closure):
     assert 19 < s.gamma < 20
 
 
-def test_theory_command_lists_the_states_with_their_stability(capsys):
+def test_theory_command_lists_the_states_with_their_stability(capsys, monkeypatch):
     flags = ["--mass-ratio", "1e3", "--concentration-ratio", "1e-6", "--alpha-11", "0.5", "--alpha-22", "0.9999",
              "--alpha-12", "0.3", "--closure", "quadratic-a2"]
+    d = json.loads(granf_in_process(capsys, "theory", *flags, "--json").stdout)
+    assert "steady_states" not in d        # the second state's a2_2 = 57.7: refused
+    monkeypatch.setattr(C, "A2_RANGE", (-math.inf, math.inf))     # lifted, to see the listing
     r = granf_in_process(capsys, "theory", *flags, "--json")
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)

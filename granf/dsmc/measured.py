@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InputError, fraction, positive_finite, positive_int
+from ..errors import InputError, boolean, fraction, positive_finite, positive_int, writable_file
 from ..mixture import Mixture
 from ..vocabulary import MAX_TIME, SPECIES_FIELDS
 from .checkpoint import read as read_checkpoint
@@ -186,7 +186,7 @@ class RunSettings:
         if self.start_offset is not None:
             check(self, "start_offset", positive_finite("start_offset", self.start_offset))
         for name in ("time_series", "tensor", "energy", "distribution"):
-            check(self, name, bool(getattr(self, name)))
+            check(self, name, boolean(name, getattr(self, name)))
         if self.start not in STARTS:
             raise InputError(f"start must be one of {', '.join(STARTS)}, got {self.start!r}")
 
@@ -195,8 +195,9 @@ class RunSettings:
         """With the effects as a scene's planner gives them ({"tensor": bool,
         "energy": bool, "distribution": bool}; None: tensor and energy)."""
         if measure is not None:
-            fields.update(tensor=bool(measure.get("tensor")), energy=bool(measure.get("energy")),
-                          distribution=bool(measure.get("distribution")))
+            if not isinstance(measure, dict):
+                raise InputError(f"measure must be a dict of the effects tensor, energy and distribution, got {measure!r}")
+            fields.update({k: measure.get(k, False) for k in ("tensor", "energy", "distribution")})
         return cls(**fields)
 
     def for_flow(self, flow: str) -> "RunSettings":
@@ -369,6 +370,12 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
     MeasuredRun.start(...) and .measure() are the same in two steps, for a
     run that is to be extended or saved afterwards.
     """
+    if not isinstance(mixture, Mixture):
+        raise InputError(f"mixture must be a granf.Mixture, got {type(mixture).__name__}")
+    keep_velocities = boolean("keep_velocities", keep_velocities)
+    allow_coarse = boolean("allow_coarse", allow_coarse)
+    if checkpoint is not None:          # before the run, not after it
+        writable_file("checkpoint", checkpoint)
     if settings is not None and (fields or measure is not None):
         raise InputError("give the run's settings either as settings=RunSettings(...) or as keywords, not both")
     if settings is None:

@@ -419,8 +419,9 @@ class ClosureBranch:
 
 
 def _check_closure(closure: str) -> None:
-    if closure not in CLOSURES[1:]:
-        raise InputError(f"closure must be one of {', '.join(CLOSURES)}, got {closure!r}")
+    if not isinstance(closure, str) or closure not in CLOSURES[1:]:
+        why = " (first Sonine is granf.theory.solve, or granf.solve(mixture, 'sonine'))" if closure == "sonine" else ""
+        raise InputError(f"closure must be one of {', '.join(CLOSURES[1:])}, got {closure!r}{why}")
 
 
 def _refuse_near_elastic(lane: Lane, closure: str) -> None:
@@ -487,8 +488,11 @@ def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: s
     closure's own state. A diagnostic: it tells what (Q1) gets wrong at the
     right a2 from what (Q2) gets wrong about a2. With a2 = (0, 0) it is the
     quadratic closure. growth_rate is nan: a2 is held, not dynamical."""
-    if "a2" not in closure:
-        raise InputError(f"closure must carry a2 (quadratic-a2 or quadratic-a2-strict), got {closure!r}")
+    if closure not in ("quadratic-a2", "quadratic-a2-strict", SCALE_MIXTURE):
+        raise InputError(f"closure must carry a2 (quadratic-a2, quadratic-a2-strict or {SCALE_MIXTURE}), got {closure!r}")
+    if not (isinstance(a2, (tuple, list)) and len(a2) == 2):
+        raise InputError(f"a2 must be a pair (a2_1, a2_2), got {a2!r}")
+    a2 = tuple(float(_real_a2(f"a2[{i}]", v)) for i, v in enumerate(a2))
     lane, z, _ = _selected(mixture, closure)
     z[6:8] = a2
     z, ok, _ = _newton_scalar(lane, closure, list(z), hold_a2=True)
@@ -499,6 +503,15 @@ def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: s
     if not _realizable(q):
         raise InputError(f"the {closure} steady shear state at a2 = {a2} is not realizable: {_why_unrealizable(q)}")
     return _shear_result(mixture, closure, lane, z)
+
+
+def _real_a2(name: str, value) -> float:
+    from ..errors import finite_real
+    x = finite_real(name, value)
+    if not A2_RANGE[0] <= x <= A2_RANGE[1]:
+        raise InputError(f"{name} must lie in [{A2_RANGE[0]:g}, {A2_RANGE[1]:g}] (a fourth cumulant a velocity "
+                         f"distribution admits), got {value!r}")
+    return x
 
 
 def _branch(lane: Lane, closure: str, z: np.ndarray, selected: bool) -> ClosureBranch:

@@ -41,6 +41,8 @@ class HomogeneousCooling(TheoryResult):
 def cooling(mixture: Mixture) -> HomogeneousCooling:
     """The cooling state. The bracket is proven as for shear: zeta_1 - zeta_2 is
     -zeta_2 < 0 where zeta_1 = 0 and zeta_1 > 0 where zeta_2 = 0."""
+    if not isinstance(mixture, Mixture):
+        raise InputError(f"mixture must be a granf.Mixture, got {type(mixture).__name__}")
     if mixture.elastic:
         raise InputError("alpha = 1 for every pair: an elastic mixture does not cool")
     lane = Lane(mixture, *mixture.alphas)

@@ -190,6 +190,7 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
     equipartition T_1 = T_2 (see selected_bracket), which for an ordinary
     mixture is the only one.
     """
+    _check_mixture(mixture)
     if approximation not in APPROXIMATIONS:
         raise InputError(f"approximation must be one of {', '.join(APPROXIMATIONS)}, got {approximation!r}")
     prescribed = a_star is not None
@@ -213,6 +214,11 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
         mixture=mixture, approximation=approximation, gamma=q["gamma"], a_star=q["a_star"],
         T_star=1.0 / q["a2"], zeta_star=q["zeta"], P_xx=q["Pxx"], P_yy=q["Pyy"], P_zz=q["Pyy"],
         P_xy=q["Pxy"], species=(s1, s2), prescribed_a_star=prescribed, steady_states=branches)
+
+
+def _check_mixture(mixture) -> None:
+    if not isinstance(mixture, Mixture):
+        raise InputError(f"mixture must be a granf.Mixture, got {type(mixture).__name__}")
 
 
 def realizable_a_star_limit(q) -> float:
@@ -277,6 +283,7 @@ def solve_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, alpha_11: A
     log gamma: the bracket is resolved to the last bit. Raises InputError
     (naming the first offending point) rather than return a non-finite or
     unphysical value."""
+    _check_mixture(mixture)
     if approximation not in APPROXIMATIONS:
         raise InputError(f"approximation must be one of {', '.join(APPROXIMATIONS)}, got {approximation!r}")
     a = [np.asarray(v if v is not None else (alpha if alpha is not None else d), dtype=float)
