@@ -1,11 +1,15 @@
 """Atomic file writes: write next to the target, then rename over it, so a
 reader (or a process killed mid-write) never sees a half-written file. The
-file gets the user's normal permissions (umask), unlike mkstemp's 0600."""
+file gets the user's normal permissions (umask), unlike mkstemp's 0600.
+A write that fails (a full disk, a file-size limit, a folder in the way)
+raises WriteError, one line, and leaves the old file as it was."""
 
 from __future__ import annotations
 
 import os
 from contextlib import contextmanager
+
+from .errors import WriteError
 
 __all__ = ["atomic_open", "write_atomic"]
 
@@ -20,10 +24,16 @@ def atomic_open(path, mode: str = "w", **kwargs):
     try:
         with open(tmp, mode, **kwargs) as fh:
             yield fh
+            fh.flush()
+            os.fsync(fh.fileno())       # on disk before it replaces the old file
         os.replace(tmp, path)
+    except OSError as exc:              # a full disk, a file-size limit, a folder where the file belongs
+        raise WriteError(f"cannot write {path}: {exc.strerror or exc}") from None
     finally:
-        if tmp.exists():
+        try:
             tmp.unlink()
+        except FileNotFoundError:
+            pass
 
 
 def write_atomic(path, data: str | bytes) -> None:

@@ -14,12 +14,18 @@ from typing import TYPE_CHECKING
 if TYPE_CHECKING:           # pathlib loads where a path is checked (start-up)
     from pathlib import Path
 
-__all__ = ["InputError", "ClusterLost", "GranfWarning", "ResultCaveat", "writable_folder", "writable_file", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
+__all__ = ["InputError", "WriteError", "ClusterLost", "GranfWarning", "ResultCaveat", "writable_folder", "writable_file", "positive_finite", "bounded_positive", "positive_int", "restitution", "seed64",
            "fraction", "boolean", "finite_real"]
 
 
 class InputError(ValueError):
     """Invalid user input; the message names the parameter."""
+
+
+class WriteError(OSError):
+    """An output could not be written (disk full, file-size limit, permission,
+    a folder where the file belongs); the message is one line naming the file,
+    and the file that was there before is left as it was."""
 
 
 class ClusterLost(RuntimeError):

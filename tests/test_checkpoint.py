@@ -191,3 +191,86 @@ def test_every_piece_of_a_runs_state_survives_the_checkpoint(tmp_path, flow):
     _same_state(run.sim, back.sim, "sim")
     _same_state(run.loop, back.loop, "loop")
     assert run.settings == back.settings and run.time_unit == back.time_unit
+
+
+def test_a_second_ctrl_c_keeps_a_whole_checkpoint(tmp_path):
+    """Ctrl-C twice, at four gaps: the second stops the run at once, and the
+    checkpoint on disk is whole (the last complete one, or the one the first
+    Ctrl-C asked for); the message says which."""
+    for attempt, gap in enumerate((0.0, 0.001, 0.003, 0.01)):
+        ck = tmp_path / f"run{attempt}.ck"
+        p = subprocess.Popen([sys.executable, "-m", "granf", *ARGS, "--checkpoint", str(ck), "--checkpoint-every",
+                              "0.05"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and p.poll() is None and not (ck.exists() and _stepping(p.pid)):
+            time.sleep(0.02)
+        p.send_signal(signal.SIGINT)
+        time.sleep(gap)
+        p.send_signal(signal.SIGINT)
+        _, err = p.communicate(timeout=120)
+        assert p.returncode == 130 and err.count("\n") == 1, (gap, err)
+        assert "checkpoint written to" in err or "holds the last one, whole" in err, (gap, err)
+        dsmc.MeasuredRun.load(ck)
+        assert not list(tmp_path.glob(".*.tmp"))
+
+
+def test_a_second_ctrl_c_before_any_checkpoint_says_so(tmp_path):
+    ck = tmp_path / "run.ck"
+    p = subprocess.Popen([sys.executable, "-m", "granf", *ARGS, "--checkpoint", str(ck), "--checkpoint-every",
+                          "1000"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline and p.poll() is None and not _stepping(p.pid):
+        time.sleep(0.02)
+    p.send_signal(signal.SIGINT)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=120)
+    assert p.returncode == 130 and err.count("\n") == 1
+    assert ("no checkpoint had been written yet" in err and not ck.exists()) or "checkpoint written to" in err, err
+
+
+def _stepping(pid: int) -> bool:
+    """The process has started its run (its CPU time passed a second: import and start-up are less)."""
+    with open(f"/proc/{pid}/stat") as fh:
+        fields = fh.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / __import__("os").sysconf("SC_CLK_TCK") > 1.0
+
+
+@pytest.fixture(scope="module")
+def a_checkpoint(tmp_path_factory):
+    ck = tmp_path_factory.mktemp("ck") / "c.npz"
+    out = granf("dsmc", "--particles", "2000", "--replicas", "2", "--measure-time", "20", "--checkpoint", str(ck),
+                "--checkpoint-every", "0.01", "--json")
+    assert out.returncode == 0, out.stderr
+    return ck
+
+
+def _rewritten(src, dst, edit, checksum: bool):
+    from granf.dsmc import checkpoint as ckm
+    with np.load(src) as z:
+        arrays = {k: z[k] for k in z.files}
+    header = json.loads(bytes(arrays.pop("header")).decode())
+    edit(header)
+    if checksum:                 # a header forged with its checksum made anew
+        header["checksum"] = ckm._checksum(header, arrays)
+    np.savez(dst, header=np.frombuffer(json.dumps(header).encode(), dtype=np.uint8), **arrays)
+    return dst
+
+
+@pytest.mark.parametrize("edit, checksum, message", [
+    (lambda h: h["mixture"].update(mass_ratio=2.0), False, "changed after it was written"),
+    (lambda h: h["mixture"].update(mass_ratio=2.0), True, "inconsistent"),
+    (lambda h: h["mixture"].update(size_ratio=3.0), True, "inconsistent"),
+    (lambda h: h["units"].update(n1=h["units"]["n1"] - 1, n2=h["units"]["n2"] + 1), True, "inconsistent"),
+    (lambda h: h.update(seed=8), False, "changed after it was written"),
+], ids=["mass ratio", "mass ratio, checksum forged", "size ratio, forged", "composition, forged", "seed"])
+def test_an_edited_checkpoint_is_refused(a_checkpoint, tmp_path, edit, checksum, message):
+    bad = _rewritten(a_checkpoint, tmp_path / "bad.npz", edit, checksum)
+    out = granf("dsmc", "--resume", str(bad), "--json")
+    assert out.returncode == 2 and out.stdout == "" and out.stderr.count("\n") == 1 and message in out.stderr
+
+
+@pytest.mark.parametrize("flags", [["--mass-ratio", "3"], ["--alpha", "0.9"], ["--particles", "500"],
+                                   ["--seed", "2"], ["--flow", "cooling"], ["--measure-time", "5"]])
+def test_flags_beside_resume_that_the_checkpoint_fixes_are_refused(a_checkpoint, flags):
+    out = granf("dsmc", "--resume", str(a_checkpoint), *flags)
+    assert out.returncode == 2 and out.stderr.count("\n") == 1 and flags[0] in out.stderr and "--resume" in out.stderr

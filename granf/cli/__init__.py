@@ -10,7 +10,7 @@ from __future__ import annotations
 import re
 import sys
 
-from ..errors import ClusterLost, InputError
+from ..errors import ClusterLost, InputError, WriteError
 from .parser import COMMANDS, build_parser
 
 __all__ = ["main", "build_parser"]
@@ -80,6 +80,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"granf {args.command}: error: cannot write to standard output ({exc})", file=sys.stderr)
         os.dup2(os.open(os.devnull, os.O_WRONLY), real_stdout.fileno())   # no second error at exit
         return 2
+    except WriteError as exc:
+        print(f"granf {args.command}: error: {exc}", file=sys.stderr)
+        return 2
     except ClusterLost as exc:
         print(f"granf {args.command}: error: {exc}", file=sys.stderr)
         return 1
@@ -95,6 +98,7 @@ def main(argv: list[str] | None = None) -> int:
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return 141
     except KeyboardInterrupt as exc:
+        signal.signal(signal.SIGINT, signal.SIG_IGN)      # a further Ctrl-C while exiting changes nothing
         detail = f"; {exc}" if str(exc) else ""
         print(f"granf {args.command}: interrupted{detail}", file=sys.stderr)
         return 130

@@ -143,6 +143,7 @@ def _dsmc_run(args):
     if getattr(args, "resume", None):
         if getattr(args, "tolerance", None) is not None:
             raise InputError("--tolerance: not with --resume (a resumed run keeps the settings it started with)")
+        _refuse_flags_beside_resume(args)
         # where the resumed run keeps checkpointing: its own file unless --checkpoint says otherwise
         _check_writable_file("--checkpoint" if args.checkpoint else "--resume", args.checkpoint or args.resume)
         return dsmc.resume(args.resume, checkpoint=args.checkpoint, checkpoint_every=every)
@@ -180,6 +181,21 @@ def _dsmc_run(args):
                     max_time=max(MAX_TIME, 3 * measure_time), time_series=getattr(args, "time_series", False),
                     allow_coarse=args.allow_coarse, checkpoint=getattr(args, "checkpoint", None),
                     checkpoint_every=every, **({} if step is None else {"collision_step": step}))
+
+
+# What a checkpoint fixes: given beside --resume, each would be ignored, so it is refused.
+_FIXED_BY_CHECKPOINT = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha", "alpha_11", "alpha_22",
+                        "alpha_12", "flow", "particles", "replicas", "seed", "measure_time", "collision_step",
+                        "allow_coarse", "time_series", "quick", "quantities")
+
+
+def _refuse_flags_beside_resume(args) -> None:
+    defaults = args.flag_defaults
+    for key in _FIXED_BY_CHECKPOINT:
+        if key in defaults and getattr(args, key, defaults[key]) != defaults[key]:
+            flag = "--" + key.replace("_", "-")
+            raise InputError(f"{flag}: not with --resume (the run continues with the mixture and settings its "
+                             "checkpoint holds)")
 
 
 def _check_writable_file(flag: str, path: str) -> None:
@@ -447,6 +463,8 @@ def cmd_figure(args) -> int:
     if ext not in ("png", "pdf", "svg"):
         raise InputError(f"--figure must end in .png, .pdf or .svg, got {args.figure!r}")
     _check_writable_file("--figure", args.figure)
+    from pathlib import Path
+    _check_writable_file("--figure", str(Path(args.figure).with_suffix(".csv")))   # its data, beside it
     folder = os.path.dirname(os.path.abspath(args.figure))
     overrides = [f"output.figure.format={ext}"]
     scene = scenes.load(args.name, overrides=overrides)
@@ -455,7 +473,6 @@ def cmd_figure(args) -> int:
     result = scenes.run_scene(scene, quick=args.quick, out=folder, progress=False, write=False)
     from ..scenes.figures import draw
     from ..atomic import write_atomic
-    from pathlib import Path
     write_atomic(Path(args.figure), draw(result))
     write_atomic(Path(args.figure).with_suffix(".csv"), result.table_csv())
     print(args.figure)

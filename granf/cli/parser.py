@@ -203,7 +203,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                        "T_star, a_star, zeta_star; cooling: gamma, zeta_star)")
     _add_quick(p, "600 particles, one replica, 8 reduced times")
     _add_quiet(p, "the --tolerance prediction")
-    p.set_defaults(run=cmd_dsmc)
+    # what --resume must not be given beside: the flags whose values differ from these
+    p.set_defaults(run=cmd_dsmc, flag_defaults={a.dest: a.default for a in p._actions if a.dest != "help"})
 
     p = add_parser("cost", help="what accuracy costs in time: error against seconds for every method",
                        description="For one mixture (or a scene's first point): DSMC statistical error over a "

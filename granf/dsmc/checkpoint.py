@@ -27,7 +27,7 @@ if TYPE_CHECKING:     # pathlib and zipfile load where a checkpoint is (start-up
 
 __all__ = ["write", "read", "FORMAT"]
 
-FORMAT = 3    # 2: the run settings as RunSettings fields, the paper time unit apart; 3: the thermostat
+FORMAT = 4    # 4: a checksum of header and arrays
 
 
 def _version() -> str:
@@ -38,16 +38,39 @@ def _version() -> str:
         return "0+unknown"
 
 
+def _checksum(header: dict, arrays: dict) -> str:
+    """sha256 over the header (without its checksum) and every array's name,
+    dtype, shape and bytes: an edit of either after writing shows."""
+    import hashlib
+    h = hashlib.sha256(dumps({k: v for k, v in header.items() if k != "checksum"}).encode())
+    for name in sorted(arrays):
+        a = np.ascontiguousarray(arrays[name])
+        h.update(f"\0{name}\0{a.dtype.str}\0{a.shape}\0".encode())
+        h.update(a.tobytes())
+    return h.hexdigest()
+
+
 def write(path, header: dict, arrays: dict) -> None:
-    """Write `header` (JSON-able; the format and granf version are added)
-    and `arrays` to `path` atomically: a reader sees the old file or the
-    new one, never part of one."""
+    """Write `header` (JSON-able; the format, granf version and a checksum
+    of header and arrays are added) and `arrays` to `path` atomically: a
+    reader sees the old file or the new one, never part of one. A Ctrl-C
+    during the write waits for it (the checkpoint is what it asked for)."""
+    import signal
+    import threading
     header = dict(header, format=FORMAT, granf=_version())
+    header["checksum"] = _checksum(header, arrays)
     payload = dict(arrays, header=np.frombuffer(dumps(header).encode(), dtype=np.uint8))
     from pathlib import Path
     path = Path(path)
-    with atomic_open(path, "wb") as fh:
-        np.savez(fh, allow_pickle=False, **payload)
+    main = threading.current_thread() is threading.main_thread()
+    if main:
+        signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        with atomic_open(path, "wb") as fh:
+            np.savez(fh, allow_pickle=False, **payload)
+    finally:
+        if main:
+            signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})
     _remove_stale(path)
 
 
@@ -83,4 +106,7 @@ def read(path) -> tuple[dict, dict]:
     if header.get("format") != FORMAT or header.get("granf") != _version():
         raise InputError(f"checkpoint {path}: written by granf {header.get('granf')} (format {header.get('format')}); "
                          f"this is granf {_version()}: rerun it from the start")
+    if header.get("checksum") != _checksum(header, arrays):
+        raise InputError(f"checkpoint {path}: its header or state was changed after it was written (the checksum "
+                         "does not match); rerun it from the start")
     return header, arrays

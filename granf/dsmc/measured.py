@@ -445,7 +445,10 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
             # state is whole; a second Ctrl-C interrupts at once.
             def ask(signum, frame):
                 if stop["asked"]:
-                    raise KeyboardInterrupt
+                    import os
+                    kept = (f"; {checkpoint} holds the last one, whole" if os.path.exists(checkpoint)
+                            else "; no checkpoint had been written yet")
+                    raise KeyboardInterrupt(f"a second Ctrl-C stopped the run before its checkpoint{kept}")
                 stop["asked"] = True
             previous = signal.signal(signal.SIGINT, ask)
     try:

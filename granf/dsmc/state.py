@@ -274,6 +274,9 @@ class Simulation:
             raise ValueError("shapes")
         if sim.thermostat.shape != (sim.replicas,):
             raise ValueError("shapes")
+        # the header's mixture must be the one the state was simulated with
+        if sim.units != simulation_units(sim.mixture, sim.flow, uu["n1"] + uu["n2"]):
+            raise ValueError("the header's mixture is not the state's (masses, sizes or composition)")
         if not all(np.all(np.isfinite(a)) for a in (sim.velocities, sim.g_max, sim.carry, sim.thermostat)) or \
                 not np.all(sim.g_max > 0) or np.any(sim.thermostat < 0):
             raise ValueError("a non-finite velocity, bound or carry")
