@@ -15,6 +15,7 @@ py.install_sources(
   'errors.py',
   'figure_bytes.py',
   'jsonio.py',
+  'limits.py',
   'mixture.py',
   'py.typed',
   'reference.py',

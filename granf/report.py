@@ -245,10 +245,14 @@ def cost_table(report) -> str:
         lines.append(f"seconds = {sm['startup_seconds']:.3g} s start-up + {sm['seconds_per_work']:.3g} s per unit "
                      f"of N R T (fitted over the ladder, {sm['measured_seconds'][0]:.2g}-"
                      f"{sm['measured_seconds'][1]:.2g} s measured)")
-    if report.target:
+    if report.target and not report.target["reachable"]:
+        tg = report.target
+        lines.append(f"target {tg['error']:g}: not reachable here: N = {tg['particles']}, R = {tg['replicas']}, "
+                     f"T = {tg['measure_time']:g} at collision_step {tg['collision_step']:.3g}: {tg['why_not']}")
+    elif report.target:
         tg = report.target
         lines.append(f"target {tg['error']:g}: N = {tg['particles']}, R = {tg['replicas']}, T = "
-                     f"{tg['measure_time']:g}, collision_step = {tg['collision_step']:g}: about "
+                     f"{tg['measure_time']:g}, collision_step = {tg['collision_step']:.3g}: about "
                      f"{tg['predicted_seconds']:.3g} s (time-step bias "
                      + ", ".join(f"{k} {v:.2g}" for k, v in tg["time_step_bias"].items()) + ")")
     t = report.transient

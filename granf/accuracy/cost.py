@@ -328,12 +328,30 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     report = CostReport(mixture, obs, methods, biases, transient, error_model, model_error,
                         time.perf_counter() - t_start, quick, notes, radius, seconds_model)
     if target is not None:
-        sized = models[-1].budget(target, obs, cores=1, collision_step=DEFAULT_COLLISION_STEP["shear"])
-        report.target = {"error": target, "particles": sized.particles, "replicas": sized.replicas,
-                         "measure_time": sized.measure_time, "collision_step": sized.collision_step,
-                         "predicted_seconds": max(report.seconds_for(k, target) for k in obs),
-                         "time_step_bias": {k: abs(float(biases[k]["time_step"]["at_default_step"])) for k in obs}}
+        report.target = _target_plan(target, obs, models[-1], biases, report)
     return report
+
+
+def _target_plan(target: float, obs, model, biases: dict, report) -> dict:
+    """The run that reaches relative error `target` on every observable: its
+    collision step small enough that the time-step bias (linear in the step)
+    stays below a third of the target, and whether this machine can hold it."""
+    from ..limits import dsmc_bytes, human_bytes, machine_memory
+    default = DEFAULT_COLLISION_STEP["shear"]
+    at_default = {k: abs(float(biases[k]["time_step"]["at_default_step"])) for k in obs}
+    worst = max(at_default.values())
+    step = default if worst <= target / 3 else default * target / (3 * worst)
+    sized = model.budget(target, obs, cores=1, collision_step=step)
+    nbytes = dsmc_bytes(sized.particles, sized.replicas)
+    plan = {"error": target, "particles": sized.particles, "replicas": sized.replicas,
+            "measure_time": sized.measure_time, "collision_step": step,
+            "predicted_seconds": max(report.seconds_for(k, target) for k in obs),
+            "time_step_bias": {k: v * step / default for k, v in at_default.items()},
+            "predicted_bytes": nbytes, "reachable": nbytes <= machine_memory()}
+    if not plan["reachable"]:
+        plan["why_not"] = (f"it would need {human_bytes(nbytes)} of memory, more than this machine's "
+                           f"{human_bytes(machine_memory())}")
+    return plan
 
 
 def _median_seconds(fn, repeats):

@@ -164,6 +164,11 @@ def _dsmc_run(args):
             positive_int("threads", args.threads, maximum=MAX_THREADS)
 
         def announce(budget):   # before the long run, on stderr: --json stays clean
+            from ..limits import check_budget, dsmc_bytes
+            check_budget(f"--tolerance {args.tolerance:g}: the sized run (N = {budget.particles}, R = "
+                         f"{budget.replicas}, T = {budget.measure_time:.0f})",
+                         budget.predicted_seconds, dsmc_bytes(budget.particles, budget.replicas),
+                         args.allow_long)
             if not getattr(args, "quiet", False):
                 print(f"granf dsmc: tolerance {args.tolerance:g}: {budget.line()}", file=sys.stderr, flush=True)
 
@@ -176,6 +181,7 @@ def _dsmc_run(args):
     if getattr(args, "quick", False):      # the scenes' smoke version (granf.scenes.planner)
         args.particles, args.replicas = min(positive_int("particles", args.particles, minimum=4), QUICK_PARTICLES), 1
         measure_time = min(measure_time, QUICK_MEASURE_TIME)
+    _check_dsmc_budget(args, measure_time)
     return dsmc.run(mixture, flow=args.flow, particles=args.particles, replicas=args.replicas,
                     seed=args.seed, measure_time=measure_time, threads=args.threads,
                     max_time=max(MAX_TIME, 3 * measure_time), time_series=getattr(args, "time_series", False),
@@ -196,6 +202,19 @@ def _refuse_flags_beside_resume(args) -> None:
             flag = "--" + key.replace("_", "-")
             raise InputError(f"{flag}: not with --resume (the run continues with the mixture and settings its "
                              "checkpoint holds)")
+
+
+def _check_dsmc_budget(args, measure_time: float) -> None:
+    """A fixed run's predicted seconds and bytes, refused beyond the budget (granf.limits)."""
+    from ..errors import positive_int
+    from ..limits import check_budget, dsmc_bytes
+    from ..scenes.planner import dsmc_seconds
+    n = positive_int("particles", args.particles, minimum=4, maximum=10**9)
+    r = positive_int("replicas", args.replicas, maximum=MAX_REPLICAS)
+    cores = args.threads or os.cpu_count() or 1
+    check_budget(f"--particles {n} --replicas {r} --measure-time {measure_time:g}",
+                 dsmc_seconds(n, r, measure_time, cores), dsmc_bytes(n, r, int(measure_time / 0.25) + 200),
+                 getattr(args, "allow_long", False))
 
 
 def _check_writable_file(flag: str, path: str) -> None:
@@ -267,7 +286,7 @@ def cmd_validity(args) -> int:
     writable_folder("--out", args.out)
     scene = scenes.load("validity", overrides=[("methods.dsmc.tolerance", tol), ("methods.dsmc.seed", args.seed)])
     result = _execute(scene, args.out, quiet=args.quiet, workers=args.workers, scheduler=args.scheduler,
-                      fresh=args.fresh)
+                      fresh=args.fresh, allow_long=args.allow_long)
     for path in result.outputs:
         print(f"wrote {path}")
     from ..report import format_table
@@ -341,7 +360,7 @@ def cmd_cost(args) -> int:
 def cmd_series(args) -> int:
     from .. import series
     s = series.expand(args.mass_ratio, args.concentration_ratio, args.size_ratio, args.order, exact=args.exact,
-                      arithmetic=args.arithmetic, digits=args.digits)
+                      arithmetic=args.arithmetic, digits=args.digits, allow_long=args.allow_long)
     if args.json:
         emit_json(s.as_dict(exact=args.exact))
         return 0
@@ -407,7 +426,7 @@ def cmd_scenes(args) -> int:
 
 def cmd_plan(args) -> int:
     from .. import scenes
-    p = scenes.plan(_scene(args), quick=args.quick)
+    p = scenes.plan(_scene(args), quick=args.quick, check_sample=PLAN_CHECKS)
     if args.json:
         emit_json(p.as_dict())
         return 0
@@ -416,24 +435,33 @@ def cmd_plan(args) -> int:
         return ", ".join((v if k == "streaming" else k) for k, v in t.effects.items() if v) or "-"
 
     rows = [[t.kind, str(len(t.points)), effects(t),
-             f"{t.predicted_seconds:.3g}", t.key[:70]] for t in p.tasks]
+             f"{t.predicted_seconds:.3g}", t.key[:70]] for t in p.tasks[:PLAN_ROWS]]
     print(f"scene {p.scene.name}: {len(p.tasks)} tasks, {len(p.points)} points, "
           f"predicted {p.predicted_seconds:.3g} s")
     print(format_table(["task", "points", "effects", "seconds", "computes"], rows))
+    if len(p.tasks) > PLAN_ROWS:
+        print(f"... and {len(p.tasks) - PLAN_ROWS} more tasks (--json lists every one)")
+    if p.checked is not None:
+        print(f"checked {p.checked} DSMC points, spread over the sweep (granf run checks every one)")
     return 0
 
 
-def _execute(scene, out, *, quick=False, quiet=False, workers=None, scheduler=None, fresh=False):
+PLAN_CHECKS = 1000      # DSMC points granf plan checks at most (each check solves the theory)
+PLAN_ROWS = 60          # tasks granf plan lists as a table
+
+
+def _execute(scene, out, *, quick=False, quiet=False, workers=None, scheduler=None, fresh=False, allow_long=False):
     """run_scene, serially or on a Dask cluster (--workers, --scheduler)."""
     from .. import scenes
     if workers is None and scheduler is None:   # as always: no Dask
-        return scenes.run_scene(scene, quick=quick, out=out, progress=not quiet, fresh=fresh)
+        return scenes.run_scene(scene, quick=quick, out=out, progress=not quiet, fresh=fresh, allow_long=allow_long)
     from ..scenes.distributed import connect
     scenes.plan(scene, quick=quick)   # a bad scene is refused before a cluster starts
     from ..scenes.distributed import cluster_failures, cluster_lost
     try:
         with connect(workers=workers, scheduler=scheduler) as client:
-            return scenes.run_scene(scene, quick=quick, out=out, progress=not quiet, client=client, fresh=fresh)
+            return scenes.run_scene(scene, quick=quick, out=out, progress=not quiet, client=client, fresh=fresh,
+                                    allow_long=allow_long)
     except cluster_failures() as exc:
         raise cluster_lost(exc, out or scene.output.folder) from None
 
@@ -445,7 +473,7 @@ def cmd_run(args) -> int:
         writable_folder("--out", args.out)
     scene = _scene(args)
     result = _execute(scene, args.out, quick=args.quick, quiet=args.quiet, workers=args.workers,
-                      scheduler=args.scheduler, fresh=args.fresh)
+                      scheduler=args.scheduler, fresh=args.fresh, allow_long=args.allow_long)
     if args.json:
         emit_json(result.as_dict())
     for path in result.outputs:

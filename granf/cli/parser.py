@@ -108,6 +108,13 @@ def _closure_help() -> str:
     return "a registered theory; " + "; ".join(names) + ". Default sonine, the paper's"
 
 
+def _add_allow_long(p) -> None:
+    """--allow-long: the same on every command that can start a long run (granf.limits)."""
+    p.add_argument("--allow-long", action="store_true",
+                   help="run even when predicted to take longer than granf runs without asking (5 min; "
+                        "$GRANF_LONG_SECONDS)")
+
+
 def _add_quiet(p: argparse.ArgumentParser, what: str) -> None:
     """--quiet: the same meaning on every command that has it (no progress on stderr)."""
     p.add_argument("--quiet", action="store_true", help=f"no progress on stderr ({what}); results and errors as usual")
@@ -123,9 +130,17 @@ def _add_dsmc_arguments(p: argparse.ArgumentParser, *, flow: bool = True) -> Non
     g.add_argument("--measure-time", type=float, default=100.0, metavar="T",
                    help="reduced time nu t averaged after the transient (default 100)")
     g.add_argument("--threads", type=int, default=None, metavar="K", help="OpenMP threads (default: all cores)")
+    _add_allow_long(g)
     g.add_argument("--allow-coarse", action="store_true",
                    help="run a composition N1/N2 more than 1%% off the concentration ratio (too few particles), "
                         "with a warning, instead of refusing it")
+
+
+def _defaults_of(p) -> dict:
+    """Every flag's default (dest -> value) of a built subparser."""
+    if isinstance(p, _Unbuilt):
+        return {}
+    return {a.dest: a.default for a in p._actions if a.dest != "help"}
 
 
 class _Unbuilt:
@@ -170,6 +185,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                    help="relative standard error of every observable, in [1e-4, 0.05] (default 0.002)")
     p.add_argument("--seed", type=int, default=1, metavar="S",
                    help="the scene's seed; each point's streams derive from it (default 1)")
+    _add_allow_long(p)
     p.add_argument("--out", default="docs/validity", metavar="DIR", help="folder (default docs/validity)")
     p.add_argument("--workers", type=int, default=None, metavar="N", help="a local Dask cluster of N workers")
     p.add_argument("--scheduler", default=None, metavar="ADDRESS", help="a running Dask scheduler")
@@ -204,7 +220,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     _add_quick(p, "600 particles, one replica, 8 reduced times")
     _add_quiet(p, "the --tolerance prediction")
     # what --resume must not be given beside: the flags whose values differ from these
-    p.set_defaults(run=cmd_dsmc, flag_defaults={a.dest: a.default for a in p._actions if a.dest != "help"})
+    p.set_defaults(run=cmd_dsmc, flag_defaults=_defaults_of(p))
 
     p = add_parser("cost", help="what accuracy costs in time: error against seconds for every method",
                        description="For one mixture (or a scene's first point): DSMC statistical error over a "
@@ -227,6 +243,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                         "is scaled up to meet it, and refused beyond 10x its usual length)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     _add_quiet(p, "the ladder's progress lines")
+    _add_allow_long(p)
     p.set_defaults(run=cmd_cost)
 
     p = add_parser("compare", help="DSMC beside the two- and single-temperature theories (the main job)",
@@ -250,6 +267,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     p.add_argument("--digits", type=int, default=50, metavar="D", help="digits of the float arithmetic (default 50)")
     p.add_argument("--exact", action="store_true", help="also print the exact coefficients (exact arithmetic)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    _add_allow_long(p)
     p.set_defaults(run=cmd_series)
 
     p = add_parser("derive", help="regenerate everything SymPy produces (code, appendix formulas)",
@@ -285,6 +303,7 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
         _add_quick(p)
         p.add_argument("--json", action="store_true", help="print one JSON object")
         if name == "run":
+            _add_allow_long(p)
             p.add_argument("--out", metavar="DIR", help="output folder (default: the scene's output.folder)")
             _add_quiet(p, "the progress bars")
             p.add_argument("--fresh", action="store_true",

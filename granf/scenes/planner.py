@@ -33,7 +33,7 @@ from .cache import task_seed
 from .schema import SWEEPABLE, Scene
 from .spec import DSMCMethod, SeriesMethod, TheoryMethod
 
-__all__ = ["Task", "Plan", "plan", "dsmc_effects"]
+__all__ = ["Task", "Plan", "plan", "dsmc_effects", "dsmc_seconds"]
 
 _ALPHAS = ("alpha_11", "alpha_22", "alpha_12")
 # The most points a scene's grid may hold (one sweep may hold as many).
@@ -45,6 +45,13 @@ _COLLISIONS_PER_SECOND = 5e6
 _TRANSIENT = 30.0
 QUICK_TOLERANCE = 0.05
 _TOLERANCE_K = 25.0   # K of gamma at mu = 10 (granf cost): N R T ~ K / tolerance^2
+
+
+def dsmc_seconds(particles: int, replicas: int, measure_time: float, cores: int) -> float:
+    """Predicted wall seconds of a fixed DSMC run: the transient and the
+    averaging at the kernel's throughput, the replicas over `cores` threads."""
+    work = particles * replicas * (measure_time + _TRANSIENT)
+    return 0.05 + work / _COLLISIONS_PER_SECOND / max(1, min(replicas, cores))
 
 
 def dsmc_effects(flow: str, quantities: Iterable[str], time_series: Iterable[str], distribution: bool) -> dict:
@@ -89,6 +96,7 @@ class Plan:
     scene: Scene
     points: list[dict]
     tasks: list[Task]
+    checked: int | None = None     # DSMC points checked, when only a sample was (plan(check_sample=...))
 
     @property
     def predicted_seconds(self) -> float:
@@ -161,10 +169,13 @@ def _lines(points: list[dict], x: str | None) -> list[list[dict]]:
     return list(groups.values())
 
 
-def plan(scene: Scene, *, quick: bool = False) -> Plan:
+def plan(scene: Scene, *, quick: bool = False, check_sample: int | None = None) -> Plan:
     """The tasks of `scene`, with their predicted cost. quick: a smoke version
     (small DSMC runs at the two ends of each DSMC sweep, short curves).
-    Four steps: the points of the sweep, then each method's tasks."""
+    Four steps: the points of the sweep, then each method's tasks.
+    check_sample: check only this many DSMC points, evenly spread over the
+    sweep and its two ends (each check solves the theory; `granf plan` of a
+    large sweep answers in seconds, `granf run` checks every point)."""
     points, swept = _points(scene, quick)
     x = _x_key(scene, swept)
     methods = scene.methods
@@ -173,9 +184,11 @@ def plan(scene: Scene, *, quick: bool = False) -> Plan:
         tasks += _theory_tasks(scene, methods.theory, _lines(points, x), x)
     if methods.series is not None:
         tasks += _series_tasks(methods.series, _lines(points, x), x)
+    checked = None
     if methods.dsmc is not None:
-        tasks += _dsmc_tasks(scene, methods.dsmc, quick)
-    return Plan(scene, points, tasks)
+        dsmc_tasks, checked = _dsmc_tasks(scene, methods.dsmc, quick, check_sample)
+        tasks += dsmc_tasks
+    return Plan(scene, points, tasks, checked)
 
 
 def _points(scene: Scene, quick: bool) -> tuple[list[dict], list[str]]:
@@ -256,7 +269,7 @@ def _check_dsmc_point(scene: Scene, point: dict, ds: DSMCMethod, t0: float) -> N
         raise InputError(f"{scene.source}: methods.dsmc.{exc}") from None
 
 
-def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool) -> list[Task]:
+def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool, check_sample: int | None) -> tuple[list[Task], int | None]:
     if quick:      # a smoke run: small and short; a sized one to 5% at most (0.2% takes seconds a point)
         ds = replace(ds, particles=min(ds.particles, QUICK_PARTICLES), replicas=1,
                      measure_time=min(ds.measure_time, QUICK_MEASURE_TIME),
@@ -266,9 +279,16 @@ def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool) -> list[Task]:
     threads = ds.threads or None      # not part of the key: results do not depend on it
     seen: dict[str, Task] = {}
     tasks = []
-    for p in _dsmc_points(scene, ds, quick):
+    points = _dsmc_points(scene, ds, quick)
+    checked = None
+    check = set(range(len(points)))
+    if check_sample is not None and len(points) > check_sample:
+        check = {round(i * (len(points) - 1) / (check_sample - 1)) for i in range(check_sample)}
+        checked = len(check)
+    for index, p in enumerate(points):
         for t0 in ds.initial_temperature:
-            _check_dsmc_point(scene, p, ds, t0)
+            if index in check:
+                _check_dsmc_point(scene, p, ds, t0)
             resolved = resolve_point(p)
             settings: dict = {"particles": ds.particles, "replicas": ds.replicas, "seed": ds.seed,
                               "measure_time": ds.measure_time, "collision_step": ds.collision_step}
@@ -295,7 +315,7 @@ def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool) -> list[Task]:
                         predicted_seconds=0.05 + work / _COLLISIONS_PER_SECOND / cores)
             seen[key] = task
             tasks.append(task)
-    return tasks
+    return tasks, checked
 
 
 def _line_key(line: list[dict], x: str | None) -> str:

@@ -186,7 +186,7 @@ def _dsmc_rows_values(payload: dict) -> tuple[dict, dict]:
 
 
 def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, progress: bool = True,
-              write: bool = True, client: Any = None, fresh: bool = False) -> SceneResult:
+              write: bool = True, client: Any = None, fresh: bool = False, allow_long: bool = True) -> SceneResult:
     """Plan and run `scene`; write its table, JSON, manifest and figure under
     the output folder (or `out`). progress: tqdm bars on stderr.
 
@@ -198,21 +198,27 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     With `write`, each DSMC result is kept as soon as it is known in a
     content-addressed cache under the output folder (.granf-cache): a run
     stopped midway keeps its finished tasks, and running it again computes
-    only the missing ones. fresh: ignore (and overwrite) cached results."""
+    only the missing ones. fresh: ignore (and overwrite) cached results.
+
+    Before anything runs, the tasks still to compute are held to the budget
+    of granf.limits: predicted beyond the machine's memory, or (with
+    allow_long False, as the CLI asks) beyond its seconds, the scene is
+    refused (InputError)."""
     from .cache import TaskCache, spec_hash
     from .tasks import dsmc_spec
     folder = writable_folder("out" if out else f"{scene.source}: output.folder", out or scene.output.folder)
     p = plan(scene, quick=quick)
     allow_coarse = scene.methods.dsmc is not None and scene.methods.dsmc.allow_coarse
-    bar = None
-    if progress:
-        from tqdm import tqdm
-        bar = tqdm(total=len(p.tasks), desc=f"granf run {scene.name}", unit="task", file=sys.stderr)
     t_start = time.perf_counter()
     dsmc_tasks = [t for t in p.tasks if t.kind == "dsmc"]
     specs = {t.key: dsmc_spec(t, scene.flow, allow_coarse) for t in dsmc_tasks}
     hashes = {k: spec_hash(spec) for k, spec in specs.items()}
     cache = TaskCache(folder) if write else None
+    _check_budget(scene, p, hashes, None if fresh else cache, allow_long)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=len(p.tasks), desc=f"granf run {scene.name}", unit="task", file=sys.stderr)
     try:
         rows_of = _run_curves(p, bar)
         payloads = _run_dsmc(dsmc_tasks, specs, hashes, cache, fresh, client, bar)
@@ -224,6 +230,17 @@ def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, prog
     if write:
         _write_outputs(result, folder)
     return result
+
+
+def _check_budget(scene: Scene, p: Plan, hashes: dict, cache, allow_long: bool) -> None:
+    from ..limits import check_budget, dsmc_bytes
+    pending = [t for t in p.tasks if t.kind != "dsmc" or cache is None or cache.get(hashes[t.key]) is None]
+    seconds = sum(t.predicted_seconds for t in pending)
+    nbytes = max((dsmc_bytes(t.settings["particles"], t.settings["replicas"]) for t in pending if t.kind == "dsmc"),
+                 default=0)
+    cached = len(p.tasks) - len(pending)
+    check_budget(f"scene {scene.name} ({len(pending)} task(s) to compute"
+                 + (f", {cached} cached" if cached else "") + ")", seconds, nbytes, allow_long)
 
 
 def _run_curves(p: Plan, bar) -> dict[str, list[dict]]:

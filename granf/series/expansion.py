@@ -40,6 +40,9 @@ ARITHMETICS = ("auto", "exact", "float")
 # digits of the inputs (benchmarks/bench_series.py times them).
 _EXACT_MAX_ORDER = 4
 _EXACT_MAX_BITS = 40
+# Beyond this order exact arithmetic is not run without asking (order 8 of
+# mu = 10 takes seconds, order 12 of a mixture of many-digit ratios hours).
+_EXACT_LONG_ORDER = 8
 
 
 @dataclass(frozen=True)
@@ -128,8 +131,34 @@ def _bits(x) -> int:
     return f.numerator.bit_length() + f.denominator.bit_length()
 
 
+def _exact_watch(order: int):
+    """A watch for solve_series: after each order, the remaining ones'
+    time extrapolated from the last two (each order costs at least 1.5
+    times the one before: the rationals grow); past the budget, refused."""
+    import time
+    from ..limits import human_seconds, long_seconds
+    start = time.perf_counter()
+    marks: list[float] = []
+
+    def watch(k: int, n: int) -> None:
+        marks.append(time.perf_counter())
+        if len(marks) < 2 or k >= n:
+            return
+        last = marks[-1] - marks[-2]
+        growth = max(1.5, last / max(marks[-2] - (marks[-3] if len(marks) > 2 else start), 1e-9))
+        remaining = sum(last * growth ** j for j in range(1, n - k + 1))
+        elapsed = marks[-1] - start
+        if elapsed + remaining > long_seconds():
+            raise InputError(f"order {order} in exact arithmetic is predicted to take {human_seconds(elapsed + remaining)} "
+                             f"(orders 0..{k - 1} took {human_seconds(elapsed)}), beyond the "
+                             f"{human_seconds(long_seconds())} granf runs without asking: give --allow-long, or "
+                             "--arithmetic float (its correct digits measured)")
+    return watch
+
+
 def expand(mass_ratio: float | Mixture, concentration_ratio: float | None = None, size_ratio: float | None = None,
-           order: int = 4, exact: bool = False, arithmetic: str = "auto", digits: int = 50) -> SeriesExpansion:
+           order: int = 4, exact: bool = False, arithmetic: str = "auto", digits: int = 50,
+           allow_long: bool = True) -> SeriesExpansion:
     """Orders 0..order for a Mixture (expand(m, order=6): its mass,
     concentration and size ratios; the coefficients do not depend on alpha)
     or for the three ratios. Decimal inputs are read as the rationals they spell
@@ -138,7 +167,9 @@ def expand(mass_ratio: float | Mixture, concentration_ratio: float | None = None
     "auto": exact while it stays cheap (order <= 4 and ratios of at most 40
     bits in all), floating point otherwise, so any order up to 12 takes
     about a second. exact=True also returns the exact expressions (and
-    needs exact arithmetic)."""
+    needs exact arithmetic). allow_long=False (the CLI's default): exact
+    arithmetic predicted, from the orders done so far, to run past the
+    budget of granf.limits is stopped with InputError saying so."""
     if isinstance(mass_ratio, Mixture):
         mixture = mass_ratio
         if concentration_ratio is not None or size_ratio is not None:
@@ -161,7 +192,14 @@ def expand(mass_ratio: float | Mixture, concentration_ratio: float | None = None
             <= _EXACT_MAX_BITS
         arithmetic = "exact" if (small or exact) else "float"
     if arithmetic == "exact":
-        sol = exact_series(mass_ratio, concentration_ratio, size_ratio, order)
+        bits = sum(_bits(v) for v in (mass_ratio, concentration_ratio, size_ratio))
+        if not allow_long and (order > _EXACT_LONG_ORDER or (order > _EXACT_MAX_ORDER and bits > _EXACT_MAX_BITS)):
+            raise InputError(f"exact arithmetic to order {order} with ratios of {bits} bits can take minutes to "
+                             "hours (the rationals grow without bound: order 12 of mu = 1e-3, delta = 1e-6, "
+                             "w = 0.1 runs past 25 minutes); give --allow-long, or --arithmetic float (its correct "
+                             "digits measured)")
+        sol = exact_series(mass_ratio, concentration_ratio, size_ratio, order,
+                           watch=None if allow_long else _exact_watch(order))
         correct = math.inf
     else:
         sol, correct = float_series(mass_ratio, concentration_ratio, size_ratio, order, digits=digits)

@@ -129,10 +129,11 @@ class SeriesSolution:
         return out
 
 
-def solve_series(params, order: int, dom, coefficients=generated_coefficients) -> SeriesSolution:
+def solve_series(params, order: int, dom, coefficients=generated_coefficients, watch=None) -> SeriesSolution:
     """Orders k = 0..order of the steady shear series for mixture parameters
     (mu_12, x_1, s_11, s_22) given in the domain's terms; `coefficients` as
-    in steady_functions."""
+    in steady_functions. watch(k, n): called after each order k of n (it
+    may raise to stop a computation that would take too long)."""
     n = order + 2  # eps^0 .. eps^(order+1)
     z, one = dom.zero, dom.one
     params = tuple(dom.convert(p) for p in params)
@@ -157,6 +158,8 @@ def solve_series(params, order: int, dom, coefficients=generated_coefficients) -
         g_k = dom.simplify((-r[1] * J[0][0] + r[0] * J[1][0]) / det)
         a_coeffs.append(a_k)
         g_coeffs.append(g_k)
+        if watch is not None:
+            watch(k, n - 1)
     zeta, Pyy, U, gi = funcs(a_coeffs, g_coeffs, n)
     for i in range(2):  # the balance holds at every order
         heating = U[i].shift()
@@ -180,10 +183,10 @@ def mixture_parameters(mass_ratio, concentration_ratio, size_ratio) -> tuple[Fra
 
 
 def exact_series(mass_ratio, concentration_ratio, size_ratio, order: int,
-                 coefficients=generated_coefficients) -> SeriesSolution:
+                 coefficients=generated_coefficients, watch=None) -> SeriesSolution:
     """Exact series in Q(sqrt 2, sqrt(1 + mu), sqrt mu) (a RadicalField)."""
     return solve_series(mixture_parameters(mass_ratio, concentration_ratio, size_ratio), order, RadicalField(),
-                        coefficients)
+                        coefficients, watch)
 
 
 def float_series(mass_ratio, concentration_ratio, size_ratio, order: int, coefficients=generated_coefficients,
