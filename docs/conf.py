@@ -6,6 +6,8 @@ os.environ.setdefault("GRANF_THREADS", "1")
 
 project = "granf"
 author = "the granf developers"
+# the footer: "(c) granf, the granf developers, BSD 3-Clause licence" (an empty copyright printed "(c).")
+copyright = "granf, the granf developers, BSD 3-Clause licence"
 extensions = ["myst_parser", "sphinx.ext.autodoc"]
 myst_enable_extensions = ["dollarmath", "amsmath"]
 myst_heading_anchors = 3
