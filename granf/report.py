@@ -194,7 +194,7 @@ def dsmc_table(result) -> str:
     rows = [[k, "not relaxed" if k in held else with_error(v[k], e[k], k in short)] for k in keys if k in v]
     s1, s2 = result.species
     srows = [[k, with_error(s1[k], s1[k + "_err"]), with_error(s2[k], s2[k + "_err"])]
-             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy") if k in s1]   # what was measured
+             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "a2") if k in s1]   # what was measured
     out = ("\n".join(head) + format_table(["quantity", "value(error)"], rows) + "\n\n"
            + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(c))
     for line in dsmc_caveats(c):

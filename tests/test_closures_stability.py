@@ -183,7 +183,7 @@ def test_theory_command_lists_the_states_with_their_stability(capsys, monkeypatc
 @pytest.mark.slow
 @pytest.mark.parametrize("closure", CLOSURES)
 @pytest.mark.parametrize("mu", MUS)
-def test_closures_over_the_grid_are_realizable_or_missing(closure, mu):
+def test_closures_over_the_grid_are_realizable_or_missing(closure, mu, monkeypatch):
     """solve_closure_curve over the stability grid (mass, concentration and
     size ratios 1e-6 to 1e6, alpha 1e-6 to 1 - 1e-12): a point is either a
     converged, realizable state (finite, traces exact, positive definite)
@@ -215,7 +215,15 @@ def test_closures_over_the_grid_are_realizable_or_missing(closure, mu):
             near = alphas > 1 - scale_mixture.NEAR_ELASTIC
             strict = C.solve_closure_curve(base, alphas, closure="quadratic-a2-strict").ok
             assert near.sum() == 3 and not c.ok[near].any(), (mu, delta, w)
-            assert c.ok[strict & ~near & (alphas >= 0.9)].all(), (mu, delta, w)
+            # Where strict has a state it converges too; the points it refuses there are those whose
+            # fourth cumulant no distribution has (seen with the range lifted).
+            with monkeypatch.context() as mp:
+                mp.setattr(C, "A2_RANGE", (-np.inf, np.inf))
+                wide = C.solve_closure_curve(base, alphas, closure=closure)
+            assert wide.ok[strict & ~near & (alphas >= 0.9)].all(), (mu, delta, w)
+            refused = wide.ok & ~c.ok
+            lo, hi = C.A2_RANGE
+            assert np.all(np.any((wide.a2[:, refused] < lo) | (wide.a2[:, refused] > hi), axis=0)), (mu, delta, w)
             continue
         if closure == "quadratic" or mu == 1:
             assert c.ok.all(), (mu, delta, w, alphas[~c.ok])

@@ -4,6 +4,7 @@ with a known end of the transient, and on a slow drift it must refuse."""
 import numpy as np
 import pytest
 
+from granf import Mixture, dsmc
 from granf.dsmc.statistics import batch_means, mser_truncation
 
 
@@ -175,3 +176,37 @@ def test_a_short_one_replica_run_says_its_t_star_error_is_a_lower_bound():
     assert "T_star" in r.counters["too_short_for"] and "P_xy" not in r.counters["too_short_for"]
     d = r.as_dict()
     assert d["T_star_err"] is None and d["T_star_err_lower_bound"] == r.errors["T_star"] and d["P_xy_err"] > 0
+
+
+# --- the fourth cumulants' standard errors ---------------------------------------------------
+
+def test_the_a2_jackknife_matches_the_scatter_of_synthetic_snapshots(rng):
+    """Snapshots of Maxwellian species (a2 = 0): the jackknife error of each
+    estimate against the scatter of 400 estimates."""
+    from granf.dsmc.distribution import fourth_cumulants
+    estimates, errors = [], []
+    for _ in range(400):
+        v = rng.normal(size=(24, 2, 3, 300, 2))          # snapshots, species, components, particles, replicas
+        v2 = np.sum(v**2, axis=2)                       # (S, 2, N, R)
+        sums = np.stack([v2.mean(axis=2), (v2**2).mean(axis=2)], axis=2)     # (S, 2, 2, R)
+        a2, err = fourth_cumulants(sums)
+        estimates.append(a2)
+        errors.append(err)
+    estimates, errors = np.array(estimates), np.array(errors)
+    assert np.all(np.abs(estimates.mean(axis=0)) < 4 * estimates.std(axis=0) / 20)      # unbiased about 0
+    ratio = np.median(errors, axis=0) / estimates.std(axis=0, ddof=1)
+    assert np.all((0.85 < ratio) & (ratio < 1.15)), ratio
+
+
+@pytest.mark.slow
+def test_dsmc_a2_errors_match_the_scatter_between_seeds():
+    """30 seeds of the paper's mixture: the reported a2 standard error over
+    the scatter of the a2's, within [0.7, 1.4] for both species."""
+    m = Mixture(10, 1, 1, 0.75, 0.75, 0.75)
+    a2, err = [], []
+    for seed in range(1, 31):
+        r = dsmc.run(m, particles=2000, replicas=2, measure_time=40, seed=seed, distribution=True)
+        a2.append([s["a2"] for s in r.species])
+        err.append([s["a2_err"] for s in r.species])
+    ratio = np.median(err, axis=0) / np.std(a2, axis=0, ddof=1)
+    assert np.all((0.7 <= ratio) & (ratio <= 1.4)), ratio

@@ -520,6 +520,9 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
             start["zeta_star"] = np.array(math.nan)
             ts = {k: np.concatenate([[0.0 if k in ("reduced_time", "time_paper_units") else start[k]],
                                      np.asarray(v, dtype=float)]) for k, v in ts.items()}
+    dist = velocity_distribution(kept) if st.distribution else None
+    if dist is not None:             # a2_i beside each species' other fields, with its standard error
+        for sp, a2, err in zip(species, dist["a2"], dist["a2_err"]):
+            sp["a2"], sp["a2_err"] = a2, err
     return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
-                      sim.velocities.copy() if keep_velocities else None, units,
-                      velocity_distribution(kept) if st.distribution else None)
+                      sim.velocities.copy() if keep_velocities else None, units, dist)

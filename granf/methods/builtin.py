@@ -58,12 +58,12 @@ def _closure(name: str):
             return State(name, "cooling", m, c.gamma, c.zeta_star, tensor(1.0, 1.0, 1.0), species)  # type: ignore[arg-type]
         if not isinstance(every_state, bool):
             raise InputError(f"every_state must be True or False, got {every_state!r}")
-        c = closures.solve_closure(m, name, every_state=every_state)
+        c2 = closures.solve_closure(m, name, every_state=every_state)
         species = tuple(Species(s["T_over_T"], s["zeta"], tensor(s["P_xx"], s["P_yy"], s["P_zz"], s["P_xy"]), a2_of(s))
-                        for s in c.species)
-        return State(name, "shear", m, c.gamma, c.zeta_star, tensor(c.P_xx, c.P_yy, c.P_zz, c.P_xy),
-                     species, a_star=c.a_star, T_star=c.T_star,  # type: ignore[arg-type]
-                     stability=Stability(c.growth_rate, c.steady_states))
+                        for s in c2.species)
+        return State(name, "shear", m, c2.gamma, c2.zeta_star, tensor(c2.P_xx, c2.P_yy, c2.P_zz, c2.P_xy),
+                     species, a_star=c2.a_star, T_star=c2.T_star,  # type: ignore[arg-type]
+                     stability=Stability(c2.growth_rate, c2.steady_states))
     return solve
 
 

@@ -492,7 +492,7 @@ def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: s
         raise InputError(f"closure must carry a2 (quadratic-a2, quadratic-a2-strict or {SCALE_MIXTURE}), got {closure!r}")
     if not (isinstance(a2, (tuple, list)) and len(a2) == 2):
         raise InputError(f"a2 must be a pair (a2_1, a2_2), got {a2!r}")
-    a2 = tuple(float(_real_a2(f"a2[{i}]", v)) for i, v in enumerate(a2))
+    a2 = (_real_a2("a2[0]", a2[0]), _real_a2("a2[1]", a2[1]))
     lane, z, _ = _selected(mixture, closure)
     z[6:8] = a2
     z, ok, _ = _newton_scalar(lane, closure, list(z), hold_a2=True)
