@@ -257,3 +257,26 @@ def test_a_budget_for_t_star_averages_long_enough_for_its_slow_mode():
     assert model.tau_int["P_xy"] < 0.5 * SLOW_TAU_FACTOR * relax          # not floored
     assert model.budget(0.002, ("T_star",), cores=2, collision_step=0.01).measure_time >= 0.999 * 40 * 2.1 * relax
     assert model.budget(0.002, ("P_xy",), cores=2, collision_step=0.01).measure_time < 200
+
+
+def test_the_cost_models_time_step_bias_keeps_its_sign():
+    """Points on X = X0 (1 + c s) with c = -0.031 (gamma's, biased low) and
+    c = +0.01: the fit gives c with its sign, and at the default step 0.01 c."""
+    from granf.accuracy.cost import time_step_bias
+    for c in (-0.031, 0.01):
+        pts = [(s, 2.9 * (1 + c * s), 1e-4) for s in (0.4, 0.2, 0.1, 0.05)]
+        fit = time_step_bias(pts)
+        assert fit["c"] == pytest.approx(c, rel=1e-9) and fit["X0"] == pytest.approx(2.9, rel=1e-12)
+        assert fit["at_default_step"] == pytest.approx(0.01 * c, rel=1e-9)
+
+
+def test_granf_cost_targets_a_step_from_the_bias_it_measured(capsys):
+    """The target's collision step is chosen from the measured bias's size:
+    a target below the bias at the default step takes a smaller step."""
+    from granf_cli import granf_in_process
+    d = json.loads(granf_in_process(capsys, "cost", "--quick", "--quiet", "--json", "--target", "1e-4").stdout)
+    at_default = max(abs(d["biases"][k]["time_step"]["at_default_step"]) for k in d["observables"])
+    tg = d["target"]
+    if at_default > 1e-4 / 3:
+        assert tg["collision_step"] == pytest.approx(0.01 * 1e-4 / (3 * at_default), rel=1e-9)
+    assert max(tg["time_step_bias"].values()) <= 1e-4 / 3 * (1 + 1e-9)

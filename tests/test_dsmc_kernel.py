@@ -221,3 +221,50 @@ def test_unlike_candidate_pairs_cover_both_species_uniformly():
     k, l = picks.T
     assert set(k) == {0, 1, 2} and set(l) == {3, 4, 5, 6, 7}
     assert stats.chisquare(np.bincount(k * 5 + (l - 3))).pvalue > 1e-4
+
+
+def test_a_call_that_ends_between_samples_leaves_the_sheared_velocities():
+    """In shear the stored velocities are u with V = (u_x - e u_y, ...) until an
+    anchor; a call whose last step is not a sample must still leave V (its
+    end is an anchor). Seven steps sampled at the end only, and sampled every
+    third step (the last two steps end the call between samples): the same
+    trajectory, so the same temperatures to round-off, where leaving u would
+    be off by the shear work of those steps (about 1e-3)."""
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    runs = []
+    for every in (7, 3):
+        sim = dsmc.Simulation(m, "shear", 4000, 2, seed=11)
+        dt = sim.time_step(0.01, 0.02)
+        sim.advance(7, dt, sample_every=every)
+        runs.append(sim.temperatures())
+    assert np.allclose(runs[0], runs[1], rtol=1e-9, atol=0), runs
+
+
+def test_the_collision_counter_is_the_kernels_own_tally_of_collisions():
+    """Each collision's energy is accounted for both particles (the energy
+    effect counts 2 per collision): the collision counter must equal half of
+    it, in a run whose bounds start at a third of their value (many
+    candidates exceed them at first, and are accepted)."""
+    from granf.dsmc.state import EFFECTS, MEASURE_ALL
+    m = Mixture.common_alpha(4, 1, 1, 0.8)
+    sim = dsmc.Simulation(m, "shear", 3000, 2, seed=5)
+    sim.g_max *= 0.3
+    dt = sim.time_step(0.01, 0.02)
+    sim.advance(40, dt, sample_every=10, measure=MEASURE_ALL)
+    cand, coll, exceeded = sim.counters
+    assert exceeded.sum() > 20                         # the low start was felt
+    assert 2 * coll.sum() == sim.effects[EFFECTS.index("energy")]
+    assert np.all(coll <= cand)
+
+
+def test_a_runs_counters_are_the_sum_of_its_replicas():
+    """Replica r of a run is the run's replica r on its own (first_replica):
+    the counters of two replicas together are those of each alone, summed."""
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    both = dsmc.Simulation(m, "shear", 2000, 2, seed=9, threads=2)
+    alone = [dsmc.Simulation(m, "shear", 2000, 1, seed=9, first_replica=r) for r in (0, 1)]
+    dt = both.time_step(0.01, 0.02)
+    for sim in (both, *alone):
+        sim.advance(30, dt, sample_every=10)
+    assert np.array_equal(both.counters, alone[0].counters + alone[1].counters)
+    assert np.array_equal(both.velocities[:, :, 1], alone[1].velocities[:, :, 0])

@@ -84,3 +84,25 @@ def test_the_json_of_an_a2_state_names_its_cumulants(capsys):
     out = granf_in_process(capsys, "theory", "--closure", "best", "--flow", "cooling", "--json")
     d = json.loads(out.stdout)
     assert all(A2_RANGE[0] <= s["a2"] <= A2_RANGE[1] for s in d["species"])
+
+
+def _q(**species1):
+    """A state dict as closures._state gives it: species 2 Maxwellian, species 1 as given."""
+    base = dict(T_over_T=1.0, P_xx=1.0, P_yy=1.0, P_zz=1.0, P_xy=0.0, a2=0.0, zeta=0.1)
+    return {"gamma": 1.0, "a_star": 0.5, "species": [dict(base, **species1), dict(base)]}
+
+
+@pytest.mark.parametrize("species1, ok", [
+    ({}, True),
+    ({"P_xx": 1.5, "P_yy": 0.7, "P_xy": -0.5}, True),              # 0.25 < 1.05
+    ({"P_xx": 1.5, "P_yy": 0.7, "P_xy": -1.1}, False),             # 1.21 > 1.05: no distribution has it
+    ({"P_zz": -0.01}, False),
+    ({"a2": A2_RANGE[0] - 1e-9}, False), ({"a2": A2_RANGE[1] + 1e-9}, False),
+    ({"a2": A2_RANGE[0]}, True), ({"a2": A2_RANGE[1]}, True),
+])
+def test_each_realizability_bound_is_applied(species1, ok):
+    from granf.theory.closures import _realizable, _why_unrealizable
+    q = _q(**species1)
+    assert bool(_realizable(q)) is ok
+    if not ok:
+        assert "species 1" in _why_unrealizable(q)

@@ -31,7 +31,7 @@ from ..errors import InputError
 from ..mixture import Mixture
 from ..vocabulary import MAX_TIME
 
-__all__ = ["CostReport", "measure_cost", "budget", "ladder_scale", "fit_power_law", "fit_linear", "MAX_SCALE"]
+__all__ = ["CostReport", "measure_cost", "budget", "time_step_bias", "ladder_scale", "fit_power_law", "fit_linear", "MAX_SCALE"]
 
 # (particles, replicas, measure_time): each rung four times the work of the last
 LADDER = [(1000, 4, 25.0), (2000, 4, 50.0), (4000, 4, 100.0), (8000, 4, 200.0), (16000, 4, 400.0),
@@ -237,19 +237,12 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
         size_runs.append((n, r))
     biases: dict[str, dict] = {}
     for k in obs:
-        x = [s for s, _ in step_runs]
-        y = [r.values[k] for _, r in step_runs]
-        w = [1 / r.errors[k] ** 2 for _, r in step_runs]
-        a, b, sa, sb = fit_linear(x, y, w)
         xs = [1 / n for n, _ in size_runs]
         ys = [r.values[k] for _, r in size_runs]
         ws = [1 / r.errors[k] ** 2 for _, r in size_runs]
         a2, b2, sa2, sb2 = fit_linear(xs, ys, ws)
         biases[k] = {
-            "time_step": {"law": "X = X0 (1 + c collision_step)", "X0": a, "c": b / a, "c_err": sb / abs(a),
-                          "at_default_step": b / a * DEFAULT_COLLISION_STEP["shear"],
-                          "points": [{"collision_step": s, "value": r.values[k], "error": r.errors[k]}
-                                     for s, r in step_runs]},
+            "time_step": time_step_bias([(s, r.values[k], r.errors[k]) for s, r in step_runs]),
             "particles": {"law": "X = X_inf (1 + b / N)", "X_inf": a2, "b": b2 / a2, "b_err": sb2 / abs(a2),
                           "at_N_1e4": b2 / a2 / 1e4,
                           "points": [{"particles": n, "value": r.values[k], "error": r.errors[k]}
@@ -352,6 +345,16 @@ def _target_plan(target: float, obs, model, biases: dict, report) -> dict:
         plan["why_not"] = (f"it would need {human_bytes(nbytes)} of memory, more than this machine's "
                            f"{human_bytes(machine_memory())}")
     return plan
+
+
+def time_step_bias(points) -> dict:
+    """The law X = X0 (1 + c collision_step) fitted (weighted by 1/error^2)
+    to points (collision_step, value, error): X0, the signed relative bias c
+    per unit step with its error, and c at the default step."""
+    a, b, sa, sb = fit_linear([p[0] for p in points], [p[1] for p in points], [1 / p[2] ** 2 for p in points])
+    return {"law": "X = X0 (1 + c collision_step)", "X0": a, "c": b / a, "c_err": sb / abs(a),
+            "at_default_step": b / a * DEFAULT_COLLISION_STEP["shear"],
+            "points": [{"collision_step": s, "value": v, "error": e} for s, v, e in points]}
 
 
 def _median_seconds(fn, repeats):
