@@ -23,7 +23,7 @@ def main():
     ap.add_argument("--json")
     args = ap.parse_args()
     m = Mixture.common_alpha(10, 1, 1, 0.75)
-    theory.solve(m)  # SciPy's brentq loads on first use
+    theory.solve(m)  # the first solve imports what it needs
     one, _ = median_time(lambda: theory.solve(m), repeats=7, inner=200)
     alphas = np.linspace(0.2, 0.999, 1000)
     theory.solve_curve(m, alphas)

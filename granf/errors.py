@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import numbers
 import os
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:           # pathlib loads where a path is checked (start-up)
@@ -19,7 +20,41 @@ __all__ = ["InputError", "WriteError", "ClusterLost", "GranfWarning", "ResultCav
 
 
 class InputError(ValueError):
-    """Invalid user input; the message names the parameter."""
+    """Invalid user input; the message names the parameter.
+
+    A message about named parameters carries them (`params`) and a template
+    with {0}, {1}, ... where they stand, so each interface spells them its
+    own way: str() gives the Python names, shown(spell) another spelling
+    (the CLI's flags). Nothing is renamed by searching the text."""
+
+    def __init__(self, message: str, *, params: tuple[str, ...] = (), template: str | None = None):
+        super().__init__(message)
+        self.params = params
+        self.template = template
+
+    @classmethod
+    def about(cls, template: str, *params: str) -> "InputError":
+        """The message `template` with {0}, {1}, ... the names of `params`."""
+        return cls(_fill(template, params), params=params, template=template)
+
+    def prefixed(self, prefix: str) -> "InputError":
+        """The same error after `prefix` (where it came from), its parameters kept."""
+        template = None if self.template is None else prefix + self.template
+        return type(self)(prefix + str(self), params=self.params, template=template)
+
+    def shown(self, spell: Callable[[str], str]) -> str:
+        """The message with each parameter spelled by spell(name)."""
+        if self.template is None:
+            return str(self)
+        return _fill(self.template, [spell(p) for p in self.params])
+
+
+def _fill(template: str, names) -> str:
+    """{0}, {1}, ... of `template` replaced by `names` (not str.format: the
+    rest of the message may hold braces of its own, a dict's repr say)."""
+    for i, name in enumerate(names):
+        template = template.replace("{" + str(i) + "}", name)
+    return template
 
 
 class WriteError(OSError):
@@ -44,13 +79,13 @@ class ResultCaveat(GranfWarning):
 
 def _real(name: str, value) -> float:
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise InputError(f"{name} must be a real number, got {_shown(value)}")
+        raise InputError.about(f"{{0}} must be a real number, got {_shown(value)}", name)
     try:
         x = float(value)
     except OverflowError:           # an int beyond double precision (10**400)
-        raise InputError(f"{name} must be finite in double precision, got {_shown(value)}") from None
+        raise InputError.about(f"{{0}} must be finite in double precision, got {_shown(value)}", name) from None
     if not math.isfinite(x):
-        raise InputError(f"{name} must be finite, got {value!r}")
+        raise InputError.about(f"{{0}} must be finite, got {value!r}", name)
     return x
 
 
@@ -66,7 +101,7 @@ def boolean(name: str, value) -> bool:
         return value
     if type(value).__name__ == "bool_":            # numpy's bool
         return bool(value)
-    raise InputError(f"{name} must be True or False, got {_shown(value)}")
+    raise InputError.about(f"{{0}} must be True or False, got {_shown(value)}", name)
 
 
 def finite_real(name: str, value) -> float:
@@ -77,7 +112,7 @@ def finite_real(name: str, value) -> float:
 def positive_finite(name: str, value) -> float:
     x = _real(name, value)
     if not x > 0.0:
-        raise InputError(f"{name} must be positive, got {value!r}")
+        raise InputError.about(f"{{0}} must be positive, got {value!r}", name)
     return x
 
 
@@ -87,7 +122,7 @@ def bounded_positive(name: str, value, bounds: tuple[float, float]) -> float:
     x = positive_finite(name, value)
     lo, hi = bounds
     if not lo <= x <= hi:
-        raise InputError(f"{name} must lie in [{lo:g}, {hi:g}], got {value!r}")
+        raise InputError.about(f"{{0}} must lie in [{lo:g}, {hi:g}], got {value!r}", name)
     return x
 
 
@@ -95,7 +130,7 @@ def fraction(name: str, value) -> float:
     """A number in (0, 1)."""
     x = _real(name, value)
     if not 0.0 < x < 1.0:
-        raise InputError(f"{name} must lie in (0, 1), got {value!r}")
+        raise InputError.about(f"{{0}} must lie in (0, 1), got {value!r}", name)
     return x
 
 
@@ -103,7 +138,7 @@ def restitution(name: str, value) -> float:
     """A coefficient of normal restitution, in (0, 1]."""
     x = _real(name, value)
     if not 0.0 < x <= 1.0:
-        raise InputError(f"{name} must lie in (0, 1], got {value!r}")
+        raise InputError.about(f"{{0}} must lie in (0, 1], got {value!r}", name)
     return x
 
 
@@ -112,20 +147,20 @@ def positive_int(name: str, value, *, minimum: int = 1, maximum: int = 2**31 - 1
         if isinstance(value, float) and value.is_integer():
             value = int(value)
         else:
-            raise InputError(f"{name} must be an integer, got {value!r}")
+            raise InputError.about(f"{{0}} must be an integer, got {value!r}", name)
     n = int(value)
     if n < minimum or n > maximum:
-        raise InputError(f"{name} must be an integer in [{minimum}, {maximum}], got {n}")
+        raise InputError.about(f"{{0}} must be an integer in [{minimum}, {maximum}], got {n}", name)
     return n
 
 
 def seed64(name: str, value) -> int:
     """A seed in [0, 2**64), returned as the signed int64 with the same bits."""
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise InputError(f"{name} must be an integer in [0, 2**64), got {value!r}")
+        raise InputError.about(f"{{0}} must be an integer in [0, 2**64), got {value!r}", name)
     s = int(value)
     if not 0 <= s < 2**64:
-        raise InputError(f"{name} must be an integer in [0, 2**64), got {s}")
+        raise InputError.about(f"{{0}} must be an integer in [0, 2**64), got {s}", name)
     return s - 2**64 if s >= 2**63 else s
 
 
@@ -146,7 +181,7 @@ def _check_path_text(name: str, path) -> Path:
         raise InputError(f"{name}: a path cannot hold a NUL byte")
     raw = os.fsencode(text)
     if len(raw) >= 4096 or any(len(part) > 255 for part in raw.split(b"/")):
-        raise InputError(f"{name} {str(text)[:60]}...: a name longer than 255 bytes (or a path beyond 4096)")
+        raise InputError.about(f"{{0}} {str(text)[:60]}...: a name longer than 255 bytes (or a path beyond 4096)", name)
     from pathlib import Path
     return Path(text)
 
@@ -158,7 +193,7 @@ def _probe_writable(name: str, shown, folder: Path) -> None:
     try:
         fd, tmp = tempfile.mkstemp(dir=folder, prefix=".granf-probe-")
     except OSError as exc:
-        raise InputError(f"{name} {shown}: cannot write in {folder} ({exc.strerror or exc})") from None
+        raise InputError.about(f"{{0}} {shown}: cannot write in {folder} ({exc.strerror or exc})", name) from None
     os.close(fd)
     os.unlink(tmp)
 
@@ -169,12 +204,12 @@ def writable_folder(name: str, folder) -> Path:
     with a temporary file). Checked before anything runs; nothing is left."""
     p = _check_path_text(name, folder)
     if os.path.islink(p) and not p.exists():
-        raise InputError(f"{name} {folder}: a symbolic link to nothing ({os.readlink(p)})")
+        raise InputError.about(f"{{0}} {folder}: a symbolic link to nothing ({os.readlink(p)})", name)
     probe = _nearest_existing(p)
     if os.path.islink(probe) and not probe.exists():
-        raise InputError(f"{name} {folder}: {probe} is a symbolic link to nothing")
+        raise InputError.about(f"{{0}} {folder}: {probe} is a symbolic link to nothing", name)
     if not probe.is_dir():
-        raise InputError(f"{name} {folder}: {probe} is not a directory")
+        raise InputError.about(f"{{0}} {folder}: {probe} is not a directory", name)
     _probe_writable(name, folder, probe)
     return p
 
@@ -185,11 +220,11 @@ def writable_file(name: str, path) -> Path:
     anything runs; nothing is left."""
     p = _check_path_text(name, path)
     if p.is_dir():
-        raise InputError(f"{name} {path}: is a folder")
+        raise InputError.about(f"{{0}} {path}: is a folder", name)
     if os.path.islink(p) and not p.exists():
-        raise InputError(f"{name} {path}: a symbolic link to nothing ({os.readlink(p)})")
+        raise InputError.about(f"{{0}} {path}: a symbolic link to nothing ({os.readlink(p)})", name)
     folder = p.absolute().parent
     if not folder.is_dir():
-        raise InputError(f"{name} {path}: folder {folder} does not exist")
+        raise InputError.about(f"{{0}} {path}: folder {folder} does not exist", name)
     _probe_writable(name, path, folder)
     return p

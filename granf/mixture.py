@@ -123,11 +123,12 @@ def check_composition(mixture: Mixture, particles: int, allow_coarse: bool = Fal
     off = abs(simulated / mixture.concentration_ratio - 1)
     if off > COMPOSITION_TOLERANCE:
         needed = particles_for_composition(mixture)
-        message = (f"particles {particles} give N1 = {n1}, N2 = {n2}: a concentration ratio of {simulated:.3g} "
+        message = (f"{{0}} {particles} give N1 = {n1}, N2 = {n2}: a concentration ratio of {simulated:.3g} "
                    f"for the {mixture.concentration_ratio:.3g} asked ({off:.0%} off); within 1% needs about "
                    f"{needed:,} of them")
         if not allow_coarse:
-            raise InputError(message + " (or allow a coarse composition)")
+            raise InputError.about(message + " (or {1} for a coarse composition)", "particles", "allow_coarse")
+        message = message.replace("{0}", "particles")
         warnings.warn(message + "; running the coarse composition as allowed", GranfWarning, stacklevel=3)
     for i, count in ((1, n1), (2, n2)):
         if count < FEW_PARTICLES:

@@ -93,6 +93,22 @@ def test_bad_input_is_one_line_naming_the_flag(argv, flag, capsys, tmp_path, mon
     assert err.startswith(f"granf {argv[0]}: error: ") or err.startswith("granf: error: "), err
     assert re.search(rf"(?<![\w-]){re.escape(flag)}(?![\w-])", err), (flag, err)
     assert sorted(p.name for p in tmp_path.iterdir()) == links   # nothing written
+    assert _flags_named(err) <= _flags_of(argv[0]) | set(argv), (err, _flags_named(err) - _flags_of(argv[0]))
+
+
+def _flags_named(message: str) -> set[str]:
+    """Every --flag a message names (advice included)."""
+    return set(re.findall(r"(?<![\w-])--[a-z][a-z0-9-]*", message))
+
+
+def _flags_of(command: str) -> set[str]:
+    """The flags the command's parser has: a message may advise only these."""
+    from granf.cli.parser import COMMANDS, build_parser
+    if command not in COMMANDS:
+        return set()
+    parser = build_parser(command)
+    sub = next(a for a in parser._actions if a.__class__.__name__ == "_SubParsersAction").choices[command]
+    return {o for a in sub._actions for o in a.option_strings}
 
 
 @pytest.mark.parametrize("value", ["abc", "1.5", "0", "-2", "2000", "1e3"])

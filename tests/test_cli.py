@@ -249,7 +249,7 @@ def test_a_composition_off_by_more_than_one_percent_is_refused_or_run_coarse_wit
     out = run("dsmc", "--concentration-ratio", "1e-6", "--particles", "2000")
     assert out.returncode == 2 and out.stderr.count("\n") == 1, out.stderr
     assert out.stderr.startswith("granf dsmc: error: --particles 2000 give N1 = 2, N2 = 1998") and \
-        "50,000,101 of them (or --allow-coarse)" in out.stderr
+        "50,000,101 of them (or --allow-coarse for a coarse composition)" in out.stderr
     out = run("dsmc", "--concentration-ratio", "1e-3", "--particles", "300", "--replicas", "1", "--measure-time", "5",
               "--allow-coarse", "--json")
     assert out.returncode == 0, out.stderr

@@ -139,9 +139,10 @@ def budget(mixture: Mixture, quick: bool = False, allow_coarse: bool = False) ->
     work += sum(n * scale * R_b * (T_b * n_b / n / 4 + 30.0) for n in (QUICK_SIZES if quick else SIZES))
     seconds = work * _SECONDS_PER_PARTICLE_TIME
     if scale > MAX_SCALE:
-        raise InputError(f"concentration_ratio {mixture.concentration_ratio:g}: meeting it within 1% scales every "
-                         f"rung's size by {scale}, about {seconds:.3g} s of kernel time in all; give a larger "
-                         "ratio, or --allow-coarse to measure the coarse composition at the usual sizes")
+        raise InputError.about(f"{{0}} {mixture.concentration_ratio:g}: meeting it within 1% scales every "
+                               f"rung's size by {scale}, about {seconds:.3g} s of kernel time in all; give a larger "
+                               "ratio, or {1} to measure the coarse composition at the usual sizes",
+                               "concentration_ratio", "allow_coarse")
     return {"scale": scale, "particle_time": work, "predicted_seconds": seconds}
 
 

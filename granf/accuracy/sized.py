@@ -72,11 +72,11 @@ def check_observables(observables, flow: str) -> tuple[str, ...]:
     known = OBSERVABLES[flow]
     obs = tuple(observables)
     if not obs:
-        raise InputError("observables: give at least one")
+        raise InputError.about("{0}: give at least one", "observables")
     bad = [o for o in obs if o not in known]
     if bad:
-        raise InputError(f"observables: {', '.join(bad)} cannot be sized in {flow} flow (choose from "
-                         f"{', '.join(known)})")
+        raise InputError.about(f"{{0}}: {', '.join(bad)} cannot be sized in {flow} flow (choose from "
+                               f"{', '.join(known)})", "observables")
     return obs
 
 
@@ -113,19 +113,21 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
         step = fraction("collision_step", collision_step)
         floor = floors[worst] * step
         if floor > tol / 2:
-            raise InputError(f"tolerance {tol:g} is below the time-step bias of {worst} at collision_step "
-                             f"{step:g} (about {floor:.2g}): reduce collision_step to "
-                             f"{tol / (3 * floors[worst]):.2g} or less, or leave it out to have it chosen")
+            raise InputError.about(f"{{0}} {tol:g} is below the time-step bias of {worst} at {{1}} "
+                                   f"{step:g} (about {floor:.2g}): reduce {{1}} to "
+                                   f"{tol / (3 * floors[worst]):.2g} or less, or leave it out to have it chosen",
+                                   "tolerance", "collision_step")
     n_replicas = SIZED_REPLICAS if replicas is None else positive_int("replicas", replicas, maximum=MAX_REPLICAS)
     cores = threads or max_threads()          # for the predicted seconds only: never for what runs
     need = particles_for_composition(mixture)
     # With --allow-coarse the composition may be coarse, so the pilot stays small.
     min_n = _PILOT.particles if allow_coarse else int(max(_PILOT.particles, need))
     if min_n * _PILOT.replicas > PILOT_LIMIT:      # refused before anything is allocated or run
-        raise InputError(f"concentration_ratio {mixture.concentration_ratio:g}: meeting it within 1% takes "
-                         f"N = {need:,}, so the pilot alone would simulate N R = {min_n * _PILOT.replicas:,} "
-                         f"({24 * min_n * _PILOT.replicas / 2**30:.1f} GiB of velocities) before the run is "
-                         "sized; give a larger ratio, or --allow-coarse for a coarser composition")
+        raise InputError.about(f"{{0}} {mixture.concentration_ratio:g}: meeting it within 1% takes "
+                               f"N = {need:,}, so the pilot alone would simulate N R = {min_n * _PILOT.replicas:,} "
+                               f"({24 * min_n * _PILOT.replicas / 2**30:.1f} GiB of velocities) before the run is "
+                               "sized; give a larger ratio, or {1} for a coarser composition",
+                               "concentration_ratio", "allow_coarse")
     measure = measure_for(obs)
     pilot_time = _PILOT.slow_measure_time if any(o in _SLOW for o in obs) else _PILOT.measure_time
     pilot_settings = dsmc.RunSettings.from_measure(measure, measure_time=pilot_time, collision_step=step)

@@ -22,12 +22,10 @@ _FLAG_NAMES = {
     "alpha_12": "--alpha-12", "alpha": "--alpha", "a_star": "--a-star", "particles": "--particles",
     "replicas": "--replicas", "seed": "--seed", "order": "--order", "threads": "--threads",
     "digits": "--digits", "arithmetic": "--arithmetic", "measure_time": "--measure-time",
-    "allow a coarse composition": "--allow-coarse", "checkpoint_every": "--checkpoint-every",
+    "allow_coarse": "--allow-coarse", "allow_long": "--allow-long", "checkpoint_every": "--checkpoint-every",
     "figure": "NAME", "output": "--out", "tolerance": "--tolerance", "collision_step": "--collision-step",
     "observables": "--quantities", "quantities": "--quantities", "target": "--target",
 }
-# a library name not already part of a flag ("--figure" stays itself)
-_FLAG_RE = re.compile(r"(?<![-\w])(" + "|".join(sorted(_FLAG_NAMES, key=len, reverse=True)) + r")\b")
 
 
 _NEGATIVE_WORD = re.compile(r"-(inf|infinity|nan)", re.IGNORECASE)
@@ -88,7 +86,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     except InputError as exc:
         from_scene = type(exc).__name__ == "SceneError" or args.command in ("run", "plan")
-        message = str(exc) if from_scene else _FLAG_RE.sub(lambda m: _FLAG_NAMES[m.group(1)], str(exc))
+        message = str(exc) if from_scene else exc.shown(lambda name: _FLAG_NAMES.get(name, name))
         print(f"granf {args.command}: error: {message}", file=sys.stderr)
         return 2
     except BrokenPipeError:

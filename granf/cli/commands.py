@@ -252,9 +252,10 @@ def cmd_compare(args) -> int:
                   ("methods.dsmc.threads", args.threads or 0),
                   # the scene's figure sizes its point to 0.2% and draws the closures' curves;
                   # compare runs its flags' budget and solves the closures at its one alpha
-                  ("methods.dsmc.tolerance", 0.0), ("methods.theory.closures", ["sonine"])]
+                  ("methods.dsmc.tolerance", 0.0), ("methods.theory.closures", ["sonine"]),
+                  ("methods.dsmc.allow_coarse", bool(args.allow_coarse))]
     result = scenes.run_scene(scenes.load("discussion", overrides=overrides), quick=args.quick, progress=False,
-                              write=False)
+                              write=False, allow_long=args.allow_long)
     (dsmc_result,) = result.dsmc_results.values()
     two = next(r for r in result.rows if r["method"] == "theory:two-temperature")
     one = next(r for r in result.rows if r["method"] == "theory:single-temperature")
@@ -333,7 +334,7 @@ def cmd_cost(args) -> int:
     try:
         cost.budget(mixture, args.quick, args.allow_coarse)      # a budget beyond its limit, before anything runs
     except InputError as exc:
-        raise InputError(f"{args.scene}: {exc}" if args.scene else str(exc)) from None
+        raise (exc.prefixed(f"{args.scene}: ") if args.scene else exc) from None
     from ..errors import bounded_positive
     target = None if args.target is None else bounded_positive("target", args.target, (1e-5, 0.5))
     report = cost.measure_cost(mixture, obs, quick=args.quick, seed=args.seed, allow_coarse=args.allow_coarse,

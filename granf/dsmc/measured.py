@@ -246,7 +246,7 @@ class MeasuredRun:
         """A new run from its starting state (see run for the arguments)."""
         settings = (settings or RunSettings()).for_flow(flow)
         if flow == "shear" and mixture.elastic:
-            raise InputError("alpha = 1 for every pair: an elastic mixture has no steady shear state")
+            raise InputError.about("{0} = 1 for every pair: an elastic mixture has no steady shear state", "alpha")
         if flow == "cooling" and mixture.elastic:
             raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
         check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)

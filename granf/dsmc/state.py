@@ -139,8 +139,9 @@ def _check_memory(particles: int, replicas: int) -> None:
     except (ValueError, OSError, AttributeError):
         return
     if need > total / 2:
-        raise InputError(f"particles x replicas = {particles:,} x {replicas:,} needs {need / 2**30:.1f} GiB of "
-                         f"velocities, more than half of this machine's {total / 2**30:.0f} GiB")
+        raise InputError.about(f"{{0}} x {{1}} = {particles:,} x {replicas:,} needs {need / 2**30:.1f} GiB of "
+                               f"velocities, more than half of this machine's {total / 2**30:.0f} GiB",
+                               "particles", "replicas")
 
 
 def max_threads() -> int:

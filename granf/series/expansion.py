@@ -149,10 +149,10 @@ def _exact_watch(order: int):
         remaining = sum(last * growth ** j for j in range(1, n - k + 1))
         elapsed = marks[-1] - start
         if elapsed + remaining > long_seconds():
-            raise InputError(f"order {order} in exact arithmetic is predicted to take {human_seconds(elapsed + remaining)} "
+            raise InputError.about(f"{{0}} {order} in exact arithmetic ({{1}} exact) is predicted to take {human_seconds(elapsed + remaining)} "
                              f"(orders 0..{k - 1} took {human_seconds(elapsed)}), beyond the "
-                             f"{human_seconds(long_seconds())} granf runs without asking: give --allow-long, or "
-                             "--arithmetic float (its correct digits measured)")
+                                   f"{human_seconds(long_seconds())} granf runs without asking: give {{2}}, or "
+                                   "{1} float (its correct digits measured)", "order", "arithmetic", "allow_long")
     return watch
 
 
@@ -184,9 +184,9 @@ def expand(mass_ratio: float | Mixture, concentration_ratio: float | None = None
     order = positive_int("order", order, minimum=0, maximum=MAX_ORDER)
     digits = positive_int("digits", digits, minimum=20, maximum=1000)
     if arithmetic not in ARITHMETICS:
-        raise InputError(f"arithmetic must be one of {', '.join(ARITHMETICS)}, got {arithmetic!r}")
+        raise InputError.about(f"{{0}} must be one of {', '.join(ARITHMETICS)}, got {arithmetic!r}", "arithmetic")
     if exact and arithmetic == "float":
-        raise InputError("arithmetic must be 'exact' or 'auto' for exact coefficients, got 'float'")
+        raise InputError.about("{0} must be 'exact' or 'auto' for exact coefficients, got 'float'", "arithmetic")
     if arithmetic == "auto":
         small = order <= _EXACT_MAX_ORDER and sum(_bits(v) for v in (mass_ratio, concentration_ratio, size_ratio)) \
             <= _EXACT_MAX_BITS
@@ -194,10 +194,10 @@ def expand(mass_ratio: float | Mixture, concentration_ratio: float | None = None
     if arithmetic == "exact":
         bits = sum(_bits(v) for v in (mass_ratio, concentration_ratio, size_ratio))
         if not allow_long and (order > _EXACT_LONG_ORDER or (order > _EXACT_MAX_ORDER and bits > _EXACT_MAX_BITS)):
-            raise InputError(f"exact arithmetic to order {order} with ratios of {bits} bits can take minutes to "
-                             "hours (the rationals grow without bound: order 12 of mu = 1e-3, delta = 1e-6, "
-                             "w = 0.1 runs past 25 minutes); give --allow-long, or --arithmetic float (its correct "
-                             "digits measured)")
+            raise InputError.about(f"{{0}} {order} in exact arithmetic ({{1}} exact) with ratios of {bits} bits can take minutes to "
+                                   "hours (the rationals grow without bound: order 12 of mu = 1e-3, delta = 1e-6, "
+                                   "w = 0.1 runs past 25 minutes); give {2}, or {1} float (its correct "
+                                   "digits measured)", "order", "arithmetic", "allow_long")
         sol = exact_series(mass_ratio, concentration_ratio, size_ratio, order,
                            watch=None if allow_long else _exact_watch(order))
         correct = math.inf

@@ -40,7 +40,7 @@ from ..mixture import Mixture
 from ..vocabulary import BEST_CLOSURE, CLOSURES
 from .equations import LOG_GAMMA_LIMIT, Lane, kinematics, steady_terms
 from .shear import TheoryResult, solve, solve_curve
-from .roots import SCAN_POINTS, brentq, physical_range
+from .roots import SCAN_POINTS, illinois, physical_range
 
 __all__ = ["A2_RANGE", "CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "ClosureCurve", "ClosureCooling", "solve_closure",
            "solve_closure_curve", "solve_closure_given_a2", "closure_steady_states", "growth_rate",
@@ -695,7 +695,7 @@ def cooling_closure(mixture: Mixture, closure: str = BEST) -> ClosureCooling:
         width *= 2
     else:
         raise InputError(f"the {closure} closure has no homogeneous cooling state for this mixture")
-    lg = brentq(difference, lo, hi)
+    lg = illinois(difference, lo, hi)
     z1, z2, a1, a2, g1, g2 = _cooling_terms(lane, lg)
     sp = ({"T_over_T": g1, "zeta": z1, "a2": a1}, {"T_over_T": g2, "zeta": z2, "a2": a2})
     return _checked_cooling(ClosureCooling(mixture, closure, math.exp(lg), z1, sp))

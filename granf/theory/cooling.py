@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from ..errors import InputError
 from ..mixture import Mixture
 from .equations import Lane, cooling_rates, steady_terms
-from .roots import brentq, zeta_root
+from .roots import illinois, zeta_root
 from .shear import TheoryResult
 
 __all__ = ["HomogeneousCooling", "cooling", "sonine_a2"]
@@ -51,7 +51,7 @@ def cooling(mixture: Mixture) -> HomogeneousCooling:
         z1, z2, _ = cooling_rates(lane, lg, True)
         return z1 - z2
 
-    lg = brentq(difference, zeta_root(lane, 0), zeta_root(lane, 1))
+    lg = illinois(difference, zeta_root(lane, 0), zeta_root(lane, 1))
     g1, g2, z1, *_ = steady_terms(lane, lg, True)
     return HomogeneousCooling(mixture, math.exp(lg), z1, (g1, g2))
 

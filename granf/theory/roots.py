@@ -11,7 +11,7 @@ from ..mixture import Mixture
 from .equations import LOG_GAMMA_LIMIT, Lane, cooling_rates, residual
 
 
-def brentq(f, lo, hi):
+def illinois(f, lo, hi):
     """The root of f in [lo, hi] (opposite signs at the ends) to the last bits:
     the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11 (1971) 168),
     superlinear and never leaving the bracket, with a bisection step whenever
@@ -88,7 +88,7 @@ def zeta_root(lane: Lane, which: int) -> float:
         L *= 2.0
         if L > LOG_GAMMA_LIMIT:
             raise InputError(f"no temperature ratio balances the energy of species {which + 1}")
-    return brentq(z, -L, L)
+    return illinois(z, -L, L)
 
 
 def zeta_roots_vectorised(lane: Lane, shape):
@@ -101,9 +101,8 @@ def zeta_roots_vectorised(lane: Lane, shape):
 
 def no_steady_state(m: Mixture):
     if m.elastic:
-        raise InputError("alpha = 1 for every pair: an elastic mixture has no steady shear state "
-                         "(viscous heating is never balanced); give alpha < 1, or --a-star to "
-                         "evaluate the pressure tensor at a prescribed shear rate")
+        raise InputError.about("{0} = 1 for every pair: an elastic mixture has no steady shear state "
+                               "(viscous heating is never balanced); give {0} < 1", "alpha")
 
 
 SCAN_POINTS = 128  # grid points in log gamma on which every steady state is sought
@@ -182,7 +181,7 @@ def _refine(lane: Lane, a: float, b: float) -> float:
     its rounding differs in sign from the scan's at an end (R within a few ulps
     of zero), bisection on the scan's own (NumPy) residual."""
     try:
-        return brentq(lambda lg: residual(lane, lg, True), a, b)
+        return illinois(lambda lg: residual(lane, lg, True), a, b)
     except ValueError:
         return float(bisect(lambda lg: residual(lane, lg, False), np.float64(a), np.float64(b)))
 
