@@ -106,3 +106,22 @@ def test_each_realizability_bound_is_applied(species1, ok):
     assert bool(_realizable(q)) is ok
     if not ok:
         assert "species 1" in _why_unrealizable(q)
+
+
+@pytest.mark.parametrize("mix", [(10, 1, 1), (1e3, 1e-3, 10), (1e-3, 1e3, 0.1)])
+def test_near_elastic_cooling_holds_its_digits(mix):
+    """At 1 - alpha = 1e-6 ... 1e-12 the first-Sonine cooling state is the
+    50-digit reference's (granf.reference) to the last bits of gamma, and the a2
+    closures' gamma - 1 keeps one ratio to it (their correction is first
+    order in 1 - alpha), to the digits double precision leaves gamma - 1."""
+    from granf import reference
+    ratios = {}
+    for eps in (1e-6, 1e-9, 1e-12):
+        m = Mixture.common_alpha(*mix, 1 - eps)
+        ref = reference.cooling_gamma(m) - 1
+        assert abs(granf.solve(m, "sonine", "cooling").gamma - float(1 + ref)) <= 4e-16    # two ulp of gamma
+        for name in ("quadratic-a2", "quadratic-a2-strict"):
+            ratios.setdefault(name, []).append(float((granf.solve(m, name, "cooling").gamma - 1) / ref))
+    for name, r in ratios.items():
+        assert abs(r[1] / r[0] - 1) < 1e-6 and abs(r[2] / r[0] - 1) < 5e-3, (name, r)
+        assert 0.95 < r[0] < 1.0

@@ -479,22 +479,47 @@ GENERATORS: dict[str, Callable[[], str]] = {
 }
 
 
-def generate(root: Path, only: Sequence[str] | None = None, progress: Callable[[str], None] | None = None) -> list[Path]:
+# Files whose renderers share a cached derivation, derived in one process;
+# the groups run side by side (one process a core).
+GROUPS = (("granf/_closures.py", "docs/formulas/closures.md"),
+          ("granf/_sonine.py", "granf/_series.py", "docs/formulas/formulas.tex", "docs/formulas/formulas.md"),
+          ("granf/_gaussian_pairs.py", "fortran/granf_pair_integrands.f90", "docs/formulas/scale-mixture.md"))
+
+
+def _render_group(rels: Sequence[str]) -> dict[str, str]:
+    return {rel: GENERATORS[rel]() for rel in rels}
+
+
+def generate(root: Path, only: Sequence[str] | None = None, progress: Callable[[str], None] | None = None,
+             workers: int | None = None) -> list[Path]:
     """Write every generated file under `root`; returns the paths written.
-    progress(rel) is called before each file is derived."""
+    progress(rel) is called as each file's derivation starts. The groups of
+    GROUPS are derived in `workers` processes (default: one a core, at most
+    one a group); the files are the same whatever the number."""
+    import os
+    from concurrent.futures import ProcessPoolExecutor
+    assert sorted(r for g in GROUPS for r in g) == sorted(GENERATORS), "GROUPS must hold every generated file"
+    groups = [[r for r in g if not only or r in only] for g in GROUPS]
+    groups = [g for g in groups if g]
+    n = min(len(groups), workers or os.cpu_count() or 1)
+    for g in groups:
+        for rel in g:
+            if progress is not None:
+                progress(rel)
+    if n <= 1:
+        rendered = [_render_group(g) for g in groups]
+    else:
+        with ProcessPoolExecutor(max_workers=n) as pool:
+            rendered = list(pool.map(_render_group, groups))
     written = []
-    for rel, render in GENERATORS.items():
-        if only and rel not in only:
-            continue
-        if progress is not None:
-            progress(rel)
-        path = root / rel
-        path.parent.mkdir(parents=True, exist_ok=True)
-        text = render()
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(path)  # atomic: never a half-written module
-        written.append(path)
+    for texts in rendered:
+        for rel, text in texts.items():
+            path = root / rel
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_name(path.name + ".tmp")
+            tmp.write_text(text, encoding="utf-8")
+            tmp.replace(path)  # atomic: never a half-written module
+            written.append(path)
     return written
 
 
