@@ -276,7 +276,8 @@ def compare_table(result, two: dict, one: dict, closures: dict | None = None) ->
     for label, k in (("gamma = T1/T2", "gamma"), ("a*", "a_star"), ("T*", "T_star"), ("-P_xy*", "P_xy"),
                      ("P_xx*", "P_xx"), ("P_yy*", "P_yy"), ("P_zz*", "P_zz")):
         sign = -1 if k == "P_xy" else 1
-        rows.append([label, with_error(sign * v[k], e[k]), num(sign * two[k], 4), num(sign * one[k], 4)]
+        rows.append([label, with_error(sign * v[k], e[k]), num(sign * two[k], 4),
+                     num(sign * one[k], 4) if k in one else "-"]
                     + [num(sign * c[k], 4) for c in closures.values()])
     text = ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature", *closures], rows)
             + "\n" + _counters_line(result.counters))

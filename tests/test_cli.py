@@ -354,3 +354,18 @@ def test_quick_means_the_same_smoke_run_on_every_command(capsys):
         d = json.loads(res.stdout)
         st = (d["dsmc"] if command == "compare" else d)["settings"]
         assert (st["particles"], st["replicas"], st["measure_time"]) == (QUICK_PARTICLES, 1, QUICK_MEASURE_TIME)
+
+
+def test_compare_leaves_an_unrealizable_single_temperature_column_empty_and_says_why(capsys):
+    """At delta = 0.013 the single-temperature theory has no pressure tensor
+    at the two-temperature a* (1.149 > 0.509): its column is '-', its JSON
+    null, a warning says why; the rest of the table stands."""
+    from granf_cli import granf
+    args = ("compare", "--concentration-ratio", "0.013", "--particles", "1000", "--allow-coarse", "--quick")
+    out = granf(*args)
+    assert out.returncode == 0, out.stderr
+    assert "no distribution has" in out.stderr and "left empty in the table" in out.stderr
+    row = next(line for line in out.stdout.splitlines() if line.startswith("T* "))
+    assert row.split()[3] == "-" and len(row.split()) == 8      # label, DSMC, 2T, 1T, four closures
+    d = json.loads(granf_in_process(capsys, *args, "--json").stdout)
+    assert d["single_temperature"]["T_star"] is None and d["two_temperature"]["T_star"] > 0

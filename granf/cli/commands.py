@@ -266,7 +266,7 @@ def cmd_compare(args) -> int:
                 if t.name not in ("sonine", "single-temperature")}
     if args.json:
         emit_json({"dsmc": dsmc_result.as_dict(), "two_temperature": {k: two[k] for k in keys},
-                   "single_temperature": {k: one[k] for k in keys},
+                   "single_temperature": {k: one.get(k) for k in keys},
                    "closures": {name: {k: c[k] for k in keys} for name, c in closures.items()}})
         return 0
     from ..report import compare_table

@@ -123,14 +123,25 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
         return [_curve_values(c, k) for k in range(len(task.points))]
     from .. import methods
     name = "sonine" if approx == "two-temperature" else approx
-    out = []
+    out: list[dict] = []
+    unrealizable = []
     for p in task.points:
         m = mixture_of(p)
         if flow != "cooling" and task.settings.get("at_two_temperature_a_star"):
-            state = methods.solve(m, name, flow, a_star=methods.solve(m, "sonine", flow).a_star)
+            try:       # another theory's a* can be one this approximation has no distribution for
+                state = methods.solve(m, name, flow, a_star=methods.solve(m, "sonine", flow).a_star)
+            except InputError as exc:
+                unrealizable.append((resolve_point(p)["alpha_12"], str(exc)))
+                out.append({})
+                continue
         else:
             state = methods.solve(m, name, flow)
         out.append(state.values)
+    if unrealizable:
+        alphas = sorted(a for a, _ in unrealizable)
+        warnings.warn(f"{task.key}: {unrealizable[0][1]}: {len(alphas)} point(s), alpha = {alphas[0]:.6g}"
+                      f"{'' if len(alphas) == 1 else f' to {alphas[-1]:.6g}'}, left empty in the table",
+                      GranfWarning, stacklevel=2)
     return out
 
 
