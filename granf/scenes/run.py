@@ -76,7 +76,8 @@ def _curve_values(c, k: int) -> dict:
     x = (c.mixture.x1, c.mixture.x2)
     sp = tuple(Species(float(g[i]), float(z[i]), tensor(*(float(v) for v in (
         c.species_P_xx[i, k], c.species_P_yy[i, k], c.species_P_yy[i, k], c.species_P_xy[i, k])))) for i in range(2))
-    state = State("sonine", "shear", c.mixture, float(c.gamma[k]), float(x[0] * g[0] * z[0] + x[1] * g[1] * z[1]),
+    method = "sonine" if c.approximation == "two-temperature" else c.approximation
+    state = State(method, "shear", c.mixture, float(c.gamma[k]), float(x[0] * g[0] * z[0] + x[1] * g[1] * z[1]),
                   tensor(*(float(v) for v in (c.P_xx[k], c.P_yy[k], c.P_zz[k], c.P_xy[k]))), sp,  # type: ignore[arg-type]
                   a_star=float(c.a_star[k]), T_star=float(c.T_star[k]))
     return state.values
