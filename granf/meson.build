@@ -58,6 +58,7 @@ py.install_sources(
   'theory/scale_mixture.py',
   'theory/roots.py',
   'theory/shear.py',
+  'theory/unknowns.py',
   subdir: 'granf/theory',
 )
 

@@ -39,6 +39,7 @@ from ..errors import InputError
 from ..mixture import Mixture
 from ..vocabulary import BEST_CLOSURE, CLOSURES
 from .equations import LOG_GAMMA_LIMIT, Lane, kinematics, steady_terms
+from .unknowns import SCALE_MIXTURE, unknowns
 from .shear import TheoryResult, solve, solve_curve
 from .roots import SCAN_POINTS, illinois, physical_range
 
@@ -63,7 +64,6 @@ def _scale(z):
     return scale
 
 
-SCALE_MIXTURE = "scale-mixture-a2"      # exact Gaussian pairs, not generated residuals (scale_mixture.py)
 _STRICT = "quadratic-a2-strict"          # its starting point: the state it continues
 
 
@@ -114,11 +114,10 @@ def _start(state, closure: str):
     else:
         per = [(s.P_xx / s.T_over_T - 1, s.P_yy / s.T_over_T - 1, s.P_xy / s.T_over_T) for s in state.species]
         shape = ()
-    z = [*per[0], *per[1]]
-    if "a2" in closure:
-        z += [np.zeros(shape) if shape else 0.0] * 2
-    z += [state.a_star, np.log(state.gamma)]
-    return z
+    values = {f"c{i + 1}_{k}": v for i in range(2) for k, v in zip(("xx", "yy", "xy"), per[i])}
+    zero = np.zeros(shape) if shape else 0.0
+    values.update(a2_1=zero, a2_2=zero, a_star=state.a_star, log_gamma=np.log(state.gamma))
+    return unknowns(closure).vector(values)
 
 
 def _start_at(lane: Lane, lg: float | np.ndarray, closure: str) -> list:
@@ -127,8 +126,10 @@ def _start_at(lane: Lane, lg: float | np.ndarray, closure: str) -> list:
     m = lane.m
     g1, g2, _, _, zt, Pyy1, Pyy2, U1, U2 = steady_terms(lane, lg, np.ndim(lg) == 0)
     a_star = np.sqrt(-1.5 * zt / (m.x1 * U1 + m.x2 * U2))
-    z = [1 - 2 * Pyy1 / g1, Pyy1 / g1 - 1, a_star * U1 / g1, 1 - 2 * Pyy2 / g2, Pyy2 / g2 - 1, a_star * U2 / g2]
-    return z + [0.0, 0.0] * ("a2" in closure) + [a_star, lg]
+    return unknowns(closure).vector({
+        "c1_xx": 1 - 2 * Pyy1 / g1, "c1_yy": Pyy1 / g1 - 1, "c1_xy": a_star * U1 / g1,
+        "c2_xx": 1 - 2 * Pyy2 / g2, "c2_yy": Pyy2 / g2 - 1, "c2_xy": a_star * U2 / g2,
+        "a_star": a_star, "log_gamma": lg})
 
 
 def _jacobian_scalar(lane: Lane, closure: str, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -160,7 +161,8 @@ def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False,
     a looser one where the root is only a start (one step past a relative
     step of 1e-4 leaves ~1e-8)."""
     z = np.array(start, dtype=float)
-    held = (6, 7) if hold_a2 else ()                               # z[6:8] are a2_1, a2_2
+    u = unknowns(closure)
+    held = (u.a2(1), u.a2(2)) if hold_a2 else ()
     rows = [k for k, name in enumerate(residual_names(closure)) if not (hold_a2 and name.endswith("_4"))]
     cols = [k for k in range(z.size) if k not in held]
     final = False
@@ -191,46 +193,55 @@ def _moments(lane: Lane, closure: str, z: np.ndarray, a_star: float) -> np.ndarr
     in the order of RESIDUALS: per species T <V_k V_l>_i (xx, yy, zz, xy) and
     T^2 <V^4>_i, with T = (a_star / a*)^2 the temperature in units of the
     steady one (a* = a/nu and nu grows as T^1/2)."""
-    _, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
-    T = (a_star / z[-2]) ** 2
+    u = unknowns(closure)
+    _, _, th1, th2, _, _ = kinematics(lane, z[u.log_gamma], True)
+    T = (a_star / z[u.a_star]) ** 2
     out = []
-    for i, th in ((0, th1), (1, th2)):
-        cxx, cyy, cxy = z[3 * i:3 * i + 3]
+    for i, th in ((1, th1), (2, th2)):
+        cxx, cyy, cxy = z[u.c(i)]
         out += [T * v / (2 * th) for v in (1 + cxx, 1 + cyy, 1 - cxx - cyy, cxy)]
-        if closure == SCALE_MIXTURE:
-            out.append(T * T * scale_mixture.fourth_moment(th, cxx, cyy, cxy, z[6 + i]))
-        elif "a2" in closure:       # <V^4>_i of the trial function (docs/formulas/closures.md)
-            v4 = (3.75 * z[6 + i] + cxx * cxx + cxx * cyy + cxy * cxy + cyy * cyy + 3.75) / th**2
-            out.append(T * T * v4)
+        if u.has_a2:
+            out.append(T * T * fourth_moment(closure, th, cxx, cyy, cxy, z[u.a2(i)]))
     return np.array(out)
+
+
+def fourth_moment(closure: str, theta, cxx, cyy, cxy, a2):
+    """<V^4>_i of a closure's trial function (docs/formulas/closures.md):
+    the anisotropic Gaussian's (tr M)^2 + 2 tr(M.M), M = (I + C)/(2 theta),
+    times (1 + a2) for the scale mixture, plus (15/4) a2 / theta^2 for the
+    Sonine closures (their a2 S2 term)."""
+    if closure == SCALE_MIXTURE:
+        return (1 + a2) * (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / theta**2
+    return (3.75 * a2 + cxx * cxx + cxx * cyy + cxy * cxy + cyy * cyy + 3.75) / theta**2
 
 
 def _moment_jacobian(lane: Lane, closure: str, z: np.ndarray) -> np.ndarray:
     """d_moments/dz at the steady state z (T = 1 there), differentiated by hand
     (tests/test_closures_stability.py checks it against differences of _moments)."""
     m = lane.m
-    g1, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
+    u = unknowns(closure)
+    g1, _, th1, th2, _, _ = kinematics(lane, z[u.log_gamma], True)
     dlog_g = (1 - m.x1 * g1, -m.x1 * g1)            # d ln gamma_i / d ln gamma, from (2.25)
-    a2 = "a2" in closure
     n = z.size
-    Y = _moments(lane, closure, z, z[-2])
+    Y = _moments(lane, closure, z, z[u.a_star])
     out = np.zeros((n, n))
-    out[:, -2] = -2 / z[-2] * Y                      # T = (a*_s/a*)^2
-    per = 5 if a2 else 4
-    for i, th in ((0, th1), (1, th2)):
-        rows = slice(per * i, per * i + 4)
-        cxx, cyy, cxy = z[3 * i:3 * i + 3]
-        out[rows, 3 * i:3 * i + 3] = np.array([[1, 0, 0], [0, 1, 0], [-1, -1, 0], [0, 0, 1]]) / (2 * th)
-        out[rows, -1] = Y[rows] * dlog_g[i]          # 1/theta_i is proportional to gamma_i
-        if a2:
-            r = per * i + 4
-            out[r, 3 * i:3 * i + 3] = np.array([2 * cxx + cyy, cxx + 2 * cyy, 2 * cxy]) / th**2
-            out[r, 6 + i] = 3.75 / th**2
+    out[:, u.a_star] = -2 / z[u.a_star] * Y          # T = (a*_s/a*)^2
+    per = 5 if u.has_a2 else 4
+    for i, th in ((1, th1), (2, th2)):
+        rows = slice(per * (i - 1), per * (i - 1) + 4)
+        c = u.c(i)
+        cxx, cyy, cxy = z[c]
+        out[rows, c] = np.array([[1, 0, 0], [0, 1, 0], [-1, -1, 0], [0, 0, 1]]) / (2 * th)
+        out[rows, u.log_gamma] = Y[rows] * dlog_g[i - 1]      # 1/theta_i is proportional to gamma_i
+        if u.has_a2:
+            r = per * (i - 1) + 4
+            out[r, c] = np.array([2 * cxx + cyy, cxx + 2 * cyy, 2 * cxy]) / th**2
+            out[r, u.a2(i)] = 3.75 / th**2
             if closure == SCALE_MIXTURE:     # (1 + a2)(3.75 + c.c)/theta^2
-                out[r, 3 * i:3 * i + 3] *= 1 + z[6 + i]
-                out[r, 6 + i] = (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / th**2
-            out[r, -2] *= 2                          # T^2
-            out[r, -1] = 2 * Y[r] * dlog_g[i]
+                out[r, c] *= 1 + z[u.a2(i)]
+                out[r, u.a2(i)] = (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / th**2
+            out[r, u.a_star] *= 2                    # T^2
+            out[r, u.log_gamma] = 2 * Y[r] * dlog_g[i - 1]
     return out
 
 
@@ -246,7 +257,7 @@ def growth_rate(lane: Lane, closure: str, z: np.ndarray, jac: np.ndarray | None 
     scaling, shear_system), at a fixed dimensional shear rate; at the steady
     state R = 0, so the Jacobian is -D (dR/dz) (dz/dY) with D those factors."""
     _, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
-    per = 5 if "a2" in closure else 4
+    per = 5 if unknowns(closure).has_a2 else 4
     D = np.concatenate([[1 / (2 * th)] * 4 + [1 / th**2] * (per - 4) for th in (th1, th2)])
     if closure == SCALE_MIXTURE:          # central differences: the slow mode is O(1 - alpha)
         jac = scale_mixture.stability_jacobian(lane, z)
@@ -316,13 +327,14 @@ def _newton_vector(lane: Lane, closure: str, start: list, drop: int | None = Non
 def _state(lane: Lane, closure: str, z):
     """Reported quantities from the unknowns: P_i* = gamma_i (I + C_i)."""
     m = lane.m
-    lg = z[-1]
+    u = unknowns(closure)
+    lg = z[u.log_gamma]
     g1, g2, *_ = kinematics(lane, lg, np.ndim(lg) == 0)
-    a_star = z[-2]
-    a2 = (z[6], z[7]) if "a2" in closure else (0.0 * a_star, 0.0 * a_star)
+    a_star = z[u.a_star]
+    a2 = (z[u.a2(1)], z[u.a2(2)]) if u.has_a2 else (0.0 * a_star, 0.0 * a_star)
     species = []
     for i, g in ((0, g1), (1, g2)):
-        cxx, cyy, cxy = z[3 * i:3 * i + 3]
+        cxx, cyy, cxy = z[u.c(i + 1)]
         if closure == SCALE_MIXTURE:   # the fourth cumulant as DSMC measures it: <V^4>/(15 s^2) - 1 - 2 tr(C.C)/15
             a2 = a2[:i] + (a2[i] * (1 + 4 * (cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / 15),) + a2[i + 1:]
         pxx, pyy, pzz, pxy = g * (1 + cxx), g * (1 + cyy), g * (1 - cxx - cyy), g * cxy
@@ -494,7 +506,8 @@ def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: s
         raise InputError(f"a2 must be a pair (a2_1, a2_2), got {a2!r}")
     a2 = (_real_a2("a2[0]", a2[0]), _real_a2("a2[1]", a2[1]))
     lane, z, _ = _selected(mixture, closure)
-    z[6:8] = a2
+    u = unknowns(closure)
+    z[u.a2(1)], z[u.a2(2)] = a2
     z, ok, _ = _newton_scalar(lane, closure, list(z), hold_a2=True)
     if not ok:
         raise InputError(f"the {closure} pressure-tensor balances have no steady state at a2 = {a2} "
@@ -551,7 +564,8 @@ def _find_states(lane: Lane, closure: str, selected: np.ndarray) -> list[np.ndar
         near = k if abs(r[k]) < abs(r[k + 1]) else k + 1
         x, converged, _ = _newton_scalar(lane, closure, list(z[:, near]))
         if converged and x[-2] < 0:   # the equations are even in (a*, C_xy): report a* > 0
-            x[[2, 5, -2]] *= -1
+            u = unknowns(closure)
+            x[[u.c(1)[2], u.c(2)[2], u.a_star]] *= -1
         if (converged and _realizable(_state(lane, closure, x))
                 and all(abs(x[-1] - y[-1]) > 1e-9 * max(1.0, abs(y[-1])) for y in found)):
             found.append(x)

@@ -42,9 +42,12 @@ import numpy as np
 from .._theory_kernel import granf_theory_api as _theory_api
 from .equations import Lane, kinematics
 from .gaussian_pairs import pair_integrals_of_components, tangent_rule
+from .unknowns import SCALE_MIXTURE, unknowns
+
+_U = unknowns(SCALE_MIXTURE)       # z's names: C_1, C_2 (xx, yy, xy), a2_1, a2_2, a*, log gamma
 
 __all__ = ["NEAR_ELASTIC", "RESIDUALS", "too_near_elastic", "two_point_rule", "residuals", "residuals_and_jacobian", "stability_jacobian",
-           "fourth_moment", "cooling_balances", "cooling_state"]
+           "cooling_balances", "cooling_state"]
 
 # Within this of elastic (every pair; 1 - 1e-5 is evaluated) the closure is not evaluated. Its pair
 # integrals are O(1) sums whose balance is O(1 - alpha), so in floating point its equations keep
@@ -83,18 +86,12 @@ def two_point_rule(a2):
     return w, ea, eb
 
 
-def fourth_moment(theta, cxx, cyy, cxy, a2):
-    """<V^4>_i of the trial function: (1 + a2_i) times the anisotropic
-    Gaussian's (tr M)^2 + 2 tr(M.M), M = (I + C)/(2 theta)."""
-    return (1 + a2) * (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / theta**2
-
-
 def _populations(theta, z):
     """The shares (w, 1 - w) of each species' two populations and their
     covariance entries (xx, yy, zz, xy): arrays (2 species, 2 populations, ...);
     complex where an a2 < 0."""
-    C = np.array([z[0:3], z[3:6]])                                 # (2, 3, ...)
-    a2 = np.stack([z[6], z[7]])
+    C = np.array([[z[k] for k in _U.c(1)], [z[k] for k in _U.c(2)]])     # (2, 3, ...)
+    a2 = np.stack([z[_U.a2(1)], z[_U.a2(2)]])
     if np.any(a2 < 0):      # the nodes of the two-point rule are then a complex-conjugate pair
         a2 = a2.astype(complex)
     w, ea, eb = two_point_rule(a2)
@@ -147,8 +144,9 @@ def _numpy_residuals(z, theta, k, factor):
     out = []
     for i in (0, 1):
         th = theta[i]
-        stream = _streaming(th, z[3 * i], z[3 * i + 1], z[3 * i + 2], z[6 + i])
-        out.append(np.stack([2 * th] * 4 + [th**2]) * (z[-2] * stream - coll[i]))
+        cxx, cyy, cxy = (z[k] for k in _U.c(i + 1))
+        stream = _streaming(th, cxx, cyy, cxy, z[_U.a2(i + 1)])
+        out.append(np.stack([2 * th] * 4 + [th**2]) * (z[_U.a_star] * stream - coll[i]))
     return np.concatenate(out)
 
 
@@ -177,11 +175,11 @@ def residuals(lane: Lane, z, compiled: bool = True) -> np.ndarray:
     Z = np.array(z, dtype=float)                                     # (10, ...)
     shape = Z.shape[1:]
     Z = Z.reshape(10, -1)
-    _, _, th1, th2, _, _ = kinematics(lane, Z[-1], False)
+    _, _, th1, th2, _, _ = kinematics(lane, Z[_U.log_gamma], False)
     theta = np.array([th1, th2])
     k, factor = _constants(lane)
     k = k.reshape(2, 2, 1) if k.ndim == 2 else _k_at(k, shape).reshape(2, 2, -1)
-    continued = (Z[6] < 0) | (Z[7] < 0) if compiled else np.ones(Z.shape[1], bool)
+    continued = (Z[_U.a2(1)] < 0) | (Z[_U.a2(2)] < 0) if compiled else np.ones(Z.shape[1], bool)
     if not continued.any():
         return _compiled_residuals(Z, theta, k, factor).reshape((10,) + shape)
     R = np.empty_like(Z)
@@ -199,11 +197,11 @@ def residuals_and_jacobian(lane: Lane, z, log_gamma: bool = False) -> tuple[np.n
     a2 (and log gamma, the step of granf.theory.closures), batched into one
     evaluation of the pair integrals; exact in a* (R is linear in it)."""
     z = np.array([np.asarray(v, dtype=float) for v in z])            # (10, ...)
-    steps = list(1e-7 * np.maximum(np.abs(z[:8]), 1e-3))             # a2 >= 0: a forward step stays inside
-    moved = list(range(8))
+    moved = [*_U.c(1), *_U.c(2), _U.a2(1), _U.a2(2)]                # C and a2; R is linear in a*
+    steps = [1e-7 * np.maximum(np.abs(z[k]), 1e-3) for k in moved]    # a2 >= 0: a forward step stays inside
     if log_gamma:
-        steps.append(1e-7 * (1.0 + np.abs(z[-1])))
-        moved.append(9)
+        steps.append(1e-7 * (1.0 + np.abs(z[_U.log_gamma])))
+        moved.append(_U.log_gamma)
     batch = np.repeat(z[:, None], len(moved) + 1, axis=1)            # (10, 1 + steps, ...): the point, then each step
     for col, (k, h) in enumerate(zip(moved, steps)):
         batch[k, col + 1] += h
@@ -211,10 +209,11 @@ def residuals_and_jacobian(lane: Lane, z, log_gamma: bool = False) -> tuple[np.n
     jac = np.empty((10, 10 if log_gamma else 9) + z.shape[1:])
     for col, (k, h) in enumerate(zip(moved, steps)):
         jac[:, k] = (R[:, col + 1] - R[:, 0]) / h
-    _, _, th1, th2, _, _ = kinematics(lane, z[-1], False)
+    _, _, th1, th2, _, _ = kinematics(lane, z[_U.log_gamma], False)
     for i, th in ((0, th1), (1, th2)):
-        stream = _streaming(th, z[3 * i], z[3 * i + 1], z[3 * i + 2], z[6 + i])
-        jac[5 * i:5 * i + 5, 8] = np.stack([2 * th] * 4 + [th**2]) * stream
+        cxx, cyy, cxy = (z[k] for k in _U.c(i + 1))
+        stream = _streaming(th, cxx, cyy, cxy, z[_U.a2(i + 1)])
+        jac[5 * i:5 * i + 5, _U.a_star] = np.stack([2 * th] * 4 + [th**2]) * stream
     return R[:, 0], jac
 
 
@@ -303,7 +302,7 @@ def stability_jacobian(lane: Lane, z, relative: float = 1e-3) -> np.ndarray:
     1e-6 of truncation instead: the slow mode to 1% at 1 - alpha = 1e-6."""
     z = np.asarray(z, dtype=float)
     steps = relative * np.maximum(np.abs(z), 1e-3)
-    steps[-1] = relative * (1.0 + abs(z[-1]))
+    steps[_U.log_gamma] = relative * (1.0 + abs(z[_U.log_gamma]))
     batch = np.repeat(z[:, None], 20, axis=1)
     for k in range(10):
         batch[k, 2 * k] += steps[k]
