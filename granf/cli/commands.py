@@ -85,12 +85,18 @@ def cmd_theory(args) -> int:
     return 0
 
 
-def _theory_state(args, name: str) -> int:
-    """granf theory --closure NAME for any registered theory: its State."""
+def _refuse_first_sonine_flags(args) -> None:
+    """--a-star, --check-precision and --approximation belong to the first-Sonine shear state."""
     for flag, given in (("--a-star", args.a_star is not None), ("--check-precision", args.check_precision),
                         ("--approximation", args.approximation != "two-temperature")):
         if given:
-            raise InputError(f"{flag}: only for the first-Sonine shear state (not with --closure {args.closure})")
+            where = "--flow cooling" if args.flow == "cooling" else f"--closure {args.closure}"
+            raise InputError(f"{flag}: only for the first-Sonine shear state (not with {where})")
+
+
+def _theory_state(args, name: str) -> int:
+    """granf theory --closure NAME for any registered theory: its State."""
+    _refuse_first_sonine_flags(args)
     from .. import methods
     state = methods.solve(_mixture(args), name, args.flow)
     if args.json:
@@ -103,11 +109,7 @@ def _theory_state(args, name: str) -> int:
 
 def _theory_closure(args, closure: str) -> int:
     """granf theory --closure (beyond sonine) or --flow cooling."""
-    for flag, given in (("--a-star", args.a_star is not None), ("--check-precision", args.check_precision),
-                        ("--approximation", args.approximation != "two-temperature")):
-        if given:
-            where = "--flow cooling" if args.flow == "cooling" else f"--closure {args.closure}"
-            raise InputError(f"{flag}: only for the first-Sonine shear state (not with {where})")
+    _refuse_first_sonine_flags(args)
     from ..report import closure_table
     from ..theory import closures
     mixture = _mixture(args)
