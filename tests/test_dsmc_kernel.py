@@ -268,3 +268,10 @@ def test_a_runs_counters_are_the_sum_of_its_replicas():
         sim.advance(30, dt, sample_every=10)
     assert np.array_equal(both.counters, alone[0].counters + alone[1].counters)
     assert np.array_equal(both.velocities[:, :, 1], alone[1].velocities[:, :, 0])
+
+
+def test_a_simulation_the_machine_cannot_hold_is_refused_before_allocating():
+    from granf.limits import machine_memory
+    n = machine_memory() // (24 * 8) + 1              # its velocities alone: more than the whole memory / 8 replicas
+    with pytest.raises(InputError, match="more than half of this machine's"):
+        dsmc.Simulation(Mixture.common_alpha(10, 1, 1, 0.75), "shear", n, 8)

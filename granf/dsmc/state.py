@@ -131,14 +131,11 @@ class RandomStreams:
 
 
 def _check_memory(particles: int, replicas: int) -> None:
-    """Refuse, before allocating, velocities that would take more than half
-    of this machine's memory (3 doubles per particle and replica)."""
-    need = 24 * particles * replicas
-    try:
-        total = os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-    except (ValueError, OSError, AttributeError):
-        return
-    if need > total / 2:
+    """Refuse, before allocating, a run granf.limits says the machine cannot
+    hold (its velocities and their copy: more than half of its memory)."""
+    from ..limits import dsmc_bytes, machine_memory
+    need, total = 24 * particles * replicas, machine_memory()
+    if dsmc_bytes(particles, replicas) > total:
         raise InputError.about(f"{{0}} x {{1}} = {particles:,} x {replicas:,} needs {need / 2**30:.1f} GiB of "
                                f"velocities, more than half of this machine's {total / 2**30:.0f} GiB",
                                "particles", "replicas")
