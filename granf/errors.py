@@ -174,6 +174,8 @@ def _nearest_existing(p: Path) -> Path:
 def _check_path_text(name: str, path) -> Path:
     """The path's spelling: not empty, no NUL byte, each name within the
     file system's limit (255 bytes) and the whole within PATH_MAX."""
+    if not isinstance(path, (str, bytes, os.PathLike)):
+        raise InputError.about(f"{{0}} must be a path (a str or os.PathLike), got {type(path).__name__}", name)
     text = os.fspath(path)
     if not str(text).strip():
         raise InputError(f"{name}: give a path, not an empty one")

@@ -5,6 +5,7 @@ no traceback, nothing written."""
 import os
 import re
 
+import numpy as np
 import pytest
 
 from granf import cli
@@ -203,10 +204,23 @@ def _api_cases():
         ("allow_coarse 1", lambda: dsmc.run(m, allow_coarse=1), "allow_coarse must be True or False"),
         ("checkpoint nodir/x", lambda: dsmc.run(m, checkpoint="nodir/x"), "does not exist"),
         ("dsmc.run(dict)", lambda: dsmc.run({}, particles=100), "mixture must be a granf.Mixture"),
+        ("checkpoint 5", lambda: dsmc.run(m, checkpoint=5), "checkpoint must be a path"),
+        ("granf.solve bogus option", lambda: granf.solve(m, method="best", bogus=1),
+         "method scale-mixture-a2 takes no option 'bogus'"),
+        ("granf.solve dsmc bogus option", lambda: granf.solve(m, method="dsmc", particle=100),
+         "method dsmc takes no option 'particle'"),
+        ("initial_pressures shape", lambda: dsmc.Simulation(m, particles=100, replicas=1, initial_pressures=[[1]]),
+         r"initial_pressures must be two 3x3 arrays, got shape \(1, 1\)"),
+        ("initial_pressures not positive", lambda: dsmc.Simulation(m, particles=100, replicas=1,
+                                                                     initial_pressures=[-np.eye(3), np.eye(3)]),
+         "initial_pressures must be positive definite"),
+        ("initial_pressures not symmetric", lambda: dsmc.Simulation(
+            m, particles=100, replicas=1, initial_pressures=[np.eye(3), [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]]),
+         "initial_pressures must be finite and symmetric"),
     ]
 
 
-@pytest.mark.parametrize("index", range(15))
+@pytest.mark.parametrize("index", range(21))
 def test_the_api_refuses_bad_input_in_one_line_before_running(index):
     from granf import InputError
     name, call, message = _api_cases()[index]

@@ -141,6 +141,22 @@ def _check_memory(particles: int, replicas: int) -> None:
                                "particles", "replicas")
 
 
+def _initial_pressures(value) -> np.ndarray:
+    """Two reduced partial pressure tensors, (2, 3, 3): finite, symmetric and
+    positive definite, as a velocity distribution's second moments are."""
+    try:
+        p = np.array(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError("initial_pressures must be two 3x3 arrays of numbers") from None
+    if p.shape != (2, 3, 3):
+        raise InputError(f"initial_pressures must be two 3x3 arrays, got shape {p.shape}")
+    if not np.all(np.isfinite(p)) or not np.allclose(p, np.swapaxes(p, 1, 2), rtol=1e-12, atol=0):
+        raise InputError("initial_pressures must be finite and symmetric")
+    if np.any(np.linalg.eigvalsh(p) <= 0):
+        raise InputError("initial_pressures must be positive definite (no distribution has these second moments)")
+    return p
+
+
 def max_threads() -> int:
     return int(_api.max_threads())
 
@@ -206,9 +222,10 @@ class Simulation:
             v[:, :n1, r] = streams.maxwellian(n1, m1, t0, r).T
             v[:, n1:, r] = streams.maxwellian(n2, m2, t0, r).T
         if initial_pressures is not None:
+            pressures = _initial_pressures(initial_pressures)
             # V = L z with L L^T = <V V>_i = T P_i*/m_i, z the unit Gaussians drawn above
             for i, (sl, mass) in enumerate(((slice(0, n1), m1), (slice(n1, n), m2))):
-                cov = t0 * np.asarray(initial_pressures[i], dtype=float) / mass
+                cov = t0 * pressures[i] / mass
                 L = np.linalg.cholesky(cov) / math.sqrt(t0 / mass)
                 for r in range(self.replicas):
                     v[:, sl, r] = L @ v[:, sl, r]

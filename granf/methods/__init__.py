@@ -33,7 +33,9 @@ KINDS = ("theory", "simulation")
 class Method:
     """One way of answering. `solve(mixture, flow, **options)` returns a
     :class:`granf.state.State`; `label` is how figures and tables name it;
-    `aliases` are other names the CLI accepts for it (best)."""
+    `aliases` are other names the CLI accepts for it (best); `options`
+    names the options it takes (a callable giving them, for a method that
+    passes them on), None for the keyword parameters of `solve`."""
 
     name: str
     flows: tuple[str, ...]
@@ -42,6 +44,17 @@ class Method:
     kind: str = "theory"
     label: str = ""
     aliases: tuple[str, ...] = ()
+    options: tuple[str, ...] | Callable[[], tuple[str, ...]] | None = field(default=None, repr=False)
+
+    def accepted_options(self) -> tuple[str, ...]:
+        """The names of the options `solve` takes."""
+        if callable(self.options):
+            return tuple(self.options())
+        if self.options is not None:
+            return tuple(self.options)
+        import inspect
+        params = list(inspect.signature(self.solve).parameters.values())[2:]
+        return tuple(p.name for p in params if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD))
 
     def __post_init__(self):
         if self.kind not in KINDS:
@@ -127,4 +140,8 @@ def solve(mixture: Mixture, method: str = "scale-mixture-a2", flow: str = "shear
     m = get(method)
     if not isinstance(flow, str) or not m.supports(flow):
         raise InputError(f"flow: method {m.name} answers {' and '.join(m.flows)} flow, not {flow!r}")
+    unknown = [k for k in options if k not in m.accepted_options()]
+    if unknown:
+        takes = ", ".join(m.accepted_options()) or "none"
+        raise InputError(f"method {m.name} takes no option {unknown[0]!r} (its options: {takes})")
     return m.solve(mixture, flow, **options)

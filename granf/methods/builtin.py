@@ -93,6 +93,16 @@ def dsmc_state(result) -> State:
                  details={"counters": result.counters, "settings": result.settings, "result": result})
 
 
+def _dsmc_options() -> tuple[str, ...]:
+    """granf.dsmc.run's options (its parameters and RunSettings' fields), and
+    the two of a run sized to a tolerance."""
+    import dataclasses
+    import inspect
+    from ..dsmc.measured import RunSettings, run
+    params = [p.name for p in list(inspect.signature(run).parameters.values())[2:] if p.kind is not p.VAR_KEYWORD]
+    return tuple(params) + tuple(f.name for f in dataclasses.fields(RunSettings)) + ("tolerance", "quantities")
+
+
 def _dsmc(m: Mixture, flow: str, **options) -> State:
     from .. import dsmc
     tolerance = options.pop("tolerance", None)
@@ -121,4 +131,4 @@ register(Method(BEST, ("shear", "cooling"),
                 "each species two anisotropic Gaussians from a2, the pair integrals exact (the best)",
                 _closure(BEST), label="scale-mixture-a2", aliases=("best",)))
 register(Method("dsmc", ("shear", "cooling"), "Direct Simulation Monte Carlo of the Boltzmann equation (Sec. IV)",
-                _dsmc, kind="simulation", label="DSMC"))
+                _dsmc, kind="simulation", label="DSMC", options=_dsmc_options))
