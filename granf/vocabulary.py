@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["Flow", "FLOWS", "TENSOR_COMPONENTS", "PRESSURES", "SPECIES_FIELDS", "TIME_SERIES", "APPROXIMATIONS", "CLOSURES", "BEST_CLOSURE",
+__all__ = ["Flow", "FLOWS", "TENSOR_COMPONENTS", "PRESSURES", "SPECIES_FIELDS", "TIME_SERIES", "APPROXIMATIONS", "CLOSURES", "BEST_CLOSURE", "DSMC_STARTS",
            "DISCUSSION_MIXTURE", "MAX_THREADS", "MAX_TIME", "QUICK_PARTICLES", "QUICK_MEASURE_TIME", "MAX_REPLICAS", "RATIO_RANGE"]
 
 TENSOR_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
@@ -59,6 +59,9 @@ TIME_SERIES = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
 # the most accurate against DSMC over the validity map (docs/validity/).
 CLOSURES = ("sonine", "quadratic", "quadratic-a2", "quadratic-a2-strict", "scale-mixture-a2")
 BEST_CLOSURE = "scale-mixture-a2"
+# Where a DSMC run starts (granf.dsmc.measured._starting_state): the best
+# closure's state, first Sonine's, or Maxwellians at one temperature (Eq. 4.2).
+DSMC_STARTS = ("closure", "sonine", "maxwellian")
 APPROXIMATIONS = ("two-temperature", "single-temperature")
 
 # The paper's Sec. VI example, every command's default mixture: mass_ratio,

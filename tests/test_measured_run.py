@@ -22,7 +22,7 @@ def test_an_extended_run_is_the_run_asked_for_the_longer_time():
     short = run.measure()
     longer = run.extend(60)
     fresh = dsmc.run(MIXTURE, "shear", 2000, 2, seed=5, measure_time=60, threads=1)
-    assert short.counters["measured_reduced_time"] < 30 <= longer.counters["measured_reduced_time"]
+    assert short.counters["measured_reduced_time"] < 60 <= longer.counters["measured_reduced_time"]
     assert longer.values == fresh.values and longer.errors == fresh.errors
     assert longer.counters["steps"] == fresh.counters["steps"]
 
@@ -59,10 +59,9 @@ def test_settings_are_frozen_and_fill_the_flow_default_step():
     assert dsmc.RunSettings(collision_step=0.02).for_flow("cooling").collision_step == 0.02
 
 
-def test_the_old_name_of_the_kernel_flow_codes_still_works_and_says_so():
-    with pytest.warns(DeprecationWarning, match="FLOW_CODES"):
-        codes = dsmc.FLOWS
-    assert codes == dsmc.FLOW_CODES == {"free": 0, "shear": 1, "cooling": 2}
+def test_the_kernel_flow_codes_have_one_name():
+    assert dsmc.FLOW_CODES == {"free": 0, "shear": 1, "cooling": 2}
+    assert not hasattr(dsmc, "FLOWS")
 
 
 def test_progress_is_a_bool_or_a_callable_as_in_run_scene(capsys):

@@ -116,3 +116,59 @@ def test_a_start_measured_by_a_pilot_waits_for_the_pilots_error_not_the_theorys(
     assert 0.01 < offset < 0.1
     floor = shortest_transient(m, "shear", r.settings["initial_temperature"], offset)
     assert floor <= r.counters["transient_reduced_time"] < theory_floor - 5
+
+
+def test_a_run_starts_from_the_best_closures_state_and_waits_for_its_error():
+    """The default start: each species an anisotropic Gaussian of the best
+    closure's partial pressure tensor at its T*, so the first sample is that
+    state (gamma and T* within the sampling noise of N R = 2 x 10^4
+    particles), and the transient waits for the closure's offset to decay
+    (CLOSURE_START_OFFSET), not first Sonine's, which a run from first
+    Sonine's state waits for."""
+    import math
+
+    from granf import theory
+    from granf.theory import closures
+    from granf.theory.relaxation import shortest_transient
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    best = closures.solve_closure(m, closures.BEST)
+    assert dsmc.RunSettings().start == "closure"
+    r = dsmc.run(m, particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True)
+    ts = r.time_series
+    assert ts["gamma"][0] == pytest.approx(best.gamma, rel=0.02)        # first Sonine's is 2.39, DSMC's 2.88
+    assert ts["T_star"][0] == pytest.approx(best.T_star, rel=0.02)      # first Sonine's is 14% off
+    assert ts["P_xy"][0] == pytest.approx(best.P_xy, rel=0.03)
+    assert r.settings["start_offset"] == pytest.approx(dsmc.CLOSURE_START_OFFSET)
+    floor = shortest_transient(m, "shear", 1.0, dsmc.CLOSURE_START_OFFSET)
+    assert floor <= r.counters["transient_reduced_time"] < shortest_transient(m, "shear", 1.0) - 5
+    s = dsmc.run(m, particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True, start="sonine")
+    assert s.settings["start_offset"] is None
+    assert s.time_series["gamma"][0] == pytest.approx(theory.solve(m).gamma, rel=0.02)
+    assert s.counters["transient_reduced_time"] >= shortest_transient(m, "shear", 1.0)
+    assert math.isclose(r.settings["initial_temperature"], 1.0)
+
+
+def test_a_cooling_run_starts_from_the_closures_temperature_ratio():
+    from granf.theory import closures
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    best = closures.cooling_closure(m, closures.BEST)
+    r = dsmc.run(m, "cooling", particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True)
+    assert r.time_series["gamma"][0] == pytest.approx(best.gamma, rel=0.02)
+    m_ = dsmc.run(m, "cooling", particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True,
+                  start="maxwellian")
+    assert m_.time_series["gamma"][0] == pytest.approx(1.0, abs=0.02)
+
+
+@pytest.mark.parametrize("flow", ["shear", "cooling"])
+def test_the_steady_values_do_not_depend_on_the_start(flow):
+    """The three starts, each its own seed: every steady value agrees within
+    three combined standard errors."""
+    m = Mixture.common_alpha(10, 1, 1, 0.75)
+    runs = {start: dsmc.run(m, flow, particles=4000, replicas=4, seed=seed, measure_time=60.0, start=start)
+            for seed, start in enumerate(dsmc.STARTS, 11)}
+    keys = ["gamma", "T_star", "P_xy", "P_yy", "P_zz"] if flow == "shear" else ["gamma", "zeta_star"]
+    ref = runs["maxwellian"]
+    for start in ("closure", "sonine"):
+        for k in keys:
+            diff = abs(runs[start].values[k] - ref.values[k])
+            assert diff < 3 * np.hypot(runs[start].errors[k], ref.errors[k]), (start, k)

@@ -153,12 +153,12 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
             wall += result.counters["wall_seconds"]
     else:
         start, offset = 1.0, None
-        if flow == "shear":   # from the pilot's steady temperature, relative to the theory's
-            from .. import theory
+        if flow == "shear":   # from the pilot's steady temperature, relative to the start's theory
+            _, state = dsmc.start_state(mixture, flow)
             try:
-                start = pilot.values["T_star"] / theory.solve(mixture).T_star
+                start = pilot.values["T_star"] / state.T_star
                 offset = _start_offset(pilot)
-            except (InputError, KeyError):
+            except (AttributeError, KeyError):
                 start, offset = 1.0, None
         # The pilot's constants are uncertain (a short run; tau of T* is ~20 reduced
         # times), so the run is asked for a little less than predicted and then

@@ -29,21 +29,13 @@ v0 = sqrt(2 T (m1 + m2)/(m1 m2)). "Reduced time" s = integral of nu dt; one
 unit is about two collisions per particle.
 """
 
-from .measured import DSMCResult, MeasuredRun, RunSettings, resume, run
+from .measured import CLOSURE_START_OFFSET, STARTS, DSMCResult, MeasuredRun, RunSettings, resume, run, start_state
 from .state import (ENGINES, FLOW_CODES, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, GranfWarning, RandomStreams,
                     Simulation, check_composition, max_threads, species_counts)
 from .units import SimulationUnits
 
 __all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "RunSettings", "MeasuredRun", "run",
-           "resume", "FLOW_CODES", "ENGINES", "PAIRS",
+           "resume", "start_state", "STARTS", "CLOSURE_START_OFFSET", "FLOW_CODES", "ENGINES", "PAIRS",
            "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition",
            "GranfWarning"]
 
-
-def __getattr__(name):
-    if name == "FLOWS":   # until 0.2: the kernel's flow codes had the scenes' name
-        import warnings
-        warnings.warn("granf.dsmc.FLOWS is granf.dsmc.FLOW_CODES (granf.vocabulary.FLOWS are the scenes' flows)",
-                      DeprecationWarning, stacklevel=2)
-        return FLOW_CODES
-    raise AttributeError(f"module 'granf.dsmc' has no attribute {name!r}")

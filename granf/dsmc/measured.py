@@ -22,7 +22,7 @@ import numpy as np
 
 from ..errors import InputError, boolean, fraction, positive_finite, positive_int, writable_file
 from ..mixture import Mixture
-from ..vocabulary import MAX_TIME, SPECIES_FIELDS
+from ..vocabulary import DSMC_STARTS, MAX_TIME, SPECIES_FIELDS
 from .checkpoint import read as read_checkpoint
 from .checkpoint import write as write_checkpoint
 from .distribution import distribution as velocity_distribution
@@ -40,7 +40,14 @@ __all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "resume"]
 Progress = Callable[[float], None] | bool | None
 CLUSTER_LIMITS = "replicas on a cluster (client): not with checkpoints, distributions or the NumPy engine"
 DEFAULT_COLLISION_STEP = {"shear": 0.01, "cooling": 0.05, "free": 0.05}
-STARTS = ("theory", "maxwellian")
+STARTS = DSMC_STARTS
+# How far the best closure's steady T* can lie from the simulation's: its
+# largest error on the committed validity map (docs/validity: 3.2%, at the
+# tracer point mu = 10, delta = 0.01), and the Gaussian start's own drift
+# while its fourth cumulants build up (about 1% of T, see
+# granf.accuracy.sized). The transient waits for this offset to decay
+# instead of first Sonine's (1 - alpha_min)/2.
+CLOSURE_START_OFFSET = 0.032 + 0.01
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
 
 
@@ -85,28 +92,60 @@ class DSMCResult:
         return out
 
 
-def _starting_state(mixture: Mixture, flow: str, initial_temperature: float, start: str = "theory"):
-    """T(0) in simulation units and the partial pressure tensors to start
-    from. In shear: relative to the theory's steady temperature, and with
-    start "theory" each species an anisotropic Gaussian of the theory's P_i*
-    (so T_1/T_2 and the stresses start where they end up, not at
-    equipartition: a shorter transient), with "maxwellian" Maxwellians at
-    one common temperature (the paper's Eq. 4.2, gamma = 1 at t = 0);
-    otherwise Maxwellians at the temperature given."""
+def _starting_state(mixture: Mixture, flow: str, initial_temperature: float, start: str = "closure"):
+    """T(0) in simulation units, the partial pressure tensors to start from
+    and how far that start is known to lie from the steady temperature
+    (relative; None: as far as first Sonine can be off).
+
+    In shear T(0) is initial_temperature times a theory's steady T, and each
+    species an anisotropic Gaussian of that theory's partial pressure
+    tensor: start "closure" the best closure's (its T* and stresses within
+    about 1% of DSMC, so the transient is short), "sonine" first Sonine's,
+    "maxwellian" Maxwellians at one common temperature at first Sonine's T
+    (the paper's Eq. 4.2, gamma = 1 at t = 0). In cooling T(0) is
+    initial_temperature in simulation units, with "closure" each species a
+    Maxwellian at the closure's T_i/T, otherwise one common temperature.
+    Where the closure has no state the start falls back to first Sonine's,
+    and where that has none to Maxwellians."""
     t_init = positive_finite("initial_temperature", initial_temperature)
+    kind, state = start_state(mixture, flow, start)
     if flow != "shear":
-        return t_init, None
-    from .. import theory
-    try:
-        state = theory.solve(mixture)
-    except InputError:
-        return t_init * mixture.mu12 * mixture.mu21 / (2 * math.pi), None
-    t_init *= state.T_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)  # T = T* a^2 m1 m2/(2 pi)
+        if kind != "closure":
+            return t_init, None, None
+        return t_init, [np.eye(3) * s["T_over_T"] for s in state.species], None
+    if state is None:
+        return t_init * mixture.mu12 * mixture.mu21 / (2 * math.pi), None, None
+    t_init *= state.T_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)   # T = T* a^2 m1 m2/(2 pi)
     if start == "maxwellian":
-        return t_init, None
+        return t_init, None, None
+    if kind == "closure":
+        pressures = [np.array([[s["P_xx"], s["P_xy"], 0.0], [s["P_xy"], s["P_yy"], 0.0], [0.0, 0.0, s["P_zz"]]])
+                     for s in state.species]
+        return t_init, pressures, abs(math.log(initial_temperature)) + CLOSURE_START_OFFSET
     pressures = [np.array([[s.P_xx, s.P_xy, 0.0], [s.P_xy, s.P_yy, 0.0], [0.0, 0.0, s.P_zz]])
                  for s in state.species]
-    return t_init, pressures
+    return t_init, pressures, None
+
+
+def start_state(mixture: Mixture, flow: str, start: str = "closure") -> tuple[str | None, Any]:
+    """("closure", the best closure's state), ("sonine", first Sonine's) or
+    (None, None): the theory a start of that name begins from, falling back
+    from the closure to first Sonine (shear) where the closure has no
+    state. In shear, a run's initial_temperature is relative to its T*."""
+    from ..theory import closures
+    if start == "closure":
+        try:
+            return "closure", (closures.solve_closure(mixture, closures.BEST) if flow == "shear"
+                               else closures.cooling_closure(mixture, closures.BEST))
+        except InputError:
+            pass
+    if flow != "shear":
+        return None, None
+    from .. import theory
+    try:
+        return "sonine", theory.solve(mixture)
+    except InputError:
+        return None, None
 
 
 def _package(sim: Simulation, flow: str, values: dict, errors: dict, *, tensor: bool, energy_on: bool):
@@ -148,15 +187,17 @@ class RunSettings:
     DEFAULT_COLLISION_STEP). measure_time: reduced time averaged after the
     transient; max_time: the most stepped in all before giving up;
     sample_interval between samples, chunk_time per kernel call.
-    initial_temperature: T(0) relative to the theory's steady temperature in
+    initial_temperature: T(0) relative to the start's steady temperature in
     shear (any value converges to the same state: Fig. 1), in simulation
-    units otherwise. start: in shear, "theory" (each species an anisotropic
-    Gaussian of the theory's pressure tensor and temperature: a short
-    transient) or "maxwellian" (Maxwellians at one common temperature, the
-    paper's Eq. 4.2). start_offset: in shear, how far initial_temperature
-    is known to lie from the steady temperature, relative (a start measured
-    by a pilot run); None: as far as the theory can be off, so that the
-    transient waits for that (granf.theory.relaxation.shortest_transient).
+    units otherwise. start: "closure" (each species an anisotropic Gaussian
+    of the best closure's partial pressure tensor at its T*: the shortest
+    transient), "sonine" (the same from first Sonine) or "maxwellian"
+    (Maxwellians at one common temperature, the paper's Eq. 4.2); see
+    _starting_state. start_offset: in shear, how far the start is known to
+    lie from the steady temperature, relative (a start measured by a pilot
+    run); None: what the start says (CLOSURE_START_OFFSET from the closure,
+    else as far as first Sonine can be off), so that the transient waits
+    for that (granf.theory.relaxation.shortest_transient).
     time_series: keep the per-sample series.
     tensor, energy, distribution: the effects to simulate and measure (the
     pressure tensor; the collisional energy, hence the cooling rates;
@@ -169,7 +210,7 @@ class RunSettings:
     sample_interval: float = 0.25
     chunk_time: float = 5.0
     initial_temperature: float = 1.0
-    start: str = "theory"
+    start: str = "closure"
     start_offset: float | None = None
     time_series: bool = False
     tensor: bool = True
@@ -250,9 +291,11 @@ class MeasuredRun:
         if flow == "cooling" and mixture.elastic:
             raise InputError("alpha = 1 for every pair: an elastic mixture does not cool (use flow 'free')")
         check_composition(mixture, positive_int("particles", particles, minimum=4), allow_coarse)
+        t_start, pressures, offset = _starting_state(mixture, flow, settings.initial_temperature, settings.start)
+        if settings.start_offset is None and offset is not None:
+            settings = replace(settings, start_offset=offset)
         check_relaxation(mixture, flow, settings.initial_temperature, settings.measure_time, settings.max_time,
                          settings.start_offset)
-        t_start, pressures = _starting_state(mixture, flow, settings.initial_temperature, settings.start)
         sim: Any
         if client is not None:
             if settings.distribution or engine != "fortran":

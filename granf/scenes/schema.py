@@ -49,7 +49,7 @@ from pathlib import Path
 
 from ..errors import InputError
 from ..jsonio import dumps
-from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
+from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, DSMC_STARTS, FLOWS, MAX_REPLICAS, MAX_THREADS, TIME_SERIES
 from .spec import (DSMCMethod, Figure, Mark, Methods, MixtureSweep, Observe, Output, Panel, SceneSpec, SeriesMethod,
                    TheoryMethod)
 
@@ -341,8 +341,8 @@ class Scene:
             if not sizable:
                 self._fail("methods.dsmc.tolerance", f"needs one of {', '.join(FLOWS[flow].sizable)} "
                                                      "among observe.quantities to size the runs for")
-        if t["start"] not in ("theory", "maxwellian"):
-            self._fail("methods.dsmc.start", f"must be 'theory' or 'maxwellian', got {t['start']!r}")
+        if t["start"] not in DSMC_STARTS:
+            self._fail("methods.dsmc.start", f"must be one of {', '.join(DSMC_STARTS)}, got {t['start']!r}")
         for key in ("allow_coarse", "seed_per_task"):
             if not isinstance(t[key], bool):
                 self._fail(f"methods.dsmc.{key}", "must be true or false")
