@@ -201,12 +201,13 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--time-series", action="store_true", help="include T*(t), gamma(t), P*(t) in --json")
     p.add_argument("--checkpoint", metavar="FILE",
-                   help="write the whole state to FILE (atomically) every --checkpoint-every seconds and on Ctrl-C")
+                   help="write the whole state to FILE (atomically) every --checkpoint-every seconds and on Ctrl-C "
+                        "(a run that ends sooner writes none: its result is printed)")
     p.add_argument("--checkpoint-every", type=float, default=5.0, metavar="S",
                    help="seconds of wall time between checkpoints (default 5)")
     p.add_argument("--resume", metavar="FILE",
-                   help="continue the run saved in FILE (its settings come from the file; the mixture and "
-                        "simulation flags are ignored) to exactly the uninterrupted result")
+                   help="continue the run saved in FILE to exactly the uninterrupted result (its mixture and "
+                        "settings come from the file; giving them beside --resume is refused)")
     p.add_argument("--collision-step", type=float, default=None, metavar="F",
                    help="dt as a fraction of the fastest pair's mean free time, in (0, 1) (default 0.01; "
                         "its bias is first order: granf cost measures it)")
