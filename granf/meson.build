@@ -29,6 +29,7 @@ py.install_sources(
 py.install_sources(
   'methods/__init__.py',
   'methods/builtin.py',
+  'methods/choose.py',
   subdir: 'granf/methods',
 )
 
@@ -64,9 +65,12 @@ py.install_sources(
 
 py.install_sources(
   'accuracy/__init__.py',
+  'accuracy/calibrate.py',
   'accuracy/cost.py',
   'accuracy/figure.py',
   'accuracy/model.py',
+  'accuracy/model_error.py',
+  'accuracy/model_errors.json',
   'accuracy/sized.py',
   subdir: 'granf/accuracy',
 )

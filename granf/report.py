@@ -137,6 +137,54 @@ def state_table(state) -> str:
     return text
 
 
+_MODEL_OBSERVABLES = ("gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_zz", "P_xy", "N2")
+
+
+def model_error_lines(state) -> str:
+    """A theory's model errors in one block: each observable's relative error
+    (N2 = P_zz* - P_yy*, absolute), what they mean, and where the calibration
+    does not cover the mixture, that it does not."""
+    parts = []
+    for k in _MODEL_OBSERVABLES:
+        e = state.errors.get(k)
+        if e is None or e.kind != "model":
+            continue
+        if k == "N2":
+            parts.append(f"N2 +-{e.value:.2g}")
+        else:
+            v = state.values[k]
+            parts.append(f"{k} {100 * e.value / abs(v):.2g}%" if v else f"{k} +-{e.value:.2g}")
+    if not parts:
+        return ""
+    head = ("model errors (a bound at 90% of mixtures, calibrated against DSMC: docs/validity/calibration.md): "
+            if state.calibrated else
+            f"model errors NOT CALIBRATED here ({state.details.get('calibration', '')}); extrapolated: ")
+    return head + ", ".join(parts)
+
+
+def choice_table(choice, quantities, tolerance: float) -> str:
+    """granf solve: every method considered with its predicted errors and
+    seconds, the one chosen and why, and its answer with errors."""
+    rows = []
+    for c in choice.considered:
+        pe = c["predicted_errors"]
+        errs = ", ".join(f"{q} {100 * v:.2g}%" for q, v in pe.items()) if pe else "-"
+        secs = "-" if c["predicted_seconds"] is None else f"{c['predicted_seconds']:.3g}"
+        rows.append([c["method"], errs, secs, ("yes: " if c["meets"] else "no: ") + c["why"]])
+    m = choice.state.mixture
+    lines = [f"granf solve: {', '.join(quantities)} to {100 * tolerance:g}% ({choice.state.flow}), "
+             + _mixture_line(m), "",
+             format_table(["method", "predicted error", "seconds", "meets the tolerance"], rows), "",
+             f"chosen: {choice.reason}"]
+    for q in quantities:
+        v = choice.values([q])[q]
+        e = choice.state.errors.get(q)
+        kind = f" ({e.kind})" if e is not None else ""
+        lines.append(f"  {q} = {with_error(v, e.value) if e is not None else num(v)}{kind}")
+    lines.append(f"answered in {choice.seconds:.3g} s")
+    return "\n".join(lines)
+
+
 def precision_table(errors: dict) -> str:
     """Relative errors against the 50-digit reference, in correct digits."""
     rows = [[k, f"{v:.1e}", "all" if v == 0 else f"{-math.log10(v):.1f}"] for k, v in errors.items()]

@@ -107,8 +107,11 @@ class State:
     Attributes: method, flow, mixture, gamma, a_star and T_star (None in
     cooling), zeta_star, P (3x3; P_xx ... P_yz name its components),
     species (two :class:`Species`), errors (observable -> :class:`Error`),
-    stability (:class:`Stability` or None) and `details`, what the method
-    adds of its own (a DSMC run's counters, a first-Sonine state's branches).
+    stability (:class:`Stability` or None), calibrated (a theory's: whether
+    its model errors come from where they were calibrated, with `details`'
+    "calibration" saying why not; None for DSMC) and `details`, what the
+    method adds of its own (a DSMC run's counters, a first-Sonine state's
+    branches).
     """
 
     method: str
@@ -123,6 +126,7 @@ class State:
     errors: Mapping[str, Error] = field(default_factory=dict)
     stability: Stability | None = None
     details: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
+    calibrated: bool | None = None
 
     def __getattr__(self, name: str) -> float:
         if name.startswith("P_") and name[2:] in TENSOR_COMPONENTS:
@@ -174,6 +178,13 @@ class State:
                     rec[k + "_err_kind"] = e.kind
             species.append(rec)
         out["species"] = species
+        if "N2" in self.errors:      # the normal stress difference P_zz* - P_yy*, with its model error
+            out["N2"] = self.P_zz - self.P_yy
+            out["N2_err"], out["N2_err_kind"] = self.errors["N2"].value, self.errors["N2"].kind
+        if self.calibrated is not None:
+            out["calibrated"] = self.calibrated
+            if not self.calibrated:
+                out["calibration"] = self.details.get("calibration", "")
         if self.stability is not None:
             out["growth_rate"] = self.stability.growth_rate
             out["stable"] = self.stability.stable

@@ -47,7 +47,8 @@ def test_every_theory_answers_every_flow_it_supports_as_a_state(name):
         else:
             assert s.a_star is None and s.T_star is None and s.P_xy == 0.0 and s.P_xx == 1.0
             assert math.isclose(s.zeta_star, s.species[0].zeta) and s.species[0].P_xx == s.species[0].T_over_T
-        assert s.errors == {}                      # exact theory: no error claimed
+        # a theory's errors are its model errors (tests/test_model_error.py), none statistical
+        assert s.errors and all(e.kind == "model" for e in s.errors.values())
 
 
 def test_a_dsmc_state_carries_its_standard_errors():

@@ -71,8 +71,10 @@ def cmd_theory(args) -> int:
                              "no --approximation single-temperature)")
         from .. import reference
         precision = reference.relative_errors(state)
+    method = "single-temperature" if args.approximation == "single-temperature" else "sonine"
+    modelled = _model_errors(_mixture(args), method, "shear") if args.a_star is None else None
     if args.json:
-        out = {"closure": "sonine", **state.as_dict()}
+        out = {"closure": "sonine", **state.as_dict(), **_model_error_keys(modelled)}
         if precision is not None:
             out["relative_error"] = precision
             out["reference_digits"] = 50
@@ -80,9 +82,35 @@ def cmd_theory(args) -> int:
         return 0
     from ..report import theory_table, precision_table
     print(theory_table(state))
+    _print_model_errors(modelled)
     if precision is not None:
         print(precision_table(precision))
     return 0
+
+
+def _model_errors(mixture, method: str, flow: str):
+    """The method's State through the registry: its calibrated model errors."""
+    from .. import methods
+    return methods.solve(mixture, method, flow)
+
+
+def _model_error_keys(state) -> dict:
+    """The JSON keys of a theory's model errors: <name>_err, <name>_err_kind
+    beside the table's own keys, N2, and calibrated (with why not)."""
+    if state is None:
+        return {}
+    d = state.as_dict()
+    keys = {k: v for k, v in d.items() if k.endswith(("_err", "_err_kind")) or k in ("N2", "calibrated", "calibration")}
+    return keys
+
+
+def _print_model_errors(state) -> None:
+    if state is None:
+        return
+    from ..report import model_error_lines
+    line = model_error_lines(state)
+    if line:
+        print(line)
 
 
 def _refuse_first_sonine_flags(args) -> None:
@@ -126,10 +154,38 @@ def _theory_closure(args, closure: str) -> int:
             state = closures.cooling_closure(mixture, closure)
     else:
         state = closures.solve_closure(mixture, closure, every_state=True)
+    modelled = _model_errors(mixture, closure, args.flow)
     if args.json:
-        emit_json(state.as_dict())
+        emit_json({**state.as_dict(), **_model_error_keys(modelled)})
     else:
         print(closure_table(state))
+        _print_model_errors(modelled)
+    return 0
+
+
+# --- granf solve --------------------------------------------------------------------
+
+def cmd_solve(args) -> int:
+    from ..errors import positive_int, seed64
+    from ..methods.choose import check_quantities, choose
+    mixture = _mixture(args)
+    default = "T_star" if args.flow == "shear" else "gamma"
+    qs = check_quantities(args.quantities if args.quantities is not None else default, args.flow)
+    seed64("seed", args.seed)
+    if args.threads is not None:
+        positive_int("threads", args.threads, maximum=MAX_THREADS)
+
+    def announce(budget):
+        if not args.quiet:
+            print(f"granf solve: DSMC sized to {args.tolerance:g}: {budget.line()}", file=sys.stderr, flush=True)
+
+    choice = choose(mixture, args.flow, args.tolerance, qs, seed=args.seed, threads=args.threads,
+                    allow_long=args.allow_long, on_prediction=announce)
+    if args.json:
+        emit_json(choice.as_dict(qs))
+        return 0
+    from ..report import choice_table
+    print(choice_table(choice, qs, args.tolerance))
     return 0
 
 

@@ -8,11 +8,12 @@ import sys
 
 from ..vocabulary import APPROXIMATIONS, DISCUSSION_MIXTURE, FLOWS
 from .commands import (cmd_validity, cmd_compare, cmd_cost, cmd_derive, cmd_dsmc, cmd_figure, cmd_plan, cmd_run,
-                       cmd_scenes, cmd_series, cmd_theory)
+                       cmd_scenes, cmd_series, cmd_solve, cmd_theory)
 
 __all__ = ["build_parser", "COMMANDS"]
 
-COMMANDS = ("theory", "validity", "dsmc", "cost", "compare", "series", "derive", "figure", "scenes", "plan", "run")
+COMMANDS = ("theory", "solve", "validity", "dsmc", "cost", "compare", "series", "derive", "figure", "scenes", "plan",
+            "run")
 
 
 def _terminal_columns() -> int:
@@ -175,6 +176,25 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
                    help="also solve at 50 digits (mpmath) and report the relative error of every quantity")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=cmd_theory)
+
+    p = add_parser("solve", help="the cheapest answer that meets a tolerance: a theory, else DSMC sized to it",
+                   description="Every theory with its calibrated model error (docs/validity/calibration.md); "
+                               "the cheapest whose error meets --tolerance on every quantity asked at a mixture "
+                               "inside its calibration, else DSMC sized to the tolerance (statistical error and "
+                               "time-step bias); which methods were considered, with their predicted errors and "
+                               "seconds, and why.")
+    _add_mixture_arguments(p)
+    p.add_argument("--flow", choices=tuple(FLOWS), default="shear")
+    p.add_argument("--tolerance", type=float, default=0.01, metavar="TOL",
+                   help="relative error on every quantity, in [1e-4, 0.5] (default 0.01)")
+    _add_quantities(p, "comma-separated (default T_star in shear, gamma in cooling): gamma, a_star, T_star, "
+                       "P_xx, P_yy, P_zz, P_xy, N2 (P_zz* - P_yy*), zeta_star")
+    p.add_argument("--seed", type=int, default=1, metavar="S", help="64-bit seed of a DSMC run (default 1)")
+    p.add_argument("--threads", type=int, default=None, metavar="K", help="OpenMP threads of a DSMC run")
+    _add_allow_long(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    _add_quiet(p, "a DSMC run's announcement")
+    p.set_defaults(run=cmd_solve)
 
     p = add_parser("validity", help="every closure against DSMC over a grid of mixtures",
                        description="The validity map, the built-in scene validity (granf scenes --show "

@@ -132,11 +132,33 @@ def get(name: str, what: str = "method") -> Method:
     return _REGISTRY[resolve(name, what)]
 
 
-def solve(mixture: Mixture, method: str = "scale-mixture-a2", flow: str = "shear", **options) -> State:
+def solve(mixture: Mixture, method: str | None = None, flow: str = "shear", **options) -> State:
     """The answer of `method` for `mixture` in `flow` ("shear" or "cooling"),
-    as a State. options are the method's own (DSMC: granf.dsmc.run's)."""
+    as a State; a theory's carries its calibrated model errors
+    (granf.accuracy.model_error). options are the method's own (DSMC:
+    granf.dsmc.run's, or tolerance= and quantities= for a sized run).
+
+    With no method and a tolerance (and quantities, default T_star in shear,
+    gamma in cooling): the cheapest method whose error meets it on every
+    quantity (granf.methods.choose; the Choice in details["choice"]). With
+    neither: the best closure."""
     if not isinstance(mixture, Mixture):
         raise InputError(f"mixture must be a granf.Mixture, got {type(mixture).__name__}")
+    if method is None:
+        if options.get("tolerance") is None:
+            if options.pop("quantities", None) is not None:
+                raise InputError("quantities: only with tolerance (the quantities an answer is sized for)")
+            options.pop("tolerance", None)
+            method = "scale-mixture-a2"
+        else:
+            from dataclasses import replace
+
+            from .choose import choose
+            if not isinstance(flow, str):
+                raise InputError(f"flow must be shear or cooling, got {flow!r}")
+            quantities = options.pop("quantities", None) or (("T_star",) if flow == "shear" else ("gamma",))
+            choice = choose(mixture, flow, options.pop("tolerance"), quantities, **options)
+            return replace(choice.state, details={**choice.state.details, "choice": choice})
     m = get(method)
     if not isinstance(flow, str) or not m.supports(flow):
         raise InputError(f"flow: method {m.name} answers {' and '.join(m.flows)} flow, not {flow!r}")
@@ -144,4 +166,31 @@ def solve(mixture: Mixture, method: str = "scale-mixture-a2", flow: str = "shear
     if unknown:
         takes = ", ".join(m.accepted_options()) or "none"
         raise InputError(f"method {m.name} takes no option {unknown[0]!r} (its options: {takes})")
-    return m.solve(mixture, flow, **options)
+    state = m.solve(mixture, flow, **options)
+    return with_model_errors(state) if m.kind == "theory" else state
+
+
+def with_model_errors(state: State) -> State:
+    """A theory's State with its calibrated model errors
+    (granf.accuracy.model_error): the best closure's and the reference
+    closure's states at the same mixture give the indicator."""
+    from dataclasses import replace
+
+    from ..accuracy.model_error import BEST, REFERENCE, estimate
+    from ..state import Error
+    refs = {}
+    for name in (BEST, REFERENCE):
+        if name == state.method:
+            refs[name] = state
+            continue
+        try:
+            refs[name] = get(name).solve(state.mixture, state.flow) if name in _REGISTRY else None
+        except InputError:
+            refs[name] = None
+    est = estimate(state, refs[BEST], refs[REFERENCE])
+    errors = dict(state.errors)
+    errors.update({k: Error(v, "model") for k, v in est.errors.items()})
+    details = dict(state.details)
+    if not est.calibrated:
+        details["calibration"] = est.why
+    return replace(state, errors=errors, calibrated=est.calibrated, details=details)

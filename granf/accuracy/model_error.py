@@ -1,0 +1,133 @@
+"""Model errors of the theories: for each theory and observable, an
+estimated bound on the relative departure |X_theory / X - 1| from the
+Boltzmann equation's answer (DSMC's), meant to hold at 90% of mixtures.
+
+The estimate is a posteriori, as in adaptive numerics, plus a dissipation
+floor:
+
+    E = k I + c (1 - alpha_min) + f,
+
+with I the indicator: for a theory other than the best closure, its
+relative distance from the best closure's answer (the best closure is
+about ten times closer to DSMC, so this is nearly the theory's own error);
+for the best closure, its distance from the next richer-but-one closure
+(quadratic-a2-strict), which alone is a poor indicator, hence the floor.
+(k, c, f) are calibrated per theory and observable against the validity
+maps (granf.accuracy.calibrate: the smallest median E that covers 90% of
+the calibration points, DSMC's own two standard errors allowed) and
+committed in model_errors.json with the coverage and sharpness measured on
+families the fit did not see.
+
+P_zz - P_yy is calibrated as its own observable (N2, absolute in units of
+p); a* = T*^(-1/2) carries half of T*'s relative error, zeta* = -(2/3) a*
+P_xy* the sum of a*'s and P_xy*'s, P_xx* = 3 - P_yy* - P_zz* the sum of
+their absolute errors. Outside the calibrated range (the cooling flow,
+mixtures beyond the maps' ratios and alphas) an estimate is still given,
+but marked: `calibrated` False and the reason. The fourth cumulants a2_i
+carry none: the maps do not measure them.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+from importlib import resources
+
+from ..mixture import Mixture
+
+__all__ = ["ModelErrors", "estimate", "indicators", "CALIBRATED", "REFERENCE", "load"]
+
+#: The observables calibrated directly (N2 = P_zz* - P_yy*, absolute).
+CALIBRATED = ("gamma", "T_star", "P_xy", "P_yy", "P_zz", "N2")
+#: The best closure, and the closure its own indicator is measured against.
+BEST, REFERENCE = "scale-mixture-a2", "quadratic-a2-strict"
+
+
+@dataclass(frozen=True)
+class ModelErrors:
+    """A theory's estimated model errors at one mixture: `errors` maps an
+    observable (the State's flat names) to an absolute error in its own
+    units; calibrated says whether the mixture lies where the calibration
+    was made, `why` (when not) in words."""
+
+    errors: dict
+    calibrated: bool
+    why: str = ""
+
+
+@lru_cache(maxsize=1)
+def load() -> dict:
+    """The committed calibration (granf/accuracy/model_errors.json)."""
+    text = resources.files("granf.accuracy").joinpath("model_errors.json").read_text(encoding="utf-8")
+    return json.loads(text)
+
+
+def _value(state, obs: str) -> float:
+    if obs == "N2":
+        return state.P_zz - state.P_yy
+    return state.values[obs]
+
+
+def indicators(state, best, reference, observables=CALIBRATED) -> dict:
+    """I per observable of `state` (a State) from the best closure's state
+    and the reference closure's at the same mixture and flow (None where it
+    has no state: then the indicator is NaN)."""
+    other = reference if state.method == BEST else best
+    out = {}
+    for obs in observables:
+        if other is None:
+            out[obs] = math.nan
+            continue
+        x, y = _value(state, obs), _value(other, obs)
+        if obs == "N2":
+            out[obs] = abs(x - y)
+        else:
+            out[obs] = abs(x - y) / abs(y) if y != 0 else math.nan
+    return out
+
+
+def _outside(mixture: Mixture, flow: str, domain: dict) -> str:
+    if flow != "shear":
+        return "the calibration covers the shear flow only"
+    checks = (("alpha_min", min(mixture.alphas)), ("mass_ratio", mixture.mass_ratio),
+              ("concentration_ratio", mixture.concentration_ratio), ("size_ratio", mixture.size_ratio))
+    for name, v in checks:
+        lo, hi = domain[name]
+        if not lo * (1 - 1e-9) <= v <= hi * (1 + 1e-9):
+            return f"{name} = {v:g} lies outside the calibrated [{lo:g}, {hi:g}]"
+    return ""
+
+
+def _bound(p: dict, i: float, eps: float) -> float:
+    """E of one calibrated model; without an indicator (the reference has no
+    state), the largest error seen in calibration."""
+    return p["largest"] if not math.isfinite(i) else p["k"] * i + p["c"] * eps + p["f"]
+
+
+def estimate(state, best=None, reference=None) -> ModelErrors:
+    """The model errors of a theory's State (see the module's docstring);
+    best and reference: the best closure's and quadratic-a2-strict's States
+    at the same mixture and flow (None where they have none)."""
+    cal = load()
+    model = cal.get("models", {}).get(state.method)
+    if model is None:
+        return ModelErrors({}, False, f"no calibration for {state.method}")
+    why = _outside(state.mixture, state.flow, cal["domain"])
+    eps = 1.0 - min(state.mixture.alphas)
+    errors = {}
+    if state.flow == "shear":
+        ind = indicators(state, best, reference)
+        rel = {obs: _bound(model[obs], ind[obs], eps) for obs in CALIBRATED}
+        for obs in ("gamma", "T_star", "P_xy", "P_yy", "P_zz"):
+            errors[obs] = abs(_value(state, obs)) * rel[obs]
+        errors["a_star"] = abs(state.a_star) * rel["T_star"] / 2
+        errors["zeta_star"] = abs(state.zeta_star) * (rel["T_star"] / 2 + rel["P_xy"])
+        errors["P_xx"] = errors["P_yy"] + errors["P_zz"]
+        errors["N2"] = rel["N2"]
+    else:   # no cooling map: the shear calibration of gamma applied to the cooling indicators, marked
+        ind = indicators(state, best, reference, ("gamma", "zeta_star"))
+        errors["gamma"] = abs(state.gamma) * _bound(model["gamma"], ind["gamma"], eps)
+        errors["zeta_star"] = abs(state.zeta_star) * _bound(model["gamma"], ind["zeta_star"], eps)
+    return ModelErrors(errors, not why, why)
