@@ -22,7 +22,6 @@ not use (see check).
 from __future__ import annotations
 
 import csv
-import json
 import math
 import sys
 from pathlib import Path
@@ -30,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from ..atomic import atomic_open
+from ..jsonio import dumps
 from ..mixture import Mixture
 from .model_error import BEST, CALIBRATED, REFERENCE, indicators, load
 
@@ -133,7 +133,7 @@ def main(argv=None) -> int:
     paths = list(argv if argv is not None else sys.argv[1:])
     if paths and paths[0] == "--check":
         for r in check(paths[1:]):
-            print(json.dumps(r))
+            print(dumps(r))
         return 0
     held_out = []
     if "--held-out" in paths:
@@ -170,8 +170,7 @@ def main(argv=None) -> int:
                "families": len({p["family"] for p in pts}), "domain": domain, "models": models}
     here = Path(__file__).with_name("model_errors.json")
     with atomic_open(here, "w") as fh:
-        json.dump(payload, fh, indent=1, sort_keys=True)
-        fh.write("\n")
+        fh.write(dumps(payload, indent=1, sort_keys=True) + "\n")
     command = "python -m granf.accuracy.calibrate " + " ".join(str(p) for p in paths)
     if held_out:
         command += " --held-out " + " ".join(held_out)
