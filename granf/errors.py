@@ -185,7 +185,7 @@ def _check_path_text(name: str, path) -> Path:
     if len(raw) >= 4096 or any(len(part) > 255 for part in raw.split(b"/")):
         raise InputError.about(f"{{0}} {str(text)[:60]}...: a name longer than 255 bytes (or a path beyond 4096)", name)
     from pathlib import Path
-    return Path(text)
+    return Path(os.fsdecode(text))
 
 
 def _probe_writable(name: str, shown, folder: Path) -> None:

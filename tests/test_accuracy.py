@@ -123,6 +123,9 @@ def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
             assert all("particles" in p and "replicas" in p and "measure_time" in p for p in m["points"])
         if m["name"] == "theory":
             assert m["points"][0]["error"] < 1e-13     # the solver against its 50-digit reference
+        if m["name"] not in ("dsmc", "series", "pade"):   # every theory at its calibrated model error too
+            p = m["points"][0]
+            assert p["calibrated"] is True and 0 < p["model_error"] < 0.05, (m["name"], p)
     # seconds = start-up + cost x work, fitted over the ladder; the -1/2 law over work; the run for --target
     sm = d["seconds_model"]
     assert sm["seconds_per_work"] > 0 and abs(sm["startup_seconds"]) < sm["measured_seconds"][1]

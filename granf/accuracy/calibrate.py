@@ -24,6 +24,7 @@ from __future__ import annotations
 import csv
 import math
 import sys
+from typing import Any
 from pathlib import Path
 
 import numpy as np
@@ -31,7 +32,7 @@ import numpy as np
 from ..atomic import atomic_open
 from ..jsonio import dumps
 from ..mixture import Mixture
-from .model_error import BEST, CALIBRATED, REFERENCE, indicators, load
+from .model_error import BEST, CALIBRATED, REFERENCE, heavy_tracer, indicators, load
 
 __all__ = ["points", "fit", "check", "main"]
 
@@ -69,13 +70,15 @@ def points(paths) -> list[dict]:
                 err = {k: float(row[k + "_err"]) for k in value}
                 value["N2"] = value["P_zz"] - value["P_yy"]
                 err["N2"] = math.hypot(err["P_zz"], err["P_yy"])
-                states = {}
+                states: dict[str, Any] = {}
                 for meth in methods.theories("shear"):
                     try:
                         states[meth.name] = meth.solve(m, "shear")
                     except InputError:
                         states[meth.name] = None
-                rec = {"mixture": m, "family": _family(m), "eps": 1 - min(m.alphas), "theories": {}}
+                theories: dict[str, dict] = {}
+                rec = {"mixture": m, "family": _family(m), "eps": 1 - min(m.alphas), "theories": theories,
+                       "heavy_tracer": heavy_tracer(m)}
                 for name, st in states.items():
                     if st is None:
                         continue
@@ -87,7 +90,7 @@ def points(paths) -> list[dict]:
                             r[obs], u[obs] = x - value[obs], err[obs]
                         else:
                             r[obs], u[obs] = x / value[obs] - 1, err[obs] / abs(value[obs])
-                    rec["theories"][name] = {"error": r, "uncertainty": u, "indicator": ind}
+                    theories[name] = {"error": r, "uncertainty": u, "indicator": ind}
                 out.append(rec)
     return out
 
@@ -143,7 +146,8 @@ def main(argv=None) -> int:
         print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
         return 2
     pts = points(paths)
-    models, report = {}, []
+    models: dict[str, dict] = {}
+    report: list[tuple] = []
     names = sorted({n for p in pts for n in p["theories"]})
     for name in names:
         models[name] = {}
@@ -155,7 +159,10 @@ def main(argv=None) -> int:
             k, c, f = fit(ind, eps, err, unc)
             cov, sharp = _held_out(ind, eps, err, unc, fam)
             E = k * ind + c * eps + f
+            tracer = [abs(p["theories"][name]["error"][obs]) + 2 * p["theories"][name]["uncertainty"][obs]
+                      for p in pts if p["heavy_tracer"] and name in p["theories"]]
             models[name][obs] = {"k": k, "c": c, "f": f, "largest": float(err.max()), "points": int(err.size),
+                                 "heavy_tracer_largest": max(tracer, default=0.0), "heavy_tracer_points": len(tracer),
                                  "coverage_fit": float((err <= E + 2 * unc).mean()),
                                  "coverage_held_out": cov, "sharpness_held_out": sharp,
                                  "median_error": float(np.median(err))}

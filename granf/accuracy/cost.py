@@ -274,6 +274,7 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     closure_states = {t.name: (registry.solve(mixture, t.name, "shear"),
                                _median_seconds(lambda name=t.name: registry.solve(mixture, name, "shear"), 5))
                       for t in registry.theories("shear") if t.name not in ("sonine", "single-temperature")}
+    sonine_state = registry.solve(mixture, "sonine", "shear")      # its model errors
     for k in obs:
         x_exact = _theory_value(exact, k)
         x_ref = float(getattr(ref, k)) if hasattr(ref, k) else None
@@ -303,13 +304,15 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
         methods.append({"name": "theory", "observable": k,
                         "points": [{"value": x_exact, "seconds": t_solve, "full_seconds": t_solve,
                                     "error": abs(x_exact / x_ref - 1) if x_ref else None,
-                                    "error_vs_dsmc": abs(x_exact / dsmc_best[k][0] - 1)}],
+                                    "error_vs_dsmc": abs(x_exact / dsmc_best[k][0] - 1),
+                                    **_model_error_point(sonine_state, k)}],
                         "fit": None, "reference": "granf.reference (mpmath, 50 digits)"})
         for name, (state, sec) in closure_states.items():
             value = _theory_value(state, k)
             methods.append({"name": name, "observable": k,
                             "points": [{"value": value, "seconds": sec, "full_seconds": sec, "error": None,
-                                        "error_vs_dsmc": abs(value / dsmc_best[k][0] - 1)}],
+                                        "error_vs_dsmc": abs(value / dsmc_best[k][0] - 1),
+                                        **_model_error_point(state, k)}],
                             "fit": None, "reference": f"granf.methods: {registry.get(name).description}"})
         d, de = dsmc_best[k]
         model_error[k] = {"first_sonine": x_exact, "dsmc": d, "dsmc_err": de,
@@ -365,6 +368,15 @@ def _median_seconds(fn, repeats):
         fn()
         times.append(time.perf_counter() - t)
     return statistics.median(times)
+
+
+def _model_error_point(state, k) -> dict:
+    """A theory point's calibrated model error (relative) at the mixture, and
+    whether the mixture lies where it was calibrated."""
+    e = state.errors.get(k)
+    if e is None or e.kind != "model":
+        return {}
+    return {"model_error": e.value / abs(_theory_value(state, k)), "calibrated": bool(state.calibrated)}
 
 
 def _theory_value(state, k):

@@ -78,6 +78,12 @@ def draw(report, fmt: str = "png") -> bytes:
             if pts:
                 ax.plot([p["full_seconds"] for p in pts], [max(p["error_vs_dsmc"], _Y_RANGE[0]) for p in pts],
                         **_style(m["name"]))
+            # a theory's calibrated model error at this mixture: a bar from the axis up to it, beside
+            # its error against DSMC (the marker)
+            for p in (p for p in pts if p.get("model_error") is not None):
+                ax.plot([p["full_seconds"]] * 2, [_Y_RANGE[0], max(p["model_error"], _Y_RANGE[0])],
+                        color="0.55", lw=2.5, alpha=0.6, solid_capstyle="butt", zorder=1,
+                        label="calibrated model error (bar: up to the bound at 90% of mixtures)")
         me = report.model_error[k]       # the first-Sonine model error, with its uncertainty (DSMC's)
         theory = next((m for m in report.methods if m["name"] == "theory" and m["observable"] == k), None)
         if theory:

@@ -88,6 +88,17 @@ def indicators(state, best, reference, observables=CALIBRATED) -> dict:
     return out
 
 
+#: A scarce heavy species: the tracer limit, where the closures' gamma is
+#: 5-18% high (docs/guide/closures.md) and the indicator does not see it.
+HEAVY_TRACER_SHARE = 0.05
+
+
+def heavy_tracer(mixture: Mixture) -> bool:
+    """The heavier species is less than HEAVY_TRACER_SHARE of the particles."""
+    heavy_share = mixture.x1 if mixture.mass_ratio > 1 else mixture.x2
+    return mixture.mass_ratio != 1 and heavy_share < HEAVY_TRACER_SHARE
+
+
 def _outside(mixture: Mixture, flow: str, domain: dict) -> str:
     if flow != "shear":
         return "the calibration covers the shear flow only"
@@ -120,6 +131,11 @@ def estimate(state, best=None, reference=None) -> ModelErrors:
     if state.flow == "shear":
         ind = indicators(state, best, reference)
         rel = {obs: _bound(model[obs], ind[obs], eps) for obs in CALIBRATED}
+        if heavy_tracer(state.mixture):      # at least the largest error measured at such mixtures
+            rel = {obs: max(r, model[obs].get("heavy_tracer_largest", 0.0)) for obs, r in rel.items()}
+            why = why or (f"a scarce heavy species (share {min(state.mixture.x1, state.mixture.x2):.3g}): "
+                          "the bound is the largest error measured at such mixtures, "
+                          f"{model['gamma'].get('heavy_tracer_points', 0)} of them")
         for obs in ("gamma", "T_star", "P_xy", "P_yy", "P_zz"):
             errors[obs] = abs(_value(state, obs)) * rel[obs]
         errors["a_star"] = abs(state.a_star) * rel["T_star"] / 2

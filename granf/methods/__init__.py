@@ -178,7 +178,7 @@ def with_model_errors(state: State) -> State:
 
     from ..accuracy.model_error import BEST, REFERENCE, estimate
     from ..state import Error
-    refs = {}
+    refs: dict[str, State | None] = {}
     for name in (BEST, REFERENCE):
         if name == state.method:
             refs[name] = state

@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
+from typing import Any
 
 from ..errors import InputError, bounded_positive
 from ..mixture import Mixture
@@ -89,7 +90,8 @@ def choose(mixture: Mixture, flow: str = "shear", tolerance: float = 0.01, quant
     tol = bounded_positive("tolerance", tolerance, TOLERANCE_RANGE)
     qs = check_quantities(quantities, flow)
     t_start = time.perf_counter()
-    considered, candidates = [], []
+    considered: list[dict[str, Any]] = []
+    candidates: list[tuple[float, str, State]] = []
     for m in theories(flow):
         t0 = time.perf_counter()
         try:
@@ -110,7 +112,7 @@ def choose(mixture: Mixture, flow: str = "shear", tolerance: float = 0.01, quant
         elif meets:
             why = "meets the tolerance"
         else:
-            worst = max(rel, key=rel.get)
+            worst = max(rel, key=lambda q: rel[q])
             why = f"{worst} model error {rel[worst]:.2%} > {tol:.2%}"
         considered.append({"method": m.name, "predicted_errors": rel, "predicted_seconds": seconds,
                            "calibrated": state.calibrated, "meets": meets, "why": why})
