@@ -271,8 +271,9 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     model_error = {}
     from .. import methods as registry
     # every registered theory beyond first Sonine (timed above, with its 50-digit reference)
+    # (timed without the model errors, which solve the best closure again)
     closure_states = {t.name: (registry.solve(mixture, t.name, "shear"),
-                               _median_seconds(lambda name=t.name: registry.solve(mixture, name, "shear"), 5))
+                               _median_seconds(lambda t=t: t.solve(mixture, "shear"), 5))
                       for t in registry.theories("shear") if t.name not in ("sonine", "single-temperature")}
     sonine_state = registry.solve(mixture, "sonine", "shear")      # its model errors
     for k in obs:

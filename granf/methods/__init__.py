@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from ..errors import InputError
 from ..mixture import Mixture
 from ..state import State
+from ..vocabulary import BEST_CLOSURE
 
 __all__ = ["Method", "register", "unregister", "get", "names", "methods", "theories", "resolve", "solve"]
 
@@ -149,7 +150,7 @@ def solve(mixture: Mixture, method: str | None = None, flow: str = "shear", **op
             if options.pop("quantities", None) is not None:
                 raise InputError("quantities: only with tolerance (the quantities an answer is sized for)")
             options.pop("tolerance", None)
-            method = "scale-mixture-a2"
+            method = BEST_CLOSURE
         else:
             from dataclasses import replace
 
@@ -170,18 +171,19 @@ def solve(mixture: Mixture, method: str | None = None, flow: str = "shear", **op
     return with_model_errors(state) if m.kind == "theory" else state
 
 
-def with_model_errors(state: State) -> State:
+def with_model_errors(state: State, refs: dict | None = None) -> State:
     """A theory's State with its calibrated model errors
     (granf.accuracy.model_error): the best closure's and the reference
-    closure's states at the same mixture give the indicator."""
+    closure's states at the same mixture give the indicator (`refs`: those
+    already solved, by name; the others are solved here)."""
     from dataclasses import replace
 
     from ..accuracy.model_error import BEST, REFERENCE, estimate
     from ..state import Error
-    refs: dict[str, State | None] = {}
+    refs = dict(refs or {})
+    refs[state.method] = state
     for name in (BEST, REFERENCE):
-        if name == state.method:
-            refs[name] = state
+        if name in refs:
             continue
         try:
             refs[name] = get(name).solve(state.mixture, state.flow) if name in _REGISTRY else None

@@ -82,7 +82,7 @@ def choose(mixture: Mixture, flow: str = "shear", tolerance: float = 0.01, quant
     is called before a DSMC run starts (its predicted size and seconds).
     simulate False: where no theory meets the tolerance, the Choice has no
     state (method "dsmc", not run)."""
-    from . import get, solve, theories
+    from . import get, theories, with_model_errors
     if not isinstance(mixture, Mixture):
         raise InputError(f"mixture must be a granf.Mixture, got {type(mixture).__name__}")
     if flow not in QUANTITIES:
@@ -92,15 +92,23 @@ def choose(mixture: Mixture, flow: str = "shear", tolerance: float = 0.01, quant
     t_start = time.perf_counter()
     considered: list[dict[str, Any]] = []
     candidates: list[tuple[float, str, State]] = []
+    # every theory solved once; their model errors read the best closure's
+    # and the reference closure's states from these same solves
+    solved: dict[str, Any] = {}
     for m in theories(flow):
         t0 = time.perf_counter()
         try:
-            state = solve(mixture, m.name, flow)
+            solved[m.name] = (m.solve(mixture, flow), time.perf_counter() - t0)
         except InputError as exc:
+            solved[m.name] = (exc, None)
+    refs = {name: s for name, (s, _) in solved.items() if isinstance(s, State)}
+    for m in theories(flow):
+        raw, seconds = solved[m.name]
+        if not isinstance(raw, State):
             considered.append({"method": m.name, "predicted_errors": None, "predicted_seconds": None,
-                               "calibrated": None, "meets": False, "why": str(exc)})
+                               "calibrated": None, "meets": False, "why": str(raw)})
             continue
-        seconds = time.perf_counter() - t0
+        state = with_model_errors(raw, refs)
         rel = {}
         for q in qs:
             e = state.errors.get(q)
