@@ -82,12 +82,12 @@ def test_errors_carry_the_dsmc_uncertainty(small):
     assert len(points) == 6 and points[-1]["family"] == "mu=10, delta=0.1, w=1"
 
 
-def test_figure_has_a_panel_per_theory_and_quantity(small):
+def test_figure_has_a_panel_per_quantity_and_one_for_the_tracer_points(small):
     _, out = small
     svg = (out / "validity-small.svg").read_text()
-    assert svg.count('<g id="axes_') == 4 * len(validity.OBSERVABLES)
+    assert svg.count('<g id="axes_') == len(validity.OBSERVABLES) + 1
     for c in ("sonine", "quadratic", "quadratic-a2"):
-        assert f"<!-- {c} -->" in svg
+        assert f"<!-- {c} -->" in svg            # every theory in the legend
     assert (out / "validity-small-caption.txt").read_text().strip() == "small"
 
 
@@ -120,3 +120,25 @@ def test_summary_of_a_point_without_a_state_is_nan():
                                {q: 0.01 for q in validity.OBSERVABLES},
                                {"quadratic": {q: math.nan for q in validity.OBSERVABLES}})
     assert all(math.isnan(v) for v in validity.summary([p, p])["quadratic"].values())
+
+
+@pytest.mark.parametrize("data, figure", [("docs/validity/validity.json", "docs/validity/validity.svg"),
+                                          ("docs/validity-extended/extended.json",
+                                           "docs/validity-extended/extended.svg")])
+def test_the_committed_validity_maps_redraw_bit_for_bit_from_their_data(data, figure, tmp_path):
+    """`python -m granf.scenes.validity NAME.json FIGURE` redraws a map from
+    its committed rows (no DSMC): the committed figure is that drawing."""
+    from granf.scenes import validity
+    out = tmp_path / "map.svg"
+    assert validity.main([data, str(out)]) == 0
+    assert out.read_bytes() == open(figure, "rb").read()
+
+
+def test_the_map_puts_the_tracer_points_in_a_panel_of_their_own():
+    import json
+
+    from granf.scenes import validity
+    pts = validity.points(json.load(open("docs/validity-extended/extended.json"))["rows"])
+    tracer = [p for p in pts if validity._tracer(p)]
+    assert {(p.mixture["mass_ratio"], p.mixture["concentration_ratio"]) for p in tracer} == \
+        {(10.0, 0.01), (10.0, 0.03), (0.1, 0.01)}

@@ -11,7 +11,8 @@ from dataclasses import dataclass
 
 from ..figure_bytes import figure_bytes
 
-__all__ = ["OBSERVABLES", "TARGETS", "ALPHA_MIN", "ValidityPoint", "points", "summary", "summary_dict", "draw"]
+__all__ = ["OBSERVABLES", "TARGETS", "ALPHA_MIN", "ValidityPoint", "points", "summary", "summary_dict", "draw",
+           "draw_rows", "TRACER_SHARE"]
 
 OBSERVABLES = ("gamma", "T_star", "P_xy", "P_yy", "P_zz")
 # The targets for the best closure at alpha >= ALPHA_MIN (relative, and for
@@ -113,46 +114,120 @@ def summary_dict(pts: list[ValidityPoint]) -> dict:
                         "N2": {c: p.normal_stress_ratio(c)[0] for c in closures}} for p in pts]}
 
 
+# Each theory in greyscale: marker, marker fill, line style (the best closure black and solid).
+_STYLE = {"sonine": ("o", "white", ":"), "single-temperature": ("x", "black", (0, (1, 3))),
+          "quadratic": ("s", "white", "--"), "quadratic-a2": ("^", "0.55", "-."),
+          "quadratic-a2-strict": ("v", "white", (0, (5, 2, 1, 2))), "scale-mixture-a2": ("D", "black", "-")}
+_LABELS = {"gamma": r"$\gamma$", "T_star": r"$T^*$", "P_xy": r"$-P_{xy}^*$", "P_yy": r"$P_{yy}^*$",
+           "P_zz": r"$P_{zz}^*$"}
+#: A point of the tracer limit: one species under this share of the particles.
+TRACER_SHARE = 0.05
+
+
+def _tracer(p: ValidityPoint) -> bool:
+    """One species under TRACER_SHARE of the particles, or a point the map
+    samples at one alpha only (the built-in map's tracer limit)."""
+    d = p.mixture["concentration_ratio"]
+    return min(d, 1 / d) / (1 + min(d, 1 / d)) < TRACER_SHARE or not p.sampled_in_alpha
+
+
+def _model_bound(p: ValidityPoint, closure: str, q: str) -> float:
+    """The closure's calibrated model error (relative) at this point, NaN where it has no state."""
+    from .. import methods
+    from ..errors import InputError
+    from ..mixture import Mixture
+    try:
+        st = methods.solve(Mixture(*(p.mixture[k] for k in _MIXTURE)), closure, "shear")
+    except InputError:
+        return math.nan
+    e = st.errors.get(q)
+    return e.value / abs(st.values[q]) if e is not None else math.nan
+
+
 def draw(result) -> bytes:
-    """Relative error against DSMC, one panel per quantity (rows) and closure
-    (columns), one marker per family, DSMC's uncertainty as error bars and
-    the targets as a grey band."""
+    """The validity map: one panel per quantity, |theory/DSMC - 1| (log
+    scale) against alpha_min for every theory (marker and line style, the
+    line through the median at each alpha), the best closure's calibrated
+    model error shaded (its median bound at each alpha), and the tracer
+    points (see _tracer) in a panel of their own."""
+    return draw_rows(result.rows, result.scene.output.figure.format)
+
+
+def draw_rows(rows, fmt: str = "svg") -> bytes:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    pts = points(result.rows)
+    from ..accuracy.model_error import BEST
+    pts = points(rows)
     closures = _closures(pts)
-    families = list(dict.fromkeys(p.family for p in pts))
-    markers = "osD^v<>ph*"
-    labels = {"gamma": r"$\gamma$", "T_star": r"$T^*$", "P_xy": r"$-P_{xy}^*$", "P_yy": r"$P_{yy}^*$",
-              "P_zz": r"$P_{zz}^*$"}
-    fig, axes = plt.subplots(len(OBSERVABLES), len(closures), figsize=(3.4 * len(closures) + 0.4, 11),
-                             sharex=True, sharey="row", squeeze=False)
-    for col, c in enumerate(closures):
-        for row, q in enumerate(OBSERVABLES):
-            ax = axes[row, col]
-            target = TARGETS[q]
-            if target:
-                ax.axhspan(-100 * target, 100 * target, color="0.9", zorder=0)
-            ax.axhline(0, color="0.5", lw=0.6)
-            for k, f in enumerate(families):
-                sel = [p for p in pts if p.family == f]
-                x = [p.mixture["alpha_12"] + 0.004 * (k - len(families) / 2) for p in sel]   # apart, not on top
-                y = [100 * p.relative_error(c, q)[0] for p in sel]
-                e = [100 * p.relative_error(c, q)[1] for p in sel]
-                label = "$" + f.replace("mu", r"\mu").replace("delta", r"\delta").replace(", ", r",\ ") + "$"
-                ax.errorbar(x, y, yerr=e, fmt=markers[k % len(markers)] + ("-" if len(sel) > 1 else ""), ms=4,
-                            lw=0.7, color="k", mfc="white", capsize=0, label=label if (row, col) == (0, 0) else None)
-            ax.grid(True, lw=0.3)
-            if col == 0:
-                ax.set_ylabel(labels[q] + r" theory/DSMC $-1$ (%)")
-            if row == 0:
-                ax.set_title(c)
-            if row == len(OBSERVABLES) - 1:
-                ax.set_xlabel(r"$\alpha$")
-    fig.legend(loc="lower center", ncol=3, fontsize=8, frameon=False)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
-    spec = result.scene.output.figure
-    out = figure_bytes(fig, spec.format)
+    main = [p for p in pts if not _tracer(p)]
+    tracer = [p for p in pts if _tracer(p)]
+    panels = [(q, main) for q in OBSERVABLES] + [("gamma", tracer)]
+    fig, axes = plt.subplots(2, 3, figsize=(11, 7.2), sharex=True, squeeze=False)
+    floor = 1e-3         # percent: the axis' bottom, below DSMC's resolution
+    for ax, (q, sel), letter in zip(axes.flat, panels, "abcdef"):
+        alphas = sorted({min(p.mixture[k] for k in _MIXTURE[3:]) for p in sel})
+        if BEST in closures and sel:
+            bound = []
+            for a in alphas:
+                at = [_model_bound(p, BEST, q) for p in sel if min(p.mixture[k] for k in _MIXTURE[3:]) == a]
+                at = [b for b in at if math.isfinite(b)]
+                bound.append(100 * sorted(at)[len(at) // 2] if at else math.nan)
+            ax.fill_between(alphas, floor, bound, color="0.88", lw=0, zorder=0,
+                            label=f"{BEST}: calibrated model error (median bound at each alpha)")
+        for c in closures:
+            marker, fill, line = _STYLE.get(c, ("P", "0.3", "-"))
+            xs, ys = [], []
+            for p in sel:
+                r = p.relative_error(c, q)[0]
+                if math.isfinite(r):
+                    xs.append(min(p.mixture[k] for k in _MIXTURE[3:]))
+                    ys.append(max(100 * abs(r), floor))
+            if not xs:
+                continue
+            ax.plot(xs, ys, marker, ms=3.5, mfc=fill, mec="k", mew=0.6, ls="none", alpha=0.75, zorder=2)
+            med = []
+            for a in alphas:
+                at = sorted(y for x, y in zip(xs, ys) if x == a)
+                med.append(at[len(at) // 2] if at else math.nan)
+            ax.plot(alphas, med, color="k", ls=line, lw=1.1, marker=marker, ms=5, mfc=fill, mec="k", zorder=3,
+                    label=c)
+        ax.set_yscale("log")
+        ax.set_ylim(floor, 300)
+        ax.grid(True, which="major", lw=0.3, color="0.8")
+        title = _LABELS[q] + (" (tracer points)" if sel is tracer else "")
+        ax.text(0.03, 0.95, f"({letter}) {title}", transform=ax.transAxes, va="top", fontsize=9)
+        ax.set_ylabel(r"|theory/DSMC $-1$| (%)")
+        ax.set_xlabel(r"$\alpha_{\min}$")
+    handles: dict = {}
+    for ax in axes.flat:
+        for h, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, h)
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=4, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    out = figure_bytes(fig, fmt)
     plt.close(fig)
     return out
+
+
+def main(argv=None) -> int:
+    """python -m granf.scenes.validity NAME.json FIGURE: redraw a validity
+    scene's figure from its committed JSON (no DSMC is run)."""
+    import json
+    import sys
+
+    from ..atomic import atomic_open
+    args = list(argv if argv is not None else sys.argv[1:])
+    if len(args) != 2:
+        print("usage: python -m granf.scenes.validity NAME.json FIGURE.svg", file=sys.stderr)
+        return 2
+    with open(args[0], encoding="utf-8") as fh:
+        rows = json.load(fh)["rows"]
+    data = draw_rows(rows, args[1].rsplit(".", 1)[-1])
+    with atomic_open(args[1], "wb") as fh:
+        fh.write(data)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
