@@ -1,7 +1,8 @@
 """Write docs/gallery.md and its figures: every built-in scene, run as
 `granf run NAME --out docs/gallery/NAME`, its description, its figure and
-its TOML (`make gallery`; a few minutes here). tests/test_docs.py checks
-that every built-in scene is in the gallery with its figure."""
+its TOML (`make gallery`; a few minutes here; `--page`: the page alone).
+tests/test_docs.py checks that every built-in scene is in the gallery with
+its figure, and that the page is the one the scene files give."""
 
 import subprocess
 import sys
@@ -13,10 +14,11 @@ DOCS = Path(__file__).resolve().parent
 PUBLISHED = {"validity": "validity"}
 
 
-def main() -> None:
+def page(quick: bool = False) -> str:
+    """docs/gallery.md's text, from the built-in scene files alone (their
+    descriptions, captions and TOML: generated, never copied)."""
     from granf import scenes
     from granf.scenes import builtin_names
-    quick = "--quick" in sys.argv
     parts = ["# Gallery of the built-in scenes", "",
              "Each figure below is `granf run NAME` (its table is beside it in `docs/gallery/NAME/`);",
              "`granf scenes --show NAME` prints its TOML, to copy and edit.",
@@ -24,12 +26,6 @@ def main() -> None:
     for name in builtin_names():
         scene = scenes.load(name)
         folder = PUBLISHED.get(name, f"gallery/{name}")
-        if name not in PUBLISHED:
-            out = DOCS / folder
-            subprocess.run([sys.executable, "-m", "granf", "run", name, "--out", str(out), "--quiet",
-                            *(["--quick"] if quick else [])], check=True, stdout=subprocess.DEVNULL)
-            for extra in out.glob("*.json"):      # the figure and its CSV are what the page shows
-                extra.unlink()
         parts += [f"## {name}", "", scene.description + (f" (the committed run of `docs/{folder}/`)"
                                                          if name in PUBLISHED else ""), ""]
         if scene.output.figure is not None:
@@ -37,7 +33,24 @@ def main() -> None:
             if scene.output.figure.caption:
                 parts += [f"*Caption.* {scene.output.figure.caption.strip()}", ""]
         parts += ["```toml", scene.as_toml().strip(), "```", ""]
-    (DOCS / "gallery.md").write_text("\n".join(parts), encoding="utf-8")
+    return "\n".join(parts)
+
+
+def main() -> None:
+    """Run every scene not PUBLISHED into docs/gallery/NAME (unless --page:
+    the page alone, from the scene files), then write the page."""
+    from granf.scenes import builtin_names
+    quick = "--quick" in sys.argv
+    if "--page" not in sys.argv:
+        for name in builtin_names():
+            if name in PUBLISHED:
+                continue
+            out = DOCS / f"gallery/{name}"
+            subprocess.run([sys.executable, "-m", "granf", "run", name, "--out", str(out), "--quiet",
+                            *(["--quick"] if quick else [])], check=True, stdout=subprocess.DEVNULL)
+            for extra in out.glob("*.json"):      # the figure and its CSV are what the page shows
+                extra.unlink()
+    (DOCS / "gallery.md").write_text(page(quick), encoding="utf-8")
 
 
 if __name__ == "__main__":

@@ -50,3 +50,10 @@ def test_the_scenes_guide_csv_excerpt_is_what_the_scene_writes(tmp_path):
     lines = (tmp_path / "cooling-gamma.csv").read_text().splitlines()
     first = {kind: next(line for line in lines if line.startswith(kind)) for kind in ("theory", "dsmc")}
     assert excerpt == [lines[0], first["theory"], first["dsmc"]]
+
+
+def test_the_gallery_page_is_the_one_the_scene_files_give():
+    """docs/gallery.md's descriptions, captions and TOML are generated from
+    the built-in scene files (`python docs/make_gallery.py --page`), never
+    copied: an edited scene with a stale page fails here."""
+    assert make_gallery.page() == (DOCS / "gallery.md").read_text(encoding="utf-8")
