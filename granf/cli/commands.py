@@ -320,7 +320,7 @@ def cmd_compare(args) -> int:
     keys = ("gamma", "a_star", "T_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star")
     from .. import methods
     # every registered theory beyond the two first-Sonine columns, which the scene gave
-    closures = {t.name: methods.solve(m, t.name, "shear").values for t in methods.theories("shear")
+    closures = {t.name: t.solve(m, "shear").values for t in methods.theories("shear")
                 if t.name not in ("sonine", "single-temperature")}
     if args.json:
         emit_json({"dsmc": dsmc_result.as_dict(), "two_temperature": {k: two[k] for k in keys},

@@ -118,13 +118,10 @@ def _starting_state(mixture: Mixture, flow: str, initial_temperature: float, sta
     t_init *= state.T_star * mixture.mu12 * mixture.mu21 / (2 * math.pi)   # T = T* a^2 m1 m2/(2 pi)
     if start == "maxwellian":
         return t_init, None, None
-    if kind == "closure":
-        pressures = [np.array([[s["P_xx"], s["P_xy"], 0.0], [s["P_xy"], s["P_yy"], 0.0], [0.0, 0.0, s["P_zz"]]])
-                     for s in state.species]
-        return t_init, pressures, abs(math.log(initial_temperature)) + CLOSURE_START_OFFSET
-    pressures = [np.array([[s.P_xx, s.P_xy, 0.0], [s.P_xy, s.P_yy, 0.0], [0.0, 0.0, s.P_zz]])
+    pressures = [np.array([[s["P_xx"], s["P_xy"], 0.0], [s["P_xy"], s["P_yy"], 0.0], [0.0, 0.0, s["P_zz"]]])
                  for s in state.species]
-    return t_init, pressures, None
+    return t_init, pressures, (abs(math.log(initial_temperature)) + CLOSURE_START_OFFSET if kind == "closure"
+                               else None)
 
 
 def start_state(mixture: Mixture, flow: str, start: str = "closure") -> tuple[str | None, Any]:

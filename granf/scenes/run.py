@@ -88,12 +88,13 @@ def _run_closure(task: Task, flow: str) -> list[dict]:
     where it has no converged, realizable state is left empty and said once."""
     from .. import methods
     name = task.settings["closure"]
+    solve = methods.get(name).solve      # the values alone: a table has no column for the model errors
     out: list[dict] = []
     failed, unstable = [], []
     for p in task.points:
         m = mixture_of(p)
         try:
-            state = methods.solve(m, name, flow)
+            state = solve(m, flow)
             out.append(state.values)
             if state.stability is not None and not state.stability.stable:
                 unstable.append(resolve_point(p)["alpha_12"])
@@ -124,19 +125,20 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
         return [_curve_values(c, k) for k in range(len(task.points))]
     from .. import methods
     name = "sonine" if approx == "two-temperature" else approx
+    solve, sonine = methods.get(name).solve, methods.get("sonine").solve   # the values alone, as above
     out: list[dict] = []
     unrealizable = []
     for p in task.points:
         m = mixture_of(p)
         if flow != "cooling" and task.settings.get("at_two_temperature_a_star"):
             try:       # another theory's a* can be one this approximation has no distribution for
-                state = methods.solve(m, name, flow, a_star=methods.solve(m, "sonine", flow).a_star)
+                state = solve(m, flow, a_star=sonine(m, flow).a_star)
             except InputError as exc:
                 unrealizable.append((resolve_point(p)["alpha_12"], str(exc)))
                 out.append({})
                 continue
         else:
-            state = methods.solve(m, name, flow)
+            state = solve(m, flow)
         out.append(state.values)
     if unrealizable:
         alphas = sorted(a for a, _ in unrealizable)
