@@ -12,7 +12,8 @@ extensions = ["myst_parser", "sphinx.ext.autodoc"]
 myst_enable_extensions = ["dollarmath", "amsmath"]
 myst_heading_anchors = 3
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
-exclude_patterns = ["_build", "formulas/formulas.tex", "scenes/*.toml", "calibration", "validity", "validity-extended"]
+exclude_patterns = ["_build", "formulas/formulas.tex", "scenes/*.toml", "calibration", "validity", "validity-extended",
+                    "gallery/*/notes.md"]   # the notes are part of gallery.md (make_gallery.py)
 html_theme = "alabaster"
 html_static_path: list[str] = []
 autodoc_member_order = "bysource"

@@ -15,8 +15,9 @@ PUBLISHED = {"validity": "validity"}
 
 
 def page(quick: bool = False) -> str:
-    """docs/gallery.md's text, from the built-in scene files alone (their
-    descriptions, captions and TOML: generated, never copied)."""
+    """docs/gallery.md's text, from the built-in scene files (their
+    descriptions and TOML) and the captions their runs wrote: generated,
+    never copied."""
     from granf import scenes
     from granf.scenes import builtin_names
     parts = ["# Gallery of the built-in scenes", "",
@@ -30,8 +31,12 @@ def page(quick: bool = False) -> str:
                                                          if name in PUBLISHED else ""), ""]
         if scene.output.figure is not None:
             parts += [f"![{name}]({folder}/{name}.{scene.output.figure.format})", ""]
-            if scene.output.figure.caption:
-                parts += [f"*Caption.* {scene.output.figure.caption.strip()}", ""]
+            written = DOCS / folder / f"{name}-caption.txt"     # the caption the run wrote from its data
+            if scene.output.figure.caption and written.exists():
+                parts += [f"*Caption.* {written.read_text(encoding='utf-8').strip()}", ""]
+        notes = DOCS / folder / "notes.md"     # what the figure says against the paper, measured
+        if notes.exists():
+            parts += [notes.read_text(encoding="utf-8").strip(), ""]
         parts += ["```toml", scene.as_toml().strip(), "```", ""]
     return "\n".join(parts)
 
@@ -48,7 +53,7 @@ def main() -> None:
             out = DOCS / f"gallery/{name}"
             subprocess.run([sys.executable, "-m", "granf", "run", name, "--out", str(out), "--quiet",
                             *(["--quick"] if quick else [])], check=True, stdout=subprocess.DEVNULL)
-            for extra in out.glob("*.json"):      # the figure and its CSV are what the page shows
+            for extra in out.glob("*.json"):      # the figure, its CSV and caption are what the page shows
                 extra.unlink()
     (DOCS / "gallery.md").write_text(page(quick), encoding="utf-8")
 

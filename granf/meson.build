@@ -94,6 +94,7 @@ py.install_sources(
 py.install_sources(
   'scenes/__init__.py',
   'scenes/cache.py',
+  'scenes/caption.py',
   'scenes/defaults.toml',
   'scenes/distributed.py',
   'scenes/figures.py',

@@ -209,9 +209,15 @@ def test_figure_is_written_atomically_as_a_png(tmp_path, capsys):
     assert r.returncode == 0, r.stderr
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10_000
-    # the figure's data beside it, and no temporary left behind
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig3.csv", "fig3.png"]
+    # the figure's data and caption beside it, and no temporary left behind
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig3-caption.txt", "fig3.csv", "fig3.png"]
     assert (tmp_path / "fig3.csv").read_text().startswith("method,mass_ratio,")
+    # no DSMC drawn (no --dsmc): the caption and the legend say nothing of it
+    caption = (tmp_path / "fig3-caption.txt").read_text()
+    assert caption.strip() and "DSMC" not in caption and "{" not in caption
+    r = granf_in_process(capsys, "figure", "fig3", "--figure", str(tmp_path / "fig3.svg"))
+    svg = (tmp_path / "fig3.svg").read_text()
+    assert r.returncode == 0 and "lines: theory" in svg and "DSMC" not in svg
 
 
 @pytest.mark.parametrize("args,needle", [

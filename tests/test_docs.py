@@ -53,7 +53,8 @@ def test_the_scenes_guide_csv_excerpt_is_what_the_scene_writes(tmp_path):
 
 
 def test_the_gallery_page_is_the_one_the_scene_files_give():
-    """docs/gallery.md's descriptions, captions and TOML are generated from
-    the built-in scene files (`python docs/make_gallery.py --page`), never
-    copied: an edited scene with a stale page fails here."""
+    """docs/gallery.md's descriptions and TOML are generated from the
+    built-in scene files, its captions are the ones their runs wrote
+    (`python docs/make_gallery.py --page`), never copied: an edited scene
+    with a stale page fails here."""
     assert make_gallery.page() == (DOCS / "gallery.md").read_text(encoding="utf-8")

@@ -1,6 +1,6 @@
 """The built-in figures draw what the paper draws and what the table says:
 the paper's styles per curve, residual panels whose points are the table's
-DSMC/theory - 1, and figure keys refused with their name when wrong."""
+theory/DSMC - 1, and figure keys refused with their name when wrong."""
 
 from __future__ import annotations
 
@@ -28,7 +28,7 @@ def test_fig7_takes_the_paper_s_triangles_for_w_1():
     assert scenes.load("fig7").output.figure.styles == ("-o", "--^")
 
 
-def test_residuals_are_dsmc_over_the_interpolated_theory():
+def test_a_residual_is_theory_over_dsmc_with_the_dsmc_error_carried_over():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -38,22 +38,50 @@ def test_residuals_are_dsmc_over_the_interpolated_theory():
     raw = np.array([0.5, 0.75, 0.95])
     ys = (1 + raw**2) * np.array([1.01, 0.98, 1.0])
     err = np.array([0.002, 0.003, 0.001])
-    figures._residuals(ax, raw, raw, ys, err, {"theory:two-temperature": (t_raw, t_ys)}, "o")
+    figures._residuals(ax, raw, raw, ys, err, (t_raw, t_ys), "o")
     (container,) = ax.containers
     line = container.lines[0]
-    np.testing.assert_allclose(line.get_ydata(), [1.0, -2.0, 0.0], atol=2e-3)   # percent; interpolation 1e-5
+    np.testing.assert_allclose(line.get_ydata(), 100 * (1 / np.array([1.01, 0.98, 1.0]) - 1), atol=2e-3)
     bars = container.lines[2][0].get_segments()
-    np.testing.assert_allclose([s[1, 1] - s[0, 1] for s in bars], 2 * 100 * err / (1 + raw**2), rtol=1e-5)
+    np.testing.assert_allclose([s[1, 1] - s[0, 1] for s in bars], 2 * 100 * (1 + raw**2) * err / ys**2, rtol=1e-5)
     plt.close(fig)
+
+
+def test_the_drawn_residuals_are_theory_over_dsmc_from_the_table(tmp_path):
+    """The sign convention end to end: every residual point a scene draws is
+    100 (theory/DSMC - 1) of its own CSV, the theory taken at the DSMC
+    point itself (the scene's line passes through it), and the axis says so."""
+    import csv
+    import io
+    import matplotlib.pyplot as plt
+    result = scenes.run_scene(scenes.load("fig5"), quick=True, out=str(tmp_path), progress=False, write=False)
+    rows = list(csv.DictReader(io.StringIO(result.table_csv())))
+    dsmc = {(r["concentration_ratio"], float(r["alpha_12"])): float(r["gamma"]) for r in rows if r["method"] == "dsmc"}
+    expected = []
+    for r in rows:
+        key = (r["concentration_ratio"], float(r["alpha_12"]))
+        if r["method"].startswith("theory:") and key in dsmc:
+            expected.append(100 * (float(r["gamma"]) / dsmc[key] - 1))
+    fig = figures.figure(result)
+    try:
+        raxes = [ax for ax in fig.axes if (ax.get_gid() or "").startswith("residual:")]
+        drawn = [y for rax in raxes for c in rax.containers for y in c.lines[0].get_ydata()]
+        legend = " ".join(lg.get_title().get_text() for lg in fig.legends)
+    finally:
+        plt.close(fig)
+    assert len(raxes) == 3 and "theory/DSMC $-1$" in legend      # one residual panel per theory, said so
+    assert len(expected) == len(drawn) == 3 * 4        # three theories, two curves x two quick alphas
+    assert max(abs(e) for e in expected) > 1          # a sign error would show
+    np.testing.assert_allclose(sorted(drawn), sorted(expected), atol=1e-9)
 
 
 def test_a_figure_with_dsmc_and_theory_has_its_residual_panels(tmp_path):
     result = scenes.run_scene(scenes.load("fig4"), quick=True, out=str(tmp_path), progress=False)
     svg = (tmp_path / "fig4.svg").read_text()
-    assert svg.count('<g id="axes_') == 8        # four panels, four residual panels
-    assert "DSMC/th." in svg or "DSMC/th" in svg.replace("<!-- ", "")
+    assert svg.count("<g id=\"axes_") == 4 and svg.count("<g id=\"residual:theory:") == 4 * 3   # three under each
+    assert "theory/DSMC" in svg
     assert {r["method"] for r in result.rows} >= {"theory:two-temperature", "theory:quadratic",
-                                                  "theory:quadratic-a2-strict", "dsmc"}
+                                                  "theory:scale-mixture-a2", "dsmc"}
 
 
 @pytest.mark.parametrize("value", ['["-x"]', '["o-"]', '"-o"', '[1]'])

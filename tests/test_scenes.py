@@ -112,9 +112,11 @@ def test_observables_of_the_same_run_share_one_run():
 def test_shear_alpha_line_is_one_vectorised_theory_call():
     p = scenes.plan(scenes.load("fig3"))
     sonine = [t for t in p.tasks if t.kind == "theory" and not t.settings.get("closure")]
-    assert len(sonine) == 3 and all(t.settings["vectorised"] and len(t.points) == 200 for t in sonine)
+    assert len(sonine) == 3 and all(t.settings["vectorised"] and len(t.points) == 200 + 6 for t in sonine)
+    # the line passes through the six DSMC alphas (compared there, not interpolated)
+    assert all({0.5, 0.6, 0.7, 0.8, 0.9, 0.95} <= {q["alpha"] for q in t.points} for t in sonine)
     closures = [t for t in p.tasks if t.kind == "theory" and t.settings.get("closure")]
-    assert sorted({t.settings["closure"] for t in closures}) == ["quadratic", "quadratic-a2-strict"] and len(closures) == 6
+    assert sorted({t.settings["closure"] for t in closures}) == ["quadratic", "scale-mixture-a2"] and len(closures) == 6
     assert len([t for t in p.tasks if t.kind == "dsmc"]) == 18
 
 

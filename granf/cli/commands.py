@@ -551,16 +551,21 @@ def cmd_figure(args) -> int:
         raise InputError(f"--figure must end in .png, .pdf or .svg, got {args.figure!r}")
     _check_writable_file("--figure", args.figure)
     from pathlib import Path
-    _check_writable_file("--figure", str(Path(args.figure).with_suffix(".csv")))   # its data, beside it
+    figure = Path(args.figure)
+    beside = (figure.with_suffix(".csv"), figure.with_name(f"{figure.stem}-caption.txt"))   # its data and caption
+    for path in beside:
+        _check_writable_file("--figure", str(path))
     folder = os.path.dirname(os.path.abspath(args.figure))
     overrides = [f"output.figure.format={ext}"]
     scene = scenes.load(args.name, overrides=overrides)
     if not args.dsmc and args.name != "fig1":
         scene = scene.without_method("dsmc")
     result = scenes.run_scene(scene, quick=args.quick, out=folder, progress=False, write=False)
+    from ..scenes.caption import of_result
     from ..scenes.figures import draw
     from ..atomic import write_atomic
-    write_atomic(Path(args.figure), draw(result))
-    write_atomic(Path(args.figure).with_suffix(".csv"), result.table_csv())
+    write_atomic(figure, draw(result))
+    write_atomic(beside[0], result.table_csv())
+    write_atomic(beside[1], of_result(result) + "\n")
     print(args.figure)
     return 0

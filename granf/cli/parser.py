@@ -301,7 +301,8 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
 
     p = add_parser("figure", help="draw one of the paper's figures (fig1 ... fig7; the built-in scenes)",
                        description="The paper's Figs. 1-7 (the built-in scenes fig1-fig7): first-Sonine curves, "
-                                   "DSMC symbols with --dsmc (fig1 is DSMC only). The data go next to FILE as CSV.")
+                                   "DSMC symbols with --dsmc (fig1 is DSMC only). The data go next to FILE "
+                                   "as CSV, the caption (from the data drawn) as FILE-caption.txt.")
     p.add_argument("name", choices=("fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7"))
     p.add_argument("--figure", metavar="FILE", help="the figure's file (.png, .pdf or .svg), as for granf cost")
     p.add_argument("--dsmc", action="store_true", help="add the scene's DSMC points")

@@ -38,6 +38,7 @@ __all__ = ["Task", "Plan", "plan", "dsmc_effects", "dsmc_seconds"]
 _ALPHAS = ("alpha_11", "alpha_22", "alpha_12")
 # The most points a scene's grid may hold (one sweep may hold as many).
 MAX_POINTS = 100_000
+_LINE = 12            # a sweep of more points than this is a drawn line, not a list of points
 # Kernel throughput used for predictions (measured: benchmarks/bench_dsmc.py,
 # about 6e6 accepted collisions per second and core at N = 1e4-1e5) and the
 # transient the driver typically needs before measuring (reduced time).
@@ -196,10 +197,17 @@ def _points(scene: Scene, quick: bool) -> tuple[list[dict], list[str]]:
     runs) and the swept parameters."""
     values = _mixture_values(scene.mixture.values)
     swept = [k for k, v in values.items() if len(v) > 1]
+    ds, x = scene.methods.dsmc, _x_key(scene, swept)
+    line = len(values.get(x, ())) > _LINE
     if quick:
         values = {k: (v if len(v) <= 12 else [v[i * (len(v) - 1) // 11] for i in range(12)]) for k, v in values.items()}
     try:
         points = _sweep(values, scene.mixture.zip)
+        if ds is not None and not scene.mixture.zip and x in ds.sweeps and line:
+            # a drawn theory line passes through its DSMC points: the residuals and
+            # the captions compare the theory there, not an interpolation of it
+            values[x] = sorted(set(values[x]) | {p[x] for p in _dsmc_points(scene, ds, quick)})
+            points = _sweep(values, False)
     except InputError as exc:
         raise InputError(f"{scene.source}: {exc}") from None
     for p in points:
@@ -292,8 +300,7 @@ def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool, check_sample: int | N
             resolved = resolve_point(p)
             settings: dict = {"particles": ds.particles, "replicas": ds.replicas, "seed": ds.seed,
                               "measure_time": ds.measure_time, "collision_step": ds.collision_step}
-            if ds.start != "theory":      # keyed only when not the default: earlier tasks keep their keys
-                settings["start"] = ds.start
+            settings["start"] = ds.start
             if ds.tolerance:     # the run is sized for these; they are part of what it computes
                 settings["tolerance"] = ds.tolerance
                 settings["observables"] = [q for q in obs.quantities if q in FLOWS[flow].sizable]

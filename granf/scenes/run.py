@@ -402,9 +402,11 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
         path = named(fig.format)
         write_atomic(path, draw(result))
         out.append(str(path))
-        if fig.caption:
+        from .caption import of_result
+        text = of_result(result)
+        if text:
             caption = folder / f"{scene.name}-caption.txt"
-            write_atomic(caption, fig.caption.strip() + "\n")
+            write_atomic(caption, text + "\n")
             out.append(str(caption))
         if fig.kind == "validity":
             from .validity import points, summary_dict

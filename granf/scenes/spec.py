@@ -74,7 +74,7 @@ class DSMCMethod:
     tolerance: float = 0.0
     sweeps: dict[str, tuple[float, ...]] = field(default_factory=dict)
     seed_per_task: bool = True
-    start: str = "theory"
+    start: str = "closure"
 
 
 @dataclass(frozen=True)
