@@ -86,6 +86,15 @@ def test_no_text_or_legend_lies_over_the_data(drawn, name):
 
 
 @pytest.mark.parametrize("name", GALLERY)
+def test_every_text_and_legend_fits_on_the_figure(drawn, name):
+    fig = drawn[name]
+    page = fig.bbox
+    for label, box in _boxes(fig):
+        assert box.x0 >= page.x0 and box.x1 <= page.x1 and box.y0 >= page.y0 and box.y1 <= page.y1, \
+            f"{name}: {label!r} runs off the figure"
+
+
+@pytest.mark.parametrize("name", GALLERY)
 def test_no_dsmc_symbol_lies_on_another(drawn, name):
     """Symbols of a panel (DSMC, its residuals, the printed values) at least
     0.9 symbol widths apart, centre to centre, at the default size."""

@@ -196,9 +196,9 @@ def figure(result):
     methods_all = {r["method"] for r in rows}
     has_dsmc = "dsmc" in methods_all
     if x == "time":
-        fig, axes, _ = _layout(plt, 1, 0, 0.5, 1.2)
+        fig, axes, _ = _layout(plt, 1, 0, 0.5, 1.45)
         handles = _draw_time(plt, result, axes[0], panels[0])
-        fig.legend(handles=handles, fontsize=7, frameon=False, loc="lower center", ncol=2,
+        fig.legend(handles=handles, fontsize=7, frameon=False, loc="lower center", ncol=1,
                    bbox_to_anchor=(0.5, 0.02 / fig.get_size_inches()[1]))
         fig.suptitle(f"{spec.title or scene.description.split(':')[0]}: {_fixed_text(_mixture_keys(rows)[1])}"
                      if rows else spec.title, fontsize=9)
@@ -314,7 +314,7 @@ def figure(result):
                   for k, label in enumerate(marks)]
     fig.legend(handles=curve_handles + theory_lines + mark_lines, fontsize=7, frameon=False, loc="lower center",
                ncol=ncol, bbox_to_anchor=(0.5, 0.02 / h),
-               title=("lines: theory; symbols: DSMC; the panels under each: theory/DSMC $-1$ (%) of each theory"
+               title=("lines: theory; symbols: DSMC; panels below: theory/DSMC $-1$ (%)"
                       if residuals else "lines: theory; symbols: DSMC" if has_dsmc else "lines: theory"),
                title_fontsize=7)
     skip = set(varying) | ({"alpha_11", "alpha_22", "alpha_12"} if x in ("alpha", "dissipation_inverse") else set())
@@ -362,7 +362,7 @@ def _draw_time(plt, result, ax, panel) -> list:
     theory_rows = [r for r in result.rows if r["method"] == "theory:two-temperature" and r.get(q) is not None]
     if theory_rows:    # a style of its own: the runs take solid, dashed, dotted
         handles.append(ax.axhline(_sign(q) * theory_rows[0][q], color="0.5", ls="-.", lw=1.4,
-                                  label="first-Sonine theory ($T_s$, the steady temperature)"))
+                                  label="first-Sonine theory: $T_s$, its steady value"))
     if result.time_series:   # the three initial conditions over the same time span
         ax.set_xlim(0, min(ts["time_paper_units"][-1] for ts in result.time_series))
     ax.set_xlabel(LABELS["time"])
