@@ -11,7 +11,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 README = ROOT / "README.md"
 # The README and the user guide: every Python block, as written
-PAGES = [README, *sorted((ROOT / "docs" / "guide").glob("*.md"))]
+TUTORIAL = ROOT / "docs" / "tutorial.md"
+PAGES = [README, TUTORIAL, *sorted((ROOT / "docs" / "guide").glob("*.md"))]
 BLOCKS = [(page.relative_to(ROOT), block) for page in PAGES
           for block in re.findall(r"```python\n(.*?)```", page.read_text(encoding="utf-8"), flags=re.S)]
 
@@ -74,3 +75,55 @@ def test_the_prose_numbers_follow_from_the_demo_table():
     assert f"within {100 * abs(float(best) / dsmc - 1):.2f}% of it in T*" in text
     from granf.limits import LONG_SECONDS
     assert f"predicted to take more than {LONG_SECONDS / 60:.0f} minutes" in text
+
+
+# --- the tutorial: every command's output as printed, its prose from it ---------------------
+
+TUTORIAL_CONSOLE = re.findall(r"```console\n\$ (granf[^\n]*)\n(.*?)```", TUTORIAL.read_text(encoding="utf-8"),
+                              flags=re.S)
+
+
+def _without_seconds(text: str) -> list[str]:
+    """The output with what the clock decides blanked: granf solve's seconds
+    column, the lines that report wall or kernel time."""
+    lines = text.splitlines()
+    timed = re.compile(r"(^[\d,]+ collisions in |^tolerance .* requested|^answered in )")
+    out, span = [], None
+    for i, line in enumerate(lines):
+        if span is None and line.split()[:1] == ["method"] and "seconds" in line:
+            rule = lines[i + 1]
+            cols = [m.span() for m in re.finditer(r"-+", rule)]
+            span = next(c for c in cols if c[0] <= line.index("seconds") < c[1])
+        if span is not None and line.strip():
+            line = line[:span[0]] + " " * (span[1] - span[0]) + line[span[1]:]
+        elif not line.strip():
+            span = None
+        out.append("<time>" if timed.match(line) else line)
+    return out
+
+
+def test_the_tutorial_walks_every_method():
+    commands = [c.split()[1] for c, _ in TUTORIAL_CONSOLE]
+    assert commands == ["theory", "theory", "dsmc", "solve", "solve"]
+
+
+@pytest.mark.parametrize("index", range(len(TUTORIAL_CONSOLE)))
+def test_each_tutorial_command_prints_what_the_page_shows(index):
+    command, shown = TUTORIAL_CONSOLE[index]
+    out = subprocess.run([sys.executable, "-m", *command.split()], capture_output=True, text=True, check=True)
+    assert _without_seconds(out.stdout) == _without_seconds(shown), command
+
+
+def test_the_tutorial_s_prose_numbers_are_its_outputs():
+    text = TUTORIAL.read_text(encoding="utf-8")
+    (_, sonine), (_, best), (_, dsmc) = TUTORIAL_CONSOLE[:3]
+    t_sonine = float(re.search(r"T\* = ([\d.]+)", sonine).group(1))
+    t_best = float(re.search(r"T\* = ([\d.]+)", best).group(1))
+    value, err = re.search(r"^T_star +([\d.]+)\((\d+)\)", dsmc, flags=re.M).groups()
+    t_dsmc = float(value)
+    assert f"T* = {value}({err}) against the closure's {t_best:.4f}" in text
+    assert abs(t_best - t_dsmc) < int(err) * 1e-4                                   # "within its error bar"
+    assert f"first Sonine's\n{t_sonine:.4f} is {100 * (t_sonine / t_dsmc - 1):.1f}% high" in text
+    assert f"T* is {100 * (1 - t_best / t_sonine):.0f}% below first Sonine's" in text
+    bound = re.search(r"T_star ([\d.]+)%", sonine.splitlines()[-1]).group(1)
+    assert f"inside its {bound}% bound" in text and t_sonine / t_dsmc - 1 < float(bound) / 100
