@@ -3,6 +3,7 @@
 
 import csv
 import json
+import os
 import subprocess
 import sys
 
@@ -477,3 +478,22 @@ def test_fig1_starts_from_maxwellians_at_one_temperature_and_writes_only_what_it
     header = (tmp_path / "fig1-time-series.csv").read_text().splitlines()[0].split(",")
     assert "T_star" in header and not any(h.startswith("P_") for h in header)
     assert all(r.settings["start"] == "maxwellian" for r in result.dsmc_results.values())
+
+
+def test_a_sized_task_is_predicted_from_its_error_constants():
+    """granf plan's sized DSMC task: the work of its main run scales as
+    1/tolerance^2 (Eq. (1) of granf.accuracy.model), a scarce species costs
+    more, and CPU seconds are the wall seconds times the cores it keeps busy."""
+    from granf import Mixture
+    from granf.accuracy.sized import predicted_work
+    m = Mixture.common_alpha(4, 1, 1, 0.7)
+    obs = ("gamma", "P_xy")
+    (w1, p1, _), (w2, p2, _) = predicted_work(m, "shear", obs, 0.002, 8), predicted_work(m, "shear", obs, 0.001, 8)
+    assert p1 == p2 and w2 / w1 == pytest.approx(4, rel=0.05)            # the transient is a small share
+    scarce, _, _ = predicted_work(Mixture.common_alpha(4, 0.1, 1, 0.7), "shear", obs, 0.002, 8)
+    assert scarce > 3 * w1
+    p = scenes.plan(scenes.load("fig5"))
+    sized = [t for t in p.tasks if t.kind == "dsmc"]
+    assert all(t.cores == min(8, os.cpu_count() or 1) for t in sized)
+    assert p.predicted_cpu_seconds == pytest.approx(p.predicted_seconds + sum(t.predicted_seconds * (t.cores - 1)
+                                                                              for t in p.tasks))

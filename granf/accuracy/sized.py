@@ -18,7 +18,7 @@ from .model import SIZED_REPLICAS, Budget, ErrorModel, time_step_bias_floor
 if TYPE_CHECKING:                  # the DSMC package loads only where a run is made
     from ..dsmc import DSMCResult
 
-__all__ = ["run_to_tolerance", "OBSERVABLES", "check_observables", "measure_for"]
+__all__ = ["run_to_tolerance", "OBSERVABLES", "check_observables", "measure_for", "predicted_work"]
 
 OBSERVABLES = {name: flow.sizable for name, flow in FLOWS.items()}   # what a run can be sized for
 TOLERANCE_RANGE = (1e-5, 0.5)
@@ -210,3 +210,59 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
                       + " (the error bars are right; ask for a smaller tolerance to run longer)",
                       ResultCaveat, stacklevel=2)
     return result
+
+
+# K_X / (2 sigma_X^2), the integrated autocorrelation time behind each
+# observable's error constant against the equilibrium-fluctuation variance
+# of the first-Sonine state (model.prior_variance): medians over the 91 sized
+# runs of the gallery's scenes (alpha 0.5 ... 0.95, mu 1 ... 10; a spread of
+# 3-10x either way per run), in units of the slow mode's relaxation time 1/zeta*
+# for the slow observables and of reduced time for the others.
+# `python benchmarks/bench_plan.py` checks the predictions they make.
+_PRIOR_TAU = {"T_star": 2.7, "a_star": 2.1, "gamma": 0.32, "zeta_star": 0.32, "P_xy": 0.32, "P_xx": 0.28,
+              "P_yy": 0.51, "P_zz": 0.77}
+_PRIOR_K = 25.0         # where the theory gives no prior: K of gamma at mu = 10
+# A scarce species costs more than its prior says (its pilot sees few
+# particles, the run is extended): x 2.2-3.8 at x_1 = 0.09 and x 14 at
+# x_1 = 0.01 in the validity scene's sized runs, none at x_1 = 0.25 (figs. 5
+# and 6), hence (0.25 / x_min)^0.85 below a quarter.
+_SCARCE_SHARE, _SCARCE = 0.25, 0.85
+
+
+class _Prior:           # what model.prior_variance reads of a run, from a theory state
+    def __init__(self, state):
+        self.mixture = state.mixture
+        self.values = state.values
+        self.species = [{"T_over_T": sp.T_over_T, "P_xx": sp.P[0][0], "P_yy": sp.P[1][1], "P_zz": sp.P[2][2],
+                         "P_xy": sp.P[0][1]} for sp in state.species]
+
+
+def predicted_work(mixture: Mixture, flow: str, observables: Iterable[str], tolerance: float,
+                   replicas: int = SIZED_REPLICAS) -> tuple[float, float, int]:
+    """Before any run: the particle x reduced-time of a run sized to
+    `tolerance` (its main run with its transient, and its pilot) and the
+    main run's replicas, from the error constants K_X = 2 tau_X sigma_X^2
+    that the first-Sonine state predicts (a plan's estimate; the pilot then
+    measures them)."""
+    from .. import methods
+    from ..theory.relaxation import relaxation_time
+    from .model import prior_variance
+    obs = tuple(observables)
+    ks = []
+    try:
+        prior = _Prior(methods.get("sonine").solve(mixture, flow))
+    except InputError:
+        prior = None
+    slow = relaxation_time(mixture, flow) or 1.0
+    for k in obs:
+        var = prior_variance(k, prior) if prior is not None else None     # type: ignore[arg-type]
+        if var:
+            ks.append(2 * _PRIOR_TAU.get(k, 0.5) * (slow if k in _SLOW else 1.0) * var)
+    x_min = min(mixture.x1, mixture.x2)
+    work = max(ks, default=_PRIOR_K) / tolerance ** 2 * max(1.0, _SCARCE_SHARE / x_min) ** _SCARCE
+    need = max(_PILOT.particles, particles_for_composition(mixture))
+    n = max(need, math.ceil(work / (replicas * 100.0)))
+    t = max(100.0, work / (n * replicas))
+    pilot_time = _PILOT.slow_measure_time if any(o in _SLOW for o in obs) else _PILOT.measure_time
+    pilot = need * _PILOT.replicas * (_TRANSIENT_AFTER_PILOT + pilot_time)
+    return n * replicas * (t + _TRANSIENT_AFTER_PILOT), pilot, replicas

@@ -496,7 +496,7 @@ def cmd_plan(args) -> int:
     rows = [[t.kind, str(len(t.points)), effects(t),
              f"{t.predicted_seconds:.3g}", t.key[:70]] for t in p.tasks[:PLAN_ROWS]]
     print(f"scene {p.scene.name}: {len(p.tasks)} tasks, {len(p.points)} points, "
-          f"predicted {p.predicted_seconds:.3g} s")
+          f"predicted {p.predicted_seconds:.3g} s wall, {p.predicted_cpu_seconds:.3g} s CPU")
     print(format_table(["task", "points", "effects", "seconds", "computes"], rows))
     if len(p.tasks) > PLAN_ROWS:
         print(f"... and {len(p.tasks) - PLAN_ROWS} more tasks (--json lists every one)")

@@ -25,6 +25,8 @@ import warnings
 from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 
+from ..accuracy.model import SIZED_REPLICAS
+from ..accuracy.sized import predicted_work
 from ..errors import InputError
 from ..mixture import Mixture, check_composition
 from ..theory.relaxation import check_relaxation
@@ -45,7 +47,17 @@ _LINE = 12            # a sweep of more points than this is a drawn line, not a 
 _COLLISIONS_PER_SECOND = 5e6
 _TRANSIENT = 30.0
 QUICK_TOLERANCE = 0.05
-_TOLERANCE_K = 25.0   # K of gamma at mu = 10 (granf cost): N R T ~ K / tolerance^2
+STARTUP_SECONDS = 0.5     # a command's imports and the scene's checks, before the first task
+# A sized run: seconds per particle and reduced time on one core (the median
+# of the gallery's sized runs, 1.0-2.1e-7 between mixtures), the pilot's and
+# the sizing's fixed cost, and the share of a second core a run gets (two
+# threaded runs take 1.24x one: benchmarks/bench_floor.py).
+_SECONDS_PER_PARTICLE_TIME = 1.35e-7
+_SIZED_START = 0.1
+
+
+def _parallel(cores: int) -> float:
+    return 1.0 if cores <= 1 else 1 / 1.24
 
 
 def dsmc_seconds(particles: int, replicas: int, measure_time: float, cores: int) -> float:
@@ -74,7 +86,8 @@ class Task:
     points: list[dict]          # mixture parameters of each point it serves
     settings: dict
     effects: dict = field(default_factory=dict)
-    predicted_seconds: float = 0.0
+    predicted_seconds: float = 0.0   # wall
+    cores: int = 1                   # busy while it runs: its CPU seconds are about cores x wall
     counters: dict | None = None
     seconds: float | None = None
     ran_on: str | None = None   # a worker's address, "local", or replica blocks on a cluster
@@ -83,7 +96,8 @@ class Task:
 
     def as_dict(self) -> dict:
         out = {"kind": self.kind, "key": self.key, "mixtures": self.points, "settings": self.settings,
-               "effects": self.effects, "predicted_seconds": round(self.predicted_seconds, 4)}
+               "effects": self.effects, "predicted_seconds": round(self.predicted_seconds, 4),
+               "predicted_cpu_seconds": round(self.predicted_seconds * self.cores, 4)}
         if self.counters is not None:
             out["counters"] = self.counters
             out["seconds"] = self.seconds
@@ -101,11 +115,17 @@ class Plan:
 
     @property
     def predicted_seconds(self) -> float:
-        return sum(t.predicted_seconds for t in self.tasks)
+        """Wall seconds of `granf run`, run serially: its start-up and every task."""
+        return STARTUP_SECONDS + sum(t.predicted_seconds for t in self.tasks)
+
+    @property
+    def predicted_cpu_seconds(self) -> float:
+        return STARTUP_SECONDS + sum(t.predicted_seconds * t.cores for t in self.tasks)
 
     def as_dict(self) -> dict:
         return {"scene": self.scene.name, "flow": self.scene.flow, "points": len(self.points),
                 "predicted_seconds": round(self.predicted_seconds, 3),
+                "predicted_cpu_seconds": round(self.predicted_cpu_seconds, 3),
                 "tasks": [t.as_dict() for t in self.tasks]}
 
 
@@ -230,7 +250,7 @@ def _theory_tasks(scene: Scene, theory: TheoryMethod, lines: list[list[dict]], x
             tasks.append(Task("theory", f"theory/{closure}/{_line_key(line, x)}", line,
                               {"approximation": "two-temperature", "closure": closure, "vectorised": False,
                                "quantities": quantities, "at_two_temperature_a_star": False},
-                              predicted_seconds=0.005 + 5e-3 * len(line)))
+                              predicted_seconds=0.005 + 4e-3 * len(line)))
     for approx in theory.approximations if "sonine" in theory.closures else ():
         if flow == "cooling" and approx != "two-temperature":
             continue
@@ -314,12 +334,19 @@ def _dsmc_tasks(scene: Scene, ds: DSMCMethod, quick: bool, check_sample: int | N
             settings["scene_seed"] = settings["seed"]
             if ds.seed_per_task:
                 settings["seed"] = task_seed(settings["seed"], key)
-            work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
-            if ds.tolerance:   # the pilot decides; a rough guess from the model's constants at mu = 10
-                work = _TOLERANCE_K / ds.tolerance ** 2 * 1.3
-            cores = min(settings["replicas"], threads or os.cpu_count() or 1)
-            task = Task("dsmc", key, [p], dict(settings, threads=threads), effects,
-                        predicted_seconds=0.05 + work / _COLLISIONS_PER_SECOND / cores)
+            machine = threads or os.cpu_count() or 1
+            if ds.tolerance:   # the pilot decides; predicted from the first-Sonine state's error constants
+                main, pilot, replicas = predicted_work(mixture_of(p), flow, settings["observables"], ds.tolerance,
+                                                       max(ds.replicas, SIZED_REPLICAS))
+                cores = min(replicas, machine)
+                seconds = _SIZED_START + _SECONDS_PER_PARTICLE_TIME * (
+                    main / cores / _parallel(cores) + pilot / min(SIZED_REPLICAS, machine) / _parallel(machine))
+            else:
+                work = settings["particles"] * settings["replicas"] * (settings["measure_time"] + _TRANSIENT)
+                cores = min(settings["replicas"], machine)
+                seconds = 0.05 + work / _COLLISIONS_PER_SECOND / cores
+            task = Task("dsmc", key, [p], dict(settings, threads=threads), effects, predicted_seconds=seconds,
+                        cores=cores)
             seen[key] = task
             tasks.append(task)
     return tasks, checked
