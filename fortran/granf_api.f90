@@ -1,4 +1,5 @@
-!> The f2py boundary: plain explicit-shape arrays and integer error codes.
+!> The f2py boundary: plain arrays (explicit or, where a routine takes whole
+!> groups, assumed shape, checked here) and integer error codes.
 !>
 !> Nothing here holds state; every generator state and particle array is
 !> owned by the Python caller. Error codes (ierr) are granf_codes' ierr_*.
@@ -10,7 +11,7 @@ module granf_api
   use granf_rng, only: rng_seed, rng_jump, rng_uniform, rng_unit_vectors, rng_next
   use granf_maxwell, only: maxwellian_velocities
   use granf_collide, only: scatter_impulse, binary_collision, candidate_pair
-  use granf_dsmc, only: advance_replica, flow_free, flow_cooling
+  use granf_dsmc, only: advance_replica, call_t, replica_t, flow_free, flow_cooling
   implicit none
   private
   public :: seed_streams, uniform_draws, unit_vector_draws, maxwellian_init, scatter_draws, collide_pairs, &
@@ -140,67 +141,72 @@ contains
   !> arrays, so results do not depend on the thread count. The call releases
   !> the GIL (f2py threadsafe): it touches no Python object, so other Python
   !> threads (a second run, a Dask worker's event loop) go on meanwhile.
-  subroutine dsmc_advance(n1, n2, ntot, nrep, v, state, g_max, carry, thermostat, mass, restitution, rate, &
-                          shear_rate, dt, nsteps, sample_every, flow, measure, nsamples, threads, &
-                          moments, energy_change, counters, effects, ierr)
+  !> Advance every replica by sizes(3) steps (granf_dsmc's advance_replica),
+  !> the replicas spread over sizes(7) OpenMP threads, the GIL released.
+  !> The arrays' last dimension is the replica; sizes, physics, replica and
+  !> tallies are groups of what granf_dsmc's call_t and replica_t hold:
+  !>   sizes   = n1, n2, nsteps, sample_every, flow, measure, threads
+  !>   physics = mass(2), restitution(3), rate(3), shear_rate, dt
+  !>   replica = g_max(3), carry(3), the cooling thermostat's energy (0: not yet set)
+  !>   tallies = counters (3, 3) in column order, then effects (n_effects), written
+  !> moments (6, 2, S, R) and energy_change (2, S, R) are written, S = nsteps / sample_every.
+  subroutine dsmc_advance(sizes, physics, v, stream, replica, moments, energy_change, tallies, ierr)
     !f2py threadsafe
-    integer(i4), intent(in) :: n1, n2, ntot, nrep, nsteps, sample_every, flow, measure, nsamples, threads
-    real(dp), intent(inout) :: v(3, ntot, nrep)
-    integer(i8), intent(inout) :: state(4, nrep)
-    real(dp), intent(inout) :: g_max(3, nrep), carry(3, nrep)
-    real(dp), intent(inout) :: thermostat(nrep)       ! the cooling thermostat's energy (0: not yet set)
-    real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
-    real(dp), intent(out) :: moments(6, 2, nsamples, nrep)
-    real(dp), intent(out) :: energy_change(2, nsamples, nrep)
-    integer(i8), intent(out) :: counters(3, 3, nrep)
-    integer(i8), intent(out) :: effects(5, nrep)      ! (n_effects, nrep): a literal for f2py
-    integer(i4), intent(out) :: ierr
-    integer :: r
-    integer(i8) :: stream_own(4), counters_own(3, 3), effects_own(n_effects)
-    real(dp) :: g_own(3), carry_own(3), target_own
+    ! Kinds as intrinsic expressions (= granf_kinds' i4, dp, i8): f2py's wrapper
+    ! of an assumed-shape routine sees this routine alone, not granf_kinds.
+    integer(selected_int_kind(9)), intent(in) :: sizes(7)
+    real(kind(1.0d0)), intent(in) :: physics(10)
+    real(kind(1.0d0)), intent(inout), contiguous :: v(:, :, :)
+    integer(selected_int_kind(18)), intent(inout) :: stream(:, :)
+    real(kind(1.0d0)), intent(inout) :: replica(:, :)
+    real(kind(1.0d0)), intent(inout) :: moments(:, :, :, :)
+    real(kind(1.0d0)), intent(inout) :: energy_change(:, :, :)
+    integer(selected_int_kind(18)), intent(inout) :: tallies(:, :)
+    integer(selected_int_kind(9)), intent(out) :: ierr
+    integer :: r, nrep, nsamples, threads
+    type(call_t) :: run
+    type(replica_t) :: own
 
     ierr = ierr_ok
-    moments = 0.0_dp
-    energy_change = 0.0_dp
-    counters = 0_i8
-    effects = 0_i8
-    if (n1 < 2 .or. n2 < 2 .or. ntot /= n1 + n2 .or. nrep < 1 .or. size(effects, 1) /= n_effects) then
+    run = call_t(sizes(1), sizes(2), sizes(3), sizes(4), sizes(5), sizes(6), physics(1:2), physics(3:5), &
+                 physics(6:8), physics(9), physics(10))
+    threads = sizes(7)
+    nrep = size(v, 3)
+    nsamples = size(moments, 3)
+    if (run%n1 < 2 .or. run%n2 < 2 .or. size(v, 1) /= 3 .or. size(v, 2) /= run%n1 + run%n2 .or. nrep < 1 .or. &
+        any(shape(stream) /= [4, nrep]) .or. any(shape(replica) /= [7, nrep]) .or. &
+        any(shape(moments) /= [6, 2, nsamples, nrep]) .or. any(shape(energy_change) /= [2, nsamples, nrep]) .or. &
+        any(shape(tallies) /= [9 + n_effects, nrep])) then
       ierr = ierr_size
-    else if (any(.not. (mass > 0.0_dp))) then
+    else if (any(.not. (run%mass > 0.0_dp))) then
       ierr = ierr_mass
-    else if (.not. (dt > 0.0_dp) .or. nsteps < 0 .or. sample_every < 1 .or. &
-             nsamples /= nsteps / sample_every .or. flow < flow_free .or. flow > flow_cooling .or. &
-             measure < 0 .or. measure > 3 .or. &
-             any(.not. (restitution > 0.0_dp .and. restitution <= 1.0_dp)) .or. any(rate < 0.0_dp)) then
+    else if (.not. (run%dt > 0.0_dp) .or. run%nsteps < 0 .or. run%sample_every < 1 .or. &
+             nsamples /= run%nsteps / run%sample_every .or. run%flow < flow_free .or. run%flow > flow_cooling .or. &
+             run%measure < 0 .or. run%measure > 3 .or. &
+             any(.not. (run%restitution > 0.0_dp .and. run%restitution <= 1.0_dp)) .or. any(run%rate < 0.0_dp)) then
       ierr = ierr_parameter
     end if
     if (ierr /= ierr_ok) return
+    moments = 0.0_dp
+    energy_change = 0.0_dp
+    tallies = 0_i8
 
     ! Each replica's generator state, bounds, carries and counters are copied
-    ! to the thread's own variables for the call: in the shared arrays the
+    ! to the thread's own replica_t for the call: in the shared arrays the
     ! columns of neighbouring replicas share cache lines, and every random
     ! draw writing to them would bounce the line between cores (measured:
     ! two threads slower than one).
     !$omp parallel do schedule(static, 1) num_threads(max(threads, 1)) default(none) &
-    !$omp   shared(nrep, state, g_max, carry, thermostat, v, n1, n2, mass, restitution, rate, shear_rate, dt, nsteps, &
-    !$omp          sample_every, flow, measure, moments, energy_change, counters, effects) &
-    !$omp   private(r, stream_own, g_own, carry_own, target_own, counters_own, effects_own)
+    !$omp   shared(nrep, run, stream, replica, v, moments, energy_change, tallies) private(r, own)
     do r = 1, nrep
-      stream_own = state(:, r)
-      g_own = g_max(:, r)
-      carry_own = carry(:, r)
-      target_own = thermostat(r)
-      counters_own = 0_i8
-      effects_own = 0_i8
-      call advance_replica(stream_own, v(:, :, r), n1, n2, mass, restitution, rate, shear_rate, dt, &
-                           nsteps, sample_every, flow, measure, g_own, carry_own, target_own, moments(:, :, :, r), &
-                           energy_change(:, :, r), counters_own, effects_own)
-      state(:, r) = stream_own
-      g_max(:, r) = g_own
-      carry(:, r) = carry_own
-      thermostat(r) = target_own
-      counters(:, :, r) = counters_own
-      effects(:, r) = effects_own
+      own = replica_t(stream(:, r), replica(1:3, r), replica(4:6, r), replica(7, r), 0_i8, 0_i8)
+      call advance_replica(run, own, v(:, :, r), moments(:, :, :, r), energy_change(:, :, r))
+      stream(:, r) = own%stream
+      replica(1:3, r) = own%g_max
+      replica(4:6, r) = own%carry
+      replica(7, r) = own%energy_target
+      tallies(1:9, r) = reshape(own%counters, [9])
+      tallies(10:, r) = own%effects
     end do
     !$omp end parallel do
   end subroutine dsmc_advance

@@ -26,41 +26,57 @@ module granf_dsmc
   use granf_measure, only: second_moments, trace_moments, kinetic_energy
   implicit none
   private
-  public :: advance_replica, flow_free, flow_shear, flow_cooling, measure_tensor, measure_energy
+  public :: advance_replica, call_t, replica_t, flow_free, flow_shear, flow_cooling, measure_tensor, measure_energy
 
   integer, parameter :: flow_free = 0, flow_shear = 1, flow_cooling = 2
   !> Bits of `measure`: the full pressure tensor (else the temperatures only),
   !> and the collisional energy (for the cooling rates).
   integer, parameter :: measure_tensor = 1, measure_energy = 2
 
+  !> What one call does to every replica: the species' sizes, the steps and
+  !> their sampling, the flow, what is measured, and the physics (masses,
+  !> restitution and collision-rate factors per pair (1,1), (2,2), (1,2),
+  !> the shear rate and the time step).
+  type :: call_t
+    integer :: n1 = 0, n2 = 0, nsteps = 0, sample_every = 1, flow = flow_free, measure = 0
+    real(dp) :: mass(2) = 0.0_dp, restitution(3) = 1.0_dp, rate(3) = 0.0_dp, shear_rate = 0.0_dp, dt = 0.0_dp
+  end type call_t
+
+  !> What a replica carries from one call to the next besides its velocities:
+  !> its generator state (xoshiro256**), the pair bounds on |g| and the
+  !> carried fractions of a candidate, the cooling thermostat's energy (0
+  !> until the first call takes the current one: kept by the caller, so a
+  !> trajectory does not depend on how its steps are split into calls), and
+  !> its counters (candidates, collisions, bound exceeded) x pair and effects
+  !> (positions: granf_codes' effect_*).
+  type :: replica_t
+    integer(i8) :: stream(4) = 0_i8
+    real(dp) :: g_max(3) = 0.0_dp, carry(3) = 0.0_dp, energy_target = 0.0_dp
+    integer(i8) :: counters(3, 3) = 0_i8, effects(n_effects) = 0_i8
+  end type replica_t
+
 contains
 
-  !> Advance `nsteps` steps of length dt; every `sample_every` steps store the
-  !> species' second moments and the energy each species gained in collisions
-  !> since the previous sample (per particle).
-  !> `effects` counts what was done (positions: granf_codes' effect_*).
-  !> `stream` is the replica's generator state (xoshiro256**).
-  !> `energy_target` is the cooling thermostat's total kinetic energy; 0 on
-  !> the first call, which takes the current one. Kept by the caller, so a
-  !> trajectory does not depend on how its steps are split into calls.
-  pure subroutine advance_replica(stream, v, n1, n2, mass, restitution, rate, shear_rate, dt, &
-                                  nsteps, sample_every, flow, measure, g_max, carry, energy_target, &
-                                  moments, energy_change, counters, effects)
-    integer(i8), intent(inout) :: stream(4)
+  !> Advance `run%nsteps` steps of length dt; every `run%sample_every` steps
+  !> store the species' second moments and the energy each species gained in
+  !> collisions since the previous sample (per particle).
+  pure subroutine advance_replica(run, rep, v, moments, energy_change)
+    type(call_t), intent(in) :: run
+    type(replica_t), intent(inout) :: rep
     real(dp), intent(inout), contiguous :: v(:, :)
-    integer, intent(in) :: n1, n2, nsteps, sample_every, flow, measure
-    real(dp), intent(in) :: mass(2), restitution(3), rate(3), shear_rate, dt
-    real(dp), intent(inout) :: g_max(3), carry(3), energy_target
     real(dp), intent(out) :: moments(:, :, :)        ! (6, 2, nsamples)
     real(dp), intent(out) :: energy_change(:, :)     ! (2, nsamples)
-    integer(i8), intent(inout) :: counters(3, 3)     ! (candidates, collisions, exceeded) x pair
-    integer(i8), intent(inout) :: effects(n_effects)
     integer :: step, sample, f1, f2, n, p
     real(dp) :: de(2), de_step(2), e_species(2), strain
     logical :: tensor, account
     type(pair_t) :: pairs(3)       ! (1,1), (2,2), (1,2)
     type(tally_t) :: tally(3)
 
+    associate (n1 => run%n1, n2 => run%n2, nsteps => run%nsteps, sample_every => run%sample_every, &
+               flow => run%flow, measure => run%measure, mass => run%mass, restitution => run%restitution, &
+               rate => run%rate, shear_rate => run%shear_rate, dt => run%dt, stream => rep%stream, &
+               g_max => rep%g_max, carry => rep%carry, energy_target => rep%energy_target, &
+               counters => rep%counters, effects => rep%effects)
     tensor = iand(measure, measure_tensor) /= 0
     account = iand(measure, measure_energy) /= 0
     n = n1 + n2
@@ -131,6 +147,7 @@ contains
       counters(:, p) = [tally(p)%candidates, tally(p)%collisions, tally(p)%exceeded]
     end do
     effects(effect_energy) = effects(effect_energy) + sum(tally%accounted)
+    end associate
   end subroutine advance_replica
 
 end module granf_dsmc

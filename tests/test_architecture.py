@@ -188,3 +188,22 @@ def test_comments_carry_no_timings():
     found = [f"{p.relative_to(_REPO)}:{n}: {text.strip()}" for p in _sources("granf", "theory", "fortran")
              for n, text in _comment_text(p) if _TIMING.search(text)]
     assert found == [], "\n".join(found)
+
+
+def _fortran_procedures(text: str):
+    """(name, dummy arguments) of every subroutine and function, continuation lines joined."""
+    import re
+    joined = re.sub(r"&[ \t]*(!.*)?\n[ \t]*&?", " ", text)
+    for m in re.finditer(r"^[ \t]*(?:(?:pure|elemental|recursive|impure)[ \t]+)*(subroutine|function)[ \t]+(\w+)"
+                         r"[ \t]*\(([^)]*)\)", joined, flags=re.M | re.I):
+        yield m.group(2), [a.strip() for a in m.group(3).split(",") if a.strip()]
+
+
+def test_no_fortran_procedure_takes_more_than_ten_arguments():
+    """The kernel's and the theory's entry points take derived types or
+    grouped arrays (stdlib's style), never long argument lists."""
+    sources = sorted((_REPO / "fortran").glob("*.f90")) + sorted((_REPO / "tests" / "fortran").glob("*.f90"))
+    seen = {name: args for p in sources for name, args in _fortran_procedures(p.read_text())}
+    assert "dsmc_advance" in seen and "advance_replica" in seen and len(seen) > 20     # the parser sees them
+    long = {name: len(args) for name, args in seen.items() if len(args) > 10}
+    assert long == {}

@@ -229,12 +229,19 @@ _PRIOR_K = 25.0         # where the theory gives no prior: K of gamma at mu = 10
 _SCARCE_SHARE, _SCARCE = 0.25, 0.85
 
 
-class _Prior:           # what model.prior_variance reads of a run, from a theory state
-    def __init__(self, state):
-        self.mixture = state.mixture
+class _Prior:           # what model.prior_variance reads of a run, from the first-Sonine state
+    def __init__(self, mixture: Mixture, state):
+        self.mixture = mixture
         self.values = state.values
-        self.species = [{"T_over_T": sp.T_over_T, "P_xx": sp.P[0][0], "P_yy": sp.P[1][1], "P_zz": sp.P[2][2],
-                         "P_xy": sp.P[0][1]} for sp in state.species]
+        self.species = []
+        for sp in state.species:
+            t = sp["T_over_T"]      # P_i* = P_i / (x_i p): T_i/T on the diagonal where the state is isotropic
+            given = sp.keys() if hasattr(sp, "keys") else [k for k in _TENSOR if hasattr(sp, k)]
+            self.species.append({"T_over_T": t, "P_xx": t, "P_yy": t, "P_zz": t, "P_xy": 0.0,
+                                 **{k: sp[k] for k in _TENSOR if k in given}})
+
+
+_TENSOR = ("P_xx", "P_yy", "P_zz", "P_xy")
 
 
 def predicted_work(mixture: Mixture, flow: str, observables: Iterable[str], tolerance: float,
@@ -244,13 +251,13 @@ def predicted_work(mixture: Mixture, flow: str, observables: Iterable[str], tole
     main run's replicas, from the error constants K_X = 2 tau_X sigma_X^2
     that the first-Sonine state predicts (a plan's estimate; the pilot then
     measures them)."""
-    from .. import methods
+    from .. import theory
     from ..theory.relaxation import relaxation_time
     from .model import prior_variance
     obs = tuple(observables)
     ks = []
     try:
-        prior = _Prior(methods.get("sonine").solve(mixture, flow))
+        prior = _Prior(mixture, theory.solve(mixture) if flow == "shear" else theory.cooling(mixture))
     except InputError:
         prior = None
     slow = relaxation_time(mixture, flow) or 1.0

@@ -378,12 +378,19 @@ class Simulation:
                 FLOW_CODES[self.flow])
         t0 = _time.perf_counter()
         if self.engine == "fortran":
-            moments, energy, counters, effects, ierr = _api.dsmc_advance(
-                n1=u.n1, n2=u.n2, v=self.velocities, state=self.state, g_max=self.g_max, carry=self.carry,
-                thermostat=self.thermostat, mass=args[0], restitution=args[1], rate=args[2], shear_rate=args[3], dt=dt, nsteps=nsteps,
-                sample_every=sample_every, flow=args[7], measure=measure, nsamples=nsamples, threads=self.threads)
+            # the kernel's groups (fortran/granf_api.f90, dsmc_advance): sizes, physics, each replica's carried state
+            r = self.replicas
+            sizes = np.array([u.n1, u.n2, nsteps, sample_every, args[7], measure, self.threads], dtype=np.int32)
+            physics = np.array([*args[0], *args[1], *args[2], args[3], dt], dtype=np.float64)
+            replica = np.asfortranarray(np.vstack([self.g_max, self.carry, self.thermostat[None, :]]))
+            moments = np.zeros((6, 2, nsamples, r), order="F")
+            energy = np.zeros((2, nsamples, r), order="F")
+            tallies = np.zeros((9 + len(EFFECTS), r), dtype=np.int64, order="F")
+            ierr = _api.dsmc_advance(sizes, physics, self.velocities, self.state, replica, moments, energy, tallies)
             _check_ierr(ierr, "dsmc")
-            self.effects += effects.sum(axis=1)
+            self.g_max[...], self.carry[...], self.thermostat[...] = replica[0:3], replica[3:6], replica[6]
+            counters = tallies[:9].reshape(3, 3, r, order="F")
+            self.effects += tallies[9:].sum(axis=1)
         else:   # the reference engine always measures everything and counts no effects
             moments, energy, counters = self._numpy.advance(u.n1, u.n2, self.velocities, self.g_max,
                                                             self.carry, *args, nsamples)

@@ -53,15 +53,19 @@ _TOL = 1e-9   # a relative Newton step this small is followed by one last step, 
 _START_TOL = 1e-4   # the same for a state that only starts another closure's Newton
 
 
+def _named(z):
+    """(the closure's unknowns, log gamma): z holds log gamma last."""
+    *unknowns, log_gamma = z
+    return unknowns, log_gamma
+
+
 def _scale(z):
     """Per-unknown scale of a Newton step: |z_k|, floored at 1e-3 of the
     largest anisotropy for C, a2 and a* (a component can vanish by symmetry),
     and at 1e-6 for log gamma (an absolute step of 1e-15 there is round-off in gamma)."""
-    z = np.abs(np.asarray(z))
-    floor = 1e-3 * np.max(z[:-1], axis=0)
-    scale = np.maximum(z, floor)
-    scale[-1] = np.maximum(z[-1], 1e-6)
-    return scale
+    unknowns, log_gamma = _named(np.abs(np.asarray(z)))
+    floor = 1e-3 * np.max(unknowns, axis=0)
+    return np.array([*(np.maximum(u, floor) for u in unknowns), np.maximum(log_gamma, 1e-6)])
 
 
 _STRICT = "quadratic-a2-strict"          # its starting point: the state it continues
@@ -95,12 +99,12 @@ def _evaluate(lane: Lane, closure: str, z, scalar: bool, jacobian: bool = True):
         R, J = scale_mixture.residuals_and_jacobian(lane, z)
         return R, J.reshape((-1,) + J.shape[2:])
     m = lane.m
-    lg = z[-1]
+    unknowns, lg = _named(z)
     _, _, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
     rates = _sonine.cooling_rates_small_scalar if scalar else _sonine.cooling_rates_small
     z1, z2, _ = rates(th1, th2, *lane.small_args, d1, d2)
     out = _functions(closure, scalar)(th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12,
-                                       z1, z2, *_pairs(lane, th1, th2, scalar), *z[:-1])
+                                       z1, z2, *_pairs(lane, th1, th2, scalar), *unknowns)
     n = len(_closures.RESIDUALS[closure])
     return out[:n], (out[n:] if jacobian else None)
 

@@ -8,8 +8,8 @@ program debug_driver
                        collide_pairs, dsmc_advance, kernel_codes
   implicit none
   integer(i4), parameter :: n1 = 40, n2 = 24, ntot = n1 + n2, nrep = 3, nsteps = 30, every = 5
-  integer(i8) :: state(4, nrep), counters(3, 3, nrep), effects(5, nrep)
-  real(dp) :: v(3, ntot, nrep), g_max(3, nrep), carry(3, nrep), thermostat(nrep), moments(6, 2, nsteps / every, nrep)
+  integer(i8) :: state(4, nrep), tallies(14, nrep)
+  real(dp) :: v(3, ntot, nrep), replica(7, nrep), moments(6, 2, nsteps / every, nrep)
   real(dp) :: energy(2, nsteps / every, nrep), u(7), e(3, 5), h(3, 4), vk(3, 3), vl(3, 3), dk(3), dl(3)
   real(dp) :: p_before(3), p_after(3)
   integer(i4) :: ierr, flow, r, codes(5), positions(5)
@@ -36,16 +36,15 @@ program debug_driver
       call maxwellian_init(state(:, r), n2, 0.7_dp, 1.0_dp, v(:, n1 + 1:ntot, r), ierr)
     end do
     p_before = 0.3_dp * sum(v(:, 1:n1, 1), dim=2) + 0.7_dp * sum(v(:, n1 + 1:ntot, 1), dim=2)
-    g_max = 5.0_dp
-    carry = 0.0_dp
-    thermostat = 0.0_dp
-    call dsmc_advance(n1, n2, ntot, nrep, v, state, g_max, carry, thermostat, [0.3_dp, 0.7_dp], [0.7_dp, 0.8_dp, 0.9_dp], &
-                      [0.5_dp, 0.6_dp, 0.7_dp], merge(1.0_dp, 0.0_dp, flow == 1), 0.05_dp, nsteps, every, flow, 3, &
-                      nsteps / every, 2, moments, energy, counters, effects, ierr)
+    replica(1:3, :) = 5.0_dp          ! the pair bounds on |g|
+    replica(4:7, :) = 0.0_dp          ! the carries, the thermostat's energy
+    call dsmc_advance([n1, n2, nsteps, every, flow, 3, 2], [0.3_dp, 0.7_dp, 0.7_dp, 0.8_dp, 0.9_dp, 0.5_dp, 0.6_dp, &
+                      0.7_dp, merge(1.0_dp, 0.0_dp, flow == 1), 0.05_dp], v, state, replica, moments, energy, tallies, &
+                      ierr)
     call check(ierr == 0, "dsmc_advance")
     call check(all(abs(v) < huge(1.0_dp)) .and. all(moments(1:3, :, :, :) > 0.0_dp), "finite state, positive T")
     ! one species may gain energy from the other; the mixture loses it
-    call check(all(counters(2, :, :) > 0_i8) .and. all(n1 * energy(1, :, :) + n2 * energy(2, :, :) <= 1e-12_dp), &
+    call check(all(tallies(2:9:3, :) > 0_i8) .and. all(n1 * energy(1, :, :) + n2 * energy(2, :, :) <= 1e-12_dp), &
                "collisions, energy lost")
     if (flow /= 1) then   ! shear exchanges x-momentum with the walls' frame; the others conserve it
       p_after = 0.3_dp * sum(v(:, 1:n1, 1), dim=2) + 0.7_dp * sum(v(:, n1 + 1:ntot, 1), dim=2)
