@@ -138,6 +138,22 @@ def test_granf_cost_quick_reports_every_method_with_its_fit(tmp_path):
     floor = d["first_sonine_model_error"]["gamma"]
     assert floor["relative"] > 3 * floor["relative_err"]   # the first-Sonine gamma is measurably off at alpha = 0.75
     assert fig.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # the figure as a referee reads it: no symbol on another (seeds of one budget at one
+    # symbol, theories of the same cost and error side by side)
+    import matplotlib.pyplot as plt
+    from granf import Mixture
+    from granf.accuracy import figure as cost_figure
+    from granf.accuracy.cost import CostReport
+    from figure_checks import off_the_page, overlapping_symbols
+    report = CostReport(Mixture(**d["mixture"]), tuple(d["observables"]), d["methods"], d["biases"], d["transient"],
+                        d["error_model"], d["first_sonine_model_error"], d["seconds"], d["quick"], d["notes"],
+                        d["series_radius"], d["seconds_model"], d["target"])
+    drawn = cost_figure.figure(report)
+    try:
+        drawn.canvas.draw()
+        assert overlapping_symbols(drawn) == [] and off_the_page(drawn) == []
+    finally:
+        plt.close(drawn)
     assert d["transient"]["reduced_time_median"] > 0 and math.isfinite(d["seconds"])
 
 

@@ -16,6 +16,8 @@ from granf import scenes
 from granf.scenes import builtin_names, figures
 from granf.scenes.run import SceneResult
 
+from figure_checks import overlapping_symbols
+
 ROOT = Path(__file__).resolve().parent.parent
 GALLERY = [n for n in builtin_names() if scenes.load(n).output.figure.kind == "curves"]
 
@@ -98,18 +100,7 @@ def test_every_text_and_legend_fits_on_the_figure(drawn, name):
 def test_no_dsmc_symbol_lies_on_another(drawn, name):
     """Symbols of a panel (DSMC, its residuals, the printed values) at least
     0.9 symbol widths apart, centre to centre, at the default size."""
-    fig = drawn[name]
-    for ax in fig.axes:
-        centres, sizes = [], []
-        for line in ax.get_lines():
-            if line.get_marker() in (None, "None", "none", "") or line.get_linestyle() not in ("None", "none", ""):
-                continue
-            pts = line.get_transform().transform(np.column_stack([line.get_xdata(), line.get_ydata()]).astype(float))
-            centres += list(pts)
-            sizes += [line.get_markersize() * fig.dpi / 72] * len(pts)
-        for (p, a), (q, b) in itertools.combinations(zip(centres, sizes), 2):
-            gap = np.hypot(*(p - q))
-            assert gap >= 0.9 * (a + b) / 2, f"{name}: two symbols {gap:.1f} px apart, each {a:.1f} px wide"
+    assert overlapping_symbols(drawn[name]) == [], name
 
 
 def _lightness(colour) -> float:
@@ -142,3 +133,26 @@ def test_a_theory_only_figure_lists_no_dsmc_in_its_legend():
         plt.close(fig)
     assert labels and not any("DSMC" in t for t in labels)
     assert all(m in (None, "None", "none", "") for m in markers)
+
+
+def test_theories_of_the_same_cost_and_error_are_drawn_side_by_side():
+    """The cost figure's rule: a theory's symbol on another's moves right by
+    a symbol's width, its model-error bar with it; one elsewhere stays."""
+    import matplotlib.pyplot as plt
+    from granf.accuracy.figure import _side_by_side
+    fig, ax = plt.subplots()
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlim(1e-3, 1e2)
+    ax.set_ylim(1e-5, 1)
+    first = ax.plot([5e-3], [5e-3], "X", ms=8)[0]
+    second = ax.plot([5.2e-3], [5.1e-3], "D", ms=6)[0]
+    bar = ax.plot([5.2e-3] * 2, [1e-5, 1e-2])[0]
+    apart = ax.plot([1.0], [1e-3], "*", ms=10)[0]
+    try:
+        assert _side_by_side(fig, ax, [(first, []), (second, [bar]), (apart, [])])
+        assert first.get_xdata()[0] == pytest.approx(5e-3) and apart.get_xdata()[0] == pytest.approx(1.0)
+        assert second.get_xdata()[0] > 5.2e-3 and bar.get_xdata()[0] == second.get_xdata()[0]
+        assert overlapping_symbols(fig) == []
+    finally:
+        plt.close(fig)

@@ -12,14 +12,16 @@ biases as bands of their uncertainty. Log-log, 1e-5 to 1, with a grid."""
 from __future__ import annotations
 
 import math
+import statistics
 from typing import Any
 
 from ..figure_bytes import figure_bytes
 
-__all__ = ["draw"]
+__all__ = ["draw", "figure"]
 
 _STYLE: dict[str, dict[str, Any]] = {
-    "dsmc": dict(marker="o", linestyle="none", color="black", mfc="none", label="DSMC standard error (budget ladder)"),
+    "dsmc": dict(marker="o", linestyle="none", color="black", mfc="none",
+                 label="DSMC standard error (the seeds' median; line: their range)"),
     "series": dict(marker="s", linestyle="none", color="black", mfc="none", label="series (error vs DSMC)"),
     "pade": dict(marker="^", linestyle="none", color="black", mfc="none", label="Padé (error vs DSMC)"),
     "theory": dict(marker="*", linestyle="none", color="black", ms=10, label="first Sonine (error vs DSMC)"),
@@ -45,6 +47,29 @@ def _style(name: str) -> dict:
     return dict(marker="D", linestyle="none", color="0.25", mfc="none", ms=6, label=f"{label} (error vs DSMC)")
 
 
+def _side_by_side(fig, ax, marks) -> bool:
+    """Move each point of a theory's symbols (and a one-point theory's bar)
+    right, a symbol's width at a time, while it lies on one drawn before it;
+    True if any moved."""
+    placed: list = []
+    moved = False
+    for symbol, bars in marks:
+        width = 1.1 * symbol.get_markersize() * fig.dpi / 72
+        xs = []
+        for x, y in zip(symbol.get_xdata(), symbol.get_ydata()):
+            xy = ax.transData.transform((x, y))
+            while any(math.hypot(*(xy - q)) < width for q in placed):
+                xy = xy + (width, 0.0)
+                moved = True
+            xs.append(ax.transData.inverted().transform(xy)[0])
+            placed.append(xy)
+        symbol.set_xdata(xs)
+        if len(xs) == 1:
+            for bar in bars:
+                bar.set_xdata([xs[0], xs[0]])
+    return moved
+
+
 def _dsmc_model(ax, report, k, dsmc) -> None:
     """error(seconds) from the -1/2 law over work and the seconds model,
     solid over the measured range, dashed (marked) beyond it."""
@@ -61,29 +86,51 @@ def _dsmc_model(ax, report, k, dsmc) -> None:
 
 
 def draw(report, fmt: str = "png") -> bytes:
+    import matplotlib.pyplot as plt
+    fig = figure(report)
+    out = figure_bytes(fig, fmt)
+    plt.close(fig)
+    return out
+
+
+def figure(report):
+    """The figure of a CostReport, a matplotlib Figure (the caller closes it)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     obs = list(report.observables)
-    fig, axes = plt.subplots(1, len(obs), figsize=(4.8 * len(obs), 5.4), squeeze=False)
+    fig, axes = plt.subplots(1, len(obs), figsize=(4.8 * len(obs), 6.6), squeeze=False)
+    marks_of: dict[Any, list[tuple[Any, list]]] = {}      # per panel: (a theory's symbol, its model-error bar)
     for ax, k, letter in zip(axes[0], obs, "abcdefgh"):
+        theory_marks = marks_of.setdefault(ax, [])
         for m in (m for m in report.methods if m["observable"] == k):
             if m["name"] == "dsmc":
-                pts = m["points"]
-                ax.plot([p["seconds"] for p in pts], [p["error"] for p in pts], **_STYLE["dsmc"])
+                # the seeds of one budget at one symbol (their median), a line through their
+                # range: symbols of seeds with equal cost would lie on one another
+                rungs: dict[tuple, list] = {}
+                for p in m["points"]:
+                    rungs.setdefault((p["particles"], p["replicas"], p["measure_time"]), []).append(p)
+                for rung in rungs.values():
+                    secs, errs = sorted(p["seconds"] for p in rung), sorted(p["error"] for p in rung)
+                    x = statistics.median(secs)
+                    ax.plot([x, x], [errs[0], errs[-1]], color="black", lw=0.8, zorder=2)
+                    ax.plot([x], [statistics.median(errs)], **_STYLE["dsmc"], zorder=3)
                 if report.seconds_model:
                     _dsmc_model(ax, report, k, m)
                 continue
             pts = [p for p in m["points"] if p.get("error_vs_dsmc") is not None and p.get("full_seconds")]
             if pts:
-                ax.plot([p["full_seconds"] for p in pts], [max(p["error_vs_dsmc"], _Y_RANGE[0]) for p in pts],
-                        **_style(m["name"]))
+                theory_marks.append((ax.plot([p["full_seconds"] for p in pts],
+                                             [max(p["error_vs_dsmc"], _Y_RANGE[0]) for p in pts],
+                                             **_style(m["name"]))[0], []))
             # a theory's calibrated model error at this mixture: a bar from the axis up to it, beside
             # its error against DSMC (the marker)
             for p in (p for p in pts if p.get("model_error") is not None):
-                ax.plot([p["full_seconds"]] * 2, [_Y_RANGE[0], max(p["model_error"], _Y_RANGE[0])],
-                        color="0.55", lw=2.5, alpha=0.6, solid_capstyle="butt", zorder=1,
-                        label="calibrated model error (bar: up to the bound at 90% of mixtures)")
+                theory_marks[-1][1].extend(ax.plot([p["full_seconds"]] * 2,
+                                                   [_Y_RANGE[0], max(p["model_error"], _Y_RANGE[0])],
+                                                   color="0.55", lw=2.5, alpha=0.6, solid_capstyle="butt", zorder=1,
+                                                   label="calibrated model error (bar: up to the bound at 90% of "
+                                                         "mixtures)"))
         me = report.model_error[k]       # the first-Sonine model error, with its uncertainty (DSMC's)
         theory = next((m for m in report.methods if m["name"] == "theory" and m["observable"] == k), None)
         if theory:
@@ -108,11 +155,14 @@ def draw(report, fmt: str = "png") -> bytes:
     for ax in axes[0]:
         for handle, label in zip(*ax.get_legend_handles_labels()):
             entries.setdefault(label, handle)
-    fig.legend(list(entries.values()), list(entries), fontsize=7, frameon=False, loc="lower center", ncol=3)
+    fig.legend(list(entries.values()), list(entries), fontsize=7, frameon=False, loc="lower center", ncol=2,
+               bbox_to_anchor=(0.5, 0.025))
     m = report.mixture
     fig.suptitle(f"What accuracy costs: $\\mu={m.mass_ratio:g}$, $\\delta={m.concentration_ratio:g}$, "
                  f"$w={m.size_ratio:g}$, $\\alpha={m.alpha_12:g}$", fontsize=10)
-    fig.tight_layout(rect=(0, 0.19, 1, 1))
-    out = figure_bytes(fig, fmt)
-    plt.close(fig)
-    return out
+    fig.tight_layout(rect=(0, 0.25, 1, 1))
+    # with the layout fixed, symbols a width apart on the page
+    if any([_side_by_side(fig, ax, marks) for ax, marks in marks_of.items()]):
+        fig.text(0.5, 0.005, "theories of the same cost and error drawn side by side, a symbol's width apart",
+                 ha="center", va="bottom", fontsize=6.5, color="0.3")
+    return fig
