@@ -166,3 +166,28 @@ def test_a_caption_without_dsmc_leaves_out_every_sentence_about_it():
              "alpha_11": 0.5, "alpha_22": 0.5, "alpha_12": 0.5, "gamma": 1.5}]
     text = caption.render(template, rows)
     assert text.startswith("Styles as the paper's caption") and "DSMC" not in text and "{" not in text
+
+
+@pytest.mark.parametrize("field, needle", [
+    ("{cubic a b}", "unknown kind 'cubic'"), ("{gap gamma}", "METHOD Q"),
+    ("{within theory:quadratic gamma alpha=x}", "'x' is not a number"), ("{setting speed}", "tolerance"),
+    ("{gap theory:quadratic gamma colour=1}", "mixture column"), ("{reach T_star initial_temperature=1}", "band"),
+])
+def test_a_bad_caption_field_is_refused_at_load_naming_the_key(capsys, field, needle):
+    from granf_cli import granf_in_process
+    r = granf_in_process(capsys, "plan", "fig5", "--set", f'output.figure.caption="At alpha = 0.5: {field}."')
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1, r.stderr
+    assert "output.figure.caption" in r.stderr and needle in r.stderr
+
+
+def test_a_sentence_the_run_cannot_back_is_left_out_and_said():
+    """DSMC ran but not at the alpha a field asks for: its sentence goes,
+    with a warning that names it; the others stay."""
+    rows = [{"method": m, "mass_ratio": 4.0, "concentration_ratio": 3.0, "size_ratio": 1.0, "alpha_11": 0.5,
+             "alpha_22": 0.5, "alpha_12": 0.5, "gamma": g, "gamma_err": 0.001}
+            for m, g in (("theory:two-temperature", 1.55), ("dsmc", 1.5))]
+    left_out: list[str] = []
+    text = caption.render("At alpha = 0.5 first Sonine is {gap theory:two-temperature gamma alpha=0.5}. "
+                          "At alpha = 0.8 it is {gap theory:two-temperature gamma alpha=0.8}.", rows, left_out=left_out)
+    assert text == "At alpha = 0.5 first Sonine is +3.3%."
+    assert len(left_out) == 1 and "alpha = 0.8" in left_out[0] and "alpha_12': 0.8" in left_out[0]

@@ -33,9 +33,12 @@ from __future__ import annotations
 
 import math
 import re
+import warnings
 from fractions import Fraction
 
-__all__ = ["render", "of_result", "FIELD", "fields", "sentences", "percent", "with_error"]
+from ..errors import GranfWarning
+
+__all__ = ["render", "of_result", "check", "FIELD", "fields", "sentences", "percent", "with_error"]
 
 FIELD = re.compile(r"\{([^{}]*)\}")
 _ABBREVIATIONS = ("Eq.", "Sec.", "Fig.", "Eqs.", "Ref.", "e.g.", "i.e.", "cf.")
@@ -45,6 +48,10 @@ _COLUMN = {"alpha": "alpha_12", "mu": "mass_ratio", "delta": "concentration_rati
 
 class Unavailable(Exception):
     """A field the run's data cannot give (its sentence is left out)."""
+
+
+class _NoDSMC(Unavailable):
+    """The run drew no DSMC: its sentences are left out as a matter of course."""
 
 
 def sentences(text: str) -> list[str]:
@@ -84,6 +91,45 @@ def _number(text: str) -> float:
     return float(Fraction(text))
 
 
+_KEYS = {*_COLUMN, *_COLUMN.values(), "alpha_11", "alpha_22", "initial_temperature"}
+SETTINGS = ("tolerance", "replicas", "particles")
+
+
+def check(template: str) -> str | None:
+    """What is wrong with a caption template's fields, in words, or None: an
+    unknown kind, a missing METHOD or Q, a filter that is not key=number on
+    a mixture column, a setting granf does not know."""
+    for words in fields(template):
+        if not words:
+            return "an empty field {}"
+        kind, args = words[0], words[1:]
+        shown = "{" + " ".join(words) + "}"
+        if kind == "dsmc":
+            if args:
+                return f"{shown}: {{dsmc}} takes nothing"
+            continue
+        if kind == "setting":
+            if len(args) != 1 or args[0] not in SETTINGS:
+                return f"{shown}: a setting is one of {', '.join(SETTINGS)}"
+            continue
+        if kind not in ("gap", "within", "value", "reach"):
+            return f"{shown}: unknown kind {kind!r} (gap, within, value, reach, setting, dsmc)"
+        heads = 1 if kind == "reach" else 2
+        if len(args) < heads or any("=" in a for a in args[:heads]):
+            return f"{shown}: {kind} takes {'Q' if kind == 'reach' else 'METHOD Q'} before its filters"
+        for a in args[heads:]:
+            key, sep, value = a.partition("=")
+            if not sep or key not in _KEYS | ({"band"} if kind == "reach" else set()):
+                return f"{shown}: {a!r} is not key=value on a mixture column ({', '.join(sorted(_KEYS))})"
+            try:
+                _number(value)
+            except (ValueError, ZeroDivisionError):
+                return f"{shown}: {a!r}: {value!r} is not a number"
+        if kind == "reach" and not any(a.startswith("band=") for a in args):
+            return f"{shown}: reach needs band=B"
+    return None
+
+
 def _filters(words: list[str]) -> dict[str, float]:
     out = {}
     for w in words:
@@ -106,6 +152,8 @@ _MIXTURE = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha_11", "alph
 
 
 def _gaps(rows, method: str, q: str, filters: dict) -> list[float]:
+    if not any(r["method"] == "dsmc" for r in rows):
+        raise _NoDSMC("no DSMC")
     dsmc = [r for r in rows if r["method"] == "dsmc" and r.get(q) is not None and _matches(r, filters)]
     theory = [r for r in rows if r["method"] == method and r.get(q) is not None]
     out = []
@@ -123,11 +171,11 @@ def _field(words: list[str], rows, time_series, settings: dict | None) -> str:
     kind, args = words[0], words[1:]
     if kind == "dsmc":
         if not any(r["method"] == "dsmc" for r in rows):
-            raise Unavailable("no DSMC")
+            raise _NoDSMC("no DSMC")
         return ""
     if kind == "setting":
         if settings is None:
-            raise Unavailable("no DSMC")
+            raise _NoDSMC("no DSMC")
         (name,) = args
         v = settings[name]
         if name == "tolerance":
@@ -173,15 +221,19 @@ def _field(words: list[str], rows, time_series, settings: dict | None) -> str:
     raise ValueError(f"caption field {{{' '.join(words)}}}: unknown kind {kind!r}")
 
 
-def render(template: str, rows, time_series=(), settings: dict | None = None) -> str:
+def render(template: str, rows, time_series=(), settings: dict | None = None, left_out: list | None = None) -> str:
     """The caption: each sentence of the template with its fields computed,
-    the sentences whose fields the data cannot give left out."""
+    the sentences whose fields the data cannot give left out (and, but for
+    those about a DSMC the run did not draw, said in `left_out`)."""
     out = []
     for sentence in sentences(" ".join(template.split())):
         try:
             out.append(FIELD.sub(lambda m: _field(m.group(1).split(), rows, time_series, settings), sentence))
-        except Unavailable:
+        except _NoDSMC:
             continue
+        except Unavailable as why:
+            if left_out is not None:
+                left_out.append(f"{sentence[:60]}...: {why}")
     return " ".join(out)
 
 
@@ -193,7 +245,11 @@ def of_result(result) -> str:
     ds = result.scene.methods.dsmc
     ran = ds is not None and any(r["method"] == "dsmc" for r in result.rows)
     settings = {"tolerance": ds.tolerance, "replicas": ds.replicas, "particles": ds.particles} if ran else None
-    text = render(fig.caption, result.rows, result.time_series, settings)
+    left_out: list[str] = []
+    text = render(fig.caption, result.rows, result.time_series, settings, left_out)
+    for why in left_out:        # a caption says nothing it cannot show, and says that it left it out
+        warnings.warn(f"{result.scene.name}: caption sentence left out, its data not in the run: {why}", GranfWarning,
+                      stacklevel=2)
     if ran:
         return text
     from .figures import theory_styles      # the theories in the order the figure draws them

@@ -379,6 +379,10 @@ class Scene:
         for key in ("title", "caption"):
             if not isinstance(full[key], str):
                 self._fail(f"output.figure.{key}", f"must be a string, got {full[key]!r}")
+        from .caption import check as check_caption
+        problem = check_caption(full["caption"])
+        if problem:
+            self._fail("output.figure.caption", problem)
         for key, text in (("output.figure.title", full["title"]), ("description", self.data["description"])):
             problem = _mathtext_problem(text)
             if problem:
