@@ -189,6 +189,9 @@ def render_closures() -> str:
     systems = {name: cl.shear_system(name) for name in cl.CLOSURES}
     out += "UNKNOWNS = " + repr({n: tuple(str(u) for u in cl.unknowns(n)) for n in cl.CLOSURES}) + "\n"
     out += "RESIDUALS = " + repr({n: tuple(systems[n]) for n in cl.CLOSURES}) + "\n\n\n"
+    # Every closure function has a `math` twin: a single solve evaluates one
+    # point per Newton step, and one point costs 1.4-1.8x less through the
+    # twin than through NumPy (benchmarks/bench_scalar.py); curves take NumPy.
     for flavour, suffix in (("numpy", ""), ("math", "_scalar")):
         kind = "(NumPy, broadcasting)" if flavour == "numpy" else "(Python floats)"
         out += function_source("pair_like" + suffix, [th_i, al], like,
