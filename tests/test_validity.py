@@ -142,3 +142,25 @@ def test_the_map_puts_the_tracer_points_in_a_panel_of_their_own():
     tracer = [p for p in pts if validity._tracer(p)]
     assert {(p.mixture["mass_ratio"], p.mixture["concentration_ratio"]) for p in tracer} == \
         {(10.0, 0.01), (10.0, 0.03), (0.1, 0.01)}
+
+
+@pytest.mark.parametrize("data", ["docs/validity/validity.json", "docs/validity-extended/extended.json"])
+def test_the_map_tells_the_families_apart_in_greyscale(data):
+    """Panels (g)-(i): the best closure along every family sampled in alpha,
+    each family its own pair of marker and line style, all in black."""
+    import matplotlib.pyplot as plt
+
+    from granf.scenes import validity
+    rows = json.load(open(data))["rows"]
+    families = {p.family for p in validity.points(rows) if p.sampled_in_alpha and not validity._tracer(p)}
+    fig = validity.figure_rows(rows)
+    try:
+        panels = [ax for ax in fig.axes if (ax.get_gid() or "").startswith("families:")]
+        assert [ax.get_gid() for ax in panels] == [f"families:{q}" for q in validity.FAMILY_QUANTITIES]
+        for ax in panels:
+            lines = [ln for ln in ax.get_lines() if len(ln.get_xdata()) > 1]
+            assert {ln.get_label() for ln in lines} == families
+            marks = {(ln.get_marker(), ln.get_linestyle()) for ln in lines}
+            assert len(marks) == len(lines) and {ln.get_color() for ln in lines} == {"k"}
+    finally:
+        plt.close(fig)

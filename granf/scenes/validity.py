@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from ..figure_bytes import figure_bytes
 
 __all__ = ["OBSERVABLES", "TARGETS", "ALPHA_MIN", "ValidityPoint", "points", "summary", "summary_dict", "draw",
-           "draw_rows", "TRACER_SHARE"]
+           "draw_rows", "figure_rows", "FAMILY_QUANTITIES", "TRACER_SHARE"]
 
 OBSERVABLES = ("gamma", "T_star", "P_xy", "P_yy", "P_zz")
 # The targets for the best closure at alpha >= ALPHA_MIN (relative, and for
@@ -154,6 +154,43 @@ def draw(result) -> bytes:
 
 
 def draw_rows(rows, fmt: str = "svg") -> bytes:
+    import matplotlib.pyplot as plt
+    fig = figure_rows(rows)
+    out = figure_bytes(fig, fmt)
+    plt.close(fig)
+    return out
+
+
+def _alpha_min(p: ValidityPoint) -> float:
+    return min(p.mixture[k] for k in _MIXTURE[3:])
+
+
+# The families' marks (the best closure's panels): a marker and a line style each, in black;
+# the line style steps on each time the markers start again, so 48 families have pairs of their own.
+_FAMILY_MARKERS = ("o", "s", "^", "D", "v", "p", "h", "<", ">", "*", "X", "P")
+_FAMILY_LINES = ("-", "--", ":", "-.")
+FAMILY_QUANTITIES = ("gamma", "T_star", "P_zz")
+
+
+def _families(axes_row, main: list[ValidityPoint], best: str, floor: float) -> None:
+    """The best closure's |theory/DSMC - 1| against alpha along each family
+    of the map (the mixtures that differ only in alpha), one marker and one
+    line style per family, so that families are told apart in greyscale."""
+    fams = sorted({p.family for p in main if p.sampled_in_alpha})
+    for ax, q in zip(axes_row, FAMILY_QUANTITIES):
+        ax.set_gid(f"families:{q}")
+        for i, fam in enumerate(fams):
+            sel = sorted((p for p in main if p.family == fam and math.isfinite(p.relative_error(best, q)[0])),
+                         key=_alpha_min)
+            if not sel:
+                continue
+            ax.plot([_alpha_min(p) for p in sel], [max(100 * abs(p.relative_error(best, q)[0]), floor) for p in sel],
+                    color="k", lw=0.8, ls=_FAMILY_LINES[(i + i // len(_FAMILY_MARKERS)) % len(_FAMILY_LINES)],
+                    marker=_FAMILY_MARKERS[i % len(_FAMILY_MARKERS)], ms=4, mfc="white", mec="k", label=fam)
+
+
+def figure_rows(rows):
+    """The validity map's figure (a matplotlib Figure; the caller closes it)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -163,7 +200,9 @@ def draw_rows(rows, fmt: str = "svg") -> bytes:
     main = [p for p in pts if not _tracer(p)]
     tracer = [p for p in pts if _tracer(p)]
     panels = [(q, main) for q in OBSERVABLES] + [("gamma", tracer)]
-    fig, axes = plt.subplots(2, 3, figsize=(11, 7.2), sharex=True, squeeze=False)
+    by_family = BEST in closures        # a third row: the best closure along each family
+    fig, axes = plt.subplots(3 if by_family else 2, 3, figsize=(11, 11.4 if by_family else 7.2), sharex=True,
+                             squeeze=False)
     floor = 1e-3         # percent: the axis' bottom, below DSMC's resolution
     for ax, (q, sel), letter in zip(axes.flat, panels, "abcdef"):
         alphas = sorted({min(p.mixture[k] for k in _MIXTURE[3:]) for p in sel})
@@ -200,14 +239,30 @@ def draw_rows(rows, fmt: str = "svg") -> bytes:
         ax.set_ylabel(r"|theory/DSMC $-1$| (%)")
         ax.set_xlabel(r"$\alpha_{\min}$")
     handles: dict = {}
-    for ax in axes.flat:
+    for ax in axes.flat[:6]:
         for h, label in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(label, h)
-    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=4, fontsize=8, frameon=False)
-    fig.tight_layout(rect=(0, 0.08, 1, 1))
-    out = figure_bytes(fig, fmt)
-    plt.close(fig)
-    return out
+    if by_family:
+        _families(axes[2], main, BEST, floor)
+        for ax, q, letter in zip(axes[2], FAMILY_QUANTITIES, "ghi"):
+            ax.set_yscale("log")
+            ax.set_ylim(floor, 300)
+            ax.grid(True, which="major", lw=0.3, color="0.8")
+            ax.text(0.03, 0.95, f"({letter}) {_LABELS[q]}: {BEST} by family", transform=ax.transAxes, va="top",
+                    fontsize=9)
+            ax.set_ylabel(r"|theory/DSMC $-1$| (%)")
+            ax.set_xlabel(r"$\alpha_{\min}$")
+    families: dict = {}
+    for h, label in zip(*(axes[2][0].get_legend_handles_labels() if by_family else ([], []))):
+        families.setdefault(label, h)
+    top = fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=4, fontsize=8, frameon=False,
+                     bbox_to_anchor=(0.5, 0.075 if families else 0.0))
+    fig.add_artist(top)
+    if families:
+        fig.legend(list(families.values()), list(families), loc="lower center", ncol=4, fontsize=6.5,
+                   frameon=False, title="(g)-(i): the families (mixtures that differ only in alpha)", title_fontsize=7)
+    fig.tight_layout(rect=(0, 0.14 if families else 0.08, 1, 1))
+    return fig
 
 
 def main(argv=None) -> int:
