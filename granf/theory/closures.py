@@ -39,13 +39,13 @@ from ..errors import InputError
 from ..mixture import Mixture
 from ..vocabulary import BEST_CLOSURE, CLOSURES
 from .equations import LOG_GAMMA_LIMIT, Lane, kinematics, steady_terms
-from .unknowns import SCALE_MIXTURE, unknowns
+from .unknowns import Unknowns, unknowns
 from .shear import TheoryResult, solve, solve_curve
 from .roots import SCAN_POINTS, illinois, physical_range
 
-__all__ = ["A2_RANGE", "CLOSURES", "BEST", "ClosureShear", "ClosureBranch", "ClosureCurve", "ClosureCooling", "solve_closure",
-           "solve_closure_curve", "solve_closure_given_a2", "closure_steady_states", "growth_rate",
-           "cooling_closure"]
+__all__ = ["A2_RANGE", "CLOSURES", "BEST", "Closure", "closure_of", "ClosureShear", "ClosureBranch", "ClosureCurve",
+           "ClosureCooling", "solve_closure", "solve_closure_curve", "solve_closure_given_a2", "closure_steady_states",
+           "growth_rate", "cooling_closure"]
 
 BEST = BEST_CLOSURE
 _MAX_ITERATIONS = 40
@@ -68,17 +68,231 @@ def _scale(z):
     return np.array([*(np.maximum(u, floor) for u in unknowns), np.maximum(log_gamma, 1e-6)])
 
 
-_STRICT = "quadratic-a2-strict"          # its starting point: the state it continues
+# --- the closures as data ---------------------------------------------------------------
+
+class Closure:
+    """A closure's shear equations as data: its unknowns by name (log gamma
+    last), its residuals, how both are evaluated, its trial function's
+    fourth moment and its cooling state. The solvers below ask it, never
+    its name."""
+
+    name: str
+    unknowns: Unknowns
+    residuals: tuple[str, ...]
+    chord = False                 # Newton keeps its last Jacobian once the steps are below 1e-3
+    continued_from: str | None = None    # where Newton fails from first Sonine: through this one's state
+
+    @property
+    def carries_a2(self) -> bool:
+        """The fourth cumulants are unknowns (and <V^4> balances residuals)."""
+        return self.unknowns.has_a2
+
+    def evaluate(self, lane: Lane, z, scalar: bool, jacobian: bool = True):
+        """Residuals R (n) and their Jacobian in the unknowns but log gamma
+        (n x n-1, flattened; None without `jacobian`) at z."""
+        raise NotImplementedError
+
+    def jacobian(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Residuals and their n x n Jacobian at a point z."""
+        raise NotImplementedError
+
+    def jacobian_batch(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Residuals (n, points) and Jacobians (points, n, n) at the points z (n, points)."""
+        raise NotImplementedError
+
+    def stability_jacobian(self, lane: Lane, z: np.ndarray, jac: np.ndarray | None) -> np.ndarray:
+        """dR/dz at a steady state z for its linear stability (jac: Newton's last one, when known)."""
+        return self.jacobian(lane, z)[1] if jac is None else jac
+
+    def fourth_moment(self, theta, cxx, cyy, cxy, a2):
+        """<V^4>_i of the trial function (docs/formulas/closures.md)."""
+        raise NotImplementedError
+
+    def fourth_moment_gradient(self, theta, cxx, cyy, cxy, a2):
+        """d<V^4>_i / d(C_xx, C_yy, C_xy) (an array) and d<V^4>_i / d a2_i."""
+        raise NotImplementedError
+
+    def measured_a2(self, a2, cxx, cyy, cxy):
+        """The fourth cumulant as DSMC measures it, (3/5) (<V^4> - G(M)) / <V^2>^2
+        (granf.dsmc.distribution), from the closure's own a2."""
+        return a2
+
+    def near_elastic(self, lane: Lane):
+        """Where the closure is not evaluated (an array for a curve): nowhere."""
+        return False
+
+    def cooling(self, mixture: Mixture) -> ClosureCooling:
+        raise NotImplementedError
 
 
-def residual_names(closure: str) -> tuple[str, ...]:
+class SonineClosure(Closure):
+    """A closure of the Sonine family (quadratic, quadratic-a2,
+    quadratic-a2-strict): generated code for R and its derived Jacobian in
+    every unknown but log gamma (a forward difference there: the Jacobian's
+    accuracy sets only the speed of convergence, never the root)."""
+
+    def __init__(self, name: str):
+        self.name = name
+        self.unknowns = unknowns(name)
+        self.residuals = _closures.RESIDUALS[name]
+        suffix = name.replace("-", "_")
+        self._shear = getattr(_closures, "shear_" + suffix), getattr(_closures, "shear_" + suffix + "_scalar")
+
+    def evaluate(self, lane: Lane, z, scalar: bool, jacobian: bool = True):
+        m = lane.m
+        unknown_values, lg = _named(z)
+        _, _, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
+        rates = _sonine.cooling_rates_small_scalar if scalar else _sonine.cooling_rates_small
+        z1, z2, _ = rates(th1, th2, *lane.small_args, d1, d2)
+        out = self._shear[scalar](th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12,
+                                  z1, z2, *_pairs(lane, th1, th2, scalar), *unknown_values)
+        n = len(self.residuals)
+        return out[:n], (out[n:] if jacobian else None)
+
+    def jacobian(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        n = z.size
+        R, J = self.evaluate(lane, z, True)
+        R = np.array(R)
+        h = 1e-7 * (1.0 + abs(z[-1]))
+        zp = z.copy()
+        zp[-1] += h
+        Rp = np.array(self.evaluate(lane, zp, True, jacobian=False)[0])
+        jac = np.empty((n, n))
+        jac[:, :-1] = np.reshape(J, (n, n - 1))
+        jac[:, -1] = (Rp - R) / h
+        return R, jac
+
+    def jacobian_batch(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        n, points = z.shape
+        R, J = self.evaluate(lane, z, False)
+        R = np.array([np.broadcast_to(r, (points,)) for r in R])
+        jac = np.empty((points, n, n))
+        jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
+        h = 1e-7 * (1.0 + np.abs(z[-1]))
+        zp = z.copy()
+        zp[-1] += h
+        Rp = np.array([np.broadcast_to(r, (points,)) for r in self.evaluate(lane, zp, False, jacobian=False)[0]])
+        jac[:, :, -1] = ((Rp - R) / h).T
+        return R, jac
+
+    def fourth_moment(self, theta, cxx, cyy, cxy, a2):
+        """The anisotropic Gaussian's (tr M)^2 + 2 tr(M.M), M = (I + C)/(2 theta),
+        plus (15/4) a2 / theta^2 (the a2 S2 term)."""
+        return (3.75 * a2 + cxx * cxx + cxx * cyy + cxy * cxy + cyy * cyy + 3.75) / theta**2
+
+    def fourth_moment_gradient(self, theta, cxx, cyy, cxy, a2):
+        return np.array([2 * cxx + cyy, cxx + 2 * cyy, 2 * cxy]) / theta**2, 3.75 / theta**2
+
+    def cooling(self, mixture: Mixture) -> ClosureCooling:
+        """zeta_1* = zeta_2* with the a2's of (Q4) at each gamma; without a2
+        (C = 0 in cooling) first Sonine's state. The bracket of the
+        first-Sonine root is widened until the difference changes sign."""
+        from .cooling import cooling
+        base = cooling(mixture)
+        if not self.carries_a2:
+            g1, g2 = base.species_T_over_T
+            return ClosureCooling(mixture, self.name, base.gamma, base.zeta_star,
+                                  ({"T_over_T": g1, "zeta": base.zeta_star}, {"T_over_T": g2, "zeta": base.zeta_star}))
+        lane = Lane(mixture, *mixture.alphas)
+
+        def difference(lg):
+            z1, z2, *_ = _cooling_terms(lane, lg)
+            return z1 - z2
+
+        lg0 = math.log(base.gamma)
+        width = 0.05
+        for _ in range(60):
+            lo, hi = lg0 - width, lg0 + width
+            if difference(lo) * difference(hi) < 0:
+                break
+            width *= 2
+        else:
+            raise InputError(f"the {self.name} closure has no homogeneous cooling state for this mixture")
+        lg = illinois(difference, lo, hi)
+        z1, z2, a1, a2, g1, g2 = _cooling_terms(lane, lg)
+        sp = ({"T_over_T": g1, "zeta": z1, "a2": a1}, {"T_over_T": g2, "zeta": z2, "a2": a2})
+        return _checked_cooling(ClosureCooling(mixture, self.name, math.exp(lg), z1, sp))
+
+
+class ScaleMixtureClosure(Closure):
+    """scale-mixture-a2 (granf.theory.scale_mixture): quadratic-a2's unknowns,
+    the pair integrals exact in C, R and every column of its Jacobian from
+    one batch of them; Newton from the first-Sonine state, else through
+    quadratic-a2-strict's."""
+
+    name = "scale-mixture-a2"
+    residuals = scale_mixture.RESIDUALS
+    chord = True
+    continued_from = "quadratic-a2-strict"
+
+    def __init__(self):
+        self.unknowns = unknowns("quadratic-a2")      # the same unknowns, solved with other equations
+
+    def evaluate(self, lane: Lane, z, scalar: bool, jacobian: bool = True):
+        if not jacobian:
+            return scale_mixture.residuals(lane, z), None
+        R, J = scale_mixture.residuals_and_jacobian(lane, z)
+        return R, J.reshape((-1,) + J.shape[2:])
+
+    def jacobian(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return scale_mixture.residuals_and_jacobian(lane, z, log_gamma=True)
+
+    def jacobian_batch(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        R, full = scale_mixture.residuals_and_jacobian(lane, z, log_gamma=True)
+        return R, np.moveaxis(full, -1, 0)
+
+    def stability_jacobian(self, lane: Lane, z: np.ndarray, jac: np.ndarray | None) -> np.ndarray:
+        """Central differences: the slow mode is O(1 - alpha)."""
+        return scale_mixture.stability_jacobian(lane, z)
+
+    def fourth_moment(self, theta, cxx, cyy, cxy, a2):
+        """The anisotropic Gaussian's times (1 + a2)."""
+        return (1 + a2) * (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / theta**2
+
+    def fourth_moment_gradient(self, theta, cxx, cyy, cxy, a2):
+        dc = np.array([2 * cxx + cyy, cxx + 2 * cyy, 2 * cxy]) / theta**2
+        return dc * (1 + a2), (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / theta**2
+
+    def measured_a2(self, a2, cxx, cyy, cxy):
+        """<V^4> = (1 + a2) G(M): (3/5) (<V^4> - G)/<V^2>^2 = a2 (1 + 2 tr(C.C)/15)."""
+        return a2 * (1 + 4 * (cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / 15)
+
+    def near_elastic(self, lane: Lane):
+        return scale_mixture.too_near_elastic(lane)
+
+    def cooling(self, mixture: Mixture) -> ClosureCooling:
+        """Continued from quadratic-a2's state (the same to first order in a2)."""
+        lane = Lane(mixture, *mixture.alphas)
+        _refuse_near_elastic(lane, self)
+        try:
+            linear = closure_of("quadratic-a2").cooling(mixture)
+        except InputError as exc:
+            raise InputError(f"the {self.name} closure has no homogeneous cooling state for this mixture: it is "
+                             f"continued from quadratic-a2's, and {exc}") from None
+        start = (math.log(linear.gamma), float(linear.species[0]["a2"]), float(linear.species[1]["a2"]))
+        u, ok = scale_mixture.cooling_state(lane, start)
+        if not ok:
+            raise InputError(f"the {self.name} closure has no homogeneous cooling state continued from "
+                             "quadratic-a2's for this mixture (Newton's method did not converge)")
+        g1, g2, *_ = kinematics(lane, float(u[0]), True)
+        z1, z2, _, _ = scale_mixture.cooling_balances(lane, *u)
+        sp = ({"T_over_T": g1, "zeta": float(z1), "a2": float(u[1])}, {"T_over_T": g2, "zeta": float(z2), "a2": float(u[2])})
+        return _checked_cooling(ClosureCooling(mixture, self.name, math.exp(u[0]), float(z1), sp))
+
+
+_CLOSURES: dict[str, Closure] = {c.name: c for c in (SonineClosure("quadratic"), SonineClosure("quadratic-a2"),
+                                                     SonineClosure("quadratic-a2-strict"), ScaleMixtureClosure())}
+
+
+def closure_of(name: str) -> Closure:
+    """The closure `name` (quadratic, quadratic-a2, quadratic-a2-strict, scale-mixture-a2)."""
+    _check_closure(name)
+    return _CLOSURES[name]
+
+
+def residual_names(name: str) -> tuple[str, ...]:
     """The residuals of a closure's shear equations, in order."""
-    return scale_mixture.RESIDUALS if closure == SCALE_MIXTURE else _closures.RESIDUALS[closure]
-
-
-def _functions(closure: str, scalar: bool):
-    name = "shear_" + closure.replace("-", "_") + ("_scalar" if scalar else "")
-    return getattr(_closures, name)
+    return closure_of(name).residuals
 
 
 def _pairs(lane: Lane, th1, th2, scalar: bool):
@@ -90,26 +304,12 @@ def _pairs(lane: Lane, th1, th2, scalar: bool):
     return (*like(th1, a11), *unlike(th1, th2, m.mu21, a12), *like(th2, a22), *unlike(th2, th1, m.mu12, a12))
 
 
-def _evaluate(lane: Lane, closure: str, z, scalar: bool, jacobian: bool = True):
-    """Residuals R (n) and their Jacobian in the unknowns but log gamma (n x n-1,
-    flattened; None without `jacobian`) at z = (unknowns..., log gamma)."""
-    if closure == SCALE_MIXTURE:
-        if not jacobian:
-            return scale_mixture.residuals(lane, z), None
-        R, J = scale_mixture.residuals_and_jacobian(lane, z)
-        return R, J.reshape((-1,) + J.shape[2:])
-    m = lane.m
-    unknowns, lg = _named(z)
-    _, _, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
-    rates = _sonine.cooling_rates_small_scalar if scalar else _sonine.cooling_rates_small
-    z1, z2, _ = rates(th1, th2, *lane.small_args, d1, d2)
-    out = _functions(closure, scalar)(th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12,
-                                       z1, z2, *_pairs(lane, th1, th2, scalar), *unknowns)
-    n = len(_closures.RESIDUALS[closure])
-    return out[:n], (out[n:] if jacobian else None)
+def _evaluate(lane: Lane, name: str, z, scalar: bool, jacobian: bool = True):
+    """Closure.evaluate of the closure `name` at z = (unknowns..., log gamma)."""
+    return closure_of(name).evaluate(lane, z, scalar, jacobian)
 
 
-def _start(state, closure: str):
+def _start(state, name: str):
     """Unknowns from a first-Sonine state (SteadyShear or ShearCurve arrays)."""
     if hasattr(state, "species_P_xx"):
         g, pxx, pyy, pxy = state.species_T_over_T, state.species_P_xx, state.species_P_yy, state.species_P_xy
@@ -121,40 +321,27 @@ def _start(state, closure: str):
     values = {f"c{i + 1}_{k}": v for i in range(2) for k, v in zip(("xx", "yy", "xy"), per[i])}
     zero = np.zeros(shape) if shape else 0.0
     values.update(a2_1=zero, a2_2=zero, a_star=state.a_star, log_gamma=np.log(state.gamma))
-    return unknowns(closure).vector(values)
+    return closure_of(name).unknowns.vector(values)
 
 
-def _start_at(lane: Lane, lg: float | np.ndarray, closure: str) -> list:
+def _start_at(lane: Lane, lg: float | np.ndarray, name: str) -> list:
     """Unknowns of the first-Sonine state at log gamma lg (a steady state of
     it when lg is one of its roots), a* from the total balance (2.28)."""
     m = lane.m
     g1, g2, _, _, zt, Pyy1, Pyy2, U1, U2 = steady_terms(lane, lg, np.ndim(lg) == 0)
     a_star = np.sqrt(-1.5 * zt / (m.x1 * U1 + m.x2 * U2))
-    return unknowns(closure).vector({
+    return closure_of(name).unknowns.vector({
         "c1_xx": 1 - 2 * Pyy1 / g1, "c1_yy": Pyy1 / g1 - 1, "c1_xy": a_star * U1 / g1,
         "c2_xx": 1 - 2 * Pyy2 / g2, "c2_yy": Pyy2 / g2 - 1, "c2_xy": a_star * U2 / g2,
         "a_star": a_star, "log_gamma": lg})
 
 
-def _jacobian_scalar(lane: Lane, closure: str, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Residuals and their n x n Jacobian at z: derived in every unknown, a
-    forward difference in log gamma."""
-    n = z.size
-    if closure == SCALE_MIXTURE:          # one batch of the pair integrals for R and every column
-        return scale_mixture.residuals_and_jacobian(lane, z, log_gamma=True)
-    R, J = _evaluate(lane, closure, z, True)
-    R = np.array(R)
-    h = 1e-7 * (1.0 + abs(z[-1]))
-    zp = z.copy()
-    zp[-1] += h
-    Rp = np.array(_evaluate(lane, closure, zp, True, jacobian=False)[0])
-    jac = np.empty((n, n))
-    jac[:, :-1] = np.reshape(J, (n, n - 1))
-    jac[:, -1] = (Rp - R) / h
-    return R, jac
+def _jacobian_scalar(lane: Lane, name: str, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Residuals and their n x n Jacobian at z (Closure.jacobian)."""
+    return closure_of(name).jacobian(lane, z)
 
 
-def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False,
+def _newton_scalar(lane: Lane, name: str, start: list, hold_a2: bool = False,
                    tol: float = _TOL) -> tuple[np.ndarray, bool, np.ndarray]:
     """Newton on the whole system: (z, converged, the Jacobian of the last
     step). Converged means a step within _TOL followed by one more, so that
@@ -165,18 +352,19 @@ def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False,
     a looser one where the root is only a start (one step past a relative
     step of 1e-4 leaves ~1e-8)."""
     z = np.array(start, dtype=float)
-    u = unknowns(closure)
+    c = closure_of(name)
+    u = c.unknowns
     held = (u.a2(1), u.a2(2)) if hold_a2 else ()
-    rows = [k for k, name in enumerate(residual_names(closure)) if not (hold_a2 and name.endswith("_4"))]
+    rows = [k for k, r in enumerate(c.residuals) if not (hold_a2 and r.endswith("_4"))]
     cols = [k for k in range(z.size) if k not in held]
     final = False
     jac = np.full((z.size, z.size), np.nan)
-    chord = False      # scale-mixture-a2: once the steps are small, the last Jacobian is kept (growth_rate
+    chord = False      # Closure.chord: once the steps are small, the last Jacobian is kept (growth_rate
     for _ in range(_MAX_ITERATIONS):      # takes its own there), and each step costs one residual
         if chord:
-            R = np.asarray(scale_mixture.residuals(lane, list(z)))
+            R = np.asarray(c.evaluate(lane, list(z), True, jacobian=False)[0])
         else:
-            R, jac = _jacobian_scalar(lane, closure, z)
+            R, jac = c.jacobian(lane, z)
         step = np.zeros_like(z)
         try:
             step[cols] = np.linalg.solve(jac[np.ix_(rows, cols)], -R[rows])
@@ -188,68 +376,61 @@ def _newton_scalar(lane: Lane, closure: str, start: list, hold_a2: bool = False,
         if final:
             return z, True, jac
         final = bool(np.all(np.abs(step) <= tol * _scale(z)))
-        chord = closure == SCALE_MIXTURE and bool(np.all(np.abs(step) <= 1e-3 * _scale(z)))
+        chord = c.chord and bool(np.all(np.abs(step) <= 1e-3 * _scale(z)))
     return z, False, jac
 
 
-def _moments(lane: Lane, closure: str, z: np.ndarray, a_star: float) -> np.ndarray:
+def _moments(lane: Lane, name: str, z: np.ndarray, a_star: float) -> np.ndarray:
     """The dynamical variables of the moment equations at fixed shear rate a,
     in the order of RESIDUALS: per species T <V_k V_l>_i (xx, yy, zz, xy) and
     T^2 <V^4>_i, with T = (a_star / a*)^2 the temperature in units of the
     steady one (a* = a/nu and nu grows as T^1/2)."""
-    u = unknowns(closure)
+    c = closure_of(name)
+    u = c.unknowns
     _, _, th1, th2, _, _ = kinematics(lane, z[u.log_gamma], True)
     T = (a_star / z[u.a_star]) ** 2
     out = []
     for i, th in ((1, th1), (2, th2)):
         cxx, cyy, cxy = z[u.c(i)]
         out += [T * v / (2 * th) for v in (1 + cxx, 1 + cyy, 1 - cxx - cyy, cxy)]
-        if u.has_a2:
-            out.append(T * T * fourth_moment(closure, th, cxx, cyy, cxy, z[u.a2(i)]))
+        if c.carries_a2:
+            out.append(T * T * c.fourth_moment(th, cxx, cyy, cxy, z[u.a2(i)]))
     return np.array(out)
 
 
-def fourth_moment(closure: str, theta, cxx, cyy, cxy, a2):
-    """<V^4>_i of a closure's trial function (docs/formulas/closures.md):
-    the anisotropic Gaussian's (tr M)^2 + 2 tr(M.M), M = (I + C)/(2 theta),
-    times (1 + a2) for the scale mixture, plus (15/4) a2 / theta^2 for the
-    Sonine closures (their a2 S2 term)."""
-    if closure == SCALE_MIXTURE:
-        return (1 + a2) * (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / theta**2
-    return (3.75 * a2 + cxx * cxx + cxx * cyy + cxy * cxy + cyy * cyy + 3.75) / theta**2
+def fourth_moment(name: str, theta, cxx, cyy, cxy, a2):
+    """<V^4>_i of a closure's trial function (Closure.fourth_moment)."""
+    return closure_of(name).fourth_moment(theta, cxx, cyy, cxy, a2)
 
 
-def _moment_jacobian(lane: Lane, closure: str, z: np.ndarray) -> np.ndarray:
+def _moment_jacobian(lane: Lane, name: str, z: np.ndarray) -> np.ndarray:
     """d_moments/dz at the steady state z (T = 1 there), differentiated by hand
     (tests/test_closures_stability.py checks it against differences of _moments)."""
     m = lane.m
-    u = unknowns(closure)
+    cl = closure_of(name)
+    u = cl.unknowns
     g1, _, th1, th2, _, _ = kinematics(lane, z[u.log_gamma], True)
     dlog_g = (1 - m.x1 * g1, -m.x1 * g1)            # d ln gamma_i / d ln gamma, from (2.25)
     n = z.size
-    Y = _moments(lane, closure, z, z[u.a_star])
+    Y = _moments(lane, name, z, z[u.a_star])
     out = np.zeros((n, n))
     out[:, u.a_star] = -2 / z[u.a_star] * Y          # T = (a*_s/a*)^2
-    per = 5 if u.has_a2 else 4
+    per = 5 if cl.carries_a2 else 4
     for i, th in ((1, th1), (2, th2)):
         rows = slice(per * (i - 1), per * (i - 1) + 4)
         c = u.c(i)
         cxx, cyy, cxy = z[c]
         out[rows, c] = np.array([[1, 0, 0], [0, 1, 0], [-1, -1, 0], [0, 0, 1]]) / (2 * th)
         out[rows, u.log_gamma] = Y[rows] * dlog_g[i - 1]      # 1/theta_i is proportional to gamma_i
-        if u.has_a2:
+        if cl.carries_a2:
             r = per * (i - 1) + 4
-            out[r, c] = np.array([2 * cxx + cyy, cxx + 2 * cyy, 2 * cxy]) / th**2
-            out[r, u.a2(i)] = 3.75 / th**2
-            if closure == SCALE_MIXTURE:     # (1 + a2)(3.75 + c.c)/theta^2
-                out[r, c] *= 1 + z[u.a2(i)]
-                out[r, u.a2(i)] = (3.75 + cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / th**2
+            out[r, c], out[r, u.a2(i)] = cl.fourth_moment_gradient(th, cxx, cyy, cxy, z[u.a2(i)])
             out[r, u.a_star] *= 2                    # T^2
             out[r, u.log_gamma] = 2 * Y[r] * dlog_g[i - 1]
     return out
 
 
-def growth_rate(lane: Lane, closure: str, z: np.ndarray, jac: np.ndarray | None = None) -> float:
+def growth_rate(lane: Lane, name: str, z: np.ndarray, jac: np.ndarray | None = None) -> float:
     """The largest real part of the eigenvalues of the moment equations
     (Q1, Q2 in time) linearised at the steady state z, in units of nu there;
     negative means linearly stable (perturbations of the shear-plane
@@ -260,14 +441,12 @@ def growth_rate(lane: Lane, closure: str, z: np.ndarray, jac: np.ndarray | None 
     d(T^2 <V^4>_i)/dt = -nu T^2 R_i,4 / theta_i^2 (the residuals' own
     scaling, shear_system), at a fixed dimensional shear rate; at the steady
     state R = 0, so the Jacobian is -D (dR/dz) (dz/dY) with D those factors."""
-    _, _, th1, th2, _, _ = kinematics(lane, z[-1], True)
-    per = 5 if unknowns(closure).has_a2 else 4
+    c = closure_of(name)
+    _, _, th1, th2, _, _ = kinematics(lane, z[c.unknowns.log_gamma], True)
+    per = 5 if c.carries_a2 else 4
     D = np.concatenate([[1 / (2 * th)] * 4 + [1 / th**2] * (per - 4) for th in (th1, th2)])
-    if closure == SCALE_MIXTURE:          # central differences: the slow mode is O(1 - alpha)
-        jac = scale_mixture.stability_jacobian(lane, z)
-    elif jac is None:
-        jac = _jacobian_scalar(lane, closure, z)[1]
-    A = -D[:, None] * np.linalg.solve(_moment_jacobian(lane, closure, z).T, jac.T).T
+    jac = c.stability_jacobian(lane, z, jac)
+    A = -D[:, None] * np.linalg.solve(_moment_jacobian(lane, name, z).T, jac.T).T
     return float(np.max(np.linalg.eigvals(A).real))
 
 
@@ -286,10 +465,11 @@ def _solve_each(jac: np.ndarray, rhs: np.ndarray) -> np.ndarray:
         return out
 
 
-def _newton_vector(lane: Lane, closure: str, start: list, drop: int | None = None) -> tuple[np.ndarray, np.ndarray]:
+def _newton_vector(lane: Lane, name: str, start: list, drop: int | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Newton on every point at once. With `drop` (an index of RESIDUALS),
     log gamma stays fixed and that residual is left out: the reduced system
     of the scan, whose left-out residual is then R(gamma)."""
+    c = closure_of(name)
     shape = np.shape(start[-1])
     z = np.array([np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in start])  # (n, points)
     n, points = z.shape
@@ -297,27 +477,17 @@ def _newton_vector(lane: Lane, closure: str, start: list, drop: int | None = Non
     done = np.zeros(points, bool)
     final = np.zeros(points, bool)
     for _ in range(_MAX_ITERATIONS):
-        if closure == SCALE_MIXTURE and drop is None:    # R and every column from one batch of pair integrals
-            R, full = scale_mixture.residuals_and_jacobian(lane, z, log_gamma=True)
+        if drop is None:
+            R, jac = c.jacobian_batch(lane, z)
             with np.errstate(all="ignore"):
-                step = _solve_each(np.moveaxis(full, -1, 0), -R.T).T
+                step = _solve_each(jac, -R.T).T
         else:
-            R, J = _evaluate(lane, closure, z, False)
+            R, J = c.evaluate(lane, z, False)
             R = np.array([np.broadcast_to(r, (points,)) for r in R])
-            jac = np.empty((points, n, n))
-            jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
-            if drop is None:
-                h = 1e-7 * (1.0 + np.abs(z[-1]))
-                zp = z.copy()
-                zp[-1] += h
-                Rp = np.array([np.broadcast_to(r, (points,)) for r in _evaluate(lane, closure, zp, False, jacobian=False)[0]])
-                jac[:, :, -1] = ((Rp - R) / h).T
-                with np.errstate(all="ignore"):
-                    step = _solve_each(jac, -R.T).T
-            else:
-                step = np.zeros_like(z)
-                with np.errstate(all="ignore"):
-                    step[:-1] = _solve_each(jac[:, keep, :-1], -R[keep].T).T
+            jac = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
+            step = np.zeros_like(z)
+            with np.errstate(all="ignore"):
+                step[:-1] = _solve_each(jac[:, keep, :], -R[keep].T).T
         step[:, done] = 0.0
         z = z + step
         done |= final | ~np.all(np.isfinite(z), axis=0)      # a diverged point ends there, not ok
@@ -328,19 +498,20 @@ def _newton_vector(lane: Lane, closure: str, start: list, drop: int | None = Non
     return z.reshape((n, *shape)), ok.reshape(shape)
 
 
-def _state(lane: Lane, closure: str, z):
-    """Reported quantities from the unknowns: P_i* = gamma_i (I + C_i)."""
+def _state(lane: Lane, name: str, z):
+    """Reported quantities from the unknowns: P_i* = gamma_i (I + C_i), a2_i
+    as DSMC measures it (Closure.measured_a2)."""
     m = lane.m
-    u = unknowns(closure)
+    c = closure_of(name)
+    u = c.unknowns
     lg = z[u.log_gamma]
     g1, g2, *_ = kinematics(lane, lg, np.ndim(lg) == 0)
     a_star = z[u.a_star]
-    a2 = (z[u.a2(1)], z[u.a2(2)]) if u.has_a2 else (0.0 * a_star, 0.0 * a_star)
+    a2 = (z[u.a2(1)], z[u.a2(2)]) if c.carries_a2 else (0.0 * a_star, 0.0 * a_star)
     species = []
     for i, g in ((0, g1), (1, g2)):
         cxx, cyy, cxy = z[u.c(i + 1)]
-        if closure == SCALE_MIXTURE:   # the fourth cumulant as DSMC measures it: <V^4>/(15 s^2) - 1 - 2 tr(C.C)/15
-            a2 = a2[:i] + (a2[i] * (1 + 4 * (cxx * cxx + cxx * cyy + cyy * cyy + cxy * cxy) / 15),) + a2[i + 1:]
+        a2 = a2[:i] + (c.measured_a2(a2[i], cxx, cyy, cxy),) + a2[i + 1:]
         pxx, pyy, pzz, pxy = g * (1 + cxx), g * (1 + cyy), g * (1 - cxx - cyy), g * cxy
         species.append(dict(T_over_T=g, P_xx=pxx, P_yy=pyy, P_zz=pzz, P_xy=pxy, a2=a2[i],
                             zeta=-2 * a_star * pxy / (3 * g)))     # the partial balance (2.19)
@@ -407,7 +578,7 @@ class ClosureShear(TheoryResult):
                "P_zz": self.P_zz, "P_xy": self.P_xy, "zeta_star": self.zeta_star,
                "zeta_1": self.species[0]["zeta"], "zeta_2": self.species[1]["zeta"],
                "species": [dict(s) for s in self.species], "stable": self.stable, "growth_rate": self.growth_rate}
-        if "a2" not in self.closure:
+        if not closure_of(self.closure).carries_a2:
             for s in out["species"]:
                 s.pop("a2")
         if len(self.steady_states) > 1:
@@ -440,36 +611,36 @@ def _check_closure(closure: str) -> None:
         raise InputError(f"closure must be one of {', '.join(CLOSURES[1:])}, got {closure!r}{why}")
 
 
-def _refuse_near_elastic(lane: Lane, closure: str) -> None:
-    if scale_mixture.too_near_elastic(lane):
-        raise InputError(f"the {closure} closure is not evaluated within {scale_mixture.NEAR_ELASTIC:g} of "
+def _refuse_near_elastic(lane: Lane, c: Closure) -> None:
+    if c.near_elastic(lane):
+        raise InputError(f"the {c.name} closure is not evaluated within {scale_mixture.NEAR_ELASTIC:g} of "
                          "elastic (every 1 - alpha_ij): in floating point its collision integrals would lose "
-                         f"their digits there; {_STRICT}, within (1 - alpha)^1/2 of it, is exact there")
+                         f"their digits there; {c.continued_from}, within (1 - alpha)^1/2 of it, is exact there")
 
 
-def _selected(mixture: Mixture, closure: str) -> tuple[Lane, np.ndarray, np.ndarray]:
-    """Newton's method from the first-Sonine state that `solve` selects."""
-    _check_closure(closure)
+def _selected(mixture: Mixture, name: str) -> tuple[Lane, np.ndarray, np.ndarray]:
+    """Newton's method from the first-Sonine state that `solve` selects and,
+    where it does not converge from there, through the state of the
+    closure's continued_from (scale-mixture-a2 through quadratic-a2-strict's:
+    over 1035 grid mixtures, mass ratios 0.01-1000, alphas 0.5-0.99999, each
+    path converged where the other did not for some, and both to the same
+    root wherever both did)."""
+    c = closure_of(name)
     start = solve(mixture)
     lane = Lane(mixture, *mixture.alphas)
-    if closure == SCALE_MIXTURE:
-        _refuse_near_elastic(lane, closure)
-        # From the first-Sonine state (a2 = 0), and where Newton does not converge from there, through
-        # quadratic-a2-strict's state: over 1035 grid mixtures (mass ratios 0.01-1000, alphas 0.5-0.99999)
-        # each path converged where the other did not for some, and both to the same root wherever both did.
-        z, ok, jac = _newton_scalar(lane, closure, _start(start, closure))
-        if not ok:
-            z, ok, jac = _newton_scalar(lane, _STRICT, _start(start, _STRICT), tol=_START_TOL)
-            if ok:
-                z, ok, jac = _newton_scalar(lane, closure, list(z))
-    else:
-        z, ok, jac = _newton_scalar(lane, closure, _start(start, closure))
+    _refuse_near_elastic(lane, c)
+    z, ok, jac = _newton_scalar(lane, name, _start(start, name))
+    if not ok and c.continued_from is not None:
+        via = c.continued_from
+        z, ok, jac = _newton_scalar(lane, via, _start(start, via), tol=_START_TOL)
+        if ok:
+            z, ok, jac = _newton_scalar(lane, name, list(z))
     if not ok:
-        raise InputError(f"the {closure} closure has no steady shear state continued from the first-Sonine one "
+        raise InputError(f"the {name} closure has no steady shear state continued from the first-Sonine one "
                          "for this mixture (Newton's method did not converge)")
-    q = _state(lane, closure, z)
+    q = _state(lane, name, z)
     if not _realizable(q):
-        raise InputError(f"the {closure} steady shear state of this mixture is not realizable: {_why_unrealizable(q)}")
+        raise InputError(f"the {name} steady shear state of this mixture is not realizable: {_why_unrealizable(q)}")
     return lane, z, jac
 
 
@@ -504,13 +675,14 @@ def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: s
     closure's own state. A diagnostic: it tells what (Q1) gets wrong at the
     right a2 from what (Q2) gets wrong about a2. With a2 = (0, 0) it is the
     quadratic closure. growth_rate is nan: a2 is held, not dynamical."""
-    if closure not in ("quadratic-a2", "quadratic-a2-strict", SCALE_MIXTURE):
-        raise InputError(f"closure must carry a2 (quadratic-a2, quadratic-a2-strict or {SCALE_MIXTURE}), got {closure!r}")
+    if not (isinstance(closure, str) and closure in _CLOSURES and _CLOSURES[closure].carries_a2):
+        raise InputError(f"closure must carry a2 ({', '.join(n for n, c in _CLOSURES.items() if c.carries_a2)}), "
+                         f"got {closure!r}")
     if not (isinstance(a2, (tuple, list)) and len(a2) == 2):
         raise InputError(f"a2 must be a pair (a2_1, a2_2), got {a2!r}")
     a2 = (_real_a2("a2[0]", a2[0]), _real_a2("a2[1]", a2[1]))
     lane, z, _ = _selected(mixture, closure)
-    u = unknowns(closure)
+    u = _CLOSURES[closure].unknowns
     z[u.a2(1)], z[u.a2(2)] = a2
     z, ok, _ = _newton_scalar(lane, closure, list(z), hold_a2=True)
     if not ok:
@@ -539,38 +711,40 @@ def _branch(lane: Lane, closure: str, z: np.ndarray, selected: bool) -> ClosureB
                          P_xy=float(q["P_xy"]), growth_rate=rate, stable=rate < 0, selected=selected)
 
 
-def _find_states(lane: Lane, closure: str, selected: np.ndarray) -> list[np.ndarray]:
+def _find_states(lane: Lane, name: str, selected: np.ndarray) -> list[np.ndarray]:
     """The scan of roots.all_roots for a closure: on SCAN_POINTS values of
     log gamma over the first-Sonine physical range, every equation but
     R2_zz is solved at fixed gamma (vectorised Newton from the first-Sonine
     state there); R2_zz is then R(gamma), the trace of species 2's balance,
     > 0 where gamma grows. Each sign change is refined by Newton on the
     whole system; realizable states, one copy each, with the selected one.
-    scale-mixture-a2 (no generated reduced system) continues each of
-    quadratic-a2-strict's states instead."""
-    if closure == SCALE_MIXTURE:      # each of quadratic-a2-strict's states, continued
-        base = _newton_scalar(lane, _STRICT, list(selected))[0]
+    A closure with a continued_from (scale-mixture-a2: no generated reduced
+    system) continues each of that closure's states instead."""
+    c = closure_of(name)
+    if c.continued_from is not None:
+        via = c.continued_from
+        base = _newton_scalar(lane, via, list(selected))[0]
         found = [selected]
-        for y in _find_states(lane, _STRICT, base):
-            x, converged, _ = _newton_scalar(lane, closure, list(y))
-            if (converged and _realizable(_state(lane, closure, x))
+        for y in _find_states(lane, via, base):
+            x, converged, _ = _newton_scalar(lane, name, list(y))
+            if (converged and _realizable(_state(lane, name, x))
                     and all(abs(x[-1] - v[-1]) > 1e-9 * max(1.0, abs(v[-1])) for v in found)):
                 found.append(x)
         return found
     lo, hi = physical_range(lane)
     grid = np.linspace(lo, hi, SCAN_POINTS)[1:-1]      # a* = 0 at the ends
-    drop = _closures.RESIDUALS[closure].index("R2_zz")
+    drop = c.residuals.index("R2_zz")
     with np.errstate(all="ignore"):
-        z, ok = _newton_vector(lane, closure, _start_at(lane, grid, closure), drop=drop)
-        r = np.asarray(_evaluate(lane, closure, z, False)[0][drop])
+        z, ok = _newton_vector(lane, name, _start_at(lane, grid, name), drop=drop)
+        r = np.asarray(c.evaluate(lane, z, False)[0][drop])
     found = [selected]
+    u = c.unknowns
     for k in np.flatnonzero(ok[:-1] & ok[1:] & ((r[:-1] > 0) != (r[1:] > 0))):
         near = k if abs(r[k]) < abs(r[k + 1]) else k + 1
-        x, converged, _ = _newton_scalar(lane, closure, list(z[:, near]))
-        if converged and x[-2] < 0:   # the equations are even in (a*, C_xy): report a* > 0
-            u = unknowns(closure)
+        x, converged, _ = _newton_scalar(lane, name, list(z[:, near]))
+        if converged and x[u.a_star] < 0:   # the equations are even in (a*, C_xy): report a* > 0
             x[[u.c(1)[2], u.c(2)[2], u.a_star]] *= -1
-        if (converged and _realizable(_state(lane, closure, x))
+        if (converged and _realizable(_state(lane, name, x))
                 and all(abs(x[-1] - y[-1]) > 1e-9 * max(1.0, abs(y[-1])) for y in found)):
             found.append(x)
     return found
@@ -612,22 +786,21 @@ def solve_closure_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, clo
                         alpha_12: ArrayLike | None = None) -> ClosureCurve:
     """Vectorised solve_closure (the arguments of solve_curve); points where
     no realizable state is found are NaN with ok False, never a number."""
-    _check_closure(closure)
+    c = closure_of(closure)
     start = solve_curve(mixture, alpha, alpha_11=alpha_11, alpha_22=alpha_22, alpha_12=alpha_12)
     lane = Lane(mixture, start.alpha_11, start.alpha_22, start.alpha_12)
     with np.errstate(all="ignore"):      # a point that diverges ends not ok, said by NaN
-        if closure == SCALE_MIXTURE:     # as _selected: from first Sonine, else through quadratic-a2-strict
-            far = np.broadcast_to(~scale_mixture.too_near_elastic(lane), np.shape(start.gamma))
-            z, ok = _newton_vector(lane, closure, [np.where(far, v, np.nan) for v in _start(start, closure)])
-            ok = ok & far
-            if not ok[far].all():
-                base, strict_ok = _newton_vector(lane, _STRICT, _start(start, _STRICT))
-                retry = far & ~ok & strict_ok
-                again, again_ok = _newton_vector(lane, closure, list(np.where(retry, base, np.nan)))
-                z = np.where(retry & again_ok, again, z)
-                ok = ok | (retry & again_ok)
-        else:
-            z, ok = _newton_vector(lane, closure, _start(start, closure))
+        # as _selected: from first Sonine, else through the continued_from's state
+        far = np.broadcast_to(~np.asarray(c.near_elastic(lane)), np.shape(start.gamma))
+        z, ok = _newton_vector(lane, closure, [np.where(far, v, np.nan) for v in _start(start, closure)])
+        ok = ok & far
+        if c.continued_from is not None and not ok[far].all():
+            via = c.continued_from
+            base, via_ok = _newton_vector(lane, via, _start(start, via))
+            retry = far & ~ok & via_ok
+            again, again_ok = _newton_vector(lane, closure, list(np.where(retry, base, np.nan)))
+            z = np.where(retry & again_ok, again, z)
+            ok = ok | (retry & again_ok)
         q = _state(lane, closure, z)
         ok = ok & _realizable(q)
     nan = lambda v: np.where(ok, v, np.nan)  # noqa: E731
@@ -671,52 +844,9 @@ def _cooling_terms(lane: Lane, lg: float):
 
 
 def cooling_closure(mixture: Mixture, closure: str = BEST) -> ClosureCooling:
-    """The homogeneous cooling state in `closure`: zeta_1* = zeta_2* with the
-    a2's of (Q4) at each gamma. The bracket of the first-Sonine root is
-    widened until the difference changes sign."""
-    from .cooling import cooling
-    _check_closure(closure)
-    base = cooling(mixture)
-    lane = Lane(mixture, *mixture.alphas)
-    if closure == "quadratic":
-        g1, g2 = base.species_T_over_T
-        return ClosureCooling(mixture, closure, base.gamma, base.zeta_star,
-                              ({"T_over_T": g1, "zeta": base.zeta_star}, {"T_over_T": g2, "zeta": base.zeta_star}))
-
-    def difference(lg):
-        z1, z2, *_ = _cooling_terms(lane, lg)
-        return z1 - z2
-
-    if closure == SCALE_MIXTURE:      # continued from quadratic-a2's state (the same to first order in a2)
-        _refuse_near_elastic(lane, closure)
-        try:
-            linear = cooling_closure(mixture, "quadratic-a2")
-        except InputError as exc:
-            raise InputError(f"the {closure} closure has no homogeneous cooling state for this mixture: it is "
-                             f"continued from quadratic-a2's, and {exc}") from None
-        start = (math.log(linear.gamma), float(linear.species[0]["a2"]), float(linear.species[1]["a2"]))
-        u, ok = scale_mixture.cooling_state(lane, start)
-        if not ok:
-            raise InputError(f"the {closure} closure has no homogeneous cooling state continued from "
-                             "quadratic-a2's for this mixture (Newton's method did not converge)")
-        g1, g2, *_ = kinematics(lane, float(u[0]), True)
-        z1, z2, _, _ = scale_mixture.cooling_balances(lane, *u)
-        sp = ({"T_over_T": g1, "zeta": float(z1), "a2": float(u[1])}, {"T_over_T": g2, "zeta": float(z2), "a2": float(u[2])})
-        return _checked_cooling(ClosureCooling(mixture, closure, math.exp(u[0]), float(z1), sp))
-
-    lg0 = math.log(base.gamma)
-    width = 0.05
-    for _ in range(60):
-        lo, hi = lg0 - width, lg0 + width
-        if difference(lo) * difference(hi) < 0:
-            break
-        width *= 2
-    else:
-        raise InputError(f"the {closure} closure has no homogeneous cooling state for this mixture")
-    lg = illinois(difference, lo, hi)
-    z1, z2, a1, a2, g1, g2 = _cooling_terms(lane, lg)
-    sp = ({"T_over_T": g1, "zeta": z1, "a2": a1}, {"T_over_T": g2, "zeta": z2, "a2": a2})
-    return _checked_cooling(ClosureCooling(mixture, closure, math.exp(lg), z1, sp))
+    """The homogeneous cooling state in `closure` (Closure.cooling): C = 0,
+    zeta_1* = zeta_2*, with each species' a2 where the closure has them."""
+    return closure_of(closure).cooling(mixture)
 
 
 def _checked_cooling(c: ClosureCooling) -> ClosureCooling:

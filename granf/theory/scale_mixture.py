@@ -42,9 +42,9 @@ import numpy as np
 from .._theory_kernel import granf_theory_api as _theory_api
 from .equations import Lane, kinematics
 from .gaussian_pairs import pair_integrals_of_components, tangent_rule
-from .unknowns import SCALE_MIXTURE, unknowns
+from .unknowns import unknowns
 
-_U = unknowns(SCALE_MIXTURE)       # z's names: C_1, C_2 (xx, yy, xy), a2_1, a2_2, a*, log gamma
+_U = unknowns("quadratic-a2")      # its unknowns, by name: C_1, C_2 (xx, yy, xy), a2_1, a2_2, a*, log gamma
 
 __all__ = ["NEAR_ELASTIC", "RESIDUALS", "too_near_elastic", "two_point_rule", "residuals", "residuals_and_jacobian", "stability_jacobian",
            "cooling_balances", "cooling_state"]

@@ -10,9 +10,8 @@ from functools import lru_cache
 
 from .. import _closures
 
-__all__ = ["Unknowns", "unknowns", "SCALE_MIXTURE"]
+__all__ = ["Unknowns", "unknowns"]
 
-SCALE_MIXTURE = "scale-mixture-a2"      # exact Gaussian pairs, the unknowns of quadratic-a2
 _COMPONENTS = ("xx", "yy", "xy")
 
 
@@ -59,7 +58,6 @@ class Unknowns:
 
 @lru_cache(maxsize=None)
 def unknowns(closure: str) -> Unknowns:
-    """The unknowns of `closure`'s shear equations (scale-mixture-a2 has
-    quadratic-a2's), log gamma last."""
-    generated = _closures.UNKNOWNS["quadratic-a2" if closure == SCALE_MIXTURE else closure]
-    return Unknowns((*generated, "log_gamma"))
+    """The unknowns of a generated closure's shear equations, log gamma last
+    (granf.theory.closures.closure_of(name).unknowns for any closure)."""
+    return Unknowns((*_closures.UNKNOWNS[closure], "log_gamma"))
