@@ -21,7 +21,7 @@ from _common import report
 
 def steady_sim(n, engine="fortran"):
     m = Mixture.common_alpha(10, 1, 1, 0.75)
-    t_star = theory.solve(m).reduced_temperature
+    t_star = theory.solve(m).T_star
     t0 = t_star * m.mu12 * m.mu21 / (2 * 3.141592653589793)
     sim = dsmc.Simulation(m, "shear", n, 1, seed=3, initial_temperature=t0, engine=engine, threads=1)
     dt = sim.time_step(0.05, 0.02)

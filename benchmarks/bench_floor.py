@@ -59,7 +59,7 @@ def run_floor(exe, n, candidates, seed=1):
 def kernel_rates(n, steps, repeats):
     """Acceptance and ns per candidate / collision of the kernel at the
     paper's mixture in shear, one thread, from its steady temperature."""
-    t0 = theory.solve(PAPER).reduced_temperature * PAPER.mu12 * PAPER.mu21 / (2 * 3.141592653589793)
+    t0 = theory.solve(PAPER).T_star * PAPER.mu12 * PAPER.mu21 / (2 * 3.141592653589793)
     sim = dsmc.Simulation(PAPER, "shear", n, 1, seed=3, initial_temperature=t0, threads=1)
     dt = sim.time_step(0.01, 0.02)
     every = 30

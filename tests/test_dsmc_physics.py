@@ -43,7 +43,7 @@ def test_one_component_cooling_rate_is_the_first_sonine_value():
     alpha = 0.8
     m = Mixture.common_alpha(1, 1, 1, alpha)
     r = dsmc.run(m, "cooling", particles=20_000, replicas=4, seed=3, measure_time=200)
-    z_maxwell = theory.cooling(m).cooling_rate
+    z_maxwell = theory.cooling(m).zeta_star
     z_sonine = z_maxwell * (1 + 3 * theory.sonine_a2(alpha) / 16)
     err = r.errors["zeta_star"]
     assert abs(r["zeta_star"] - z_sonine) < 3 * err, (r["zeta_star"], z_sonine, err)
@@ -55,7 +55,7 @@ def test_cooling_mixture_temperature_ratio_and_equal_cooling_rates():
     m = Mixture.common_alpha(4, 1, 1, 0.8)
     r = dsmc.run(m, "cooling", particles=10_000, replicas=4, seed=4, measure_time=100)
     hcs = theory.cooling(m)
-    assert abs(r["gamma"] / hcs.temperature_ratio - 1) < 0.03   # the Maxwellian theory: a few percent
+    assert abs(r["gamma"] / hcs.gamma - 1) < 0.03   # the Maxwellian theory: a few percent
     assert r["gamma"] > 1 + 10 * r.errors["gamma"]              # and equipartition is broken
     # The cooling state has one cooling rate: zeta_1 = zeta_2.
     d = r["zeta_1"] - r["zeta_2"]

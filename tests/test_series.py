@@ -36,11 +36,11 @@ def test_coefficients_are_the_limits_of_the_numeric_solution(mix, expansions):
     s = expansions[mix]
     alphas = 1 - np.geomspace(1e-6, 1e-3, 12)   # close to elastic: the solver keeps its digits there
     c = _numeric(*mix, alphas)
-    eps, a = c.shear_rate**2, c.shear_rate
+    eps, a = c.a_star**2, c.a_star
     quantities = {
-        "alpha_0": ((alphas - 1) / eps, s.alpha[0]), "gamma_0": ((c.temperature_ratio - 1) / eps, s.gamma[0]),
+        "alpha_0": ((alphas - 1) / eps, s.alpha[0]), "gamma_0": ((c.gamma - 1) / eps, s.gamma[0]),
         "alpha_1": (((alphas - 1) / eps - s.alpha[0]) / eps, s.alpha[1]),
-        "gamma_1": (((c.temperature_ratio - 1) / eps - s.gamma[0]) / eps, s.gamma[1]),
+        "gamma_1": (((c.gamma - 1) / eps - s.gamma[0]) / eps, s.gamma[1]),
     }
     for i in range(2):
         quantities[f"P{i + 1}_xy"] = (c.species_P_xy[i] / a, s.P_xy[i, 0])
@@ -74,8 +74,8 @@ def test_truncation_error_falls_as_the_next_power():
         # alphas with these shear rates, from the series itself, then solved exactly
         alphas = series.evaluate(s, target)["alpha"]
         c = _numeric(2.0, 1.0, 1.0, alphas)
-        err = np.abs(series.evaluate(s, c.shear_rate, terms=K)["gamma"] - c.temperature_ratio)
-        slope = np.polyfit(np.log(c.shear_rate), np.log(err), 1)[0]
+        err = np.abs(series.evaluate(s, c.a_star, terms=K)["gamma"] - c.gamma)
+        slope = np.polyfit(np.log(c.a_star), np.log(err), 1)[0]
         assert abs(slope - (2 * K + 2)) < 0.3, (K, slope)
 
 
@@ -123,7 +123,7 @@ def test_re_expansion_in_the_dissipation_matches_eqs_2_34_to_2_38():
     alpha = 0.995
     e = 1 - alpha**2
     g_series = 1 + sum(c * e ** (k + 1) for k, c in enumerate(d["gamma"]))
-    g = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, alpha)).temperature_ratio
+    g = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, alpha)).gamma
     assert abs(g_series - g) < 1e-7
 
 

@@ -43,24 +43,24 @@ def assert_matches_reference(m: Mixture, stored: bool = True):
 def assert_invariants(s):
     """Finite, positive where physics says so, and the traces to round-off."""
     m = s.mixture
-    values = [s.temperature_ratio, s.shear_rate, s.reduced_temperature, s.P_xx, s.P_yy, s.P_zz, s.P_xy]
-    values += [getattr(sp, k) for sp in s.species for k in ("temperature_ratio", "P_xx", "P_yy", "P_xy")]
+    values = [s.gamma, s.a_star, s.T_star, s.P_xx, s.P_yy, s.P_zz, s.P_xy]
+    values += [getattr(sp, k) for sp in s.species for k in ("T_over_T", "P_xx", "P_yy", "P_xy")]
     assert all(math.isfinite(v) for v in values), s
-    assert s.temperature_ratio > 0 and s.shear_rate > 0 and s.P_xy < 0
+    assert s.gamma > 0 and s.a_star > 0 and s.P_xy < 0
     assert min(s.P_xx, s.P_yy, s.P_zz) > 0 and all(min(sp.P_xx, sp.P_yy) > 0 for sp in s.species)
     assert abs(s.P_xx + s.P_yy + s.P_zz - 3) < 1e-13
     for sp in s.species:
-        assert abs(sp.P_xx + sp.P_yy + sp.P_zz - 3 * sp.temperature_ratio) < 1e-13 * max(1, sp.temperature_ratio)
-    assert abs(m.x1 * s.species[0].temperature_ratio + m.x2 * s.species[1].temperature_ratio - 1) < 1e-14
+        assert abs(sp.P_xx + sp.P_yy + sp.P_zz - 3 * sp.T_over_T) < 1e-13 * max(1, sp.T_over_T)
+    assert abs(m.x1 * s.species[0].T_over_T + m.x2 * s.species[1].T_over_T - 1) < 1e-14
 
 
 def assert_relabelling_invariant(s):
     """Species 1 <-> 2 gives the same physics (the solver does not relabel)."""
     t = theory.solve(s.mixture.swapped())
-    assert t.temperature_ratio * s.temperature_ratio == pytest.approx(1, rel=1e-13)
-    for k in ("shear_rate", "P_xx", "P_yy", "P_xy"):
+    assert t.gamma * s.gamma == pytest.approx(1, rel=1e-13)
+    for k in ("a_star", "P_xx", "P_yy", "P_xy"):
         assert getattr(t, k) == pytest.approx(getattr(s, k), rel=1e-13), k
-    for k in ("P_xx", "P_yy", "P_xy", "temperature_ratio"):
+    for k in ("P_xx", "P_yy", "P_xy", "T_over_T"):
         assert getattr(t.species[0], k) == pytest.approx(getattr(s.species[1], k), rel=1e-12), k
 
 
@@ -110,7 +110,7 @@ def test_random_mixtures_match_50_digits(lmu, ldelta, lw, a11, a22, a12):
 def _assert_curve_matches_solve(c, mixtures):
     for k, m in enumerate(mixtures):
         s = theory.solve(m)
-        for field, value in (("temperature_ratio", s.temperature_ratio), ("shear_rate", s.shear_rate),
+        for field, value in (("gamma", s.gamma), ("a_star", s.a_star),
                              ("P_xy", s.P_xy), ("P_yy", s.P_yy), ("P_xx", s.P_xx)):
             assert getattr(c, field)[k] == pytest.approx(value, rel=1e-12), (m, field)
 
@@ -156,13 +156,13 @@ def test_three_steady_states_are_all_found_and_match_50_digits():
         assert b.stable == r.stable and b.selected == r.selected
     # The state reached from equipartition: the smallest gamma here, stable.
     assert [b.stable for b in s.steady_states] == [True, False, True]
-    assert s.steady_states[0].selected and s.temperature_ratio == s.steady_states[0].gamma
+    assert s.steady_states[0].selected and s.gamma == s.steady_states[0].gamma
 
 
 def test_relabelled_three_root_mixture_selects_the_mirror_state():
     t = theory.solve(THREE_ROOTS.swapped())   # mu = 1e-3, delta = 1e6: the same three states, gamma -> 1/gamma
     assert len(t.steady_states) == 3
-    assert t.temperature_ratio == pytest.approx(1 / theory.solve(THREE_ROOTS).temperature_ratio, rel=1e-12)
+    assert t.gamma == pytest.approx(1 / theory.solve(THREE_ROOTS).gamma, rel=1e-12)
 
 
 def test_an_ordinary_mixture_has_one_steady_state():

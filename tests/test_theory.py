@@ -13,14 +13,14 @@ from granf import InputError, Mixture, theory
 def test_mechanically_equivalent_particles_closed_forms(alpha):
     """Eqs. (2.30)-(2.33), for any concentration."""
     s = theory.solve(Mixture.common_alpha(1.0, 0.37, 1.0, alpha))
-    assert s.temperature_ratio == pytest.approx(1.0, abs=1e-12)
+    assert s.gamma == pytest.approx(1.0, abs=1e-12)
     Pyy = 2 / 3 * (2 + alpha) / (3 - alpha)
     a2 = 3 / 5 * (1 + alpha) * (3 - alpha) ** 2 / (2 + alpha) * (1 - alpha**2)
     Pxy = -5 / 3 * (2 + alpha) / ((1 + alpha) * (3 - alpha) ** 2) * math.sqrt(a2)
     assert s.P_yy == pytest.approx(Pyy, rel=1e-12)
     assert s.P_zz == pytest.approx(Pyy, rel=1e-12)
     assert s.P_xx == pytest.approx(3 - 2 * Pyy, rel=1e-12)
-    assert 1 / s.reduced_temperature == pytest.approx(a2, rel=1e-12)
+    assert 1 / s.T_star == pytest.approx(a2, rel=1e-12)
     assert s.P_xy == pytest.approx(Pxy, rel=1e-12)
     for sp_ in s.species:
         assert sp_.P_yy == pytest.approx(Pyy, rel=1e-12) and sp_.P_xy == pytest.approx(Pxy, rel=1e-12)
@@ -32,7 +32,7 @@ def test_paper_discussion_numbers():
     m = Mixture.common_alpha(10, 1, 1, 0.75)
     two = theory.solve(m)
     assert round(-two.P_xy, 3) == 0.498 and round(two.P_yy, 3) == 0.743
-    one = theory.solve(m, "single-temperature", a_star=two.shear_rate)
+    one = theory.solve(m, "single-temperature", a_star=two.a_star)
     assert round(-one.P_xy, 3) == 0.456 and round(one.P_yy, 3) == 0.815
     assert round(two.gamma, 3) == 2.945   # the paper's Fig. 3 at alpha = 0.75, mu = 10
 
@@ -40,19 +40,19 @@ def test_paper_discussion_numbers():
 def _balances(s):
     """Residuals of every equation the steady state must satisfy."""
     m = s.mixture
-    c = theory.coefficients(m, s.temperature_ratio)
-    a = s.shear_rate
+    c = theory.coefficients(m, s.gamma)
+    a = s.a_star
     s1, s2 = s.species
     out = []
     for i, (si, sj) in enumerate(((s1, s2), (s2, s1))):
         n, o = str(i + 1), str(2 - i)
         G = c[f"G_{n}{n}"] + c[f"G_{n}{o}"]
         H, F = c[f"H_{n}{o}"], c[f"F_{n}{n}"] + c[f"F_{n}{o}"]
-        out += [a * si.P_xy + 1.5 * si.temperature_ratio * si.cooling_rate,   # (2.19)
+        out += [a * si.P_xy + 1.5 * si.T_over_T * si.zeta,   # (2.19)
                 a * si.P_yy - (G * si.P_xy + H * sj.P_xy),                     # (2.20)
                 F + G * si.P_yy + H * sj.P_yy,                                 # (2.21)
                 2 * a * si.P_xy - (F + G * si.P_xx + H * sj.P_xx)]             # xx row of (2.17)
-    out.append(a * s.P_xy + 1.5 * s.cooling_rate)                              # (2.14)
+    out.append(a * s.P_xy + 1.5 * s.zeta_star)                              # (2.14)
     return np.array(out)
 
 
@@ -61,7 +61,7 @@ def _balances(s):
 @settings(max_examples=60, deadline=None)
 def test_solution_satisfies_every_moment_equation(mu, delta, w, a11, a22, a12):
     s = theory.solve(Mixture(mu, delta, w, a11, a22, a12))
-    assert s.temperature_ratio > 0 and s.shear_rate > 0
+    assert s.gamma > 0 and s.a_star > 0
     assert np.max(np.abs(_balances(s))) < 1e-9 * max(1.0, abs(s.P_xx))
 
 
@@ -71,8 +71,8 @@ def test_solution_satisfies_every_moment_equation(mu, delta, w, a11, a22, a12):
 def test_relabelling_species_is_a_symmetry(mu, delta, w, a11, a22, a12):
     m = Mixture(mu, delta, w, a11, a22, a12)
     s, t = theory.solve(m), theory.solve(m.swapped())
-    assert t.temperature_ratio == pytest.approx(1 / s.temperature_ratio, rel=1e-9)
-    for k in ("shear_rate", "P_xx", "P_yy", "P_xy"):
+    assert t.gamma == pytest.approx(1 / s.gamma, rel=1e-9)
+    for k in ("a_star", "P_xx", "P_yy", "P_xy"):
         assert getattr(t, k) == pytest.approx(getattr(s, k), rel=1e-9, abs=1e-13), k
     assert t.species[0].P_xy == pytest.approx(s.species[1].P_xy, rel=1e-9)
 
@@ -83,11 +83,11 @@ def test_elastic_limit():
     prev = None
     for eps in (1e-2, 1e-4, 1e-6):
         s = theory.solve(Mixture.common_alpha(3.0, 0.5, 1.5, 1 - eps))
-        assert abs(s.temperature_ratio - 1) < 50 * eps
+        assert abs(s.gamma - 1) < 50 * eps
         assert abs(s.P_yy - 1) < 50 * eps and abs(s.P_xx - 1) < 50 * eps
         if prev is not None:  # a*^2 proportional to 1 - alpha
-            assert (s.shear_rate / prev) ** 2 == pytest.approx(1e-2, rel=1e-2)
-        prev = s.shear_rate
+            assert (s.a_star / prev) ** 2 == pytest.approx(1e-2, rel=1e-2)
+        prev = s.a_star
     e = theory.solve(m, a_star=0.3)  # elastic, prescribed shear rate (molecular gas)
     # Elastic gases at equipartition: P_yy* = 1 exactly in the first Sonine approximation (rows 3-4 of
     # 2.26 do not contain a*), and the energy gained by shearing goes nowhere: zeta* = 0.
@@ -102,7 +102,7 @@ def test_vectorised_curve_matches_scalar_solver():
     curve = theory.solve_curve(m, alphas)
     for k, a in enumerate(alphas):
         s = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, a))
-        assert curve.temperature_ratio[k] == pytest.approx(s.temperature_ratio, rel=1e-12)
+        assert curve.gamma[k] == pytest.approx(s.gamma, rel=1e-12)
         assert curve.P_xy[k] == pytest.approx(s.P_xy, rel=1e-11)
         assert curve.P_yy[k] == pytest.approx(s.P_yy, rel=1e-11)
     single = theory.solve_curve(m, alphas, approximation="single-temperature")
@@ -114,20 +114,20 @@ def test_per_pair_arrays_broadcast():
     m = Mixture(2.0, 1.0, 1.0, 0.9, 0.8, 0.7)
     c = theory.solve_curve(m, alpha_12=np.array([0.6, 0.7]))
     s = theory.solve(Mixture(2.0, 1.0, 1.0, 0.9, 0.8, 0.7))
-    assert c.temperature_ratio[1] == pytest.approx(s.temperature_ratio, rel=1e-12)
-    assert c.temperature_ratio[0] != pytest.approx(s.temperature_ratio, rel=1e-3)
+    assert c.gamma[1] == pytest.approx(s.gamma, rel=1e-12)
+    assert c.gamma[0] != pytest.approx(s.gamma, rel=1e-3)
 
 
 def test_homogeneous_cooling_equal_cooling_rates():
     m = Mixture.common_alpha(10, 1, 1, 0.75)
     hcs = theory.cooling(m)
-    c = theory.coefficients(m, hcs.temperature_ratio)
+    c = theory.coefficients(m, hcs.gamma)
     assert c["zeta_1"] == pytest.approx(c["zeta_2"], rel=1e-12)
-    assert hcs.temperature_ratio > 1  # the heavy species is hotter
+    assert hcs.gamma > 1  # the heavy species is hotter
     one = theory.cooling(Mixture.common_alpha(1, 1, 1, 0.8))
     # one component in these units: zeta* = (2/3)(1 - alpha^2)
-    assert one.temperature_ratio == pytest.approx(1.0, rel=1e-12)
-    assert one.cooling_rate == pytest.approx(2 / 3 * (1 - 0.8**2), rel=1e-12)
+    assert one.gamma == pytest.approx(1.0, rel=1e-12)
+    assert one.zeta_star == pytest.approx(2 / 3 * (1 - 0.8**2), rel=1e-12)
 
 
 @pytest.mark.parametrize("kwargs,match", [
@@ -149,18 +149,19 @@ def test_bad_approximation_and_a_star():
 
 
 
-def test_results_carry_the_json_names_and_keep_the_long_ones_as_aliases():
+def test_results_carry_the_json_names():
     s = theory.solve(Mixture.common_alpha(10, 1, 1, 0.75))
     d = s.as_dict()
-    for name, long in (("gamma", "temperature_ratio"), ("a_star", "shear_rate"), ("T_star", "reduced_temperature"),
-                       ("zeta_star", "cooling_rate")):
-        assert getattr(s, name) == d[name] == getattr(s, long)
-    assert s.species[1].T_over_T == d["species"][1]["T_over_T"] == s.species[1].temperature_ratio
-    assert s.species[0].zeta == d["zeta_1"] == s.species[0].cooling_rate
+    for name in ("gamma", "a_star", "T_star", "zeta_star"):
+        assert getattr(s, name) == d[name]
+    assert s.species[1].T_over_T == d["species"][1]["T_over_T"]
+    assert s.species[0].zeta == d["zeta_1"]
     c = theory.solve_curve(s.mixture, [0.75])
-    assert c.gamma[0] == pytest.approx(s.gamma, rel=1e-12) and c.temperature_ratio is c.gamma
+    assert c.gamma[0] == pytest.approx(s.gamma, rel=1e-12)
     h = theory.cooling(Mixture.common_alpha(4, 1 / 3, 1, 0.8))
-    assert h.as_dict()["gamma"] == h.gamma == h.temperature_ratio
+    assert h.as_dict()["gamma"] == h.gamma
+    for long in ("temperature_ratio", "shear_rate", "reduced_temperature", "cooling_rate"):
+        assert not hasattr(s, long), long
     with pytest.raises(AttributeError, match="no attribute 'gama'"):
         s.gama
     assert "gamma=2.945" in repr(s)

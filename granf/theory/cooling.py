@@ -18,11 +18,8 @@ __all__ = ["HomogeneousCooling", "cooling", "sonine_a2"]
 @dataclass(frozen=True)
 class HomogeneousCooling(TheoryResult):
     """Homogeneous cooling state with Maxwellian reference distributions
-    (Garzo & Dufty 1999): zeta_1* = zeta_2* fixes gamma. Aliases:
-    temperature_ratio, cooling_rate, species_temperature_ratios."""
+    (Garzo & Dufty 1999): zeta_1* = zeta_2* fixes gamma."""
 
-    _ALIASES = {"temperature_ratio": "gamma", "cooling_rate": "zeta_star",
-                "species_temperature_ratios": "species_T_over_T"}
     mixture: Mixture
     gamma: float
     zeta_star: float     # zeta* = zeta_1* = zeta_2*

@@ -37,20 +37,7 @@ class SteadyStateBranch:
 
 # --- the reported state ------------------------------------------------------------------
 
-class LongNames:
-    """The long names of earlier versions as read-only aliases of the
-    --json names (e.g. temperature_ratio for gamma)."""
-
-    _ALIASES: dict = {}
-
-    def __getattr__(self, name):
-        target = type(self)._ALIASES.get(name)
-        if target is None:
-            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
-        return getattr(self, target)
-
-
-class TheoryResult(LongNames):
+class TheoryResult:
     """The result protocol every method shares (granf.dsmc.DSMCResult too):
     `values` (the vocabulary's names), `errors` (empty: a theory has no
     statistical error), `species` (per species, indexable by field name:
@@ -72,11 +59,9 @@ class TheoryResult(LongNames):
 
 
 @dataclass(frozen=True)
-class SpeciesState(LongNames):
-    """Partial quantities of one species; pressures P_i* = P_i/(x_i p) (Sec. III).
-    Aliases: temperature_ratio (T_over_T), cooling_rate (zeta)."""
+class SpeciesState:
+    """Partial quantities of one species; pressures P_i* = P_i/(x_i p) (Sec. III)."""
 
-    _ALIASES = {"temperature_ratio": "T_over_T", "cooling_rate": "zeta"}
 
     def __getitem__(self, field_name: str) -> float:
         """species[0]["P_xy"], as for a DSMC result's species."""
@@ -96,13 +81,10 @@ class SteadyShear(TheoryResult):
 
     Attributes carry the --json names: gamma = T1/T2, a_star = a/nu,
     T_star = nu^2/a^2 (nu = sqrt(pi) n sigma_12^2 v0), zeta_star, and the
-    pressures reduced by p = nT. Aliases: temperature_ratio, shear_rate,
-    reduced_temperature, cooling_rate. steady_states lists every steady state
+    pressures reduced by p = nT. steady_states lists every steady state
     of the equations (usually one); this object is the selected one (`solve`).
     """
 
-    _ALIASES = {"temperature_ratio": "gamma", "shear_rate": "a_star", "reduced_temperature": "T_star",
-                "cooling_rate": "zeta_star", "prescribed_shear_rate": "prescribed_a_star"}
     mixture: Mixture
     approximation: str
     gamma: float              # T1/T2
@@ -241,14 +223,10 @@ def _check_realizable(q) -> None:
 # --- vectorised path (curves over alpha) ------------------------------------------
 
 @dataclass(frozen=True)
-class ShearCurve(LongNames):
+class ShearCurve:
     """SteadyShear over an array of common restitution coefficients alpha (or
-    of per-pair arrays); every field is an array of the broadcast shape.
-    Aliases: temperature_ratio, shear_rate, reduced_temperature,
-    species_temperature_ratio, species_cooling_rate."""
+    of per-pair arrays); every field is an array of the broadcast shape."""
 
-    _ALIASES = {"temperature_ratio": "gamma", "shear_rate": "a_star", "reduced_temperature": "T_star",
-                "species_temperature_ratio": "species_T_over_T", "species_cooling_rate": "species_zeta"}
     mixture: Mixture
     approximation: str
     alpha_11: np.ndarray
