@@ -188,7 +188,8 @@ def test_the_a2_jackknife_matches_the_scatter_of_synthetic_snapshots(rng):
     for _ in range(400):
         v = rng.normal(size=(24, 2, 3, 300, 2))          # snapshots, species, components, particles, replicas
         v2 = np.sum(v**2, axis=2)                       # (S, 2, N, R)
-        sums = np.stack([v2.mean(axis=2), (v2**2).mean(axis=2)], axis=2)     # (S, 2, 2, R)
+        m = [(v[:, :, k] * v[:, :, l]).mean(axis=2) for k, l in ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))]
+        sums = np.stack([v2.mean(axis=2), (v2**2).mean(axis=2), *m], axis=2)     # (S, 2, 8, R)
         a2, err = fourth_cumulants(sums)
         estimates.append(a2)
         errors.append(err)
@@ -196,6 +197,26 @@ def test_the_a2_jackknife_matches_the_scatter_of_synthetic_snapshots(rng):
     assert np.all(np.abs(estimates.mean(axis=0)) < 4 * estimates.std(axis=0) / 20)      # unbiased about 0
     ratio = np.median(errors, axis=0) / estimates.std(axis=0, ddof=1)
     assert np.all((0.85 < ratio) & (ratio < 1.15)), ratio
+
+
+def test_a2_is_the_cumulant_beyond_the_anisotropic_gaussian(rng):
+    """An anisotropic Gaussian (a sheared one's second moments) has a2 = 0,
+    though (3/5) <V^4>/<V^2>^2 - 1 of it is (2/15) tr(C.C); a scale mixture
+    of it, (1 + e) and (1 - e) times the temperature in equal shares, has
+    <V^4> = (1 + e^2) G(M): a2 = (3/5) e^2 G(M)/<V^2>^2."""
+    from granf.dsmc.distribution import fourth_cumulants
+    M = np.array([[1.6, -0.5, 0.0], [-0.5, 0.7, 0.0], [0.0, 0.0, 0.7]])
+    L = np.linalg.cholesky(M)
+    n, e = 400_000, 0.3
+    v = np.einsum("kl,l...->k...", L, rng.normal(size=(3, 2, n)))             # (3, species, N)
+    v[:, 1] *= np.sqrt(np.where(np.arange(n) % 2 == 0, 1 + e, 1 - e))         # species 2: the scale mixture
+    pairs = ((0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2))
+    v2 = np.sum(v**2, axis=0)
+    sums = np.stack([v2.mean(-1), (v2**2).mean(-1), *((v[k] * v[l]).mean(-1) for k, l in pairs)], axis=1)
+    a2, err = fourth_cumulants(np.repeat(sums[None, :, :, None], 16, axis=0))   # 16 identical snapshots
+    gaussian = np.trace(M) ** 2 + 2 * np.trace(M @ M)
+    assert abs(a2[0]) < 0.01 < 2 / 15 * np.trace((3 * M / np.trace(M) - np.eye(3)) @ (3 * M / np.trace(M) - np.eye(3)))
+    assert a2[1] == pytest.approx(0.6 * e**2 * gaussian / np.trace(M) ** 2, abs=0.01)
 
 
 @pytest.mark.slow

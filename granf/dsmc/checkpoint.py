@@ -27,7 +27,7 @@ if TYPE_CHECKING:     # pathlib and zipfile load where a checkpoint is (start-up
 
 __all__ = ["write", "read", "FORMAT"]
 
-FORMAT = 4    # 4: a checksum of header and arrays
+FORMAT = 5    # the layout of header and arrays (a snapshot's moments: distribution.MOMENTS)
 
 
 def _version() -> str:

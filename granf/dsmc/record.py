@@ -104,6 +104,9 @@ class LoopState:
                            arrays["reduced_times"], arrays["times"])
             if record.n != header["samples"]:
                 raise ValueError("sample count")
+        from .distribution import MOMENTS
         histograms = [(float(arrays[f"hist_{k}_time"]), arrays[f"hist_{k}_counts"], arrays[f"hist_{k}_sums"])
                       for k in range(header["histograms"])]
+        if any(np.shape(h[2])[1:2] != (MOMENTS,) for h in histograms):
+            raise ValueError("histogram moments")
         return cls(record, header["reduced_time"], header["t_ref"], histograms, arrays.get("initial_moments"))
