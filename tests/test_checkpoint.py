@@ -11,7 +11,7 @@ import time
 import numpy as np
 import pytest
 
-from granf import Mixture, dsmc
+from granf import InputError, Mixture, dsmc
 from granf.dsmc.record import SampleRecord
 from granf_cli import granf
 
@@ -274,3 +274,29 @@ def test_an_edited_checkpoint_is_refused(a_checkpoint, tmp_path, edit, checksum,
 def test_flags_beside_resume_that_the_checkpoint_fixes_are_refused(a_checkpoint, flags):
     out = granf("dsmc", "--resume", str(a_checkpoint), *flags)
     assert out.returncode == 2 and out.stderr.count("\n") == 1 and flags[0] in out.stderr and "--resume" in out.stderr
+
+
+def test_a_checkpoint_whose_snapshots_lack_the_second_moments_is_refused(tmp_path):
+    """A distribution's snapshots keep V^2, V^4 and each species' V_k V_l
+    (granf.dsmc.distribution.MOMENTS); one that holds V^2 and V^4 alone
+    (forged with its checksum) cannot give a2 and is refused, not resumed."""
+    ck = tmp_path / "d.npz"
+    dsmc.run(Mixture.common_alpha(2, 1, 1, 0.8), "cooling", 1000, 1, measure_time=30, distribution=True,
+             checkpoint=ck, checkpoint_every=0.001)
+
+    def old_layout(path, dst):
+        from granf.dsmc import checkpoint as ckm
+        with np.load(path) as z:
+            arrays = {k: z[k] for k in z.files}
+        header = json.loads(bytes(arrays.pop("header")).decode())
+        sums = [k for k in arrays if k.startswith("hist_") and k.endswith("_sums")]
+        assert sums
+        for k in sums:
+            arrays[k] = arrays[k][:, :2]
+        header["checksum"] = ckm._checksum(header, arrays)
+        np.savez(dst, header=np.frombuffer(json.dumps(header).encode(), dtype=np.uint8), **arrays)
+        return dst
+
+    assert dsmc.resume(ck).distribution["snapshots"] > 0
+    with pytest.raises(InputError, match="incomplete or inconsistent"):
+        dsmc.resume(old_layout(ck, tmp_path / "old.npz"))
