@@ -3,6 +3,7 @@
 
 import csv
 import json
+import math
 import os
 import subprocess
 import sys
@@ -289,6 +290,37 @@ def test_cli_run_prints_where_outputs_landed(tmp_path):
     d = json.loads(js.stdout)
     assert {t["kind"] for t in d["tasks"]} == {"theory", "dsmc"} and d["outputs"]
     assert all("counters" in t and "effects" in t and "predicted_seconds" in t for t in d["tasks"])
+
+
+def test_a_scene_asks_a2_and_a_sized_run_measures_it(tmp_path):
+    """species.a2 in [observe]: the DSMC task, sized to a tolerance, measures
+    the distribution (and nothing a2 does not need); each theory row carries
+    its a2 where it has one (the a2 closures), none where it has not."""
+    text = """
+[mixture]
+mass_ratio = 2
+alpha = 0.7
+[flow]
+kind = "shear"
+[observe]
+quantities = ["T_star", "species.a2"]
+[methods.theory]
+closures = ["sonine", "scale-mixture-a2"]
+[methods.dsmc]
+tolerance = 0.02
+[output]
+folder = "OUT"
+table = true
+"""
+    result = scenes.run_scene(scenes.load(scene_file(tmp_path, text)), progress=False)
+    (task,) = [t for t in result.plan.tasks if t.kind == "dsmc"]
+    assert task.effects["distribution"] and not task.effects["tensor"]
+    assert task.counters["accumulations"]["histogram"] > 0 and task.counters["accumulations"]["tensor"] == 0
+    rows = {r["method"]: r for r in result.rows}
+    assert math.isfinite(rows["dsmc"]["species1.a2"]) and 0 < rows["dsmc"]["species1.a2_err"] < 0.05
+    assert rows["theory:two-temperature"].get("species1.a2") is None
+    best = rows["theory:scale-mixture-a2"]["species1.a2"]
+    assert abs(best - rows["dsmc"]["species1.a2"]) < 0.05 + 2 * rows["dsmc"]["species1.a2_err"]
 
 
 def test_distribution_reports_histograms_and_a2():

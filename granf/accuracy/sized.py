@@ -9,7 +9,7 @@ import math
 from collections.abc import Callable, Iterable
 from typing import TYPE_CHECKING, Any
 
-from ..errors import InputError, bounded_positive, fraction, positive_int
+from ..errors import InputError, boolean, bounded_positive, fraction, positive_int
 from ..mixture import Mixture, particles_for_composition
 from ..seeds import derived_seed
 from ..vocabulary import FLOWS, MAX_REPLICAS
@@ -90,7 +90,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
                      flow: str = "shear", seed: int = 1, collision_step: float | None = None,
                      threads: int | None = None, on_prediction: Callable[[Budget], None] | None = None,
                      allow_coarse: bool = False, progress: Callable[[float], None] | None = None,
-                     client: Any = None, replicas: int | None = None) -> DSMCResult:
+                     client: Any = None, replicas: int | None = None, distribution: bool = False) -> DSMCResult:
     """Run DSMC until the relative standard error of every observable is
     about `tolerance`, and return the DSMCResult with
     counters["tolerance"]: requested, achieved, the prediction, the pilot.
@@ -100,7 +100,10 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
     below twice its bias floor is refused. on_prediction(budget) is called
     before the long run (the CLI prints it on stderr). replicas: of the sized
     run (default model.SIZED_REPLICAS); more make the error bars themselves
-    surer (their relative uncertainty is about 1/sqrt(2 (R - 1)))."""
+    surer (their relative uncertainty is about 1/sqrt(2 (R - 1))).
+    distribution: also measure the velocity distribution and the fourth
+    cumulants a2_i (granf.dsmc.run's distribution effect), pilot included,
+    so that a run which continues the pilot keeps its snapshots too."""
     from .. import dsmc
     from ..dsmc import max_threads
     tol = bounded_positive("tolerance", tolerance, TOLERANCE_RANGE)
@@ -128,7 +131,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
                                f"({24 * min_n * _PILOT.replicas / 2**30:.1f} GiB of velocities) before the run is "
                                "sized; give a larger ratio, or {1} for a coarser composition",
                                "concentration_ratio", "allow_coarse")
-    measure = measure_for(obs)
+    measure = {**measure_for(obs), "distribution": boolean("distribution", distribution)}
     pilot_time = _PILOT.slow_measure_time if any(o in _SLOW for o in obs) else _PILOT.measure_time
     pilot_settings = dsmc.RunSettings.from_measure(measure, measure_time=pilot_time, collision_step=step)
     pilot_run = dsmc.MeasuredRun.start(mixture, flow, min_n, _PILOT.replicas, derived_seed(seed, "pilot"),

@@ -70,13 +70,14 @@ def dsmc_seconds(particles: int, replicas: int, measure_time: float, cores: int)
 def dsmc_effects(flow: str, quantities: Iterable[str], time_series: Iterable[str], distribution: bool) -> dict:
     """The effects a DSMC run needs for these observables (granf.dsmc.run's
     `measure`): the full pressure tensor only when a P component (total or
-    partial) is asked, collisional energy only for cooling rates."""
+    partial) is asked, collisional energy only for cooling rates, the
+    velocity distribution for it or for the fourth cumulants a2_i."""
     names = set(quantities) | set(time_series)
     bare = {q.split(".", 1)[-1] for q in names}
     tensor = any(q.startswith("P") for q in bare)
     energy = any(q.startswith("zeta") for q in bare) or "zeta" in bare
     return {"streaming": "shear" if flow == "shear" else "thermostat", "tensor": tensor, "energy": energy,
-            "time_series": bool(time_series), "distribution": bool(distribution)}
+            "time_series": bool(time_series), "distribution": bool(distribution) or "a2" in bare}
 
 
 @dataclass

@@ -57,7 +57,7 @@ __all__ = ["SceneError", "Scene", "FLOWS", "SWEEPABLE", "quantities_of", "parse_
 
 SWEEPABLE = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha", "alpha_11", "alpha_22", "alpha_12")
 _MIXTURE_KEYS = set(SWEEPABLE) | {"zip"}
-_SPECIES_FIELDS = ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "P_xz", "P_yz")
+_SPECIES_FIELDS = ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "P_xz", "P_yz", "a2")
 
 
 
@@ -93,8 +93,7 @@ class SceneError(InputError):
 
 def quantities_of(flow: str) -> tuple[str, ...]:
     f = FLOWS[flow]
-    return f.quantities + tuple(f"species.{k}" for k in _SPECIES_FIELDS if k != "P_xz" and k != "P_yz") \
-        + ("species.P_xz", "species.P_yz")
+    return f.quantities + tuple(f"species.{k}" for k in _SPECIES_FIELDS)
 
 
 def _line_of(text: str | None, key: str) -> str:
@@ -444,8 +443,6 @@ class Scene:
         if "dsmc" not in methods or "theory" not in methods:
             self._fail("output.figure.kind", "\"validity\" compares the theory with DSMC: it needs "
                                              "[methods.theory] and [methods.dsmc]")
-        if self.data["flow"]["kind"] != "shear":
-            self._fail("output.figure.kind", "\"validity\" is drawn for the shear flow")
         full["x"], full["panels"] = "alpha", []
 
     # -- views ----------------------------------------------------------------------------------

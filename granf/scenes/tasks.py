@@ -87,7 +87,7 @@ def _compute_dsmc(spec: dict, progress, client, threads) -> dict:
         r = run_to_tolerance(mixture, st["tolerance"], spec["tolerance_observables"], flow=spec["flow"],
                              seed=st["seed"], threads=threads or _worker_threads(),
                              allow_coarse=spec["allow_coarse"], progress=progress, client=client,
-                             replicas=max(st["replicas"], SIZED_REPLICAS))
+                             replicas=max(st["replicas"], SIZED_REPLICAS), distribution=effects["distribution"])
         return _payload(r, t0, client)
     r = dsmc.run(mixture, flow=spec["flow"], particles=st["particles"], replicas=st["replicas"], seed=st["seed"],
                  measure_time=st["measure_time"], collision_step=st["collision_step"],
