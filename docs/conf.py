@@ -13,6 +13,7 @@ myst_enable_extensions = ["dollarmath", "amsmath"]
 myst_heading_anchors = 3
 source_suffix = {".md": "markdown", ".rst": "restructuredtext"}
 exclude_patterns = ["_build", "formulas/formulas.tex", "scenes/*.toml", "calibration", "validity", "validity-extended",
+                    "validity-cooling",
                     "gallery/*/notes.md"]   # the notes are part of gallery.md (make_gallery.py)
 html_theme = "alabaster"
 html_static_path: list[str] = []

@@ -71,13 +71,15 @@ def _steady_states_text(branches, shown: str, third: str, stability: str) -> str
 
 def closure_table(state) -> str:
     """A ClosureShear or ClosureCooling (granf.theory.closures) as text."""
+    from .theory.closures import closure_of
     f = num
     s1, s2 = state.species
+    carries_a2 = state.closure != "sonine" and closure_of(state.closure).carries_a2
     if not hasattr(state, "a_star"):
         head = [f"Homogeneous cooling state, {state.closure} closure", _mixture_line(state.mixture),
                 f"gamma = T1/T2 = {num(state.gamma)}   zeta* = {num(state.zeta_star)}", "", ""]
         rows = [["T_i/T", f(s1["T_over_T"]), f(s2["T_over_T"])]]
-        if "a2" in s1:
+        if carries_a2:
             rows.append(["a2_i", f(s1["a2"]), f(s2["a2"])])
         return "\n".join(head) + format_table(["", "species 1", "species 2"], rows)
     head = [f"Steady simple shear, {state.closure} closure", _mixture_line(state.mixture),
@@ -86,7 +88,7 @@ def closure_table(state) -> str:
     rows = [["T_i/T", "1", f(s1["T_over_T"]), f(s2["T_over_T"])],
             ["zeta_i*", f(state.zeta_star), f(s1["zeta"]), f(s2["zeta"])]]
     rows += [[k + "*", f(getattr(state, k)), f(s1[k]), f(s2[k])] for k in ("P_xx", "P_yy", "P_zz", "P_xy")]
-    if "a2" in state.closure:
+    if carries_a2:
         rows.append(["a2_i", "", f(s1["a2"]), f(s2["a2"])])
     text = ("\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows)
             + "\n(partial P_i* = P_i/(x_i p), total P* = P/p)\n"
@@ -137,12 +139,13 @@ def state_table(state) -> str:
     return text
 
 
-_MODEL_OBSERVABLES = ("gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_zz", "P_xy", "N2")
+_MODEL_OBSERVABLES = ("gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_zz", "P_xy", "N2",
+                      "species1.a2", "species2.a2")
 
 
 def model_error_lines(state) -> str:
     """A theory's model errors in one block: each observable's relative error
-    (N2 = P_zz* - P_yy*, absolute), what they mean, and where the calibration
+    (N2 = P_zz* - P_yy* and the fourth cumulants a2_i: absolute), what they mean, and where the calibration
     does not cover the mixture, that it does not."""
     parts = []
     for k in _MODEL_OBSERVABLES:
@@ -151,6 +154,8 @@ def model_error_lines(state) -> str:
             continue
         if k == "N2":
             parts.append(f"N2 +-{e.value:.2g}")
+        elif k.endswith(".a2"):
+            parts.append(f"a2_{k[7]} +-{e.value:.2g}")
         else:
             v = state.values[k]
             parts.append(f"{k} {100 * e.value / abs(v):.2g}%" if v else f"{k} +-{e.value:.2g}")

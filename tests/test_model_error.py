@@ -29,10 +29,40 @@ def test_every_theory_state_carries_model_errors_in_its_own_units(name):
     assert s.errors["P_xx"].value == pytest.approx(s.errors["P_yy"].value + s.errors["P_zz"].value)
 
 
+@pytest.mark.parametrize("name", [m for m in methods.names(kind="theory") if methods.get(m).supports("cooling")])
+def test_every_cooling_state_carries_calibrated_model_errors(name):
+    """gamma, zeta* (= zeta_1* = zeta_2*) and, where the closure has them,
+    each species' a2 (absolute), calibrated on the cooling map."""
+    m = Mixture.common_alpha(4, 1, 1, 0.7)
+    s = granf.solve(m, method=name, flow="cooling")
+    assert s.calibrated is True, s.details.get("calibration")
+    for k in ("gamma", "zeta_star", "zeta_1", "zeta_2"):
+        assert s.errors[k].kind == "model" and s.errors[k].value > 0, k
+    assert s.errors["zeta_1"].value == s.errors["zeta_star"].value
+    has_a2 = s.species[0].a2 is not None
+    assert ("species1.a2" in s.errors) == has_a2 and ("species2.a2" in s.errors) == has_a2
+    if has_a2:
+        d = s.as_dict()
+        assert d["species"][0]["a2_err_kind"] == "model" and 0 < d["species"][0]["a2_err"] < 0.05
+
+
+@pytest.mark.parametrize("flow", ["shear", "cooling"])
+def test_the_a2_errors_follow_the_committed_calibration(flow):
+    """An a2 closure's error on a2_i is absolute: E = k I + c (1 - alpha_min) + f,
+    I = |a2_i - a2_i of quadratic-a2-strict| for the best closure."""
+    m = Mixture.common_alpha(4, 1, 1, 0.7)
+    best = granf.solve(m, method="best", flow=flow)
+    ref = granf.solve(m, method="quadratic-a2-strict", flow=flow)
+    for i in (1, 2):
+        cal = model_error.load()["flows"][flow]["models"]["scale-mixture-a2"][f"a2_{i}"]
+        ind = abs(best.species[i - 1].a2 - ref.species[i - 1].a2)
+        assert best.errors[f"species{i}.a2"].value == pytest.approx(cal["k"] * ind + cal["c"] * 0.3 + cal["f"])
+
+
 def test_the_estimate_follows_the_committed_calibration():
     """E = k I + c (1 - alpha_min) + f with the committed (k, c, f), I the
     distance from the best closure's answer."""
-    cal = model_error.load()["models"]["sonine"]["T_star"]
+    cal = model_error.load()["flows"]["shear"]["models"]["sonine"]["T_star"]
     s = granf.solve(MIXTURE, method="sonine")
     best = granf.solve(MIXTURE, method="best")
     i = abs(s.T_star - best.T_star) / best.T_star
@@ -45,7 +75,7 @@ def test_the_estimate_follows_the_committed_calibration():
 @pytest.mark.parametrize("mixture, flow, why", [
     (Mixture.common_alpha(100, 1, 1, 0.75), "shear", "mass_ratio = 100 lies outside"),
     (Mixture.common_alpha(10, 1, 1, 0.1), "shear", "alpha_min = 0.1 lies outside"),
-    (MIXTURE, "cooling", "covers the shear flow only"),
+    (Mixture.common_alpha(100, 1, 1, 0.75), "cooling", "mass_ratio = 100 lies outside"),
 ])
 def test_outside_the_calibration_the_error_is_marked_not_silent(mixture, flow, why):
     try:
@@ -64,7 +94,9 @@ def test_granf_theory_prints_and_emits_the_model_errors(capsys):
     d = json.loads(out.stdout)
     assert d["calibrated"] is True and d["T_star_err_kind"] == "model" and 0 < d["T_star_err"] < 0.05 * d["T_star"]
     out = granf_in_process(capsys, "theory", "--flow", "cooling", "--closure", "best")
-    assert "NOT CALIBRATED here (the calibration covers the shear flow only)" in out.stdout
+    assert "model errors (a bound at 90% of mixtures" in out.stdout and "a2_1 +-" in out.stdout
+    out = granf_in_process(capsys, "theory", "--flow", "cooling", "--closure", "best", "--mass-ratio", "100")
+    assert "NOT CALIBRATED here (mass_ratio = 100 lies outside the calibrated" in out.stdout
 
 
 def test_solve_chooses_the_cheapest_theory_that_meets_the_tolerance(capsys):
@@ -115,23 +147,29 @@ def test_solve_refuses_bad_input_naming_the_flag(capsys):
 def test_the_committed_calibration_is_what_the_maps_give():
     """Regenerated from the committed map it was fitted on, the calibration
     is the committed one (model_errors.json's models, every number)."""
-    committed = model_error.load()
-    pts = calibrate.points(committed["sources"])
-    for name, per in committed["models"].items():
-        for obs, p in per.items():
-            arr = calibrate._arrays(pts, name, obs)
-            k, c, f = calibrate.fit(*arr[:4])
-            assert (k, c, f) == (p["k"], p["c"], p["f"]), (name, obs)
+    for flow, committed in model_error.load()["flows"].items():
+        pts = calibrate.points(committed["sources"])
+        assert {p["flow"] for p in pts} == {flow} and len(pts) == committed["points"]
+        for name, per in committed["models"].items():
+            for obs, p in per.items():
+                arr = calibrate._arrays(pts, name, obs)
+                k, c, f = calibrate.fit(*arr[:4])
+                assert (k, c, f) == (p["k"], p["c"], p["f"]), (flow, name, obs)
 
 
 @pytest.mark.slow
-def test_solve_meets_the_tolerance_on_a_map_the_calibration_never_saw():
-    """The built-in validity map (its own DSMC, seed 1) was not in the
-    calibration (the extended map, seed 2): granf solve's theory answers lie
-    within the tolerance of its DSMC (two standard errors added) on at least
-    90% of the (mixture, observable) pairs, at 1% and 3%."""
-    assert not any("docs/validity/validity.csv" in s for s in model_error.load()["sources"])
-    for r in calibrate.check(["docs/validity/validity.csv"]):
+def test_solve_meets_the_tolerance_on_maps_the_calibration_never_saw():
+    """The built-in validity map (its own DSMC, seed 1) and the held-out maps
+    (mixtures drawn at random, unequal alphas, their own seeds) were not in
+    the calibration: in each flow granf solve's theory answers lie within the
+    tolerance of their DSMC (two standard errors added) on at least 90% of
+    the (mixture, observable) pairs, at 1% and 3%."""
+    held_out = ["docs/validity/validity.csv", "docs/validity-extended/held-out.csv", "docs/validity-cooling/held-out.csv"]
+    sources = [s for c in model_error.load()["flows"].values() for s in c["sources"]]
+    assert not any(h in s for h in held_out for s in sources)
+    results = calibrate.check(held_out)
+    assert {r["flow"] for r in results} == {"shear", "cooling"}
+    for r in results:
         assert r["within_tolerance"] >= 0.9, r
         assert r["theory_answers"] >= 0.5 * r["pairs"], r
         assert math.isfinite(r["within_tolerance"])

@@ -124,7 +124,8 @@ def test_summary_of_a_point_without_a_state_is_nan():
 
 @pytest.mark.parametrize("data, figure", [("docs/validity/validity.json", "docs/validity/validity.svg"),
                                           ("docs/validity-extended/extended.json",
-                                           "docs/validity-extended/extended.svg")])
+                                           "docs/validity-extended/extended.svg"),
+                                          ("docs/validity-cooling/cooling.json", "docs/validity-cooling/cooling.svg")])
 def test_the_committed_validity_maps_redraw_bit_for_bit_from_their_data(data, figure, tmp_path):
     """`python -m granf.scenes.validity NAME.json FIGURE` redraws a map from
     its committed rows (no DSMC): the committed figure is that drawing."""
@@ -141,7 +142,7 @@ def test_the_map_puts_the_tracer_points_in_a_panel_of_their_own():
     pts = validity.points(json.load(open("docs/validity-extended/extended.json"))["rows"])
     tracer = [p for p in pts if validity._tracer(p)]
     assert {(p.mixture["mass_ratio"], p.mixture["concentration_ratio"]) for p in tracer} == \
-        {(10.0, 0.01), (10.0, 0.03), (0.1, 0.01)}
+        {(10.0, 0.01), (10.0, 0.03), (0.1, 0.01), (5.0, 0.05), (0.2, 0.05)}
 
 
 @pytest.mark.parametrize("data", ["docs/validity/validity.json", "docs/validity-extended/extended.json"])
@@ -162,5 +163,98 @@ def test_the_map_tells_the_families_apart_in_greyscale(data):
             assert {ln.get_label() for ln in lines} == families
             marks = {(ln.get_marker(), ln.get_linestyle()) for ln in lines}
             assert len(marks) == len(lines) and {ln.get_color() for ln in lines} == {"k"}
+    finally:
+        plt.close(fig)
+
+
+# --- the calibration data: the maps together, and the cooling map ------------------------------
+
+MAPS = {"shear": ["docs/validity/validity.json", "docs/validity-extended/extended.json",
+                  "docs/validity-extended/held-out.json"],
+        "cooling": ["docs/validity-cooling/cooling.json", "docs/validity-cooling/held-out.json"]}
+
+
+def _dsmc_rows(path):
+    return [r for r in json.load(open(path))["rows"] if r["method"] == "dsmc"]
+
+
+def test_the_committed_maps_hold_a_few_hundred_mixtures_in_both_flows():
+    """Every map a DSMC row per mixture, the flows as their scenes say, and
+    together a few hundred mixtures: unequal alphas, size and concentration
+    ratios on both sides of 1, alpha down to 0.3, the tracer limits."""
+    total = 0
+    for flow, paths in MAPS.items():
+        rows = []
+        for path in paths:
+            assert json.load(open(path))["flow"] == flow
+            rows += _dsmc_rows(path)
+        keys = {tuple(r[k] for k in validity._MIXTURE) for r in rows}
+        total += len(keys)
+        assert any(len({r["alpha_11"], r["alpha_22"], r["alpha_12"]}) == 3 for r in rows)
+        for k in ("mass_ratio", "concentration_ratio", "size_ratio"):
+            assert min(r[k] for r in rows) < 1 < max(r[k] for r in rows), (flow, k)
+        assert min(min(r["alpha_11"], r["alpha_22"], r["alpha_12"]) for r in rows) == 0.3
+        assert min(min(r["concentration_ratio"], 1 / r["concentration_ratio"]) for r in rows) == 0.01
+    assert total >= 300
+
+
+def test_every_dsmc_point_of_the_maps_measured_a2_with_its_error():
+    for path in MAPS["shear"][1:] + MAPS["cooling"]:
+        for r in _dsmc_rows(path):
+            for i in (1, 2):
+                assert math.isfinite(r[f"species{i}.a2"]) and 0 < r[f"species{i}.a2_err"] < 0.02, (path, r)
+
+
+def _one_species_a2(alpha):
+    """van Noije and Ernst's a2 for d dimensions, written out here apart from granf's: 16 (1 - a)(1 - 2 a^2) / (9 + 24 d - (41 - 8 d) a + 30 a^2 (1 - a))."""
+    d = 3
+    return 16 * (1 - alpha) * (1 - 2 * alpha**2) / (9 + 24 * d - (41 - 8 * d) * alpha + 30 * alpha**2 * (1 - alpha))
+
+
+def test_one_species_dsmc_a2_against_van_noije_and_ernst():
+    """The cooling map's one-species family: DSMC's a2 (both species are the
+    same gas, so their mean) follows van Noije and Ernst's first-Sonine a2:
+    within 0.003 of it for alpha >= 0.6 (a tenth of its largest value
+    there), and below it at alpha = 0.3, where a2 is no longer small and
+    the first Sonine approximation overestimates it."""
+    pts = validity.one_species(validity.points(json.load(open("docs/validity-cooling/cooling.json"))["rows"], "cooling"))
+    assert [validity._alpha_min(p) for p in pts] == [0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 0.95]
+    for p in pts:
+        a = validity._alpha_min(p)
+        a2 = (p.dsmc["species1.a2"] + p.dsmc["species2.a2"]) / 2
+        err = math.hypot(p.dsmc_error["species1.a2"], p.dsmc_error["species2.a2"]) / 2
+        assert abs(p.dsmc["species1.a2"] - p.dsmc["species2.a2"]) < 3 * 2 * err      # one gas
+        if a >= 0.6:
+            assert abs(a2 - _one_species_a2(a)) < 0.003 + 2 * err, (a, a2, _one_species_a2(a))
+    low = pts[0]
+    assert (low.dsmc["species1.a2"] + low.dsmc["species2.a2"]) / 2 < _one_species_a2(0.3) - 0.005
+    assert validity.van_noije_ernst_a2(0.3) == pytest.approx(_one_species_a2(0.3), rel=1e-14)
+
+
+def test_the_cooling_map_draws_van_noije_and_ernst_beside_dsmc():
+    """Panel (e): one species' a2 less van Noije and Ernst's, DSMC's points
+    (their mean over the two identical species) and each a2 closure's line;
+    panels (a)-(d), (f) the errors."""
+    import matplotlib.pyplot as plt
+    import numpy as np
+    rows = json.load(open("docs/validity-cooling/cooling.json"))["rows"]
+    fig = validity.cooling_figure_rows(rows)
+    def one_species(method):
+        return {r["alpha_11"]: r for r in rows if r["method"] == method and r["mass_ratio"] == 1
+                and r["size_ratio"] == 1 and r["concentration_ratio"] == 1 and r["alpha_11"] == r["alpha_22"] == r["alpha_12"]}
+
+    try:
+        assert len(fig.axes) == 6
+        ax = fig.axes[4]
+        (dsmc,) = [c for c in ax.containers if c.get_label().startswith("DSMC")]
+        x, y = (np.asarray(v, dtype=float) for v in dsmc.lines[0].get_data())
+        one = one_species("dsmc")
+        want = [(one[a]["species1.a2"] + one[a]["species2.a2"]) / 2 - _one_species_a2(a) for a in x]
+        assert np.allclose(y, want, rtol=1e-12, atol=1e-15) and len(x) == 8
+        best = {a: r["species1.a2"] for a, r in one_species("theory:scale-mixture-a2").items()}
+        lines = [ln for ln in ax.get_lines() if len(ln.get_xdata()) == 8 and ln.get_marker() == "D"]
+        assert len(lines) == 1
+        lx, ly = (np.asarray(v, dtype=float) for v in lines[0].get_data())
+        assert np.allclose(ly, [best[a] - _one_species_a2(a) for a in lx], rtol=1e-12, atol=1e-15)
     finally:
         plt.close(fig)

@@ -1,21 +1,25 @@
 """Calibrate the theories' model errors (granf.accuracy.model_error) on the
-validity maps, and report how well they hold on families the fit did not see.
+validity maps, and report how well they hold on families the fit did not see
+and on maps it never saw.
 
     python -m granf.accuracy.calibrate docs/validity-extended/extended.csv \
-        --held-out docs/validity/validity.csv
+        docs/validity-cooling/cooling.csv --held-out docs/validity/validity.csv \
+        docs/validity-extended/held-out.csv docs/validity-cooling/held-out.csv
 
-For each theory and calibrated observable, (k, c, f) of E = k I + c (1 -
+A table's flow is read from its columns (a shear table has T_star). For
+each flow, theory and calibrated observable, (k, c, f) of E = k I + c (1 -
 alpha_min) + f are the grid point with the smallest median E among those
-that cover at least 95% of the points (|theory/DSMC - 1| <= E + 2 u, u the
-DSMC's relative standard error). Reported beside them, by leaving out one
-family of mixtures at a time (a family: the points that differ only in
-alpha), fitting on the rest and testing on it: the coverage over all the
-left-out points and the sharpness, median E over median |error|. Writes
-granf/accuracy/model_errors.json and docs/validity/calibration.md.
+that cover at least 95% of the points (|error| <= E + 2 u, u the DSMC's
+standard error; relative, N2 and a2_i absolute). Reported beside them, by
+leaving out one family of mixtures at a time (a family: the points that
+differ only in alpha), fitting on the rest and testing on it: the coverage
+over all the left-out points and the sharpness, median E over median
+|error|. Writes granf/accuracy/model_errors.json and
+docs/validity/calibration.md.
 
     python -m granf.accuracy.calibrate --check docs/validity/validity.csv
 
-checks granf solve's theory answers against a table the calibration did
+checks granf solve's theory answers against tables the calibration did
 not use (see check).
 """
 
@@ -32,9 +36,9 @@ import numpy as np
 from ..atomic import atomic_open
 from ..jsonio import dumps
 from ..mixture import Mixture
-from .model_error import BEST, CALIBRATED, REFERENCE, heavy_tracer, indicators, load
+from .model_error import ABSOLUTE, BEST, CALIBRATED, REFERENCE, heavy_tracer, indicators, load, value
 
-__all__ = ["points", "fit", "check", "main"]
+__all__ = ["points", "fit", "calibrate", "check", "flow_of", "main", "CHECKED"]
 
 COVERAGE = 0.9        # the claim: a bound at 90% of mixtures
 FIT_COVERAGE = 0.95   # fitted with a margin, so that families the fit did not see are covered at 90%
@@ -48,48 +52,62 @@ def _family(m: Mixture) -> str:
     return f"mu={m.mass_ratio:g}, delta={m.concentration_ratio:g}, w={m.size_ratio:g}, {kind}"
 
 
+def flow_of(path) -> str:
+    """The flow of a validity table: shear where it has a T_star column."""
+    with open(path, newline="") as fh:
+        return "shear" if "T_star" in (csv.DictReader(fh).fieldnames or ()) else "cooling"
+
+
+def _measured(row: dict, obs: str) -> tuple[float, float]:
+    """A DSMC row's value and standard error of a calibrated observable."""
+    if obs == "N2":
+        return (float(row["P_zz"]) - float(row["P_yy"]), math.hypot(float(row["P_zz_err"]), float(row["P_yy_err"])))
+    col = f"species{obs[-1]}.a2" if obs in ("a2_1", "a2_2") else obs
+    if not row.get(col) or not row.get(col + "_err"):
+        return math.nan, math.nan
+    return float(row[col]), float(row[col + "_err"])
+
+
 def points(paths) -> list[dict]:
-    """The DSMC rows of validity tables, each with its mixture, family, the
-    measured values and relative uncertainties, and every theory's
-    relative error and indicator at that mixture."""
+    """The DSMC rows of validity tables, each with its mixture, flow, family,
+    the measured values and uncertainties, and every theory's error
+    (relative, or absolute for N2 and a2_i) and indicator at that mixture."""
     from .. import methods
     from ..errors import InputError
     out = []
     seen = set()
     for path in paths:
+        flow = flow_of(path)
         with open(path, newline="") as fh:
             for row in csv.DictReader(fh):
                 if row["method"] != "dsmc":
                     continue
                 m = Mixture(*(float(row[k]) for k in ("mass_ratio", "concentration_ratio", "size_ratio",
                                                      "alpha_11", "alpha_22", "alpha_12")))
-                if m in seen:
+                if (m, flow) in seen:
                     continue
-                seen.add(m)
-                value = {k: float(row[k]) for k in ("gamma", "T_star", "P_xy", "P_yy", "P_zz")}
-                err = {k: float(row[k + "_err"]) for k in value}
-                value["N2"] = value["P_zz"] - value["P_yy"]
-                err["N2"] = math.hypot(err["P_zz"], err["P_yy"])
+                seen.add((m, flow))
+                measured = {obs: _measured(row, obs) for obs in CALIBRATED[flow]}
                 states: dict[str, Any] = {}
-                for meth in methods.theories("shear"):
+                for meth in methods.theories(flow):
                     try:
-                        states[meth.name] = meth.solve(m, "shear")
+                        states[meth.name] = meth.solve(m, flow)
                     except InputError:
                         states[meth.name] = None
                 theories: dict[str, dict] = {}
-                rec = {"mixture": m, "family": _family(m), "eps": 1 - min(m.alphas), "theories": theories,
-                       "heavy_tracer": heavy_tracer(m)}
+                rec = {"mixture": m, "flow": flow, "family": _family(m), "eps": 1 - min(m.alphas),
+                       "theories": theories, "heavy_tracer": heavy_tracer(m)}
                 for name, st in states.items():
                     if st is None:
                         continue
                     ind = indicators(st, states.get(BEST), states.get(REFERENCE))
                     r, u = {}, {}
-                    for obs in CALIBRATED:
-                        x = st.P_zz - st.P_yy if obs == "N2" else st.values[obs]
-                        if obs == "N2":          # absolute, in units of p
-                            r[obs], u[obs] = x - value[obs], err[obs]
+                    for obs in CALIBRATED[flow]:
+                        x, (v, e) = value(st, obs), measured[obs]
+                        if obs in ABSOLUTE:
+                            r[obs], u[obs] = x - v, e
                         else:
-                            r[obs], u[obs] = x / value[obs] - 1, err[obs] / abs(value[obs])
+                            r[obs], u[obs] = x / v - 1, e / abs(v)
                     theories[name] = {"error": r, "uncertainty": u, "indicator": ind}
                 out.append(rec)
     return out
@@ -132,6 +150,40 @@ def _held_out(ind, eps, err, unc, fam):
     return float(ok.mean()), sharp
 
 
+def calibrate(pts: list[dict]) -> tuple[dict, list[tuple]]:
+    """One flow's calibration: its models and domain, and the report's rows."""
+    models: dict[str, dict] = {}
+    report: list[tuple] = []
+    flow = pts[0]["flow"]
+    for name in sorted({n for p in pts for n in p["theories"]}):
+        models[name] = {}
+        for obs in CALIBRATED[flow]:
+            arr = _arrays(pts, name, obs)
+            if arr is None:
+                continue
+            ind, eps, err, unc, fam = arr
+            k, c, f = fit(ind, eps, err, unc)
+            cov, sharp = _held_out(ind, eps, err, unc, fam)
+            E = k * ind + c * eps + f
+            tracer = [abs(p["theories"][name]["error"][obs]) + 2 * p["theories"][name]["uncertainty"][obs]
+                      for p in pts if p["heavy_tracer"] and name in p["theories"]]
+            tracer = [t for t in tracer if math.isfinite(t)]
+            models[name][obs] = {"k": k, "c": c, "f": f, "largest": float(err.max()), "points": int(err.size),
+                                 "heavy_tracer_largest": max(tracer, default=0.0), "heavy_tracer_points": len(tracer),
+                                 "coverage_fit": float((err <= E + 2 * unc).mean()),
+                                 "coverage_held_out": cov, "sharpness_held_out": sharp,
+                                 "median_error": float(np.median(err))}
+            report.append((flow, name, obs, err.size, float(np.median(err)), k, c, f, cov, sharp))
+    mixtures = [p["mixture"] for p in pts]
+    domain = {"alpha_min": [min(min(m.alphas) for m in mixtures), 1.0],
+              "mass_ratio": [min(m.mass_ratio for m in mixtures), max(m.mass_ratio for m in mixtures)],
+              "concentration_ratio": [min(m.concentration_ratio for m in mixtures),
+                                      max(m.concentration_ratio for m in mixtures)],
+              "size_ratio": [min(m.size_ratio for m in mixtures), max(m.size_ratio for m in mixtures)]}
+    return {"points": len(pts), "families": len({p["family"] for p in pts}), "domain": domain,
+            "models": models}, report
+
+
 def main(argv=None) -> int:
     paths = list(argv if argv is not None else sys.argv[1:])
     if paths and paths[0] == "--check":
@@ -143,62 +195,44 @@ def main(argv=None) -> int:
         i = paths.index("--held-out")
         held_out, paths = paths[i + 1:], paths[:i]
     if not paths:
-        print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
+        print(__doc__.strip().splitlines()[3].strip(), file=sys.stderr)
         return 2
     pts = points(paths)
-    models: dict[str, dict] = {}
+    flows: dict[str, dict] = {}
     report: list[tuple] = []
-    names = sorted({n for p in pts for n in p["theories"]})
-    for name in names:
-        models[name] = {}
-        for obs in CALIBRATED:
-            arr = _arrays(pts, name, obs)
-            if arr is None:
-                continue
-            ind, eps, err, unc, fam = arr
-            k, c, f = fit(ind, eps, err, unc)
-            cov, sharp = _held_out(ind, eps, err, unc, fam)
-            E = k * ind + c * eps + f
-            tracer = [abs(p["theories"][name]["error"][obs]) + 2 * p["theories"][name]["uncertainty"][obs]
-                      for p in pts if p["heavy_tracer"] and name in p["theories"]]
-            models[name][obs] = {"k": k, "c": c, "f": f, "largest": float(err.max()), "points": int(err.size),
-                                 "heavy_tracer_largest": max(tracer, default=0.0), "heavy_tracer_points": len(tracer),
-                                 "coverage_fit": float((err <= E + 2 * unc).mean()),
-                                 "coverage_held_out": cov, "sharpness_held_out": sharp,
-                                 "median_error": float(np.median(err))}
-            report.append((name, obs, err.size, float(np.median(err)), k, c, f, cov, sharp))
-    mixtures = [p["mixture"] for p in pts]
-    domain = {"alpha_min": [min(min(m.alphas) for m in mixtures), 1.0],
-              "mass_ratio": [min(m.mass_ratio for m in mixtures), max(m.mass_ratio for m in mixtures)],
-              "concentration_ratio": [min(m.concentration_ratio for m in mixtures),
-                                      max(m.concentration_ratio for m in mixtures)],
-              "size_ratio": [min(m.size_ratio for m in mixtures), max(m.size_ratio for m in mixtures)]}
-    payload = {"coverage_target": COVERAGE, "sources": [str(p) for p in paths], "points": len(pts),
-               "families": len({p["family"] for p in pts}), "domain": domain, "models": models}
+    for flow in ("shear", "cooling"):
+        sel = [p for p in pts if p["flow"] == flow]
+        if sel:
+            flows[flow], rows = calibrate(sel)
+            flows[flow]["sources"] = [str(p) for p in paths if flow_of(p) == flow]
+            report += rows
+    payload = {"coverage_target": COVERAGE, "flows": flows}
     here = Path(__file__).with_name("model_errors.json")
     with atomic_open(here, "w") as fh:
         fh.write(dumps(payload, indent=1, sort_keys=True) + "\n")
     command = "python -m granf.accuracy.calibrate " + " ".join(str(p) for p in paths)
     if held_out:
         command += " --held-out " + " ".join(held_out)
+    counts = "; ".join(f"{flow}: {c['points']} mixtures in {c['families']} families" for flow, c in flows.items())
     lines = ["# Model errors: calibration and held-out coverage", "", f"`{command}`", "",
-             f"{len(pts)} mixtures in {payload['families']} families; E = k I + c (1 - alpha_min) + f, relative "
-             "(N2 = P_zz* - P_yy*: absolute). Held out: each family left out of the fit in turn and tested.", "",
-             "| theory | observable | points | median error | k | c | f | held-out coverage | sharpness |",
-             "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
-    for name, obs, n, med, k, c, f, cov, sharp in report:
-        lines.append(f"| `{name}` | {obs} | {n} | {med:.4f} | {k:.1f} | {c:.3f} | {f:.3f} | {cov:.0%} | {sharp:.2f} |")
+             f"{counts}. E = k I + c (1 - alpha_min) + f, relative (N2 = P_zz* - P_yy* and a2_i: absolute). "
+             "Held out: each family left out of the fit in turn and tested.", "",
+             "| flow | theory | observable | points | median error | k | c | f | held-out coverage | sharpness |",
+             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for flow, name, obs, n, med, k, c, f, cov, sharp in report:
+        lines.append(f"| {flow} | `{name}` | {obs} | {n} | {med:.4f} | {k:.1f} | {c:.3f} | {f:.3f} | {cov:.0%} | "
+                     f"{sharp:.2f} |")
     if held_out:
         load.cache_clear()
         lines += ["", "`granf solve --tolerance TOL` on the mixtures of " + ", ".join(held_out) + " that the "
                   "calibration's maps do not hold (their own DSMC): each (mixture, observable) asked alone; "
                   "where a theory is chosen, is its answer within TOL of DSMC (two standard errors added)?", "",
-                  "| TOL | mixtures | pairs | answered by a theory | within TOL | sent to DSMC | theories chosen |",
-                  "| --- | --- | --- | --- | --- | --- | --- |"]
+                  "| flow | TOL | mixtures | pairs | answered by a theory | within TOL | sent to DSMC | theories chosen |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- |"]
         for r in check(held_out):
             chosen = ", ".join(f"{k} {v}" for k, v in sorted(r["chosen"].items()))
-            lines.append(f"| {r['tolerance']:.0%} | {r['mixtures']} | {r['pairs']} | {r['theory_answers']} | "
-                         f"{r['within_tolerance']:.1%} | {r['sent_to_dsmc']} | {chosen} |")
+            lines.append(f"| {r['flow']} | {r['tolerance']:.0%} | {r['mixtures']} | {r['pairs']} | "
+                         f"{r['theory_answers']} | {r['within_tolerance']:.1%} | {r['sent_to_dsmc']} | {chosen} |")
     out = Path("docs/validity/calibration.md")
     if out.parent.is_dir():
         with atomic_open(out, "w") as fh:
@@ -207,15 +241,17 @@ def main(argv=None) -> int:
     return 0
 
 
+#: The observables granf solve is checked on, per flow (those it can be asked for).
+CHECKED = {"shear": ("gamma", "T_star", "P_xy", "P_yy", "P_zz"), "cooling": ("gamma", "zeta_star")}
 
 
 def check(paths, tolerances=(0.01, 0.03)) -> list[dict]:
     """granf solve's answers against the DSMC of validity tables the
-    calibration did not use: for each tolerance and (mixture, observable)
-    pair, the method it chooses and, where a theory is chosen, whether its
-    answer lies within the tolerance of DSMC (DSMC's two standard errors
-    added). Pairs it would send to DSMC are counted apart (not run), and
-    mixtures the calibration's own maps hold are left out."""
+    calibration did not use: for each flow, tolerance and (mixture,
+    observable) pair, the method it chooses and, where a theory is chosen,
+    whether its answer lies within the tolerance of DSMC (DSMC's two
+    standard errors added). Pairs it would send to DSMC are counted apart
+    (not run), and mixtures the calibration's own maps hold are left out."""
     from ..methods.choose import choose
     key = ("mass_ratio", "concentration_ratio", "size_ratio", "alpha_11", "alpha_22", "alpha_12")
 
@@ -223,27 +259,31 @@ def check(paths, tolerances=(0.01, 0.03)) -> list[dict]:
         with open(path, newline="") as fh:
             return [row for row in csv.DictReader(fh) if row["method"] == "dsmc"]
 
-    seen = {tuple(float(r[k]) for k in key) for src in load()["sources"] for r in rows_of(src)}
     out = []
-    pairs = [row for path in paths for row in rows_of(path) if tuple(float(row[k]) for k in key) not in seen]
-    for tol in tolerances:
-        theory_ok = theory_n = to_dsmc = 0
-        chosen: dict[str, int] = {}
-        for row in pairs:
-            m = Mixture(*(float(row[k]) for k in ("mass_ratio", "concentration_ratio", "size_ratio",
-                                                 "alpha_11", "alpha_22", "alpha_12")))
-            for obs in ("gamma", "T_star", "P_xy", "P_yy", "P_zz"):
-                x, u = float(row[obs]), float(row[obs + "_err"])
-                c = choose(m, "shear", tol, (obs,), simulate=False)
-                if c.state is None:
-                    to_dsmc += 1
-                    continue
-                chosen[c.method] = chosen.get(c.method, 0) + 1
-                theory_n += 1
-                theory_ok += abs(c.state.values[obs] - x) <= tol * abs(x) + 2 * u
-        out.append({"tolerance": tol, "mixtures": len(pairs), "pairs": len(pairs) * 5, "theory_answers": theory_n,
-                    "within_tolerance": theory_ok / theory_n if theory_n else math.nan, "sent_to_dsmc": to_dsmc,
-                    "chosen": chosen})
+    for flow in ("shear", "cooling"):
+        tables = [p for p in paths if flow_of(p) == flow]
+        if not tables:
+            continue
+        sources = load()["flows"].get(flow, {}).get("sources", [])
+        seen = {tuple(float(r[k]) for k in key) for src in sources for r in rows_of(src)}
+        pairs = [row for path in tables for row in rows_of(path) if tuple(float(row[k]) for k in key) not in seen]
+        for tol in tolerances:
+            theory_ok = theory_n = to_dsmc = 0
+            chosen: dict[str, int] = {}
+            for row in pairs:
+                m = Mixture(*(float(row[k]) for k in key))
+                for obs in CHECKED[flow]:
+                    x, u = float(row[obs]), float(row[obs + "_err"])
+                    c = choose(m, flow, tol, (obs,), simulate=False)
+                    if c.state is None:
+                        to_dsmc += 1
+                        continue
+                    chosen[c.method] = chosen.get(c.method, 0) + 1
+                    theory_n += 1
+                    theory_ok += abs(c.state.values[obs] - x) <= tol * abs(x) + 2 * u
+            out.append({"flow": flow, "tolerance": tol, "mixtures": len(pairs), "pairs": len(pairs) * len(CHECKED[flow]),
+                        "theory_answers": theory_n, "within_tolerance": theory_ok / theory_n if theory_n else math.nan,
+                        "sent_to_dsmc": to_dsmc, "chosen": chosen})
     return out
 
 

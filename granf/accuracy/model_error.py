@@ -13,18 +13,20 @@ about ten times closer to DSMC, so this is nearly the theory's own error);
 for the best closure, its distance from the next richer-but-one closure
 (quadratic-a2-strict), which alone is a poor indicator, hence the floor.
 (k, c, f) are calibrated per theory and observable against the validity
-maps (granf.accuracy.calibrate: the smallest median E that covers 90% of
+maps (granf.accuracy.calibrate: the smallest median E that covers 95% of
 the calibration points, DSMC's own two standard errors allowed) and
 committed in model_errors.json with the coverage and sharpness measured on
 families the fit did not see.
 
-P_zz - P_yy is calibrated as its own observable (N2, absolute in units of
-p); a* = T*^(-1/2) carries half of T*'s relative error, zeta* = -(2/3) a*
-P_xy* the sum of a*'s and P_xy*'s, P_xx* = 3 - P_yy* - P_zz* the sum of
-their absolute errors. Outside the calibrated range (the cooling flow,
-mixtures beyond the maps' ratios and alphas) an estimate is still given,
-but marked: `calibrated` False and the reason. The fourth cumulants a2_i
-carry none: the maps do not measure them.
+In shear, P_zz - P_yy is calibrated as its own observable (N2, absolute
+in units of p); a* = T*^(-1/2) carries half of T*'s relative error,
+zeta* = -(2/3) a* P_xy* the sum of a*'s and P_xy*'s, P_xx* = 3 - P_yy* -
+P_zz* the sum of their absolute errors. In cooling, gamma and zeta*
+(= zeta_1* = zeta_2*) are calibrated on the cooling map. In both flows the
+fourth cumulants a2_i of the closures that carry them are calibrated as
+absolute errors (a2 passes through zero). Outside the calibrated range
+(mixtures beyond the maps' ratios and alphas) an estimate is still given,
+but marked: `calibrated` False and the reason.
 """
 
 from __future__ import annotations
@@ -37,10 +39,13 @@ from importlib import resources
 
 from ..mixture import Mixture
 
-__all__ = ["ModelErrors", "estimate", "indicators", "CALIBRATED", "REFERENCE", "load"]
+__all__ = ["ModelErrors", "estimate", "indicators", "value", "CALIBRATED", "ABSOLUTE", "REFERENCE", "load"]
 
-#: The observables calibrated directly (N2 = P_zz* - P_yy*, absolute).
-CALIBRATED = ("gamma", "T_star", "P_xy", "P_yy", "P_zz", "N2")
+#: The observables calibrated directly in each flow (N2 = P_zz* - P_yy* and
+#: a2_i, species i's fourth cumulant: absolute; the others relative).
+CALIBRATED = {"shear": ("gamma", "T_star", "P_xy", "P_yy", "P_zz", "N2", "a2_1", "a2_2"),
+              "cooling": ("gamma", "zeta_star", "a2_1", "a2_2")}
+ABSOLUTE = ("N2", "a2_1", "a2_2")
 #: The best closure, and the closure its own indicator is measured against.
 BEST, REFERENCE = "scale-mixture-a2", "quadratic-a2-strict"
 
@@ -64,24 +69,29 @@ def load() -> dict:
     return json.loads(text)
 
 
-def _value(state, obs: str) -> float:
+def value(state, obs: str) -> float:
+    """A calibrated observable of a State (NaN for an a2 the method has not)."""
     if obs == "N2":
         return state.P_zz - state.P_yy
+    if obs in ("a2_1", "a2_2"):
+        a2 = state.species[int(obs[-1]) - 1].a2
+        return math.nan if a2 is None else a2
     return state.values[obs]
 
 
-def indicators(state, best, reference, observables=CALIBRATED) -> dict:
-    """I per observable of `state` (a State) from the best closure's state
-    and the reference closure's at the same mixture and flow (None where it
-    has no state: then the indicator is NaN)."""
+def indicators(state, best, reference, observables=None) -> dict:
+    """I per observable of `state` (a State; default: its flow's calibrated
+    ones) from the best closure's state and the reference closure's at the
+    same mixture and flow (None where it has no state: then the indicator
+    is NaN)."""
     other = reference if state.method == BEST else best
     out = {}
-    for obs in observables:
+    for obs in observables or CALIBRATED[state.flow]:
         if other is None:
             out[obs] = math.nan
             continue
-        x, y = _value(state, obs), _value(other, obs)
-        if obs == "N2":
+        x, y = value(state, obs), value(other, obs)
+        if obs in ABSOLUTE:
             out[obs] = abs(x - y)
         else:
             out[obs] = abs(x - y) / abs(y) if y != 0 else math.nan
@@ -100,14 +110,12 @@ def heavy_tracer(mixture: Mixture) -> bool:
 
 
 def _outside(mixture: Mixture, flow: str, domain: dict) -> str:
-    if flow != "shear":
-        return "the calibration covers the shear flow only"
     checks = (("alpha_min", min(mixture.alphas)), ("mass_ratio", mixture.mass_ratio),
               ("concentration_ratio", mixture.concentration_ratio), ("size_ratio", mixture.size_ratio))
     for name, v in checks:
         lo, hi = domain[name]
         if not lo * (1 - 1e-9) <= v <= hi * (1 + 1e-9):
-            return f"{name} = {v:g} lies outside the calibrated [{lo:g}, {hi:g}]"
+            return f"{name} = {v:g} lies outside the calibrated [{lo:g}, {hi:g}] ({flow} flow)"
     return ""
 
 
@@ -121,29 +129,33 @@ def estimate(state, best=None, reference=None) -> ModelErrors:
     """The model errors of a theory's State (see the module's docstring);
     best and reference: the best closure's and quadratic-a2-strict's States
     at the same mixture and flow (None where they have none)."""
-    cal = load()
-    model = cal.get("models", {}).get(state.method)
+    cal = load()["flows"].get(state.flow)
+    model = None if cal is None else cal["models"].get(state.method)
     if model is None:
-        return ModelErrors({}, False, f"no calibration for {state.method}")
+        return ModelErrors({}, False, f"no calibration for {state.method} in {state.flow} flow")
     why = _outside(state.mixture, state.flow, cal["domain"])
     eps = 1.0 - min(state.mixture.alphas)
+    ind = indicators(state, best, reference, tuple(model))
+    bound = {obs: _bound(model[obs], ind[obs], eps) for obs in model}
+    if heavy_tracer(state.mixture) and model["gamma"].get("heavy_tracer_points", 0) > 0:
+        # at least the largest error measured at such mixtures
+        bound = {obs: max(b, model[obs]["heavy_tracer_largest"]) for obs, b in bound.items()}
+        why = why or (f"a scarce heavy species (share {min(state.mixture.x1, state.mixture.x2):.3g}): "
+                      "the bound is the largest error measured at such mixtures, "
+                      f"{model['gamma'].get('heavy_tracer_points', 0)} of them")
     errors = {}
+    for obs, b in bound.items():
+        if obs in ("a2_1", "a2_2"):
+            if math.isfinite(value(state, obs)):
+                errors[f"species{obs[-1]}.a2"] = b
+        elif obs == "N2":
+            errors[obs] = b
+        else:
+            errors[obs] = abs(value(state, obs)) * b
     if state.flow == "shear":
-        ind = indicators(state, best, reference)
-        rel = {obs: _bound(model[obs], ind[obs], eps) for obs in CALIBRATED}
-        if heavy_tracer(state.mixture):      # at least the largest error measured at such mixtures
-            rel = {obs: max(r, model[obs].get("heavy_tracer_largest", 0.0)) for obs, r in rel.items()}
-            why = why or (f"a scarce heavy species (share {min(state.mixture.x1, state.mixture.x2):.3g}): "
-                          "the bound is the largest error measured at such mixtures, "
-                          f"{model['gamma'].get('heavy_tracer_points', 0)} of them")
-        for obs in ("gamma", "T_star", "P_xy", "P_yy", "P_zz"):
-            errors[obs] = abs(_value(state, obs)) * rel[obs]
-        errors["a_star"] = abs(state.a_star) * rel["T_star"] / 2
-        errors["zeta_star"] = abs(state.zeta_star) * (rel["T_star"] / 2 + rel["P_xy"])
+        errors["a_star"] = abs(state.a_star) * bound["T_star"] / 2
+        errors["zeta_star"] = abs(state.zeta_star) * (bound["T_star"] / 2 + bound["P_xy"])
         errors["P_xx"] = errors["P_yy"] + errors["P_zz"]
-        errors["N2"] = rel["N2"]
-    else:   # no cooling map: the shear calibration of gamma applied to the cooling indicators, marked
-        ind = indicators(state, best, reference, ("gamma", "zeta_star"))
-        errors["gamma"] = abs(state.gamma) * _bound(model["gamma"], ind["gamma"], eps)
-        errors["zeta_star"] = abs(state.zeta_star) * _bound(model["gamma"], ind["zeta_star"], eps)
+    else:       # zeta_1* = zeta_2* = zeta* in the cooling state
+        errors["zeta_1"] = errors["zeta_2"] = errors["zeta_star"]
     return ModelErrors(errors, not why, why)

@@ -104,6 +104,16 @@ def _model_error_keys(state) -> dict:
     return keys
 
 
+def _with_model_errors(out: dict, state) -> dict:
+    """A theory's JSON with its model errors: the top-level keys, and each
+    species' (its a2_err, a2_err_kind) beside that species' fields."""
+    out = {**out, **_model_error_keys(state)}
+    if state is not None and "species" in out:
+        errs = [{k: v for k, v in rec.items() if k.endswith(("_err", "_err_kind"))} for rec in state.as_dict()["species"]]
+        out["species"] = [{**rec, **e} for rec, e in zip(out["species"], errs)]
+    return out
+
+
 def _print_model_errors(state) -> None:
     if state is None:
         return
@@ -156,7 +166,7 @@ def _theory_closure(args, closure: str) -> int:
         state = closures.solve_closure(mixture, closure, every_state=True)
     modelled = _model_errors(mixture, closure, args.flow)
     if args.json:
-        emit_json({**state.as_dict(), **_model_error_keys(modelled)})
+        emit_json(_with_model_errors(state.as_dict(), modelled))
     else:
         print(closure_table(state))
         _print_model_errors(modelled)

@@ -411,7 +411,7 @@ def _write_outputs(result: SceneResult, folder: Path) -> None:
         if fig.kind == "validity":
             from .validity import points, summary_dict
             path = folder / f"{scene.name}-summary.json"
-            write_atomic(path, dumps(summary_dict(points(result.rows)), indent=1) + "\n")
+            write_atomic(path, dumps(summary_dict(points(result.rows, scene.flow)), indent=1) + "\n")
             out.append(str(path))
     manifest = folder / f"{scene.name}-manifest.json"
     write_atomic(manifest, dumps(result.manifest, indent=1))
