@@ -11,7 +11,7 @@
 !> solvers reject it there.
 module granf_gaussian_pairs
   use granf_kinds, only: dp, pi
-  use granf_pair_integrands, only: tilted_integrands, n_keys, n_entries
+  use granf_pair_integrands, only: tilted_covariance, tilted_integrands, n_keys, n_entries
   implicit none
   private
   public :: pair_integrals, two_point_rule, scale_mixture_collisions, scale_mixture_residuals
@@ -25,36 +25,18 @@ contains
   pure subroutine pair_integrals(s1, s2, k, t, wt, out)
     real(dp), intent(in) :: s1(4), s2(4), k, t(:), wt(:)
     real(dp), intent(out) :: out(n_keys)
-    real(dp) :: axx, ayy, azz, axy, gxx, gyy, gzz, gxy, c2
-    real(dp), dimension(size(t)) :: u2, pxx, pyy, pzz, inv, D
-    real(dp) :: L(size(t), n_entries), h(size(t), n_keys)
+    real(dp) :: c2, sg(4)
+    real(dp), dimension(size(t)) :: u2, weight
+    real(dp) :: L(size(t), n_entries + 1), h(size(t), n_keys)
     integer :: m
-    axx = s1(1); ayy = s1(2); azz = s1(3); axy = s1(4)
-    gxx = axx + s2(1); gyy = ayy + s2(2); gzz = azz + s2(3); gxy = axy + s2(4)
-    c2 = 1.5_dp / (gxx + gyy + gzz)                 ! 1 / (2 tr(Sg)/3)
+    sg = s1 + s2
+    c2 = 1.5_dp / (sg(1) + sg(2) + sg(3))           ! 1 / (2 tr(Sg)/3)
     u2 = 2 * c2 * t                                 ! 2 u^2 at the nodes
-    ! P = I + 2u^2 Sg by blocks (xy, z); Lambda_u (G2) is Sg P^-1 for (g, g),
-    ! S1 P^-1 for (V1, g) and S1 - 2u^2 S1 P^-1 S1 for (V1, V1)
-    pxx = 1 + u2 * gxx; pyy = 1 + u2 * gyy; pzz = 1 + u2 * gzz
-    inv = 1 / (pxx * pyy - (u2 * gxy)**2)
-    D = u2 * (gxx * gyy - gxy * gxy)
-    L(:, 10) = (gxx + D) * inv                                 ! L33
-    L(:, 11) = gxy * inv                                       ! L34
-    L(:, 12) = (gyy + D) * inv                                 ! L44
-    L(:, 13) = gzz / pzz                                       ! L55
-    L(:, 3) = (axx * pyy - axy * u2 * gxy) * inv               ! L03
-    L(:, 4) = (axy * pxx - axx * u2 * gxy) * inv               ! L04
-    L(:, 6) = (axy * pyy - ayy * u2 * gxy) * inv               ! L13
-    L(:, 7) = (ayy * pxx - axy * u2 * gxy) * inv               ! L14
-    L(:, 9) = azz / pzz                                        ! L25
-    L(:, 1) = axx - u2 * (L(:, 3) * axx + L(:, 4) * axy)       ! L00
-    L(:, 2) = axy - u2 * (L(:, 3) * axy + L(:, 4) * ayy)       ! L01
-    L(:, 5) = ayy - u2 * (L(:, 6) * axy + L(:, 7) * ayy)       ! L11
-    L(:, 8) = azz - u2 * azz * L(:, 9)                         ! L22
-    call tilted_integrands(size(t), L, k, h)
-    inv = wt * sqrt(c2 * inv / pzz)                            ! du / sqrt(det P)
+    call tilted_covariance(size(t), s1, sg, u2, L)  ! Lambda_u (G2) and det(I + 2u^2 Sg), generated
+    call tilted_integrands(size(t), L(:, 1:n_entries), k, h)
+    weight = wt * sqrt(c2 / L(:, n_entries + 1))    ! du / sqrt(det P)
     do m = 1, n_keys
-      out(m) = sum(inv * h(:, m)) * (2 / sqrt(pi))
+      out(m) = sum(weight * h(:, m)) * (2 / sqrt(pi))
     end do
   end subroutine pair_integrals
 

@@ -1,16 +1,87 @@
 ! generated from theory/gaussian_pairs.py by theory/codegen.py (SymPy 1.14.0) — do not edit
-!> Integrands E_u[P] of Eq. (G1), the exact collision integrals of two
-!> anisotropic Gaussians: granf/_gaussian_pairs.py's tilted_integrands, in Fortran.
+!> The tilted covariance Lambda_u of Eq. (G2) and the integrands E_u[P] of Eq. (G1),
+!> the exact collision integrals of two anisotropic Gaussians: granf/_gaussian_pairs.py's
+!> tilted_covariance and tilted_integrands, in Fortran.
 module granf_pair_integrands
   use granf_kinds, only: dp, pi
   implicit none
   private
-  public :: tilted_integrands, n_keys, n_entries
+  public :: tilted_covariance, tilted_integrands, n_keys, n_entries
 
   integer, parameter :: n_keys = 5        ! h = xx, yy, zz, xy, V4
   integer, parameter :: n_entries = 13    ! L_ab of Lambda_u (Eq. G2), in the order of L below
 
 contains
+
+  !> L(i, 1:n_entries) = (L00, L01, L03, L04, L11, L13, L14, L22, L25, L33, L34, L44, L55) of Lambda_u and
+  !> L(i, n_entries + 1) = det(I + 2u^2 Sg) at nodes(i) = 2u^2, for S1 = s1 and Sg = sg
+  !> given by their entries (xx, yy, zz, xy).
+  pure subroutine tilted_covariance(n, s1, sg, nodes, L)
+    integer, intent(in) :: n
+    real(dp), intent(in) :: s1(4), sg(4), nodes(n)
+    real(dp), intent(out) :: L(n, n_entries + 1)
+    real(dp) :: a_xx, a_yy, a_zz, a_xy, g_xx, g_yy, g_zz, g_xy, u2
+    real(dp) :: t0, t1, t2, t3, t4, t5, t6, t7, t8, t9, t10, t11, t12, t13, t14, t15
+    real(dp) :: t16, t17, t18, t19, t20, t21, t22, t23, t24, t25, t26, t27, t28
+    integer :: i
+    a_xx = s1(1)
+    a_yy = s1(2)
+    a_zz = s1(3)
+    a_xy = s1(4)
+    g_xx = sg(1)
+    g_yy = sg(2)
+    g_zz = sg(3)
+    g_xy = sg(4)
+    do i = 1, n
+      u2 = nodes(i)
+      t0 = g_xx*u2
+      t1 = g_yy*u2
+      t2 = g_xy**2
+      t3 = u2**2
+      t4 = t2*t3
+      t5 = g_xx*t3
+      t6 = g_yy*t5
+      t7 = t0 + t1 - t4 + t6
+      t8 = 1d0/(t7 + 1)
+      t9 = a_xx**2
+      t10 = a_xy**2
+      t11 = t10*u2
+      t12 = a_xx*t1
+      t13 = g_yy*t3
+      t14 = g_xy*t3
+      t15 = a_xx*t14
+      t16 = a_xy*t1
+      t17 = a_xy*u2
+      t18 = a_xy*a_yy
+      t19 = a_xy*t0 + a_xy
+      t20 = -g_xy*t17
+      t21 = g_xy*u2
+      t22 = a_yy**2
+      t23 = a_yy*t0
+      t24 = g_zz*u2 + 1
+      t25 = 1d0/t24
+      t26 = a_zz*t25
+      t27 = g_yy*t0 - t2*u2
+      t28 = g_zz*u2**3
+      L(i, 1) = -t8*(-a_xx*t0 + a_xx*t4 - a_xx*t6 - a_xx - 2*a_xy*t15 + t10*t5 &
+            + t11 - t12 + t13*t9 + t9*u2)
+      L(i, 2) = t8*(-a_xx*a_xy*t13 - a_xx*t17 - a_xy*t4 + a_xy*t6 + a_yy*t15 - &
+            a_yy*t17 + t10*t14 + t16 - t18*t5 + t19)
+      L(i, 3) = t8*(a_xx + t12 + t20)
+      L(i, 4) = t8*(-a_xx*t21 + t19)
+      L(i, 5) = -t8*(-a_yy*t1 + a_yy*t4 - a_yy*t6 - a_yy + t10*t13 + t11 - 2* &
+            t14*t18 + t22*t5 + t22*u2 - t23)
+      L(i, 6) = t8*(a_xy - a_yy*t21 + t16)
+      L(i, 7) = t8*(a_yy + t20 + t23)
+      L(i, 8) = t26*(-a_zz*u2 + t24)
+      L(i, 9) = t26
+      L(i, 10) = t8*(g_xx + t27)
+      L(i, 11) = g_xy*t8
+      L(i, 12) = t8*(g_yy + t27)
+      L(i, 13) = g_zz*t25
+      L(i, 14) = g_xx*g_yy*t28 + g_zz*t13 + g_zz*t5 - t2*t28 + t24 + t7
+    end do
+  end subroutine tilted_covariance
 
   !> E_u[P_h] for h in (xx, yy, zz, xy, V4) at n points (the u-rule's nodes):
   !> L(i, :) = (L00, L01, L03, L04, L11, L13, L14, L22, L25, L33, L34, L44, L55)

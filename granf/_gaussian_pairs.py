@@ -4,11 +4,61 @@
 
 import numpy
 
-__all__ = ["KEYS", "LAMBDA_ENTRIES", "tilted_integrands"]
+__all__ = ["KEYS", "LAMBDA_ENTRIES", "tilted_covariance", "tilted_integrands"]
 
 
 KEYS = ('xx', 'yy', 'zz', 'xy', 'V4')
 LAMBDA_ENTRIES = ((0, 0), (0, 1), (0, 3), (0, 4), (1, 1), (1, 3), (1, 4), (2, 2), (2, 5), (3, 3), (3, 4), (4, 4), (5, 5))
+
+
+def tilted_covariance(a_xx, a_yy, a_zz, a_xy, g_xx, g_yy, g_zz, g_xy, u2):
+    """The entries L_ab of Lambda_u (Eq. G2) in the order of LAMBDA_ENTRIES, then
+    det(I + 2u^2 Sg): S1 = (a_xx, a_yy, a_zz, a_xy), Sg = S1 + S2 likewise, u2 = 2u^2. (NumPy)
+    """
+    t0 = g_xx*u2
+    t1 = g_yy*u2
+    t2 = g_xy**2
+    t3 = u2**2
+    t4 = t2*t3
+    t5 = g_xx*t3
+    t6 = g_yy*t5
+    t7 = t0 + t1 - t4 + t6
+    t8 = (t7 + 1)**(-1.0)
+    t9 = a_xx**2
+    t10 = a_xy**2
+    t11 = t10*u2
+    t12 = a_xx*t1
+    t13 = g_yy*t3
+    t14 = g_xy*t3
+    t15 = a_xx*t14
+    t16 = a_xy*t1
+    t17 = a_xy*u2
+    t18 = a_xy*a_yy
+    t19 = a_xy*t0 + a_xy
+    t20 = -g_xy*t17
+    t21 = g_xy*u2
+    t22 = a_yy**2
+    t23 = a_yy*t0
+    t24 = g_zz*u2 + 1
+    t25 = t24**(-1.0)
+    t26 = a_zz*t25
+    t27 = g_yy*t0 - t2*u2
+    t28 = g_zz*u2**3
+    L00 = -t8*(-a_xx*t0 + a_xx*t4 - a_xx*t6 - a_xx - 2*a_xy*t15 + t10*t5 + t11 - t12 + t13*t9 + t9*u2)
+    L01 = t8*(-a_xx*a_xy*t13 - a_xx*t17 - a_xy*t4 + a_xy*t6 + a_yy*t15 - a_yy*t17 + t10*t14 + t16 - t18*t5 + t19)
+    L03 = t8*(a_xx + t12 + t20)
+    L04 = t8*(-a_xx*t21 + t19)
+    L11 = -t8*(-a_yy*t1 + a_yy*t4 - a_yy*t6 - a_yy + t10*t13 + t11 - 2*t14*t18 + t22*t5 + t22*u2 - t23)
+    L13 = t8*(a_xy - a_yy*t21 + t16)
+    L14 = t8*(a_yy + t20 + t23)
+    L22 = t26*(-a_zz*u2 + t24)
+    L25 = t26
+    L33 = t8*(g_xx + t27)
+    L34 = g_xy*t8
+    L44 = t8*(g_yy + t27)
+    L55 = g_zz*t25
+    det = g_xx*g_yy*t28 + g_zz*t13 + g_zz*t5 - t2*t28 + t24 + t7
+    return (L00, L01, L03, L04, L11, L13, L14, L22, L25, L33, L34, L44, L55, det,)
 
 
 def tilted_integrands(L00, L01, L03, L04, L11, L13, L14, L22, L25, L33, L34, L44, L55, k):

@@ -251,8 +251,13 @@ def render_gaussian_pairs() -> str:
     out = _header("theory/gaussian_pairs.py",
                   "Integrands of the exact collision integrals of two anisotropic Gaussians\n"
                   "(Eqs. G1-G2), derived in theory/gaussian_pairs.py.",
-                  "import numpy\n\n__all__ = [\"KEYS\", \"LAMBDA_ENTRIES\", \"tilted_integrands\"]\n")
+                  "import numpy\n\n__all__ = [\"KEYS\", \"LAMBDA_ENTRIES\", \"tilted_covariance\", \"tilted_integrands\"]\n")
     out += f"\nKEYS = {gp.KEYS!r}\nLAMBDA_ENTRIES = {gp.LAMBDA_ENTRIES!r}\n\n\n"
+    out += function_source("tilted_covariance", [*gp.S1, *gp.SG, gp.U2], gp.tilted_covariance(),
+                           "The entries L_ab of Lambda_u (Eq. G2) in the order of LAMBDA_ENTRIES, then\n"
+                           "    det(I + 2u^2 Sg): S1 = (a_xx, a_yy, a_zz, a_xy), Sg = S1 + S2 likewise, u2 = 2u^2. (NumPy)\n    ",
+                           flavour="numpy")
+    out += "\n\n"
     horner = horner_integrands()
     out += function_source("tilted_integrands", args, horner, doc, flavour="numpy")
     return out
@@ -286,29 +291,46 @@ def render_pair_integrands_f90() -> str:
     horner = horner_integrands()
     declarations, statements = fortran_statements(horner, "h(i, {n})")
     names = ", ".join(str(a) for a in args)
+    covariance = gp.tilted_covariance()
+    cov_declarations, cov_statements = fortran_statements(covariance, "L(i, {n})")
+    inputs = ", ".join(str(a) for a in (*gp.S1, *gp.SG))
     lines = [BANNER.format(source="theory/gaussian_pairs.py", version=sp.__version__).replace("#", "!", 1).rstrip(),
-             "!> Integrands E_u[P] of Eq. (G1), the exact collision integrals of two",
-             "!> anisotropic Gaussians: granf/_gaussian_pairs.py's tilted_integrands, in Fortran.",
+             "!> The tilted covariance Lambda_u of Eq. (G2) and the integrands E_u[P] of Eq. (G1),",
+             "!> the exact collision integrals of two anisotropic Gaussians: granf/_gaussian_pairs.py's",
+             "!> tilted_covariance and tilted_integrands, in Fortran.",
              "module granf_pair_integrands",
              "  use granf_kinds, only: dp, pi",
              "  implicit none",
              "  private",
-             "  public :: tilted_integrands, n_keys, n_entries",
+             "  public :: tilted_covariance, tilted_integrands, n_keys, n_entries",
              "",
              f"  integer, parameter :: n_keys = {len(gp.KEYS)}        ! h = " + ", ".join(gp.KEYS),
              f"  integer, parameter :: n_entries = {len(args)}    ! L_ab of Lambda_u (Eq. G2), in the order of L below",
              "",
              "contains",
              "",
-             "  !> E_u[P_h] for h in (" + ", ".join(gp.KEYS) + ") at n points (the u-rule's nodes):",
-             "  !> L(i, :) = (" + names + ")",
-             "  !> (0-2 V1, 3-5 g), k = mu_ji (1 + alpha_ij). One loop over the points, so that",
-             "  !> the compiler vectorises it.",
-             "  pure subroutine tilted_integrands(n, L, k, h)",
+             "  !> L(i, 1:n_entries) = (" + names + ") of Lambda_u and",
+             "  !> L(i, n_entries + 1) = det(I + 2u^2 Sg) at nodes(i) = 2u^2, for S1 = s1 and Sg = sg",
+             "  !> given by their entries (xx, yy, zz, xy).",
+             "  pure subroutine tilted_covariance(n, s1, sg, nodes, L)",
              "    integer, intent(in) :: n",
-             "    real(dp), intent(in) :: L(n, n_entries), k",
-             "    real(dp), intent(out) :: h(n, n_keys)",
-             "    real(dp) :: " + names]
+             "    real(dp), intent(in) :: s1(4), sg(4), nodes(n)",
+             "    real(dp), intent(out) :: L(n, n_entries + 1)",
+             "    real(dp) :: " + inputs + ", " + str(gp.U2)]
+    lines += ["    " + line for line in cov_declarations] + ["    integer :: i"]
+    lines += [f"    {a} = s1({n})" for n, a in enumerate(gp.S1, start=1)]
+    lines += [f"    {a} = sg({n})" for n, a in enumerate(gp.SG, start=1)]
+    lines += ["    do i = 1, n", f"      {gp.U2} = nodes(i)"]
+    lines += ["      " + line for line in cov_statements] + ["    end do", "  end subroutine tilted_covariance", ""]
+    lines += ["  !> E_u[P_h] for h in (" + ", ".join(gp.KEYS) + ") at n points (the u-rule's nodes):",
+              "  !> L(i, :) = (" + names + ")",
+              "  !> (0-2 V1, 3-5 g), k = mu_ji (1 + alpha_ij). One loop over the points, so that",
+              "  !> the compiler vectorises it.",
+              "  pure subroutine tilted_integrands(n, L, k, h)",
+              "    integer, intent(in) :: n",
+              "    real(dp), intent(in) :: L(n, n_entries), k",
+              "    real(dp), intent(out) :: h(n, n_keys)",
+              "    real(dp) :: " + names]
     lines += ["    " + line for line in declarations] + ["    integer :: i", "    do i = 1, n"]
     lines += [f"      {a} = L(i, {n})" for n, a in enumerate(args, start=1)]
     lines += ["      " + line for line in statements] + ["    end do"]

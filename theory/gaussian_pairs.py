@@ -34,7 +34,8 @@ exponentially (14 nodes: 1.5e-11 at the validity map's largest anisotropy, 16:
 
 In simple shear the covariances have no xz, yz entries; the z components of
 V1 and g then decouple from x, y, which leaves 13 entries of Lambda_u
-(:data:`LAMBDA_ENTRIES`). The collision rule enters only through
+(:data:`LAMBDA_ENTRIES`), each a function of S1, Sg and 2u^2
+(:func:`tilted_covariance`). The collision rule enters only through
 k = mu_ji (1 + alpha_ij): V1'' = V1 - k (s.g) s.
 """
 
@@ -46,7 +47,8 @@ import sympy as sp
 
 from . import closures, sonine
 
-__all__ = ["KEYS", "LAMBDA_ENTRIES", "LAMBDA", "K", "Z", "isserlis", "tilted_integrands"]
+__all__ = ["KEYS", "LAMBDA_ENTRIES", "LAMBDA", "K", "Z", "S1", "SG", "U2", "isserlis", "tilted_covariance",
+           "tilted_integrands"]
 
 KEYS = ("xx", "yy", "zz", "xy", "V4")          # h = V_k V_l (the components), h = V^4
 
@@ -61,6 +63,40 @@ def _block(a: int, b: int) -> bool:
 
 LAMBDA_ENTRIES = tuple((a, b) for a in range(6) for b in range(a, 6) if _block(a, b))
 LAMBDA = sp.Matrix(6, 6, lambda a, b: sp.Symbol(f"L{min(a, b)}{max(a, b)}", real=True) if _block(a, b) else 0)
+S1 = sp.symbols("a_xx a_yy a_zz a_xy", real=True)       # the entries of S1 (xx, yy, zz, xy)
+SG = sp.symbols("g_xx g_yy g_zz g_xy", real=True)       # and of Sg = S1 + S2
+U2 = sp.Symbol("u2", positive=True)                      # 2 u^2
+
+
+def _shear_matrix(e) -> sp.Matrix:
+    xx, yy, zz, xy = e
+    return sp.Matrix([[xx, xy, 0], [xy, yy, 0], [0, 0, zz]])
+
+
+@lru_cache(maxsize=None)
+def tilted_covariance() -> dict[str, sp.Expr]:
+    """The entries of Lambda_u (Eq. G2) in the order of LAMBDA_ENTRIES, as
+    L{a}{b}, and det, the determinant of P = I + 2u^2 Sg (the weight of
+    (G1) is det^-1/2). With Lambda = [[S1, S1], [S1, Sg]] (g = V1 - V2),
+    (G2) is, block by block, Sg P^-1 for (g, g), S1 P^-1 for (V1, g) and
+    S1 - 2u^2 S1 P^-1 S1 for (V1, V1) (P - 2u^2 Sg = I). P^-1 is taken by
+    its blocks, the xy block's adjugate over its determinant and 1/P_zz, and
+    each entry is one polynomial over its block's determinant (sp.cancel:
+    its numerator has no spurious cancellation, as gxy (1 + 2u^2 gxx) -
+    2u^2 gxx gxy would; 50-digit checks give the same worst relative error,
+    1.5e-12 at 2u^2 = 3e4, as the blockwise form)."""
+    s1, sg = _shear_matrix(S1), _shear_matrix(SG)
+    P = sp.eye(3) + U2 * sg
+    det_xy = P[0, 0] * P[1, 1] - P[0, 1] ** 2
+    inverse = sp.Matrix([[P[1, 1] / det_xy, -P[0, 1] / det_xy, 0], [-P[0, 1] / det_xy, P[0, 0] / det_xy, 0],
+                         [0, 0, 1 / P[2, 2]]])
+    blocks = {"11": s1 - U2 * s1 * inverse * s1, "1g": s1 * inverse, "gg": sg * inverse}
+    out = {}
+    for a, b in LAMBDA_ENTRIES:
+        block = ("1" if a < 3 else "g") + ("1" if b < 3 else "g")
+        out[f"L{a}{b}"] = sp.cancel(blocks[block][a % 3, b % 3])
+    out["det"] = sp.expand(det_xy * P[2, 2])
+    return out
 
 
 def isserlis(expr: sp.Expr, z: tuple[sp.Symbol, ...], cov: sp.Matrix) -> sp.Expr:

@@ -22,7 +22,7 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._gaussian_pairs import KEYS, LAMBDA_ENTRIES, tilted_integrands
+from .._gaussian_pairs import KEYS, LAMBDA_ENTRIES, tilted_covariance, tilted_integrands
 
 __all__ = ["KEYS", "NODES", "pair_integrals", "pair_integrals_of_components", "shear_covariance", "tangent_rule"]
 
@@ -67,34 +67,20 @@ def pair_integrals(S1: ArrayLike, S2: ArrayLike, k: ArrayLike, nodes: int = NODE
 def pair_integrals_of_components(s1: tuple, s2: tuple, k: ArrayLike, nodes: int = NODES) -> NDArray[np.float64]:
     """pair_integrals with each covariance given by its entries (xx, yy, zz,
     xy), arrays that broadcast with k: the solvers' path, which never forms
-    the 3 x 3 matrices. (I + 2u^2 Sg)^-1 is written out by blocks (xy, z).
-    Complex entries are taken (the result is then complex): every step is
+    the 3 x 3 matrices. Lambda_u and det(I + 2u^2 Sg) are the generated
+    tilted_covariance (theory/gaussian_pairs.py). Complex entries are taken (the result is then complex): every step is
     algebraic, so this is the integrals' analytic continuation."""
     k = np.asarray(k, dtype=float)
-    axx, ayy, azz, axy = (np.asarray(v)[..., None] for v in s1)                   # S1, then a node axis
-    gxx, gyy, gzz, gxy = (np.asarray(a)[..., None] + np.asarray(b)[..., None] for a, b in zip(s1, s2))  # Sg
+    a = [np.asarray(v)[..., None] for v in s1]                                    # S1, then a node axis
+    g = [np.asarray(x)[..., None] + np.asarray(y)[..., None] for x, y in zip(s1, s2)]  # Sg
     phi, w = _rule(nodes)
     # 1 / (2 tr(Sg)/3), better than det^(1/3) or any multiple; real, so that u stays real for the
     # complex covariances of scale_mixture's analytic continuation to a2 < 0
-    c2 = 1.5 / np.real(gxx + gyy + gzz)
+    c2 = 1.5 / np.real(g[0] + g[1] + g[2])
     t = np.tan(phi) ** 2
-    u2 = 2 * c2 * t                                                               # 2 u^2
-    # P = I + 2u^2 Sg by blocks: the xy block's determinant and the z entry. Lambda_u of (G2) is
-    # Sg P^-1 for (g, g), S1 P^-1 for (V1, g) and S1 - 2u^2 S1 P^-1 S1 for (V1, V1).
-    pxx, pyy, pzz = 1 + u2 * gxx, 1 + u2 * gyy, 1 + u2 * gzz
-    det2 = pxx * pyy - (u2 * gxy) ** 2
-    inv = 1 / det2
-    D = u2 * (gxx * gyy - gxy * gxy)
-    L = {(3, 3): (gxx + D) * inv, (3, 4): gxy * inv, (4, 4): (gyy + D) * inv, (5, 5): gzz / pzz}
-    L[(0, 3)], L[(0, 4)] = (axx * pyy - axy * u2 * gxy) * inv, (axy * pxx - axx * u2 * gxy) * inv
-    L[(1, 3)], L[(1, 4)] = (axy * pyy - ayy * u2 * gxy) * inv, (ayy * pxx - axy * u2 * gxy) * inv
-    L[(2, 5)] = azz / pzz
-    L[(0, 0)] = axx - u2 * (L[(0, 3)] * axx + L[(0, 4)] * axy)
-    L[(0, 1)] = axy - u2 * (L[(0, 3)] * axy + L[(0, 4)] * ayy)
-    L[(1, 1)] = ayy - u2 * (L[(1, 3)] * axy + L[(1, 4)] * ayy)
-    L[(2, 2)] = azz - u2 * azz * L[(2, 5)]
-    weight = np.sqrt(c2) * (1 + t) * w / np.sqrt(det2 * pzz)                      # du / sqrt(det)
-    entries = [L[ab] for ab in LAMBDA_ENTRIES] + [k[..., None]]
+    *L, det = tilted_covariance(*a, *g, 2 * c2 * t)                               # (G2), generated
+    weight = np.sqrt(c2) * (1 + t) * w / np.sqrt(det)                             # du / sqrt(det)
+    entries = [*L, k[..., None]]
     vals = tilted_integrands(*entries)
     shape = np.broadcast_shapes(weight.shape, *(np.shape(v) for v in vals))
     return 2 / math.sqrt(math.pi) * np.array([np.sum(np.broadcast_to(v * weight, shape), axis=-1) for v in vals])
