@@ -71,14 +71,14 @@ def pair_integrals_of_components(s1: tuple, s2: tuple, k: ArrayLike, nodes: int 
     tilted_covariance (theory/gaussian_pairs.py). Complex entries are taken (the result is then complex): every step is
     algebraic, so this is the integrals' analytic continuation."""
     k = np.asarray(k, dtype=float)
-    a = [np.asarray(v)[..., None] for v in s1]                                    # S1, then a node axis
-    g = [np.asarray(x)[..., None] + np.asarray(y)[..., None] for x, y in zip(s1, s2)]  # Sg
+    axx, ayy, azz, axy = (np.asarray(v)[..., None] for v in s1)                   # S1, then a node axis
+    gxx, gyy, gzz, gxy = (np.asarray(a)[..., None] + np.asarray(b)[..., None] for a, b in zip(s1, s2))  # Sg
     phi, w = _rule(nodes)
     # 1 / (2 tr(Sg)/3), better than det^(1/3) or any multiple; real, so that u stays real for the
     # complex covariances of scale_mixture's analytic continuation to a2 < 0
-    c2 = 1.5 / np.real(g[0] + g[1] + g[2])
+    c2 = 1.5 / np.real(gxx + gyy + gzz)
     t = np.tan(phi) ** 2
-    *L, det = tilted_covariance(*a, *g, 2 * c2 * t)                               # (G2), generated
+    *L, det = tilted_covariance(axx, ayy, azz, axy, gxx, gyy, gzz, gxy, 2 * c2 * t)   # (G2), generated
     weight = np.sqrt(c2) * (1 + t) * w / np.sqrt(det)                             # du / sqrt(det)
     entries = [*L, k[..., None]]
     vals = tilted_integrands(*entries)
