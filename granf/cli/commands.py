@@ -109,8 +109,9 @@ def _with_model_errors(out: dict, state) -> dict:
     species' (its a2_err, a2_err_kind) beside that species' fields."""
     out = {**out, **_model_error_keys(state)}
     if state is not None and "species" in out:
-        errs = [{k: v for k, v in rec.items() if k.endswith(("_err", "_err_kind"))} for rec in state.as_dict()["species"]]
-        out["species"] = [{**rec, **e} for rec, e in zip(out["species"], errs)]
+        modelled = state.as_dict()["species"]
+        out["species"] = [{**rec, **{k: v for k, v in m.items() if k.endswith(("_err", "_err_kind"))}}
+                          for rec, m in zip(out["species"], modelled)]
     return out
 
 

@@ -290,11 +290,6 @@ def closure_of(name: str) -> Closure:
     return _CLOSURES[name]
 
 
-def residual_names(name: str) -> tuple[str, ...]:
-    """The residuals of a closure's shear equations, in order."""
-    return closure_of(name).residuals
-
-
 def _pairs(lane: Lane, th1, th2, scalar: bool):
     """L1, X1, L2, X2 coefficients (species 1's like and unlike pair, then 2's)."""
     m = lane.m
@@ -396,11 +391,6 @@ def _moments(lane: Lane, name: str, z: np.ndarray, a_star: float) -> np.ndarray:
         if c.carries_a2:
             out.append(T * T * c.fourth_moment(th, cxx, cyy, cxy, z[u.a2(i)]))
     return np.array(out)
-
-
-def fourth_moment(name: str, theta, cxx, cyy, cxy, a2):
-    """<V^4>_i of a closure's trial function (Closure.fourth_moment)."""
-    return closure_of(name).fourth_moment(theta, cxx, cyy, cxy, a2)
 
 
 def _moment_jacobian(lane: Lane, name: str, z: np.ndarray) -> np.ndarray:
