@@ -33,11 +33,11 @@ def main():
     extra, timings = [], {}
     from granf.vocabulary import CLOSURES
     for name in CLOSURES[1:]:
-        closures.solve_closure(m, name)
-        c_one, _ = median_time(lambda: closures.solve_closure(m, name), repeats=7, inner=20)
-        closures.solve_closure_curve(m, alphas, closure=name)
-        c_curve, _ = median_time(lambda: closures.solve_closure_curve(m, alphas, closure=name), repeats=5)
-        c_all, _ = median_time(lambda: closures.solve_closure(m, name, every_state=True), repeats=5)
+        closures.steady_shear(m, name)
+        c_one, _ = median_time(lambda: closures.steady_shear(m, name), repeats=7, inner=20)
+        closures.shear_curve(m, alphas, closure=name)
+        c_curve, _ = median_time(lambda: closures.shear_curve(m, alphas, closure=name), repeats=5)
+        c_all, _ = median_time(lambda: closures.steady_shear(m, name, every_state=True), repeats=5)
         extra += [(f"one mixture, {name}", f"{c_one * 1e3:.2f} ms (target 5 ms; {c_one / one:.2f} x first Sonine)"),
                   ("  with every steady state", f"{c_all * 1e3:.0f} ms (granf theory --closure)"),
                   (f"1000 alphas, {name} (vectorised)", f"{c_curve * 1e3:.0f} ms")]

@@ -33,7 +33,7 @@ from .errors import InputError
 from .mixture import Mixture
 
 if TYPE_CHECKING:
-    from .theory import SteadyShear
+    from .state import State
 
 __all__ = ["ReferenceState", "steady_states", "solve", "cooling_gamma", "relative_errors", "DIGITS"]
 
@@ -228,10 +228,10 @@ def cooling_gamma(mixture: Mixture, digits: int = DIGITS) -> mpmath.mpf:
         return +mpmath.exp(lg)
 
 
-def relative_errors(state: SteadyShear, digits: int = DIGITS,
+def relative_errors(state: State, digits: int = DIGITS,
                     reference: ReferenceState | None = None) -> dict[str, float]:
     """|double / reference - 1| for every reported quantity of a
-    granf.theory.SteadyShear (two-temperature, steady a*). reference: the
+    first-Sonine State (two-temperature, steady a*). reference: the
     reference state if it is at hand (a stored one), else solved here."""
     ref = solve(state.mixture, digits) if reference is None else reference
     mine = {"gamma": state.gamma, "a_star": state.a_star, "T_star": state.T_star,

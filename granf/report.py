@@ -40,10 +40,10 @@ def _mixture_line(m) -> str:
 
 def theory_table(state) -> str:
     f = num
-    head = [f"Steady simple shear, first-Sonine {state.approximation} theory",
+    head = [f"Steady simple shear, first-Sonine {state.details['approximation']} theory",
             _mixture_line(state.mixture),
             f"gamma = T1/T2 = {num(state.gamma)}   a* = {num(state.a_star)}"
-            + (" (prescribed)" if state.prescribed_a_star else "")
+            + (" (prescribed)" if state.details["prescribed_a_star"] else "")
             + f"   T* = {num(state.T_star)}   zeta* = {num(state.zeta_star)}", "", ""]
     s1, s2 = state.species
     rows = [["T_i/T", "1", f(s1.T_over_T), f(s2.T_over_T)],
@@ -54,7 +54,7 @@ def theory_table(state) -> str:
             ["P_xy*", f(state.P_xy), f(s1.P_xy), f(s2.P_xy)]]
     text = "\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows) + \
         "\n(partial P_i* = P_i/(x_i p), total P* = P/p)"
-    return text + _steady_states_text(state.steady_states, "the one reached from equipartition T1 = T2", "P_xx",
+    return text + _steady_states_text(state.details["steady_states"], "the one reached from equipartition T1 = T2", "P_xx",
                                       "relaxation")
 
 
@@ -70,33 +70,33 @@ def _steady_states_text(branches, shown: str, third: str, stability: str) -> str
 
 
 def closure_table(state) -> str:
-    """A ClosureShear or ClosureCooling (granf.theory.closures) as text."""
-    from .theory.closures import closure_of
+    """A theory's State beyond first Sonine (and first Sonine's cooling) as text."""
     f = num
     s1, s2 = state.species
-    carries_a2 = state.closure != "sonine" and closure_of(state.closure).carries_a2
-    if not hasattr(state, "a_star"):
-        head = [f"Homogeneous cooling state, {state.closure} closure", _mixture_line(state.mixture),
+    carries_a2 = s1.a2 is not None
+    if state.flow == "cooling":
+        head = [f"Homogeneous cooling state, {state.method} closure", _mixture_line(state.mixture),
                 f"gamma = T1/T2 = {num(state.gamma)}   zeta* = {num(state.zeta_star)}", "", ""]
-        rows = [["T_i/T", f(s1["T_over_T"]), f(s2["T_over_T"])]]
+        rows = [["T_i/T", f(s1.T_over_T), f(s2.T_over_T)]]
         if carries_a2:
-            rows.append(["a2_i", f(s1["a2"]), f(s2["a2"])])
+            rows.append(["a2_i", f(s1.a2), f(s2.a2)])
         return "\n".join(head) + format_table(["", "species 1", "species 2"], rows)
-    head = [f"Steady simple shear, {state.closure} closure", _mixture_line(state.mixture),
+    head = [f"Steady simple shear, {state.method} closure", _mixture_line(state.mixture),
             f"gamma = T1/T2 = {num(state.gamma)}   a* = {num(state.a_star)}   T* = {num(state.T_star)}"
             f"   zeta* = {num(state.zeta_star)}", "", ""]
-    rows = [["T_i/T", "1", f(s1["T_over_T"]), f(s2["T_over_T"])],
-            ["zeta_i*", f(state.zeta_star), f(s1["zeta"]), f(s2["zeta"])]]
+    rows = [["T_i/T", "1", f(s1.T_over_T), f(s2.T_over_T)],
+            ["zeta_i*", f(state.zeta_star), f(s1.zeta), f(s2.zeta)]]
     rows += [[k + "*", f(getattr(state, k)), f(s1[k]), f(s2[k])] for k in ("P_xx", "P_yy", "P_zz", "P_xy")]
     if carries_a2:
-        rows.append(["a2_i", "", f(s1["a2"]), f(s2["a2"])])
+        rows.append(["a2_i", "", f(s1.a2), f(s2.a2)])
+    rate = state.stability.growth_rate
     text = ("\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows)
             + "\n(partial P_i* = P_i/(x_i p), total P* = P/p)\n"
-            + (f"linearly stable: the slowest perturbation decays at the rate {-state.growth_rate:.3g} nu"
-               if state.stable else f"linearly UNSTABLE: a perturbation grows at the rate {state.growth_rate:.3g} "
+            + (f"linearly stable: the slowest perturbation decays at the rate {-rate:.3g} nu"
+               if state.stability.stable else f"linearly UNSTABLE: a perturbation grows at the rate {rate:.3g} "
                "nu, so a simulation leaves this state"))
-    return text + _steady_states_text(state.steady_states, "the one continued from the first-Sonine state reached "
-                                      "from equipartition", "P_zz", "linear stability")
+    return text + _steady_states_text(state.stability.steady_states, "the one continued from the first-Sonine state "
+                                      "reached from equipartition", "P_zz", "linear stability")
 
 
 def state_table(state) -> str:

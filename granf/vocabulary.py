@@ -11,8 +11,8 @@ mixture's reduced cooling rate), P_<ij> (total P/p), and per species i, in
 (P_i/(x_i p)). The top-level zeta_1, zeta_2 repeat the species' zeta.
 Where a species' field stands among the totals, one name: species<i>.<field>
 (a scene table's columns, DSMC's reduced observables); a scene asks for both
-species with species.<field>. Every result has values, errors and species
-(granf.theory.TheoryResult, granf.dsmc.DSMCResult).
+species with species.<field>. Every method answers with a granf.state.State
+(values, errors, species).
 """
 
 from __future__ import annotations

@@ -30,7 +30,7 @@ Last, quadratic-a2 and quadratic-a2-strict (registered, granf's best) in
 the mixture, at the validity map's points where P_zz* comes closest to its
 target; at the closest (mu = 1, w = 2, alpha = 0.6), DSMC's a2 per species
 and strict's pressure-tensor balances with a2 held at them
-(solve_closure_given_a2). --mixture-only runs this part alone (no SymPy).
+(steady_shear_given_a2). --mixture-only runs this part alone (no SymPy).
 
 Run: python research/closure_next_order.py [--alpha 0.6] [--mixture-only] [--json out.json]
 """
@@ -173,7 +173,7 @@ def strict_in_mixture():
     pair integrals without their a2 C monomials (both pairs; the trial moments
     are the same)."""
     from granf import Mixture
-    from granf.theory.closures import solve_closure
+    from granf.theory.closures import steady_shear
     from theory import closures as c
 
     for same in (True, False):
@@ -183,7 +183,7 @@ def strict_in_mixture():
             kept = {st: v for st, v in terms.items() if not (sum(st[:n_c]) and sum(st[n_c:]))}
             assert strict[key] == kept, key
     assert c.moments_of_trial(closure_named("quadratic-a2")) == c.moments_of_trial(closure_named("quadratic-a2-strict"))
-    return {p: {n: solve_closure(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), n)
+    return {p: {n: steady_shear(Mixture(p[0], p[1], p[2], p[3], p[3], p[3]), n)
                 for n in ("quadratic-a2", "quadratic-a2-strict")} for p in MIXTURE_POINTS}
 
 
@@ -213,15 +213,15 @@ def mixture_fourth_cumulants(p, seeds=12):
 
 def pressure_balances_at_dsmc_a2(p):
     """quadratic-a2-strict with each species' a2 held at DSMC's
-    (solve_closure_given_a2): the pressure-tensor balances (Q1) alone, at the
+    (steady_shear_given_a2): the pressure-tensor balances (Q1) alone, at the
     fourth cumulants the simulation has. Against its own state, this tells
     whether the a2 balance (Q2) or (Q1) itself carries the miss."""
     from granf import Mixture
-    from granf.theory.closures import solve_closure, solve_closure_given_a2
+    from granf.theory.closures import steady_shear, steady_shear_given_a2
     m = Mixture(p[0], p[1], p[2], p[3], p[3], p[3])
     a2, a2_err = mixture_fourth_cumulants(p)
-    own = solve_closure(m, "quadratic-a2-strict")
-    held = solve_closure_given_a2(m, (float(a2[0]), float(a2[1])), "quadratic-a2-strict")
+    own = steady_shear(m, "quadratic-a2-strict")
+    held = steady_shear_given_a2(m, (float(a2[0]), float(a2[1])), "quadratic-a2-strict")
     return a2, a2_err, own, held
 
 

@@ -350,8 +350,8 @@ def newton(F, u, fraction, tol=1e-11, iterations=80):
 
 
 def _start(m, fraction):
-    from granf.theory.closures import solve_closure
-    s = solve_closure(m, "quadratic-a2-strict")
+    from granf.theory.closures import steady_shear
+    s = steady_shear(m, "quadratic-a2-strict")
     c = [(q["P_xx"] / q["T_over_T"] - 1, q["P_yy"] / q["T_over_T"] - 1, q["P_xy"] / q["T_over_T"]) for q in s.species]
     w = [] if fraction is not None else [0.3, 0.3]
     return np.array([*c[0], *c[1], max(s.species[0]["a2"], 1e-3), max(s.species[1]["a2"], 1e-3), *w,
@@ -363,14 +363,14 @@ def check_against_quadratic(source):
     from scipy.optimize import fsolve
 
     from granf import Mixture
-    from granf.theory.closures import solve_closure
+    from granf.theory.closures import steady_shear
     _load(source)
     m = Mixture(1, 1, 2, 0.6, 0.6, 0.6)
     u0 = _start(m, 0.5)
     def q1(v):
         return residuals(m, np.concatenate([v[:6], [0.0, 0.0], v[6:]]), 0.5, balances=4)
     v = fsolve(q1, np.concatenate([u0[:6], u0[8:]]), xtol=1e-13)
-    s, q = state(m, np.concatenate([v[:6], [0.0, 0.0], v[6:]])), solve_closure(m, "quadratic")
+    s, q = state(m, np.concatenate([v[:6], [0.0, 0.0], v[6:]])), steady_shear(m, "quadratic")
     worst = max(abs(s[k] / getattr(q, k) - 1) for k in ("gamma", "T_star", "P_xx", "P_yy", "P_zz", "P_xy"))
     assert worst < 1e-12, worst
     return worst
@@ -381,7 +381,7 @@ def family(job):
     source, fam, rows, fraction, split, exact = job
     _load(source)
     from granf import Mixture
-    from granf.theory.closures import solve_closure
+    from granf.theory.closures import steady_shear
     grid = sorted(rows, reverse=True)
     # split: from the map's highest alpha, since as a2 -> 0 the two populations
     # merge and the difference of their C's is lost to the balances
@@ -404,7 +404,7 @@ def family(job):
             break
         if al in rows:
             s, d = state(m, u, fraction, split), rows[al]
-            strict = solve_closure(m, "quadratic-a2-strict")
+            strict = steady_shear(m, "quadratic-a2-strict")
             n2 = d["P_zz"] - d["P_yy"]          # the second normal stress difference, N2
             th = {"scale_mixture": s, "quadratic-a2-strict": {k: getattr(strict, k) for k in QUANTITIES}}
             out[al] = {c: {k: v[k] / d[k] - 1 for k in QUANTITIES} | {"N2": (v["P_zz"] - v["P_yy"]) / n2 - 1}
@@ -428,12 +428,12 @@ def fourth_cumulant_rows(results, payload, alpha=0.6):
     from closure_next_order import mixture_fourth_cumulants
 
     from granf import Mixture
-    from granf.theory.closures import solve_closure
+    from granf.theory.closures import steady_shear
     out, rows = {}, []
     for fam, res in results:
         if fam in A2_POINTS and alpha in res:
             mean, se = mixture_fourth_cumulants((*fam, alpha))
-            strict = [q["a2"] for q in solve_closure(Mixture(*fam, alpha, alpha, alpha), "quadratic-a2-strict").species]
+            strict = [q["a2"] for q in steady_shear(Mixture(*fam, alpha, alpha, alpha), "quadratic-a2-strict").species]
             mine = res[alpha]["a2_as_dsmc_measures"]
             out[str(fam)] = {"dsmc": mean.tolist(), "dsmc_err": se.tolist(), "scale_mixture": mine, "strict": strict}
             rows.append((f"a2 per species at mu = {fam[0]:g}, w = {fam[2]:g}, alpha = {alpha:g}",

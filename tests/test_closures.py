@@ -12,7 +12,7 @@ import pytest
 from granf.mixture import Mixture
 from granf.theory import cooling, solve, sonine_a2
 from granf.errors import InputError
-from granf.theory.closures import cooling_closure, solve_closure, solve_closure_curve, solve_closure_given_a2
+from granf.theory.closures import cooling_state, steady_shear, shear_curve, steady_shear_given_a2
 from granf_cli import granf_in_process
 
 CLOSURES = ("quadratic", "quadratic-a2", "quadratic-a2-strict", "scale-mixture-a2")
@@ -23,7 +23,7 @@ def test_one_species_cooling_a2_is_van_noije_and_ernst(alpha):
     """quadratic-a2 in homogeneous cooling is the linear-a2 Sonine theory:
     for one species (two identical ones) van Noije & Ernst's a2(alpha),
     Granular Matter 1 (1998) 57, digit for digit."""
-    state = cooling_closure(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), "quadratic-a2")
+    state = cooling_state(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), "quadratic-a2")
     for s in state.species:
         assert s["a2"] == pytest.approx(sonine_a2(alpha), rel=1e-12)
     # and the cooling rate carries it: zeta = zeta_M (1 + 3 a2 / 16)
@@ -33,7 +33,7 @@ def test_one_species_cooling_a2_is_van_noije_and_ernst(alpha):
 
 def test_mixture_cooling_a2_differs_per_species_and_moves_gamma():
     m = Mixture.common_alpha(10.0, 1.0, 1.0, 0.75)
-    state, base = cooling_closure(m, "quadratic-a2"), cooling(m)
+    state, base = cooling_state(m, "quadratic-a2"), cooling(m)
     a1, a2 = (s["a2"] for s in state.species)
     assert a1 > 0 > a2                     # the heavy species the more overpopulated tail here
     assert state.gamma != pytest.approx(base.gamma, rel=1e-3)
@@ -47,19 +47,21 @@ def test_elastic_limit_reduces_to_first_sonine(closure):
     gaps = []
     for e in (1e-2, 1e-3, 1e-4):
         m = Mixture.common_alpha(4.0, 0.5, 1.5, 1 - e)
-        s, c = solve(m), solve_closure(m, closure)
+        s, c = solve(m), steady_shear(m, closure)
         gap = max(abs(c.T_star / s.T_star - 1), abs(c.gamma / s.gamma - 1), abs(c.P_yy / s.P_yy - 1))
         gaps.append(gap)
         assert abs(c.P_zz - c.P_yy) < 10 * e
-        if "a2" in closure:
-            assert max(abs(x["a2"]) for x in c.species) < 10 * e
+        if closure != "quadratic":
+            assert max(abs(x.a2) for x in c.species) < 10 * e
+        else:
+            assert all(x.a2 is None for x in c.species)
     assert gaps[1] < 0.2 * gaps[0] and gaps[2] < 0.2 * gaps[1]
 
 
 @pytest.mark.parametrize("closure", CLOSURES)
 def test_second_normal_stress_difference_has_the_simulated_sign(closure):
     """P_zz > P_yy, as DSMC finds (docs/validity/); first Sonine gives P_zz = P_yy."""
-    c = solve_closure(Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), closure)
+    c = steady_shear(Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), closure)
     assert 0.02 < c.P_zz - c.P_yy < 0.06
     for s in c.species:
         assert s["P_zz"] > s["P_yy"]
@@ -71,18 +73,19 @@ def test_second_normal_stress_difference_has_the_simulated_sign(closure):
 def test_curve_equals_the_one_mixture_solve(closure):
     m = Mixture.common_alpha(2.0, 1.0, 1.0, 0.8)
     alphas = np.array([0.55, 0.7, 0.85, 0.97])
-    curve = solve_closure_curve(m, alphas, closure=closure)
-    assert curve.ok.all()
-    for k, a in enumerate(alphas):
-        one = solve_closure(Mixture.common_alpha(2.0, 1.0, 1.0, float(a)), closure)
-        for q in ("gamma", "T_star", "P_xx", "P_yy", "P_zz", "P_xy"):
-            assert getattr(curve, q)[k] == pytest.approx(getattr(one, q), rel=1e-12), q
+    curve = shear_curve(m, alphas, closure=closure)
+    assert all(s is not None for s in curve)
+    for point, a in zip(curve, alphas):
+        one = steady_shear(Mixture.common_alpha(2.0, 1.0, 1.0, float(a)), closure)
+        assert point.mixture == one.mixture and point.method == closure
+        for q, v in one.values.items():
+            assert point.values[q] == pytest.approx(v, rel=1e-12), q
 
 
 def test_balances_hold_at_the_returned_state():
     """The partial energy balance (2.19) and the xy balance are the solved
     equations; checked here through the reported numbers."""
-    c = solve_closure(Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), "quadratic-a2")
+    c = steady_shear(Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), "quadratic-a2")
     total = sum(x * g * s["zeta"] for x, g, s in zip((0.5, 0.5), (c.species[0]["T_over_T"],
                                                                      c.species[1]["T_over_T"]), c.species))
     assert total == pytest.approx(c.zeta_star, rel=1e-13)
@@ -96,15 +99,15 @@ def test_given_a2_of_zero_is_the_quadratic_closure(closure, mixture):
     closure are quadratic's (its own generated functions): the held
     unknowns and the left-out balances are the a2 ones. At the closure's
     own a2 it is the closure's state; at a larger a2, T* falls (more cooling)."""
-    quadratic, zero = solve_closure(mixture, "quadratic"), solve_closure_given_a2(mixture, (0.0, 0.0), closure)
+    quadratic, zero = steady_shear(mixture, "quadratic"), steady_shear_given_a2(mixture, (0.0, 0.0), closure)
     for q in ("gamma", "a_star", "P_xx", "P_yy", "P_zz", "P_xy"):
         assert getattr(zero, q) == pytest.approx(getattr(quadratic, q), rel=1e-11), q
-    own = solve_closure(mixture, closure)
+    own = steady_shear(mixture, closure)
     a2 = (own.species[0]["a2"], own.species[1]["a2"])
-    assert solve_closure_given_a2(mixture, a2, closure).P_zz == pytest.approx(own.P_zz, rel=1e-11)
-    assert solve_closure_given_a2(mixture, (1.5 * a2[0], 1.5 * a2[1]), closure).T_star < own.T_star
+    assert steady_shear_given_a2(mixture, a2, closure).P_zz == pytest.approx(own.P_zz, rel=1e-11)
+    assert steady_shear_given_a2(mixture, (1.5 * a2[0], 1.5 * a2[1]), closure).T_star < own.T_star
     with pytest.raises(InputError, match="must carry a2"):
-        solve_closure_given_a2(mixture, (0.0, 0.0), "quadratic")
+        steady_shear_given_a2(mixture, (0.0, 0.0), "quadratic")
 
 
 def test_theory_command_closures_and_cooling(capsys):

@@ -14,6 +14,7 @@ from __future__ import annotations
 import itertools
 import json
 import math
+import types
 import warnings
 
 import numpy as np
@@ -94,7 +95,7 @@ def test_growth_rate_is_the_eigenvalue_of_the_nonlinear_dynamics(closure, mixtur
         Ym[k] -= h
         A[:, k] = (G(Yp) - G(Ym)) / (2 * h)
     expected = np.max(np.linalg.eigvals(A).real)
-    assert C.solve_closure(mixture, closure).growth_rate == pytest.approx(expected, rel=1e-5)
+    assert C.steady_shear(mixture, closure).stability.growth_rate == pytest.approx(expected, rel=1e-5)
 
 
 @pytest.mark.parametrize("closure", CLOSURES)
@@ -128,8 +129,8 @@ def test_near_elastic_slow_mode_relaxes_at_minus_zeta(closure, mu, delta, w):
     scaling of the equations, or a sign, shows here."""
     gaps = []
     for eps in ((1e-3, 1e-5) if closure == "scale-mixture-a2" else (1e-4, 1e-6)):   # scale_mixture.NEAR_ELASTIC
-        s = C.solve_closure(Mixture.common_alpha(mu, delta, w, 1 - eps), closure)
-        gaps.append((s.growth_rate / s.zeta_star + 1) / eps)
+        s = C.steady_shear(Mixture.common_alpha(mu, delta, w, 1 - eps), closure)
+        gaps.append((s.stability.growth_rate / s.zeta_star + 1) / eps)
     assert 0 < gaps[1] < 5
     assert gaps[0] == pytest.approx(gaps[1], rel=0.05)    # the O(1 - alpha) correction, linear
 
@@ -154,9 +155,9 @@ def test_three_first_sonine_states_are_one_in_the_closures(closure):
     first Sonine, 19.9 here) and lose the other two: the scan of R(gamma)
     changes sign once."""
     first = solve(THREE_ROOTS)
-    assert len(first.steady_states) == 3
-    s = C.solve_closure(THREE_ROOTS, closure, every_state=True)
-    assert [(round(b.gamma, 1), b.stable, b.selected) for b in s.steady_states] == \
+    assert len(first.details["steady_states"]) == 3
+    s = C.steady_shear(THREE_ROOTS, closure, every_state=True)
+    assert [(round(b.gamma, 1), b.stable, b.selected) for b in s.stability.steady_states] == \
         [(round(s.gamma, 1), True, True)]
     assert 19 < s.gamma < 20
 
@@ -180,14 +181,24 @@ def test_theory_command_lists_the_states_with_their_stability(capsys, monkeypatc
 
 # --- the grid: every point solved or said, never garbage -----------------------------------
 
+def _columns(curve):
+    """A curve's States as arrays (NaN, ok False, where a point has none)."""
+    ok = np.array([s is not None for s in curve])
+    col = lambda get: np.array([get(s) if s is not None else np.nan for s in curve])  # noqa: E731
+    out = {q: col(lambda s: getattr(s, q)) for q in ("gamma", "a_star", "P_xx", "P_yy", "P_zz", "P_xy")}
+    a2 = np.array([[s.species[i].a2 if s is not None and s.species[i].a2 is not None else np.nan for s in curve]
+                   for i in range(2)])
+    return types.SimpleNamespace(ok=ok, a2=a2, **out)
+
+
 @pytest.mark.slow
 @pytest.mark.parametrize("closure", CLOSURES)
 @pytest.mark.parametrize("mu", MUS)
 def test_closures_over_the_grid_are_realizable_or_missing(closure, mu, monkeypatch):
-    """solve_closure_curve over the stability grid (mass, concentration and
+    """shear_curve over the stability grid (mass, concentration and
     size ratios 1e-6 to 1e6, alpha 1e-6 to 1 - 1e-12): a point is either a
     converged, realizable state (finite, traces exact, positive definite)
-    or NaN with ok False. Where alpha -> 1 the closures approach first
+    or None. Where alpha -> 1 the closures approach first
     Sonine linearly in 1 - alpha (their corrections are quadratic in
     C ~ a* ~ (1 - alpha)^1/2): the gap shrinks 100x from 1 - 1e-10 to
     1 - 1e-12, or is round-off (1e-12)."""
@@ -197,8 +208,10 @@ def test_closures_over_the_grid_are_realizable_or_missing(closure, mu, monkeypat
         base = Mixture.common_alpha(mu, delta, w, 0.5)
         with warnings.catch_warnings():
             warnings.simplefilter("error")       # no floating-point warning escapes either
-            c = C.solve_closure_curve(base, alphas, closure=closure)
-        first = solve_curve(base, alphas)
+            curve = C.shear_curve(base, alphas, closure=closure)
+        c = _columns(curve)
+        first = _columns(solve_curve(base, alphas))
+        assert all(s.method == closure for s in curve if s is not None)
         assert np.all(np.isnan(c.gamma[~c.ok])) and np.all(np.isnan(c.P_zz[~c.ok]))
         ok = c.ok
         for v in (c.gamma, c.a_star, c.P_xx, c.P_yy, c.P_zz, c.P_xy):
@@ -213,13 +226,13 @@ def test_closures_over_the_grid_are_realizable_or_missing(closure, mu, monkeypat
             # the 630 points with alpha < 1 - 1e-6, strict 528; 526 of those (the misses at alpha = 0.5,
             # mu = 1e-3, delta = 1e3, w = 0.1 and its mirror image; 8 points are its alone).
             near = alphas > 1 - scale_mixture.NEAR_ELASTIC
-            strict = C.solve_closure_curve(base, alphas, closure="quadratic-a2-strict").ok
+            strict = _columns(C.shear_curve(base, alphas, closure="quadratic-a2-strict")).ok
             assert near.sum() == 3 and not c.ok[near].any(), (mu, delta, w)
             # Where strict has a state it converges too; the points it refuses there are those whose
             # fourth cumulant no distribution has (seen with the range lifted).
             with monkeypatch.context() as mp:
                 mp.setattr(C, "A2_RANGE", (-np.inf, np.inf))
-                wide = C.solve_closure_curve(base, alphas, closure=closure)
+                wide = _columns(C.shear_curve(base, alphas, closure=closure))
             assert wide.ok[strict & ~near & (alphas >= 0.9)].all(), (mu, delta, w)
             refused = wide.ok & ~c.ok
             lo, hi = C.A2_RANGE

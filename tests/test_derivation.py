@@ -254,9 +254,9 @@ def test_closures_equal_a_50_digit_solve_of_the_derivation(derived, closure, cas
     import math
 
     from granf.mixture import Mixture
-    from granf.theory.closures import solve_closure
+    from granf.theory.closures import steady_shear
     mixture = Mixture.common_alpha(*case)
-    state = solve_closure(mixture, closure)
+    state = steady_shear(mixture, closure)
     z = [v for s in state.species for v in (s["P_xx"] / s["T_over_T"] - 1, s["P_yy"] / s["T_over_T"] - 1,
                                             s["P_xy"] / s["T_over_T"])]
     if "a2" in closure:
@@ -302,7 +302,7 @@ def test_strict_is_quadratic_a2_truncated_by_its_own_rule():
 
     from granf.derivation import closures as c
     from granf.mixture import Mixture
-    from granf.theory.closures import solve_closure
+    from granf.theory.closures import steady_shear
     from theory.sonine import alpha as alpha_sym, theta_i
     name, alpha = "quadratic-a2-strict", 0.7
     pm, mom = c.pair_moments(name, True), c.moments_of_trial(name)
@@ -314,7 +314,7 @@ def test_strict_is_quadratic_a2_truncated_by_its_own_rule():
     eqs.append(th**2 * (4 * a_star * mom["V2VxVy"].subs(theta_i, th) - pm["V4"].subs(sub) / sp.sqrt(sp.pi)))
     state = [*sp.symbols("ci_xx ci_yy ci_xy", real=True), c.A2_I, a_star]
     f = sp.lambdify([state], eqs, "numpy")
-    got = solve_closure(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), name)
+    got = steady_shear(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), name)
     s1 = got.species[0]
     start = [s1["P_xx"] - 1, s1["P_yy"] - 1, s1["P_xy"], s1["a2"], got.a_star]
     root = fsolve(lambda v: np.array(f(v), float), start, xtol=1e-14)
@@ -322,5 +322,5 @@ def test_strict_is_quadratic_a2_truncated_by_its_own_rule():
     assert root[-1] == pytest.approx(got.a_star, rel=1e-10)
     assert 1 + root[1] == pytest.approx(s1["P_yy"], rel=1e-10)
     assert root[3] == pytest.approx(s1["a2"], rel=1e-9)
-    other = solve_closure(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), "quadratic-a2")
+    other = steady_shear(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), "quadratic-a2")
     assert abs(other.a_star / got.a_star - 1) > 5e-4

@@ -21,7 +21,7 @@ def test_the_site_builds_with_warnings_as_errors(tmp_path):
     api = (tmp_path / "html" / "api.html").read_text(encoding="utf-8")
     # the docstrings themselves, as written (a* stays a*, not emphasis)
     assert "Run DSMC until the relative standard error" in api and "granf.series.expansion.at_alpha" in api
-    assert "granf.theory.closures.solve_closure_given_a2" in api and "quadratic-a2-strict" in api
+    assert "granf.theory.closures.steady_shear_given_a2" in api and "quadratic-a2-strict" in api
     for page in ("guide/scenes", "guide/how-it-is-built", "gallery", "formulas/formulas", "architecture"):
         assert (tmp_path / "html" / f"{page}.html").exists(), page
 

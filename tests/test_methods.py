@@ -39,10 +39,10 @@ def test_every_theory_answers_every_flow_it_supports_as_a_state(name):
             assert (s.gamma, s.T_star, s.P_xy, s.species[1].P_xx) == (ref.gamma, ref.T_star, ref.P_xy,
                                                                      ref.species[1].P_xx)
         elif flow == "shear":
-            ref = closures.solve_closure(MIXTURE, name)
+            ref = closures.steady_shear(MIXTURE, name)
             assert (s.gamma, s.a_star, s.P_zz, s.species[0].P_xy) == (ref.gamma, ref.a_star, ref.P_zz,
                                                                      ref.species[0]["P_xy"])
-            assert s.stability.growth_rate == ref.growth_rate and s.stability.stable
+            assert s.stability == ref.stability and s.stability.stable
             assert (s.species[0].a2 is None) == (name == "quadratic")
         else:
             assert s.a_star is None and s.T_star is None and s.P_xy == 0.0 and s.P_xx == 1.0

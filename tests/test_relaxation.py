@@ -131,7 +131,7 @@ def test_a_run_starts_from_the_best_closures_state_and_waits_for_its_error():
     from granf.theory import closures
     from granf.theory.relaxation import shortest_transient
     m = Mixture.common_alpha(10, 1, 1, 0.75)
-    best = closures.solve_closure(m, closures.BEST)
+    best = closures.steady_shear(m, closures.BEST)
     assert dsmc.RunSettings().start == "closure"
     r = dsmc.run(m, particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True)
     ts = r.time_series
@@ -151,7 +151,7 @@ def test_a_run_starts_from_the_best_closures_state_and_waits_for_its_error():
 def test_a_cooling_run_starts_from_the_closures_temperature_ratio():
     from granf.theory import closures
     m = Mixture.common_alpha(10, 1, 1, 0.75)
-    best = closures.cooling_closure(m, closures.BEST)
+    best = closures.cooling_state(m, closures.BEST)
     r = dsmc.run(m, "cooling", particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True)
     assert r.time_series["gamma"][0] == pytest.approx(best.gamma, rel=0.02)
     m_ = dsmc.run(m, "cooling", particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True,

@@ -146,7 +146,7 @@ CASES = {"discussion": Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), "w2": Mixture
 @pytest.mark.parametrize("case", sorted(CASES))
 def test_scale_mixture_equals_a_50_digit_solve_of_its_equations(integrands, case):
     mixture = CASES[case]
-    state = C.solve_closure(mixture, NAME)
+    state = C.steady_shear(mixture, NAME)
     z0 = _unknowns(state)
     ref = Reference(mixture, integrands)
     lane = Lane(mixture, *mixture.alphas)
@@ -222,7 +222,7 @@ def test_one_species_cooling_a2_agrees_with_van_noije_ernst_to_first_order(alpha
     van Noije & Ernst's up to O(a2^2): measured, |a2/a2_vNE - 1| = 1.01-1.24
     |a2| at alpha = 0.99-0.75."""
     from granf.theory import sonine_a2
-    state = C.cooling_closure(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), NAME)
+    state = C.cooling_state(Mixture.common_alpha(1.0, 1.0, 1.0, alpha), NAME)
     vne = sonine_a2(alpha)
     for s in state.species:
         assert 0.5 * abs(vne) < abs(s["a2"] / vne - 1) < 1.5 * abs(vne)    # second order: not the linear theory
@@ -231,7 +231,7 @@ def test_one_species_cooling_a2_agrees_with_van_noije_ernst_to_first_order(alpha
 
 def test_mixture_cooling_state_balances_and_differs_from_linear_at_second_order():
     m = Mixture.common_alpha(10.0, 1.0, 1.0, 0.75)
-    state, linear = C.cooling_closure(m, NAME), C.cooling_closure(m, "quadratic-a2")
+    state, linear = C.cooling_state(m, NAME), C.cooling_state(m, "quadratic-a2")
     lane = Lane(m, *m.alphas)
     a1, a2 = (s["a2"] for s in state.species)
     z1, z2, r1, r2 = sm.cooling_balances(lane, math.log(state.gamma), a1, a2)
@@ -244,11 +244,11 @@ def test_mixture_cooling_state_balances_and_differs_from_linear_at_second_order(
 def test_refused_near_elastic_and_the_reported_a2_is_the_measured_cumulant():
     from granf.errors import InputError
     with pytest.raises(InputError, match="not evaluated within"):
-        C.solve_closure(Mixture.common_alpha(10.0, 1.0, 1.0, 1 - 1e-6), NAME)
-    curve = C.solve_closure_curve(Mixture.common_alpha(10.0, 1.0, 1.0, 0.7), np.array([0.7, 1 - 1e-6]), closure=NAME)
-    assert curve.ok.tolist() == [True, False] and np.isnan(curve.T_star[1])
+        C.steady_shear(Mixture.common_alpha(10.0, 1.0, 1.0, 1 - 1e-6), NAME)
+    curve = C.shear_curve(Mixture.common_alpha(10.0, 1.0, 1.0, 0.7), np.array([0.7, 1 - 1e-6]), closure=NAME)
+    assert curve[0] is not None and curve[0].method == NAME and curve[1] is None
     # a2 as DSMC measures it: <V^4>/(15 s^2) - 1 - 2 tr(C.C)/15 of the populations' Gaussians
-    state = C.solve_closure(Mixture.common_alpha(1.0, 1.0, 2.0, 0.6), NAME)
+    state = C.steady_shear(Mixture.common_alpha(1.0, 1.0, 2.0, 0.6), NAME)
     z = _unknowns(state)
     for i, s in enumerate(state.species):
         cxx, cyy, cxy = z[3 * i:3 * i + 3]

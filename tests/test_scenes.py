@@ -126,7 +126,7 @@ def test_closures_in_a_scene_are_rows_of_their_own(tmp_path):
     """methods.theory.closures: each closure beyond first Sonine is a task of
     its own whose rows are granf.theory.closures' states; best is resolved;
     without sonine the first-Sonine approximations are not run."""
-    from granf.theory.closures import cooling_closure, solve_closure
+    from granf.theory.closures import cooling_state, steady_shear
     p = scenes.plan(scenes.load("fig3", overrides=['methods.theory.closures=["sonine", "best"]']))
     kinds = sorted({t.key.split("/")[1] for t in p.tasks if t.kind == "theory"})
     assert kinds == ["scale-mixture-a2", "two-temperature"]
@@ -137,14 +137,14 @@ def test_closures_in_a_scene_are_rows_of_their_own(tmp_path):
     for r in mine:
         m = Mixture(r["mass_ratio"], r["concentration_ratio"], r["size_ratio"], r["alpha_11"], r["alpha_22"],
                     r["alpha_12"])
-        assert r["gamma"] == cooling_closure(m, "quadratic-a2").gamma
+        assert r["gamma"] == cooling_state(m, "quadratic-a2").gamma
     shear = scenes.load("fig3", overrides=['methods.theory.closures=["quadratic"]', "mixture.mass_ratio=[4]"])
     rows = scenes.run_scene(shear, quick=True, progress=False, write=False).rows
     mine = [r for r in rows if r["method"] == "theory:quadratic"]
     assert mine
     for r in mine[:3]:
         m = Mixture.common_alpha(4.0, 1.0, 1.0, r["alpha_12"])
-        assert r["gamma"] == solve_closure(m, "quadratic").gamma
+        assert r["gamma"] == steady_shear(m, "quadratic").gamma
 
 
 def test_layered_configuration_set_overrides_the_file(tmp_path):

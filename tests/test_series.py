@@ -2,6 +2,7 @@
 closed forms of mechanically equivalent particles, and the print."""
 
 import math
+import types
 
 import numpy as np
 import pytest
@@ -15,8 +16,12 @@ MIXTURES = [  # mass ratios 0.1-100, concentration ratios 0.1-10, size ratios 0.
 
 
 def _numeric(mu, delta, w, alphas):
+    """The first-Sonine curve as arrays: a_star, gamma, and species_<P> (2, points)."""
     c = theory.solve_curve(Mixture.common_alpha(mu, delta, w, 0.5), np.asarray(alphas))
-    return c
+    out = {"a_star": np.array([s.a_star for s in c]), "gamma": np.array([s.gamma for s in c])}
+    for k in ("P_xy", "P_yy", "P_xx"):
+        out["species_" + k] = np.array([[s.species[i][k] for s in c] for i in range(2)])
+    return types.SimpleNamespace(**out)
 
 
 def _extrapolate(eps, f, degree):

@@ -112,7 +112,8 @@ def _assert_curve_matches_solve(c, mixtures):
         s = theory.solve(m)
         for field, value in (("gamma", s.gamma), ("a_star", s.a_star),
                              ("P_xy", s.P_xy), ("P_yy", s.P_yy), ("P_xx", s.P_xx)):
-            assert getattr(c, field)[k] == pytest.approx(value, rel=1e-12), (m, field)
+            assert getattr(c[k], field) == pytest.approx(value, rel=1e-12), (m, field)
+        assert c[k].mixture == m
 
 
 @pytest.mark.parametrize("mu", MUS)
@@ -148,26 +149,26 @@ def test_three_steady_states_are_all_found_and_match_50_digits():
     s = theory.solve(THREE_ROOTS)
     ref = reference.steady_states(THREE_ROOTS)
     assert [round(float(r.gamma), 1) for r in ref] == [23.0, 384.6, 1498.9]
-    assert len(s.steady_states) == 3
-    for b, r in zip(s.steady_states, ref):
+    assert len(s.details["steady_states"]) == 3
+    for b, r in zip(s.details["steady_states"], ref):
         assert b.gamma == pytest.approx(float(r.gamma), rel=1e-12)
         assert b.a_star == pytest.approx(float(r.a_star), rel=1e-12)
         assert b.P_xy == pytest.approx(float(r.P_xy), rel=1e-12)
         assert b.stable == r.stable and b.selected == r.selected
     # The state reached from equipartition: the smallest gamma here, stable.
-    assert [b.stable for b in s.steady_states] == [True, False, True]
-    assert s.steady_states[0].selected and s.gamma == s.steady_states[0].gamma
+    assert [b.stable for b in s.details["steady_states"]] == [True, False, True]
+    assert s.details["steady_states"][0].selected and s.gamma == s.details["steady_states"][0].gamma
 
 
 def test_relabelled_three_root_mixture_selects_the_mirror_state():
     t = theory.solve(THREE_ROOTS.swapped())   # mu = 1e-3, delta = 1e6: the same three states, gamma -> 1/gamma
-    assert len(t.steady_states) == 3
+    assert len(t.details["steady_states"]) == 3
     assert t.gamma == pytest.approx(1 / theory.solve(THREE_ROOTS).gamma, rel=1e-12)
 
 
 def test_an_ordinary_mixture_has_one_steady_state():
     s = theory.solve(Mixture.common_alpha(10, 1, 1, 0.75))
-    assert len(s.steady_states) == 1 and "steady_states" not in s.as_dict()
+    assert len(s.details["steady_states"]) == 1
 
 
 # --- the examples, from the command line ------------------------------------------

@@ -102,20 +102,20 @@ def test_vectorised_curve_matches_scalar_solver():
     curve = theory.solve_curve(m, alphas)
     for k, a in enumerate(alphas):
         s = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, a))
-        assert curve.gamma[k] == pytest.approx(s.gamma, rel=1e-12)
-        assert curve.P_xy[k] == pytest.approx(s.P_xy, rel=1e-11)
-        assert curve.P_yy[k] == pytest.approx(s.P_yy, rel=1e-11)
+        assert curve[k].gamma == pytest.approx(s.gamma, rel=1e-12)
+        assert curve[k].P_xy == pytest.approx(s.P_xy, rel=1e-11)
+        assert curve[k].P_yy == pytest.approx(s.P_yy, rel=1e-11)
     single = theory.solve_curve(m, alphas, approximation="single-temperature")
     s = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, alphas[3]), "single-temperature")
-    assert single.P_xy[3] == pytest.approx(s.P_xy, rel=1e-12)
+    assert single[3].P_xy == pytest.approx(s.P_xy, rel=1e-12)
 
 
 def test_per_pair_arrays_broadcast():
     m = Mixture(2.0, 1.0, 1.0, 0.9, 0.8, 0.7)
     c = theory.solve_curve(m, alpha_12=np.array([0.6, 0.7]))
     s = theory.solve(Mixture(2.0, 1.0, 1.0, 0.9, 0.8, 0.7))
-    assert c.gamma[1] == pytest.approx(s.gamma, rel=1e-12)
-    assert c.gamma[0] != pytest.approx(s.gamma, rel=1e-3)
+    assert c[1].gamma == pytest.approx(s.gamma, rel=1e-12)
+    assert c[0].gamma != pytest.approx(s.gamma, rel=1e-3)
 
 
 def test_homogeneous_cooling_equal_cooling_rates():
@@ -157,7 +157,7 @@ def test_results_carry_the_json_names():
     assert s.species[1].T_over_T == d["species"][1]["T_over_T"]
     assert s.species[0].zeta == d["zeta_1"]
     c = theory.solve_curve(s.mixture, [0.75])
-    assert c.gamma[0] == pytest.approx(s.gamma, rel=1e-12)
+    assert c[0].gamma == pytest.approx(s.gamma, rel=1e-12)
     h = theory.cooling(Mixture.common_alpha(4, 1 / 3, 1, 0.8))
     assert h.as_dict()["gamma"] == h.gamma
     for long in ("temperature_ratio", "shear_rate", "reduced_temperature", "cooling_rate"):
@@ -188,21 +188,27 @@ def test_a_prescribed_a_star_beyond_realizability_is_refused():
         theory.solve(m, a_star=1e100)
 
 
-def test_theory_and_dsmc_results_share_one_protocol():
-    """values, errors and species, the same names everywhere (granf.vocabulary):
-    r[name], r.values[name], r.errors.get(name) and r.species[i][field]."""
-    from granf import dsmc
+def test_theory_and_dsmc_answer_with_one_state_type():
+    """Every method answers with a State under the vocabulary's names:
+    r[name], r.values[name], r.errors[name] and r.species[i][field], the
+    theory's first-Sonine solver as much as the registry's DSMC."""
+    import granf
+    from granf.state import State, species_key
     from granf.vocabulary import FLOWS, SPECIES_FIELDS
     m = Mixture.common_alpha(10, 1, 1, 0.75)
-    results = [("shear", theory.solve(m)), ("cooling", theory.cooling(m)),
-               ("shear", dsmc.run(m, particles=1000, replicas=2, measure_time=10, seed=3))]
-    for flow, r in results:
-        assert set(r.values) <= set(FLOWS[flow].quantities) | {"energy_balance", "energy_balance_1",
-                                                                 "energy_balance_2", "P_xz", "P_yz"}, r.values
-        assert "gamma" in r.values and r["gamma"] == r.values["gamma"]
-        assert set(r.errors) in (set(), set(r.values))
+    results = [theory.solve(m), theory.cooling(m),
+               granf.solve(m, "dsmc", "shear", particles=1000, replicas=2, measure_time=10, seed=3)]
+    for r in results:
+        assert type(r) is State
+        top = {k for k in r.values if not k.startswith("species")}
+        assert top == set(FLOWS[r.flow].quantities), r.method
+        assert set(r.values) - top == {species_key(i, f) for i in (1, 2) for f in (*SPECIES_FIELDS, "a2")
+                                       if r.species[i - 1].a2 is not None or f != "a2"}
+        assert r["gamma"] == r.values["gamma"] == r.gamma
+        assert set(r.errors) <= set(r.values)
         for i in (0, 1):
             for f in ("T_over_T", "zeta"):
-                assert f in SPECIES_FIELDS and r.species[i][f] > 0
+                assert r.species[i][f] == getattr(r.species[i], f) > 0
     shear, _, run = results
-    assert shear[1].species[0]["P_xy"] == shear[1].species[0].P_xy < 0 and run[1].species[0]["P_xy"] < 0
+    assert shear.errors == {} and set(run.errors) >= {"gamma", "T_star", "P_xy"}
+    assert shear.species[0]["P_xy"] == shear.species[0].P_xy < 0 and run.species[0]["P_xy"] < 0

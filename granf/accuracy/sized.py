@@ -232,16 +232,11 @@ _PRIOR_K = 25.0         # where the theory gives no prior: K of gamma at mu = 10
 _SCARCE_SHARE, _SCARCE = 0.25, 0.85
 
 
-class _Prior:           # what model.prior_variance reads of a run, from the first-Sonine state
+class _Prior:           # what model.prior_variance reads of a run, from the first-Sonine State
     def __init__(self, mixture: Mixture, state):
         self.mixture = mixture
         self.values = state.values
-        self.species = []
-        for sp in state.species:
-            t = sp["T_over_T"]      # P_i* = P_i / (x_i p): T_i/T on the diagonal where the state is isotropic
-            given = sp.keys() if hasattr(sp, "keys") else [k for k in _TENSOR if hasattr(sp, k)]
-            self.species.append({"T_over_T": t, "P_xx": t, "P_yy": t, "P_zz": t, "P_xy": 0.0,
-                                 **{k: sp[k] for k in _TENSOR if k in given}})
+        self.species = [{k: sp[k] for k in ("T_over_T", *_TENSOR)} for sp in state.species]
 
 
 _TENSOR = ("P_xx", "P_yy", "P_zz", "P_xy")

@@ -66,7 +66,7 @@ def cmd_theory(args) -> int:
     state = theory.solve(_mixture(args), approximation=args.approximation, a_star=args.a_star)
     precision = None
     if args.check_precision:
-        if state.approximation != "two-temperature" or state.prescribed_a_star:
+        if state.details["approximation"] != "two-temperature" or state.details["prescribed_a_star"]:
             raise InputError("--check-precision checks the two-temperature steady state (no --a-star, "
                              "no --approximation single-temperature)")
         from .. import reference
@@ -74,7 +74,7 @@ def cmd_theory(args) -> int:
     method = "single-temperature" if args.approximation == "single-temperature" else "sonine"
     modelled = _model_errors(_mixture(args), method, "shear") if args.a_star is None else None
     if args.json:
-        out = {"closure": "sonine", **state.as_dict(), **_model_error_keys(modelled)}
+        out = {**_theory_json(state), **_model_error_keys(modelled)}
         if precision is not None:
             out["relative_error"] = precision
             out["reference_digits"] = 50
@@ -149,29 +149,64 @@ def _theory_state(args, name: str) -> int:
 def _theory_closure(args, closure: str) -> int:
     """granf theory --closure (beyond sonine) or --flow cooling."""
     _refuse_first_sonine_flags(args)
+    from .. import methods
     from ..report import closure_table
-    from ..theory import closures
     mixture = _mixture(args)
-    state: closures.ClosureCooling | closures.ClosureShear
-    if args.flow == "cooling":
-        if closure == "sonine":
-            from ..theory import cooling
-            base = cooling(mixture)
-            g1, g2 = base.species_T_over_T
-            state = closures.ClosureCooling(mixture, "sonine", base.gamma, base.zeta_star,
-                                            ({"T_over_T": g1, "zeta": base.zeta_star},
-                                             {"T_over_T": g2, "zeta": base.zeta_star}))
-        else:
-            state = closures.cooling_closure(mixture, closure)
-    else:
-        state = closures.solve_closure(mixture, closure, every_state=True)
-    modelled = _model_errors(mixture, closure, args.flow)
+    options = {"every_state": True} if args.flow == "shear" else {}
+    state = methods.solve(mixture, closure, args.flow, **options)
     if args.json:
-        emit_json(_with_model_errors(state.as_dict(), modelled))
+        emit_json(_with_model_errors(_theory_json(state), state))
     else:
         print(closure_table(state))
-        _print_model_errors(modelled)
+        _print_model_errors(state)
     return 0
+
+
+def _theory_json(state) -> dict:
+    """granf theory --json of a theory's State: the closure, the totals,
+    zeta_1 and zeta_2, per-species records, and (shear) the stability or,
+    for first Sonine, the approximation; every steady state where several."""
+    sonine = state.method in ("sonine", "single-temperature")
+    out: dict = {"closure": "sonine" if sonine else state.method}
+    shear = state.flow == "shear"
+    if sonine and shear:
+        out["approximation"] = state.details["approximation"]
+    out["mixture"] = state.mixture.as_dict()
+    out["gamma"] = state.gamma
+    if shear:
+        out.update(a_star=state.a_star, T_star=state.T_star, P_xx=state.P_xx, P_yy=state.P_yy, P_zz=state.P_zz,
+                   P_xy=state.P_xy)
+    out["zeta_star"] = state.zeta_star
+    if shear:
+        out["zeta_1"], out["zeta_2"] = (s.zeta for s in state.species)
+    else:                 # one cooling rate: zeta_1* = zeta_2*
+        out["zeta_1"] = out["zeta_2"] = state.zeta_star
+    if sonine and shear:
+        out["prescribed_a_star"] = state.details["prescribed_a_star"]
+    species = []
+    for s in state.species:
+        rec = {"T_over_T": s.T_over_T}
+        if shear and not sonine:
+            rec.update(P_xx=s.P_xx, P_yy=s.P_yy, P_zz=s.P_zz, P_xy=s.P_xy)
+            if s.a2 is not None:
+                rec["a2"] = s.a2
+            rec["zeta"] = s.zeta
+        else:
+            rec["zeta"] = s.zeta
+            if shear:
+                rec.update(P_xx=s.P_xx, P_yy=s.P_yy, P_zz=s.P_zz, P_xy=s.P_xy)
+            elif s.a2 is not None:
+                rec["a2"] = s.a2
+        species.append(rec)
+    out["species"] = species
+    branches = state.details.get("steady_states", ())
+    if state.stability is not None:
+        out["stable"] = state.stability.stable
+        out["growth_rate"] = state.stability.growth_rate
+        branches = state.stability.steady_states
+    if len(branches) > 1:
+        out["steady_states"] = [b.as_dict() for b in branches]
+    return out
 
 
 # --- granf solve --------------------------------------------------------------------

@@ -132,8 +132,8 @@ def start_state(mixture: Mixture, flow: str, start: str = "closure") -> tuple[st
     from ..theory import closures
     if start == "closure":
         try:
-            return "closure", (closures.solve_closure(mixture, closures.BEST) if flow == "shear"
-                               else closures.cooling_closure(mixture, closures.BEST))
+            return "closure", (closures.steady_shear(mixture, closures.BEST) if flow == "shear"
+                               else closures.cooling_state(mixture, closures.BEST))
         except InputError:
             pass
     if flow != "shear":

@@ -7,25 +7,12 @@ from __future__ import annotations
 
 from ..errors import InputError
 from ..mixture import Mixture
-from ..state import Error, Species, Stability, State, species_key, tensor
+from ..state import Error, Species, State, species_key, tensor
 from . import Method, register
 
-__all__ = ["BEST", "CLOSURES_WITH_A2"]
+__all__ = ["BEST"]
 
 BEST = "scale-mixture-a2"                 # the closest to DSMC over the validity map (docs/validity/)
-CLOSURES_WITH_A2 = ("quadratic-a2", "quadratic-a2-strict", "scale-mixture-a2")
-
-
-def _cooling_species(gammas, zeta: float, a2=(None, None)) -> tuple[Species, Species]:
-    return tuple(Species(g, zeta, tensor(g, g, g), a) for g, a in zip(gammas, a2))  # type: ignore[return-value]
-
-
-def _sonine_shear_state(name: str, m: Mixture, s) -> State:
-    species = tuple(Species(x.T_over_T, x.zeta, tensor(x.P_xx, x.P_yy, x.P_zz, x.P_xy)) for x in s.species)
-    details = {"approximation": s.approximation, "prescribed_a_star": s.prescribed_a_star,
-               "steady_states": s.steady_states}
-    return State(name, "shear", m, s.gamma, s.zeta_star, tensor(s.P_xx, s.P_yy, s.P_zz, s.P_xy),
-                 species, a_star=s.a_star, T_star=s.T_star, details=details)  # type: ignore[arg-type]
 
 
 def _sonine(m: Mixture, flow: str, *, a_star: float | None = None) -> State:
@@ -33,37 +20,25 @@ def _sonine(m: Mixture, flow: str, *, a_star: float | None = None) -> State:
     if flow == "cooling":
         if a_star is not None:
             raise InputError("a_star: only for the shear flow")
-        c = theory.cooling(m)
-        return State("sonine", "cooling", m, c.gamma, c.zeta_star, tensor(1.0, 1.0, 1.0),
-                     _cooling_species(c.species_T_over_T, c.zeta_star))
-    return _sonine_shear_state("sonine", m, theory.solve(m, "two-temperature", a_star=a_star))
+        return theory.cooling(m)
+    return theory.solve(m, "two-temperature", a_star=a_star)
 
 
 def _single_temperature(m: Mixture, flow: str, *, a_star: float | None = None) -> State:
     from .. import theory
-    return _sonine_shear_state("single-temperature", m, theory.solve(m, "single-temperature", a_star=a_star))
+    return theory.solve(m, "single-temperature", a_star=a_star)
 
 
 def _closure(name: str):
     def solve(m: Mixture, flow: str, *, every_state: bool = False) -> State:
         from ..theory import closures
-        a2_of = (lambda s: s["a2"]) if name in CLOSURES_WITH_A2 else (lambda s: None)
         if flow == "cooling":
             if every_state:
                 raise InputError("every_state: only for the shear flow")
-            c = closures.cooling_closure(m, name)
-            gammas = [s["T_over_T"] for s in c.species]
-            species = tuple(Species(s["T_over_T"], s["zeta"], tensor(g, g, g), a2_of(s) if "a2" in s else None)
-                            for s, g in zip(c.species, gammas))
-            return State(name, "cooling", m, c.gamma, c.zeta_star, tensor(1.0, 1.0, 1.0), species)  # type: ignore[arg-type]
+            return closures.cooling_state(m, name)
         if not isinstance(every_state, bool):
             raise InputError(f"every_state must be True or False, got {every_state!r}")
-        c2 = closures.solve_closure(m, name, every_state=every_state)
-        species = tuple(Species(s["T_over_T"], s["zeta"], tensor(s["P_xx"], s["P_yy"], s["P_zz"], s["P_xy"]), a2_of(s))
-                        for s in c2.species)
-        return State(name, "shear", m, c2.gamma, c2.zeta_star, tensor(c2.P_xx, c2.P_yy, c2.P_zz, c2.P_xy),
-                     species, a_star=c2.a_star, T_star=c2.T_star,  # type: ignore[arg-type]
-                     stability=Stability(c2.growth_rate, c2.steady_states))
+        return closures.steady_shear(m, name, every_state=every_state)
     return solve
 
 
@@ -73,6 +48,7 @@ def dsmc_state(result) -> State:
     (counters["unrelaxed"]), is NaN, and an error that is only a lower bound
     (counters["too_short_for"]) is left out."""
     import math
+    from dataclasses import replace
     held = set(result.counters.get("unrelaxed", ()))
     short = set(result.counters.get("too_short_for", ()))
     v = {k: (math.nan if k in held else x) for k, x in result.values.items()}
@@ -87,10 +63,12 @@ def dsmc_state(result) -> State:
                 errors[species_key(i, k[:-4])] = Error(e, "statistical")
     P = tensor(*(v.get(f"P_{c}", nan) for c in ("xx", "yy", "zz", "xy", "xz", "yz")))
     shear = result.flow == "shear"
-    return State("dsmc", result.flow, result.mixture, v.get("gamma", nan), v.get("zeta_star", nan), P,
-                 tuple(species), a_star=v.get("a_star", nan) if shear else None,  # type: ignore[arg-type]
-                 T_star=v.get("T_star", nan) if shear else None, errors=errors,
-                 details={"counters": result.counters, "settings": result.settings, "result": result})
+    state = State("dsmc", result.flow, result.mixture, v.get("gamma", nan), v.get("zeta_star", nan), P,
+                  tuple(species), a_star=v.get("a_star", nan) if shear else None,  # type: ignore[arg-type]
+                  T_star=v.get("T_star", nan) if shear else None,
+                  details={"counters": result.counters, "settings": result.settings, "result": result})
+    # the run's diagnostics (energy_balance) are not a State's values: their errors stay with the result
+    return replace(state, errors={k: e for k, e in errors.items() if k in state.values})
 
 
 def _dsmc_options() -> tuple[str, ...]:

@@ -69,20 +69,6 @@ class SceneResult:
 
 # --- quantities of each method --------------------------------------------------------------
 
-def _curve_values(c, k: int) -> dict:
-    """Point k of a vectorised first-Sonine curve by flat name (as State.values)."""
-    from ..state import Species, State, tensor
-    g, z = c.species_T_over_T[:, k], c.species_zeta[:, k]
-    x = (c.mixture.x1, c.mixture.x2)
-    sp = tuple(Species(float(g[i]), float(z[i]), tensor(*(float(v) for v in (
-        c.species_P_xx[i, k], c.species_P_yy[i, k], c.species_P_yy[i, k], c.species_P_xy[i, k])))) for i in range(2))
-    method = "sonine" if c.approximation == "two-temperature" else c.approximation
-    state = State(method, "shear", c.mixture, float(c.gamma[k]), float(x[0] * g[0] * z[0] + x[1] * g[1] * z[1]),
-                  tensor(*(float(v) for v in (c.P_xx[k], c.P_yy[k], c.P_zz[k], c.P_xy[k]))), sp,  # type: ignore[arg-type]
-                  a_star=float(c.a_star[k]), T_star=float(c.T_star[k]))
-    return state.values
-
-
 def _run_closure(task: Task, flow: str) -> list[dict]:
     """A closure beyond first Sonine at every point of the task; a point
     where it has no converged, realizable state is left empty and said once."""
@@ -121,8 +107,7 @@ def _run_theory(task: Task, flow: str) -> list[dict]:
     if task.settings["vectorised"]:
         base = mixture_of(task.points[0])
         arrays = {k: np.array([resolve_point(p)[k] for p in task.points]) for k in ("alpha_11", "alpha_22", "alpha_12")}
-        c = theory.solve_curve(base, approximation=approx, **arrays)
-        return [_curve_values(c, k) for k in range(len(task.points))]
+        return [s.values for s in theory.solve_curve(base, approximation=approx, **arrays)]
     from .. import methods
     name = "sonine" if approx == "two-temperature" else approx
     solve, sonine = methods.get(name).solve, methods.get("sonine").solve   # the values alone, as above

@@ -356,8 +356,8 @@ def accuracy_map(mass_ratio: float, concentration_ratio: float, size_ratio: floa
     s = expand(mass_ratio, concentration_ratio, size_ratio, order)
     m = Mixture.common_alpha(mass_ratio, concentration_ratio, size_ratio, 0.5)
     curve = theory.solve_curve(m, np.asarray(alphas, dtype=float))
-    a = curve.a_star
-    exact_gamma = curve.gamma
+    a = np.array([s.a_star for s in curve])
+    exact_gamma = np.array([s.gamma for s in curve])
     truncated = {terms: np.abs(evaluate(s, a, terms)["gamma"] / exact_gamma - 1) for terms in range(1, order + 2)}
     out: dict[str, object] = {"alpha": np.asarray(alphas, dtype=float), "a_star": a, "gamma": exact_gamma,
                               "truncated": truncated}

@@ -26,11 +26,11 @@ the state reached from equipartition is reported; granf.reference checks all
 of it at 50 digits.
 """
 
-from .cooling import HomogeneousCooling, cooling, sonine_a2
+from .cooling import cooling, sonine_a2
 from ..vocabulary import APPROXIMATIONS
 from .equations import A_STAR_RANGE, coefficients
 from .roots import SCAN_POINTS
-from .shear import ShearCurve, SpeciesState, SteadyShear, SteadyStateBranch, solve, solve_curve
+from .shear import SteadyStateBranch, solve, solve_curve
 
-__all__ = ["APPROXIMATIONS", "A_STAR_RANGE", "SCAN_POINTS", "SpeciesState", "SteadyShear", "SteadyStateBranch",
-           "ShearCurve", "HomogeneousCooling", "solve", "solve_curve", "cooling", "sonine_a2", "coefficients"]
+__all__ = ["APPROXIMATIONS", "A_STAR_RANGE", "SCAN_POINTS", "SteadyStateBranch", "solve", "solve_curve", "cooling",
+           "sonine_a2", "coefficients"]

@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import Sequence
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -37,15 +38,15 @@ from .. import _closures, _sonine
 from . import scale_mixture
 from ..errors import InputError
 from ..mixture import Mixture
+from ..state import Species, Stability, State, tensor
 from ..vocabulary import BEST_CLOSURE, CLOSURES
 from .equations import LOG_GAMMA_LIMIT, Lane, kinematics, steady_terms
 from .unknowns import Unknowns, unknowns
-from .shear import TheoryResult, solve, solve_curve
+from .shear import curve_alphas, points_of, solve, solve_curve
 from .roots import SCAN_POINTS, illinois, physical_range
 
-__all__ = ["A2_RANGE", "CLOSURES", "BEST", "Closure", "closure_of", "ClosureShear", "ClosureBranch", "ClosureCurve",
-           "ClosureCooling", "solve_closure", "solve_closure_curve", "solve_closure_given_a2", "closure_steady_states",
-           "growth_rate", "cooling_closure"]
+__all__ = ["A2_RANGE", "CLOSURES", "BEST", "Closure", "closure_of", "ClosureBranch", "steady_shear", "shear_curve",
+           "steady_shear_given_a2", "closure_steady_states", "growth_rate", "cooling_state"]
 
 BEST = BEST_CLOSURE
 _MAX_ITERATIONS = 40
@@ -121,7 +122,8 @@ class Closure:
         """Where the closure is not evaluated (an array for a curve): nowhere."""
         return False
 
-    def cooling(self, mixture: Mixture) -> ClosureCooling:
+    def cooling(self, mixture: Mixture) -> State:
+        """The homogeneous cooling state (a State of method `name`)."""
         raise NotImplementedError
 
 
@@ -183,16 +185,14 @@ class SonineClosure(Closure):
     def fourth_moment_gradient(self, theta, cxx, cyy, cxy, a2):
         return np.array([2 * cxx + cyy, cxx + 2 * cyy, 2 * cxy]) / theta**2, 3.75 / theta**2
 
-    def cooling(self, mixture: Mixture) -> ClosureCooling:
+    def cooling(self, mixture: Mixture) -> State:
         """zeta_1* = zeta_2* with the a2's of (Q4) at each gamma; without a2
         (C = 0 in cooling) first Sonine's state. The bracket of the
         first-Sonine root is widened until the difference changes sign."""
         from .cooling import cooling
         base = cooling(mixture)
         if not self.carries_a2:
-            g1, g2 = base.species_T_over_T
-            return ClosureCooling(mixture, self.name, base.gamma, base.zeta_star,
-                                  ({"T_over_T": g1, "zeta": base.zeta_star}, {"T_over_T": g2, "zeta": base.zeta_star}))
+            return State(self.name, "cooling", mixture, base.gamma, base.zeta_star, base.P, base.species)
         lane = Lane(mixture, *mixture.alphas)
 
         def difference(lg):
@@ -210,8 +210,7 @@ class SonineClosure(Closure):
             raise InputError(f"the {self.name} closure has no homogeneous cooling state for this mixture")
         lg = illinois(difference, lo, hi)
         z1, z2, a1, a2, g1, g2 = _cooling_terms(lane, lg)
-        sp = ({"T_over_T": g1, "zeta": z1, "a2": a1}, {"T_over_T": g2, "zeta": z2, "a2": a2})
-        return _checked_cooling(ClosureCooling(mixture, self.name, math.exp(lg), z1, sp))
+        return _checked_cooling(_cooling_result(mixture, self.name, lg, (g1, g2), (z1, z2), (a1, a2)))
 
 
 class ScaleMixtureClosure(Closure):
@@ -260,7 +259,7 @@ class ScaleMixtureClosure(Closure):
     def near_elastic(self, lane: Lane):
         return scale_mixture.too_near_elastic(lane)
 
-    def cooling(self, mixture: Mixture) -> ClosureCooling:
+    def cooling(self, mixture: Mixture) -> State:
         """Continued from quadratic-a2's state (the same to first order in a2)."""
         lane = Lane(mixture, *mixture.alphas)
         _refuse_near_elastic(lane, self)
@@ -269,15 +268,16 @@ class ScaleMixtureClosure(Closure):
         except InputError as exc:
             raise InputError(f"the {self.name} closure has no homogeneous cooling state for this mixture: it is "
                              f"continued from quadratic-a2's, and {exc}") from None
-        start = (math.log(linear.gamma), float(linear.species[0]["a2"]), float(linear.species[1]["a2"]))
+        a1, a2 = (s.a2 for s in linear.species)
+        assert a1 is not None and a2 is not None        # quadratic-a2 carries them
+        start = (math.log(linear.gamma), a1, a2)
         u, ok = scale_mixture.cooling_state(lane, start)
         if not ok:
             raise InputError(f"the {self.name} closure has no homogeneous cooling state continued from "
                              "quadratic-a2's for this mixture (Newton's method did not converge)")
         g1, g2, *_ = kinematics(lane, float(u[0]), True)
         z1, z2, _, _ = scale_mixture.cooling_balances(lane, *u)
-        sp = ({"T_over_T": g1, "zeta": float(z1), "a2": float(u[1])}, {"T_over_T": g2, "zeta": float(z2), "a2": float(u[2])})
-        return _checked_cooling(ClosureCooling(mixture, self.name, math.exp(u[0]), float(z1), sp))
+        return _checked_cooling(_cooling_result(mixture, self.name, float(u[0]), (g1, g2), (z1, z2), (u[1], u[2])))
 
 
 _CLOSURES: dict[str, Closure] = {c.name: c for c in (SonineClosure("quadratic"), SonineClosure("quadratic-a2"),
@@ -304,18 +304,19 @@ def _evaluate(lane: Lane, name: str, z, scalar: bool, jacobian: bool = True):
     return closure_of(name).evaluate(lane, z, scalar, jacobian)
 
 
-def _start(state, name: str):
-    """Unknowns from a first-Sonine state (SteadyShear or ShearCurve arrays)."""
-    if hasattr(state, "species_P_xx"):
-        g, pxx, pyy, pxy = state.species_T_over_T, state.species_P_xx, state.species_P_yy, state.species_P_xy
-        per = [(pxx[i] / g[i] - 1, pyy[i] / g[i] - 1, pxy[i] / g[i]) for i in range(2)]
-        shape = np.shape(state.gamma)
-    else:
-        per = [(s.P_xx / s.T_over_T - 1, s.P_yy / s.T_over_T - 1, s.P_xy / s.T_over_T) for s in state.species]
-        shape = ()
-    values = {f"c{i + 1}_{k}": v for i in range(2) for k, v in zip(("xx", "yy", "xy"), per[i])}
-    zero = np.zeros(shape) if shape else 0.0
-    values.update(a2_1=zero, a2_2=zero, a_star=state.a_star, log_gamma=np.log(state.gamma))
+def _start(state: State | Sequence[State], name: str):
+    """Unknowns from a first-Sonine State, or (arrays) from a curve of them."""
+    curve = not isinstance(state, State)
+    states = list(state) if curve else [state]         # type: ignore[arg-type]
+    column = lambda get: np.array([get(s) for s in states]) if curve else get(states[0])  # noqa: E731
+    values = {}
+    for i in range(2):
+        g = column(lambda s: s.species[i].T_over_T)
+        values[f"c{i + 1}_xx"] = column(lambda s: s.species[i].P_xx) / g - 1
+        values[f"c{i + 1}_yy"] = column(lambda s: s.species[i].P_yy) / g - 1
+        values[f"c{i + 1}_xy"] = column(lambda s: s.species[i].P_xy) / g
+    zero = np.zeros(len(states)) if curve else 0.0
+    values.update(a2_1=zero, a2_2=zero, a_star=column(lambda s: s.a_star), log_gamma=np.log(column(lambda s: s.gamma)))
     return closure_of(name).unknowns.vector(values)
 
 
@@ -539,44 +540,6 @@ def _why_unrealizable(q) -> str:
 
 
 @dataclass(frozen=True)
-class ClosureShear(TheoryResult):
-    """Steady simple shear in a closure beyond first Sonine. Fields as
-    SteadyShear (the --json names), plus closure and a2 per species
-    (species[i]["a2"]; zero in quadratic, which has none)."""
-
-    mixture: Mixture
-    closure: str
-    gamma: float
-    a_star: float
-    T_star: float
-    zeta_star: float
-    P_xx: float
-    P_yy: float
-    P_zz: float
-    P_xy: float
-    species: tuple[dict, dict]
-    growth_rate: float = math.nan     # of perturbations (growth_rate()); < 0: linearly stable
-    steady_states: tuple[ClosureBranch, ...] = ()   # with every_state=True (closure_steady_states)
-
-    @property
-    def stable(self) -> bool:
-        return bool(self.growth_rate < 0)
-
-    def as_dict(self) -> dict:
-        out = {"closure": self.closure, "mixture": self.mixture.as_dict(), "gamma": self.gamma,
-               "a_star": self.a_star, "T_star": self.T_star, "P_xx": self.P_xx, "P_yy": self.P_yy,
-               "P_zz": self.P_zz, "P_xy": self.P_xy, "zeta_star": self.zeta_star,
-               "zeta_1": self.species[0]["zeta"], "zeta_2": self.species[1]["zeta"],
-               "species": [dict(s) for s in self.species], "stable": self.stable, "growth_rate": self.growth_rate}
-        if not closure_of(self.closure).carries_a2:
-            for s in out["species"]:
-                s.pop("a2")
-        if len(self.steady_states) > 1:
-            out["steady_states"] = [b.as_dict() for b in self.steady_states]
-        return out
-
-
-@dataclass(frozen=True)
 class ClosureBranch:
     """One steady shear state of a closure (several can coexist)."""
 
@@ -589,7 +552,7 @@ class ClosureBranch:
     P_xy: float
     growth_rate: float    # the largest real part of the linearised equations' eigenvalues, in units of nu
     stable: bool          # growth_rate < 0
-    selected: bool        # the state solve_closure reports
+    selected: bool        # the state steady_shear reports
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -634,37 +597,48 @@ def _selected(mixture: Mixture, name: str) -> tuple[Lane, np.ndarray, np.ndarray
     return lane, z, jac
 
 
-def solve_closure(mixture: Mixture, closure: str = BEST, *, every_state: bool = False) -> ClosureShear:
+def steady_shear(mixture: Mixture, closure: str = BEST, *, every_state: bool = False) -> State:
     """The steady shear state of `mixture` in `closure` (quadratic,
-    quadratic-a2, quadratic-a2-strict or scale-mixture-a2), continued by Newton's method from the
-    first-Sonine state that `solve` selects (the one reached from equipartition; scale-mixture-a2,
-    where Newton does not converge from there, through quadratic-a2-strict's state), with its
-    linear stability (growth_rate). every_state=True also scans for every
-    other steady state (closure_steady_states, a scan that costs tens of solves). Raises
+    quadratic-a2, quadratic-a2-strict or scale-mixture-a2), a State of method
+    `closure`, continued by Newton's method from the first-Sonine state that
+    `solve` selects (the one reached from equipartition; scale-mixture-a2,
+    where Newton does not converge from there, through quadratic-a2-strict's
+    state), with its linear stability (State.stability). every_state=True
+    also scans for every other steady state (closure_steady_states, a scan
+    that costs tens of solves; State.stability.steady_states). Raises
     InputError when Newton does not converge or the state is not realizable
     (a pressure tensor not positive definite)."""
     lane, z, jac = _selected(mixture, closure)
     branches = _every_state(lane, closure, z) if every_state else ()
-    return _shear_result(mixture, closure, lane, z, growth_rate=growth_rate(lane, closure, z, jac),
-                         steady_states=branches)
+    return _shear_result(mixture, closure, lane, z, Stability(growth_rate(lane, closure, z, jac), branches))
 
 
-def _shear_result(mixture: Mixture, closure: str, lane: Lane, z: np.ndarray, **extra) -> ClosureShear:
+def _shear_result(mixture: Mixture, closure: str, lane: Lane, z: np.ndarray, stability: Stability | None = None,
+                  **details) -> State:
     q = _state(lane, closure, z)
-    s1, s2 = ({k: float(v) for k, v in s.items()} for s in q["species"])
-    return ClosureShear(mixture=mixture, closure=closure, gamma=float(q["gamma"]), a_star=float(q["a_star"]),
-                        T_star=float(q["T_star"]), zeta_star=float(q["zeta_star"]), P_xx=float(q["P_xx"]),
-                        P_yy=float(q["P_yy"]), P_zz=float(q["P_zz"]), P_xy=float(q["P_xy"]), species=(s1, s2),
-                        **extra)
+    return _shear_state(mixture, closure, {k: v for k, v in q.items() if k != "species"}, q["species"], stability,
+                        details)
 
 
-def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: str = BEST) -> ClosureShear:
+def _shear_state(mixture: Mixture, closure: str, q, species, stability, details) -> State:
+    """A State from the quantities of _state at one point."""
+    f = float
+    carries_a2 = closure_of(closure).carries_a2
+    sp = tuple(Species(f(s["T_over_T"]), f(s["zeta"]), tensor(f(s["P_xx"]), f(s["P_yy"]), f(s["P_zz"]), f(s["P_xy"])),
+                       f(s["a2"]) if carries_a2 else None) for s in species)
+    return State(closure, "shear", mixture, f(q["gamma"]), f(q["zeta_star"]),
+                 tensor(f(q["P_xx"]), f(q["P_yy"]), f(q["P_zz"]), f(q["P_xy"])), sp,  # type: ignore[arg-type]
+                 a_star=f(q["a_star"]), T_star=f(q["T_star"]), stability=stability, details=details)
+
+
+def steady_shear_given_a2(mixture: Mixture, a2: tuple[float, float], closure: str = BEST) -> State:
     """The steady shear state of an a2 closure with each species' fourth
     cumulant a2_i given (from DSMC, say) instead of from its <V^4>_i balance:
     the pressure-tensor balances (Q1) alone, by Newton's method from the
     closure's own state. A diagnostic: it tells what (Q1) gets wrong at the
     right a2 from what (Q2) gets wrong about a2. With a2 = (0, 0) it is the
-    quadratic closure. growth_rate is nan: a2 is held, not dynamical."""
+    quadratic closure. No stability: a2 is held, not dynamical; details["given_a2"]
+    is the pair held."""
     if not (isinstance(closure, str) and closure in _CLOSURES and _CLOSURES[closure].carries_a2):
         raise InputError(f"closure must carry a2 ({', '.join(n for n, c in _CLOSURES.items() if c.carries_a2)}), "
                          f"got {closure!r}")
@@ -681,7 +655,7 @@ def solve_closure_given_a2(mixture: Mixture, a2: tuple[float, float], closure: s
     q = _state(lane, closure, z)
     if not _realizable(q):
         raise InputError(f"the {closure} steady shear state at a2 = {a2} is not realizable: {_why_unrealizable(q)}")
-    return _shear_result(mixture, closure, lane, z)
+    return _shear_result(mixture, closure, lane, z, given_a2=a2)
 
 
 def _real_a2(name: str, value) -> float:
@@ -748,40 +722,24 @@ def _every_state(lane: Lane, closure: str, selected: np.ndarray) -> tuple[Closur
 def closure_steady_states(mixture: Mixture, closure: str = BEST) -> tuple[ClosureBranch, ...]:
     """Every steady shear state of `closure` found on the scan of R(gamma)
     (_find_states), each with its linear stability; `selected` marks the one
-    solve_closure reports."""
+    steady_shear reports."""
     lane, z, _ = _selected(mixture, closure)
     return _every_state(lane, closure, z)
 
 
-@dataclass(frozen=True)
-class ClosureCurve:
-    """solve_closure over arrays of restitution coefficients; fields are
-    arrays, `ok` says where the state exists and is realizable (NaN elsewhere)."""
-
-    mixture: Mixture
-    closure: str
-    gamma: np.ndarray
-    a_star: np.ndarray
-    T_star: np.ndarray
-    P_xx: np.ndarray
-    P_yy: np.ndarray
-    P_zz: np.ndarray
-    P_xy: np.ndarray
-    a2: np.ndarray        # shape (2, ...)
-    ok: np.ndarray
-
-
-def solve_closure_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, closure: str = BEST,
-                        alpha_11: ArrayLike | None = None, alpha_22: ArrayLike | None = None,
-                        alpha_12: ArrayLike | None = None) -> ClosureCurve:
-    """Vectorised solve_closure (the arguments of solve_curve); points where
-    no realizable state is found are NaN with ok False, never a number."""
+def shear_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, closure: str = BEST,
+                alpha_11: ArrayLike | None = None, alpha_22: ArrayLike | None = None,
+                alpha_12: ArrayLike | None = None) -> tuple[State | None, ...]:
+    """Vectorised steady_shear (the arguments of solve_curve): a State per
+    point (C order), None where no realizable state is found (never a
+    number); no stability (growth_rate per point costs a solve each)."""
     c = closure_of(closure)
-    start = solve_curve(mixture, alpha, alpha_11=alpha_11, alpha_22=alpha_22, alpha_12=alpha_12)
-    lane = Lane(mixture, start.alpha_11, start.alpha_22, start.alpha_12)
-    with np.errstate(all="ignore"):      # a point that diverges ends not ok, said by NaN
+    a11, a22, a12 = curve_alphas(mixture, alpha, alpha_11, alpha_22, alpha_12)
+    start = solve_curve(mixture, alpha_11=a11, alpha_22=a22, alpha_12=a12)
+    lane = Lane(mixture, a11.ravel(), a22.ravel(), a12.ravel())
+    with np.errstate(all="ignore"):      # a point that diverges ends not ok, said by None
         # as _selected: from first Sonine, else through the continued_from's state
-        far = np.broadcast_to(~np.asarray(c.near_elastic(lane)), np.shape(start.gamma))
+        far = np.broadcast_to(~np.asarray(c.near_elastic(lane)), (len(start),))
         z, ok = _newton_vector(lane, closure, [np.where(far, v, np.nan) for v in _start(start, closure)])
         ok = ok & far
         if c.continued_from is not None and not ok[far].all():
@@ -793,30 +751,17 @@ def solve_closure_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, clo
             ok = ok | (retry & again_ok)
         q = _state(lane, closure, z)
         ok = ok & _realizable(q)
-    nan = lambda v: np.where(ok, v, np.nan)  # noqa: E731
-    a2 = np.stack([np.broadcast_to(s["a2"], ok.shape) for s in q["species"]])
-    return ClosureCurve(mixture, closure, nan(q["gamma"]), nan(q["a_star"]), nan(q["T_star"]), nan(q["P_xx"]),
-                        nan(q["P_yy"]), nan(q["P_zz"]), nan(q["P_xy"]), np.where(ok, a2, np.nan), ok)
+    points = points_of(q, ok.shape)
+    return tuple(_shear_state(first.mixture, closure, p, p["species"], None, {}) if good else None
+                 for first, p, good in zip(start, points, ok.tolist()))
 
 
 # --- homogeneous cooling --------------------------------------------------------------
 
-@dataclass(frozen=True)
-class ClosureCooling(TheoryResult):
-    """The homogeneous cooling state with the fourth cumulants (quadratic-a2;
-    C = 0 there, so quadratic is first Sonine): gamma, zeta* = zeta_1* = zeta_2*,
-    a2 per species."""
-
-    mixture: Mixture
-    closure: str
-    gamma: float
-    zeta_star: float
-    species: tuple[dict, dict]
-
-    def as_dict(self) -> dict:
-        return {"closure": self.closure, "mixture": self.mixture.as_dict(), "gamma": self.gamma,
-                "zeta_star": self.zeta_star, "zeta_1": self.zeta_star, "zeta_2": self.zeta_star,
-                "species": [dict(s) for s in self.species]}
+def _cooling_result(mixture: Mixture, closure: str, lg: float, gammas, zetas, a2) -> State:
+    f = float
+    species = tuple(Species(f(g), f(z), tensor(f(g), f(g), f(g)), f(a)) for g, z, a in zip(gammas, zetas, a2))
+    return State(closure, "cooling", mixture, math.exp(lg), f(zetas[0]), tensor(1.0, 1.0, 1.0), species)  # type: ignore[arg-type]
 
 
 def _cooling_terms(lane: Lane, lg: float):
@@ -833,30 +778,28 @@ def _cooling_terms(lane: Lane, lg: float):
     return z1 + z11 * a1 + z12 * a2, z2 + z21 * a1 + z22 * a2, a1, a2, g1, g2
 
 
-def cooling_closure(mixture: Mixture, closure: str = BEST) -> ClosureCooling:
+def cooling_state(mixture: Mixture, closure: str = BEST) -> State:
     """The homogeneous cooling state in `closure` (Closure.cooling): C = 0,
     zeta_1* = zeta_2*, with each species' a2 where the closure has them."""
     return closure_of(closure).cooling(mixture)
 
 
-def _checked_cooling(c: ClosureCooling) -> ClosureCooling:
+def _checked_cooling(c: State) -> State:
     """The cooling state, or InputError when it is not one: gamma and the
     cooling rates positive and finite, zeta_1* = zeta_2* (to 1e-8), each a2
     within A2_RANGE."""
-    z1, z2 = (s["zeta"] for s in c.species)
+    z1, z2 = (s.zeta for s in c.species)
     why = None
-    if not (math.isfinite(c.gamma) and c.gamma > 0 and all(math.isfinite(s["T_over_T"]) for s in c.species)):
+    if not (math.isfinite(c.gamma) and c.gamma > 0 and all(math.isfinite(s.T_over_T) for s in c.species)):
         why = f"gamma = {c.gamma:.4g} is not a finite positive temperature ratio"
     elif not (math.isfinite(z1) and math.isfinite(z2) and z1 > 0 and z2 > 0 and abs(z1 - z2) <= 1e-8 * abs(z1)):
         why = f"the cooling rates zeta_1* = {z1:.6g} and zeta_2* = {z2:.6g} are not one positive rate"
     else:
         for i, s in enumerate(c.species, 1):
-            if not A2_RANGE[0] <= s["a2"] <= A2_RANGE[1]:
-                why = (f"species {i}'s fourth cumulant a2 = {s['a2']:.4g} is outside [{A2_RANGE[0]:g}, "
+            if not A2_RANGE[0] <= s.a2 <= A2_RANGE[1]:       # type: ignore[operator]
+                why = (f"species {i}'s fourth cumulant a2 = {s.a2:.4g} is outside [{A2_RANGE[0]:g}, "
                        f"{A2_RANGE[1]:g}], the range a velocity distribution admits")
                 break
     if why is not None:
-        raise InputError(f"the {c.closure} homogeneous cooling state of this mixture is not realizable: {why}")
+        raise InputError(f"the {c.method} homogeneous cooling state of this mixture is not realizable: {why}")
     return c
-
-

@@ -3,41 +3,21 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 from ..errors import InputError
 from ..mixture import Mixture
+from ..state import Species, State, tensor
 from .equations import Lane, cooling_rates, steady_terms
 from .roots import illinois, zeta_root
-from .shear import TheoryResult
 
-__all__ = ["HomogeneousCooling", "cooling", "sonine_a2"]
-
+__all__ = ["cooling", "sonine_a2"]
 
 
-@dataclass(frozen=True)
-class HomogeneousCooling(TheoryResult):
-    """Homogeneous cooling state with Maxwellian reference distributions
-    (Garzo & Dufty 1999): zeta_1* = zeta_2* fixes gamma."""
-
-    mixture: Mixture
-    gamma: float
-    zeta_star: float     # zeta* = zeta_1* = zeta_2*
-    species_T_over_T: tuple[float, float]
-
-    @property
-    def species(self) -> list[dict[str, float]]:
-        return self.as_dict()["species"]
-
-    def as_dict(self) -> dict:
-        return {"mixture": self.mixture.as_dict(), "gamma": self.gamma, "zeta_star": self.zeta_star,
-                "zeta_1": self.zeta_star, "zeta_2": self.zeta_star,
-                "species": [{"T_over_T": g, "zeta": self.zeta_star} for g in self.species_T_over_T]}
-
-
-def cooling(mixture: Mixture) -> HomogeneousCooling:
-    """The cooling state. The bracket is proven as for shear: zeta_1 - zeta_2 is
-    -zeta_2 < 0 where zeta_1 = 0 and zeta_1 > 0 where zeta_2 = 0."""
+def cooling(mixture: Mixture) -> State:
+    """The homogeneous cooling state with Maxwellian reference distributions
+    (Garzo & Dufty 1999), a State of method "sonine": zeta_1* = zeta_2* fixes
+    gamma. The bracket is proven as for shear: zeta_1 - zeta_2 is -zeta_2 < 0
+    where zeta_1 = 0 and zeta_1 > 0 where zeta_2 = 0."""
     if not isinstance(mixture, Mixture):
         raise InputError(f"mixture must be a granf.Mixture, got {type(mixture).__name__}")
     if mixture.elastic:
@@ -50,7 +30,8 @@ def cooling(mixture: Mixture) -> HomogeneousCooling:
 
     lg = illinois(difference, zeta_root(lane, 0), zeta_root(lane, 1))
     g1, g2, z1, *_ = steady_terms(lane, lg, True)
-    return HomogeneousCooling(mixture, math.exp(lg), z1, (g1, g2))
+    species = tuple(Species(g, z1, tensor(g, g, g)) for g in (g1, g2))
+    return State("sonine", "cooling", mixture, math.exp(lg), z1, tensor(1.0, 1.0, 1.0), species)  # type: ignore[arg-type]
 
 
 def sonine_a2(alpha: float) -> float:

@@ -4,18 +4,19 @@ over the restitution coefficients (vectorised)."""
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from ..errors import InputError, bounded_positive
 from ..mixture import Mixture
+from ..state import Species, State, tensor
 from ..vocabulary import APPROXIMATIONS
 from .equations import A_STAR_RANGE, Lane, residual, steady_terms
 from .roots import all_roots, bisect, no_steady_state, scan, selected_bracket, zeta_roots_vectorised
 
-__all__ = ["SteadyStateBranch", "SpeciesState", "SteadyShear", "ShearCurve", "solve", "solve_curve"]
+__all__ = ["SteadyStateBranch", "solve", "solve_curve", "curve_alphas", "points_of", "realizable_a_star_limit"]
 
 
 @dataclass(frozen=True)
@@ -37,80 +38,19 @@ class SteadyStateBranch:
 
 # --- the reported state ------------------------------------------------------------------
 
-class TheoryResult:
-    """The result protocol every method shares (granf.dsmc.DSMCResult too):
-    `values` (the vocabulary's names), `errors` (empty: a theory has no
-    statistical error), `species` (per species, indexable by field name:
-    species[0]["P_xy"]), and result[name] for values[name]."""
-
-    def as_dict(self) -> dict:
-        raise NotImplementedError
-
-    @property
-    def values(self) -> dict[str, float]:
-        return {k: v for k, v in self.as_dict().items() if isinstance(v, float)}
-
-    @property
-    def errors(self) -> dict[str, float]:
-        return {}
-
-    def __getitem__(self, name: str) -> float:
-        return self.values[name]
+def _method(approximation: str) -> str:
+    """The registry's name of an approximation (granf.methods)."""
+    return "sonine" if approximation == "two-temperature" else approximation
 
 
-@dataclass(frozen=True)
-class SpeciesState:
-    """Partial quantities of one species; pressures P_i* = P_i/(x_i p) (Sec. III)."""
-
-
-    def __getitem__(self, field_name: str) -> float:
-        """species[0]["P_xy"], as for a DSMC result's species."""
-        return getattr(self, field_name)
-
-    T_over_T: float           # gamma_i = T_i / T
-    zeta: float               # zeta_i* = zeta_i / nu
-    P_xx: float
-    P_yy: float
-    P_zz: float
-    P_xy: float
-
-
-@dataclass(frozen=True)
-class SteadyShear(TheoryResult):
-    """Steady simple shear flow in the first-Sonine approximation.
-
-    Attributes carry the --json names: gamma = T1/T2, a_star = a/nu,
-    T_star = nu^2/a^2 (nu = sqrt(pi) n sigma_12^2 v0), zeta_star, and the
-    pressures reduced by p = nT. steady_states lists every steady state
-    of the equations (usually one); this object is the selected one (`solve`).
-    """
-
-    mixture: Mixture
-    approximation: str
-    gamma: float              # T1/T2
-    a_star: float             # a/nu
-    T_star: float             # nu^2/a^2
-    zeta_star: float          # sum_i x_i gamma_i zeta_i*
-    P_xx: float
-    P_yy: float
-    P_zz: float
-    P_xy: float
-    species: tuple[SpeciesState, SpeciesState]
-    prescribed_a_star: bool = False
-    steady_states: tuple[SteadyStateBranch, ...] = ()
-
-    def as_dict(self) -> dict:
-        """The stable JSON form (`granf theory --json`)."""
-        out = {"approximation": self.approximation, "mixture": self.mixture.as_dict(),
-               "gamma": self.gamma, "a_star": self.a_star, "T_star": self.T_star, "P_xx": self.P_xx,
-               "P_yy": self.P_yy, "P_zz": self.P_zz, "P_xy": self.P_xy, "zeta_star": self.zeta_star,
-               "zeta_1": self.species[0].zeta, "zeta_2": self.species[1].zeta,
-               "prescribed_a_star": self.prescribed_a_star,
-               "species": [{"T_over_T": s.T_over_T, "zeta": s.zeta, "P_xx": s.P_xx, "P_yy": s.P_yy,
-                            "P_zz": s.P_zz, "P_xy": s.P_xy} for s in self.species]}
-        if len(self.steady_states) > 1:
-            out["steady_states"] = [b.as_dict() for b in self.steady_states]
-        return out
+def _shear_state(mixture: Mixture, approximation: str, q, **details) -> State:
+    """The State of the quantities `q` (_state_arrays at one point, floats)."""
+    f = float
+    species = tuple(Species(f(s["g"]), f(s["z"]), tensor(f(s["Pxx"]), f(s["Pyy"]), f(s["Pyy"]), f(s["Pxy"])))
+                    for s in q["species"])
+    return State(_method(approximation), "shear", mixture, f(q["gamma"]), f(q["zeta"]),
+                 tensor(f(q["Pxx"]), f(q["Pyy"]), f(q["Pyy"]), f(q["Pxy"])), species,  # type: ignore[arg-type]
+                 a_star=f(q["a_star"]), T_star=1.0 / f(q["a2"]), details={"approximation": approximation, **details})
 
 
 def _state_arrays(lane: Lane, lg, a_star=None, single_temperature=False, scalar=False):
@@ -155,7 +95,7 @@ def _branch(lane: Lane, lg: float, stable: bool, selected: bool) -> SteadyStateB
                              P_yy=q["Pyy"], P_xy=q["Pxy"], stable=stable, selected=selected)
 
 
-def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: float | None = None) -> SteadyShear:
+def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: float | None = None) -> State:
     """The steady shear state of `mixture`.
 
     approximation: "two-temperature" (the paper's: reference Maxwellians at
@@ -165,10 +105,14 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
     the steady one (the paper's Discussion compares the two approximations at
     a common a*); gamma, P_yy stay those of the approximation.
 
+    Returns a :class:`granf.state.State` (method "sonine" or
+    "single-temperature"); its details carry the approximation,
+    prescribed_a_star and steady_states.
+
     The equations can have several steady states (e.g. mu = 1000,
     delta = 1e-6, alpha = (0.1, 0.9999, 0.5) has three). All of them are
     found by scanning R(gamma) over the physical range and listed in
-    `steady_states`; the one returned is the state reached from
+    details["steady_states"]; the one returned is the state reached from
     equipartition T_1 = T_2 (see selected_bracket), which for an ordinary
     mixture is the only one.
     """
@@ -191,11 +135,7 @@ def solve(mixture: Mixture, approximation: str = "two-temperature", a_star: floa
     _check_physical(q, "")
     if prescribed:
         _check_realizable(q)
-    s1, s2 = (SpeciesState(s["g"], s["z"], s["Pxx"], s["Pyy"], s["Pyy"], s["Pxy"]) for s in q["species"])
-    return SteadyShear(
-        mixture=mixture, approximation=approximation, gamma=q["gamma"], a_star=q["a_star"],
-        T_star=1.0 / q["a2"], zeta_star=q["zeta"], P_xx=q["Pxx"], P_yy=q["Pyy"], P_zz=q["Pyy"],
-        P_xy=q["Pxy"], species=(s1, s2), prescribed_a_star=prescribed, steady_states=branches)
+    return _shear_state(mixture, approximation, q, prescribed_a_star=prescribed, steady_states=branches)
 
 
 def _check_mixture(mixture) -> None:
@@ -222,41 +162,12 @@ def _check_realizable(q) -> None:
 
 # --- vectorised path (curves over alpha) ------------------------------------------
 
-@dataclass(frozen=True)
-class ShearCurve:
-    """SteadyShear over an array of common restitution coefficients alpha (or
-    of per-pair arrays); every field is an array of the broadcast shape."""
-
-    mixture: Mixture
-    approximation: str
-    alpha_11: np.ndarray
-    alpha_22: np.ndarray
-    alpha_12: np.ndarray
-    gamma: np.ndarray
-    a_star: np.ndarray
-    T_star: np.ndarray
-    P_xx: np.ndarray
-    P_yy: np.ndarray
-    P_zz: np.ndarray
-    P_xy: np.ndarray
-    species_P_yy: np.ndarray = field(repr=False)  # shape (2, ...)
-    species_P_xy: np.ndarray = field(repr=False)
-    species_P_xx: np.ndarray = field(repr=False)
-    species_T_over_T: np.ndarray = field(repr=False)
-    species_zeta: np.ndarray = field(repr=False)
-
-    def as_dict(self) -> dict:
-        out = {k: (v.tolist() if isinstance(v, np.ndarray) else v) for k, v in asdict(self).items()
-               if k != "mixture"}
-        out["mixture"] = self.mixture.as_dict()
-        return out
-
-
 def solve_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, alpha_11: ArrayLike | None = None,
                 alpha_22: ArrayLike | None = None, alpha_12: ArrayLike | None = None,
-                approximation: str = "two-temperature") -> ShearCurve:
-    """Vectorised `solve` over restitution coefficients. `alpha` sets all three
-    (arrays broadcast); per-pair arrays override it; omitted ones come from
+                approximation: str = "two-temperature") -> tuple[State, ...]:
+    """Vectorised `solve` over restitution coefficients: a State per point of
+    the broadcast arrays (in C order). `alpha` sets all three (arrays
+    broadcast); per-pair arrays override it; omitted ones come from
     `mixture`. The same scan and selection as `solve`, then 64 bisections in
     log gamma: the bracket is resolved to the last bit. Raises InputError
     (naming the first offending point) rather than return a non-finite or
@@ -264,14 +175,7 @@ def solve_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, alpha_11: A
     _check_mixture(mixture)
     if approximation not in APPROXIMATIONS:
         raise InputError(f"approximation must be one of {', '.join(APPROXIMATIONS)}, got {approximation!r}")
-    a = [np.asarray(v if v is not None else (alpha if alpha is not None else d), dtype=float)
-         for v, d in ((alpha_11, mixture.alpha_11), (alpha_22, mixture.alpha_22), (alpha_12, mixture.alpha_12))]
-    a11, a22, a12 = np.broadcast_arrays(*a)
-    for name, arr in (("alpha_11", a11), ("alpha_22", a22), ("alpha_12", a12)):
-        if not np.all((arr > 0) & (arr <= 1)):
-            raise InputError(f"{name} must lie in (0, 1]")
-    if np.any((a11 == 1) & (a22 == 1) & (a12 == 1)):
-        raise InputError("alpha = 1 for every pair has no steady shear state")
+    a11, a22, a12 = curve_alphas(mixture, alpha, alpha_11, alpha_22, alpha_12)
     shape = a11.shape
     lane = Lane(mixture, a11, a22, a12)
     if approximation == "two-temperature":
@@ -296,12 +200,34 @@ def solve_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, alpha_11: A
         where = f" at point {idx[0]} of the curve" if idx.size else ""
         _check_physical(q, where)
         raise
-    sp_ = q["species"]
-    st = lambda k: np.stack([np.broadcast_to(sp_[0][k], shape), np.broadcast_to(sp_[1][k], shape)])  # noqa: E731
-    return ShearCurve(mixture=mixture, approximation=approximation, alpha_11=a11, alpha_22=a22, alpha_12=a12,
-                      gamma=np.broadcast_to(q["gamma"], shape).copy(), a_star=q["a_star"],
-                      T_star=1.0 / q["a2"], P_xx=q["Pxx"], P_yy=q["Pyy"], P_zz=q["Pyy"],
-                      P_xy=q["Pxy"], species_P_yy=st("Pyy"), species_P_xy=st("Pxy"), species_P_xx=st("Pxx"),
-                      species_T_over_T=st("g"), species_zeta=st("z"))
+    points = points_of(q, shape)
+    return tuple(_shear_state(replace(mixture, alpha_11=x11, alpha_22=x22, alpha_12=x12), approximation, point)
+                 for x11, x22, x12, point in zip(a11.ravel().tolist(), a22.ravel().tolist(), a12.ravel().tolist(),
+                                                 points))
 
 
+def points_of(q, shape) -> list[dict]:
+    """The arrays of one vectorised evaluation (dicts of arrays, "species" a
+    list of them) as one dict of floats per point, in C order."""
+    flat = lambda v: np.broadcast_to(v, shape).ravel().tolist()  # noqa: E731
+    tops = {k: flat(v) for k, v in q.items() if k != "species"}
+    species = [{k: flat(v) for k, v in s.items()} for s in q["species"]]
+    n = int(np.prod(shape))
+    return [{**{k: v[i] for k, v in tops.items()}, "species": [{k: v[i] for k, v in s.items()} for s in species]}
+            for i in range(n)]
+
+
+def curve_alphas(mixture: Mixture, alpha: ArrayLike | None = None, alpha_11: ArrayLike | None = None,
+                 alpha_22: ArrayLike | None = None, alpha_12: ArrayLike | None = None):
+    """The broadcast arrays (alpha_11, alpha_22, alpha_12) of a curve:
+    `alpha` sets all three, per-pair arrays override it, omitted ones come
+    from `mixture`; each in (0, 1] and not all three 1 at a point."""
+    a = [np.asarray(v if v is not None else (alpha if alpha is not None else d), dtype=float)
+         for v, d in ((alpha_11, mixture.alpha_11), (alpha_22, mixture.alpha_22), (alpha_12, mixture.alpha_12))]
+    a11, a22, a12 = np.broadcast_arrays(*a)
+    for name, arr in (("alpha_11", a11), ("alpha_22", a22), ("alpha_12", a12)):
+        if not np.all((arr > 0) & (arr <= 1)):
+            raise InputError(f"{name} must lie in (0, 1]")
+    if np.any((a11 == 1) & (a22 == 1) & (a12 == 1)):
+        raise InputError("alpha = 1 for every pair has no steady shear state")
+    return a11, a22, a12
