@@ -7,7 +7,8 @@ import math
 import numpy
 
 __all__ = ["COEFFICIENT_NAMES", "collision_coefficients", "collision_coefficients_scalar",
-           "collision_coefficients_generic", "cooling_rates_small", "cooling_rates_small_scalar"]
+           "collision_coefficients_generic", "cooling_rates_small", "cooling_rates_small_scalar",
+           "cooling_rates_small_dlog_gamma", "cooling_rates_small_dlog_gamma_scalar"]
 
 
 COEFFICIENT_NAMES = ('zeta_1', 'zeta_2', 'F_11', 'G_11', 'F_12', 'G_12', 'H_12', 'F_22', 'G_22', 'F_21', 'G_21', 'H_21')
@@ -293,3 +294,55 @@ def cooling_rates_small_scalar(theta_1, theta_2, mu_12, mu_21, x_1, x_2, s_11, s
     zeta_2 = -2/3*t7*(t10*x_2 + t11*t5*t8*(-d_2*t6 - t3))
     zeta = -2/3*e_12*t11*t4*t9*(1/theta_2 + 1/theta_1) - 2/3*t2*x_1**2/(mu_21*theta_1**(3/2)) - 2/3*t10*x_2**2/(mu_12*theta_2**(3/2))
     return (zeta_1, zeta_2, zeta,)
+
+
+def cooling_rates_small_dlog_gamma(theta_1, theta_2, mu_12, mu_21, x_1, x_2, s_11, s_22, e_11, e_22, e_12, d_1, d_2, dtheta_1, dtheta_2, dd_1, dd_2):
+    """d zeta_1*, d zeta_2* along log gamma, from the derivatives dtheta_i, dd_i of theta_i
+    and d_i (the arguments of cooling_rates_small, then those). (NumPy)"""
+    t0 = 1/numpy.sqrt(theta_1)
+    t1 = 1/numpy.sqrt(theta_2)
+    t2 = e_12 - 2
+    t3 = t2**2
+    t4 = numpy.sqrt(theta_1 + theta_2)
+    t5 = t4**(-1.0)
+    t6 = theta_2**(-1.0)
+    t7 = t4*t6
+    t8 = -e_12
+    t9 = mu_12*t2
+    t10 = -d_1*t9 - t8
+    t11 = mu_21*t2
+    t12 = 2*t1*t10*t11*x_2
+    t13 = numpy.sqrt(2)
+    t14 = theta_1**(-1.0)
+    t15 = t14*t4
+    t16 = -d_2*t11 - t8
+    t17 = 2*t0*t16*t9*x_1
+    dzeta_1 = (1/3)*t0*(4*dd_1*mu_12*mu_21*t1*t3*t4*x_2 - dtheta_1*(-e_11*s_11**2*t13*t14*x_1*(e_11 - 2) + 2*mu_21*t1*t10*t2*t5*x_2 - t12*t15) - dtheta_2*t12*(t5 - t7))
+    dzeta_2 = (1/3)*t1*(4*dd_2*mu_12*mu_21*t0*t3*t4*x_1 - dtheta_1*t17*(-t15 + t5) - dtheta_2*(-e_22*s_22**2*t13*t6*x_2*(e_22 - 2) + 2*mu_12*t0*t16*t2*t5*x_1 - t17*t7))
+    return (dzeta_1, dzeta_2,)
+
+
+def cooling_rates_small_dlog_gamma_scalar(theta_1, theta_2, mu_12, mu_21, x_1, x_2, s_11, s_22, e_11, e_22, e_12, d_1, d_2, dtheta_1, dtheta_2, dd_1, dd_2):
+    """d zeta_1*, d zeta_2* along log gamma, from the derivatives dtheta_i, dd_i of theta_i
+    and d_i (the arguments of cooling_rates_small, then those). (Python floats)"""
+    t0 = 1/math.sqrt(theta_1)
+    t1 = 1/math.sqrt(theta_2)
+    t2 = e_12 - 2
+    t3 = t2**2
+    t4 = math.sqrt(theta_1 + theta_2)
+    t5 = 1/t4
+    t6 = 1/theta_2
+    t7 = t4*t6
+    t8 = -e_12
+    t9 = mu_12*t2
+    t10 = -d_1*t9 - t8
+    t11 = mu_21*t2
+    t12 = 2*t1*t10*t11*x_2
+    t13 = math.sqrt(2)
+    t14 = 1/theta_1
+    t15 = t14*t4
+    t16 = -d_2*t11 - t8
+    t17 = 2*t0*t16*t9*x_1
+    dzeta_1 = (1/3)*t0*(4*dd_1*mu_12*mu_21*t1*t3*t4*x_2 - dtheta_1*(-e_11*s_11**2*t13*t14*x_1*(e_11 - 2) + 2*mu_21*t1*t10*t2*t5*x_2 - t12*t15) - dtheta_2*t12*(t5 - t7))
+    dzeta_2 = (1/3)*t1*(4*dd_2*mu_12*mu_21*t0*t3*t4*x_1 - dtheta_1*t17*(-t15 + t5) - dtheta_2*(-e_22*s_22**2*t13*t6*x_2*(e_22 - 2) + 2*mu_12*t0*t16*t2*t5*x_1 - t17*t7))
+    return (dzeta_1, dzeta_2,)

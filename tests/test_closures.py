@@ -69,6 +69,40 @@ def test_second_normal_stress_difference_has_the_simulated_sign(closure):
     assert c.P_xx + c.P_yy + c.P_zz == pytest.approx(3.0, rel=1e-13)
 
 
+SONINE_FAMILY = ("quadratic", "quadratic-a2", "quadratic-a2-strict")
+
+
+@pytest.mark.parametrize("closure", SONINE_FAMILY)
+@pytest.mark.parametrize("mixture", [Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), Mixture(4.0, 0.3, 2.0, 0.6, 0.8, 0.7),
+                                     Mixture.common_alpha(0.01, 100.0, 0.5, 0.9)])
+def test_the_generated_jacobian_is_the_derivative_in_every_unknown(closure, mixture):
+    """Every column of the Newton Jacobian, log gamma's (the chain through
+    theta_i, zeta_i and each pair coefficient) included, against
+    Richardson-extrapolated central differences of the residuals (their own
+    error about 1e-9 here), at the first-Sonine start and half-way to the
+    root; the batched Jacobian is the scalar one."""
+    from granf.theory import closures as C
+    from granf.theory.equations import Lane
+    lane, c = Lane(mixture, *mixture.alphas), C.closure_of(closure)
+    start = np.array(C._start(solve(mixture), closure), dtype=float)
+    root = np.array([*C._selected(mixture, closure)[1]])
+    for z in (start, 0.5 * (start + root)):
+        R, J = c.jacobian(lane, z)
+        for k in range(z.size):
+            h = 1e-4 * max(abs(z[k]), 1e-2)
+
+            def at(x):
+                zz = z.copy()
+                zz[k] += x
+                return np.array(c.evaluate(lane, list(zz), True, jacobian=False)[0])
+            wide, narrow = (at(h) - at(-h)) / (2 * h), (at(h / 2) - at(-h / 2)) / h
+            diff = (4 * narrow - wide) / 3
+            scale = max(np.max(np.abs(diff)), 1e-12)
+            assert np.max(np.abs(J[:, k] - diff)) < 1e-7 * scale, (k, J[:, k], diff)
+        _, Jb = c.jacobian_batch(lane, z[:, None])
+        assert np.array_equal(Jb[0], J)
+
+
 @pytest.mark.parametrize("closure", CLOSURES)
 def test_curve_equals_the_one_mixture_solve(closure):
     m = Mixture.common_alpha(2.0, 1.0, 1.0, 0.8)

@@ -14,7 +14,7 @@ M = sonine.MIXTURE_SYMBOLS
 
 @pytest.fixture(scope="module")
 def derived():
-    return sonine.mixture_coefficients()  # ~30 s, cached for the module
+    return sonine.mixture_coefficients()  # the whole derivation, cached for the module
 
 
 def test_hemisphere_moments_are_the_known_ones():
@@ -151,9 +151,11 @@ def test_exact_series_through_generated_code_equals_the_derivation_tree(mix):
     assert via_tree == via_code
 
 
+@pytest.mark.slow
 def test_appendix_c_as_printed_against_the_derivation():
     """Eqs. (c7)-(c13): which printed expansions agree with the derived ones,
-    at random rational points (theory/ERRATA.md lists the others)."""
+    at random rational points (theory/ERRATA.md lists the others). Slow: it
+    derives every first-Sonine coefficient (about 40 s)."""
     from granf.derivation import printed, series as S
     a0, g0 = S.alpha_0_sym, S.gamma_0_sym
     derived = S.coefficient_expansions()
@@ -183,7 +185,9 @@ def test_appendix_c_as_printed_against_the_derivation():
     assert sp.nsimplify(h) == sp.Rational(32, 15) * sp.Rational(3, 4) * sp.Rational(1, 3) * sp.Rational(2, 3)
 
 
+@pytest.mark.slow
 def test_c17_is_the_derived_shear_stress_coefficient():
+    """Slow: the leading closed forms come from the whole first-Sonine derivation."""
     from granf.derivation import printed, series as S
     L = S.leading_closed_forms()
     F = {k: L["F0" + k[1:]] for k in ("F_11", "F_12", "F_22", "F_21")}

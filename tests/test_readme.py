@@ -85,7 +85,8 @@ TUTORIAL_CONSOLE = re.findall(r"```console\n\$ (granf[^\n]*)\n(.*?)```", TUTORIA
 
 def _without_seconds(text: str) -> list[str]:
     """The output with what the clock decides blanked: granf solve's seconds
-    column, the lines that report wall or kernel time."""
+    column (and the table's spacing, which its widest entry sets), the lines
+    that report wall or kernel time."""
     lines = text.splitlines()
     timed = re.compile(r"(^[\d,]+ collisions in |^tolerance .* requested|^answered in )")
     out, span = [], None
@@ -98,7 +99,7 @@ def _without_seconds(text: str) -> list[str]:
             line = line[:span[0]] + " " * (span[1] - span[0]) + line[span[1]:]
         elif not line.strip():
             span = None
-        out.append("<time>" if timed.match(line) else line)
+        out.append("<time>" if timed.match(line) else (" ".join(line.split()) if span is not None else line))
     return out
 
 

@@ -114,7 +114,8 @@ def render_sonine() -> str:
                   "derived in theory/sonine.py from the collision integrals.",
                   "import math\n\nimport numpy\n\n__all__ = [\"COEFFICIENT_NAMES\", \"collision_coefficients\", "
                   "\"collision_coefficients_scalar\",\n           \"collision_coefficients_generic\", \"cooling_rates_small\", "
-                  "\"cooling_rates_small_scalar\"]\n")
+                  "\"cooling_rates_small_scalar\",\n           \"cooling_rates_small_dlog_gamma\", "
+                  "\"cooling_rates_small_dlog_gamma_scalar\"]\n")
     out += f"\nCOEFFICIENT_NAMES = {tuple(coeffs)!r}\n\n\n"
     # Floating-point flavours take mu_21 and x_2 as arguments (split form):
     # 1 - mu_12 and 1 - x_1 would cancel for a heavy or abundant species 1.
@@ -144,6 +145,17 @@ def render_sonine() -> str:
     out += "\n\n" + function_source("cooling_rates_small", sargs, small, sdoc + "(NumPy)", flavour="numpy")
     out += "\n\n" + function_source("cooling_rates_small_scalar", sargs, small, sdoc + "(Python floats)",
                                      flavour="math")
+    # Their derivatives along log gamma (the closures' Newton Jacobian): the
+    # chain through theta_1, theta_2, d_1, d_2, whose derivatives are given.
+    moved = [m["theta_1"], m["theta_2"], s["d_1"], s["d_2"]]
+    along = [sp.Symbol("d" + str(v), real=True) for v in moved]
+    dsmall = {"d" + k: sp.Add(*(d * sp.diff(small[k], v) for d, v in zip(along, moved))) for k in list(small)[:2]}
+    ddoc = ("d zeta_1*, d zeta_2* along log gamma, from the derivatives dtheta_i, dd_i of theta_i\n"
+            "    and d_i (the arguments of cooling_rates_small, then those). ")
+    out += "\n\n" + function_source("cooling_rates_small_dlog_gamma", sargs + along, dsmall, ddoc + "(NumPy)",
+                                     flavour="numpy")
+    out += "\n\n" + function_source("cooling_rates_small_dlog_gamma_scalar", sargs + along, dsmall,
+                                     ddoc + "(Python floats)", flavour="math")
     return out
 
 
@@ -179,7 +191,8 @@ def render_closures() -> str:
     like, unlike = _pair_outputs(True), _pair_outputs(False)
     shear_names = [f"shear_{n.replace('-', '_')}{suffix}" for n in cl.CLOSURES for suffix in ("", "_scalar")]
     names = ["LIKE_NAMES", "UNLIKE_NAMES", "UNKNOWNS", "RESIDUALS", "pair_like", "pair_like_scalar", "pair_unlike",
-             "pair_unlike_scalar", *shear_names, "cooling_a2", "cooling_a2_scalar"]
+             "pair_unlike_scalar", "pair_like_dtheta", "pair_like_dtheta_scalar", "pair_unlike_dtheta",
+             "pair_unlike_dtheta_scalar", *shear_names, "cooling_a2", "cooling_a2_scalar"]
     out = _header("theory/closures.py",
                   f"Closures beyond first Sonine ({', '.join(cl.CLOSURES)}): the pair coefficients of\n"
                   "the collisional moments in their isotropic form and the steady-state residuals,\n"
@@ -200,26 +213,45 @@ def render_closures() -> str:
         out += function_source("pair_unlike" + suffix, [th_i, th_j, mu, al], unlike,
                                "Unlike pair (i, j), mu_ji = m_j/(m_i + m_j): coefficients of I2 and I4 "
                                "(UNLIKE_NAMES).\n    " + kind, flavour=flavour) + "\n\n"
+        out += function_source("pair_like_dtheta" + suffix, [th_i, al],
+                               {f"d_{k}": sp.diff(v, th_i) for k, v in like.items()},
+                               "d/d theta_i of pair_like's coefficients, in LIKE_NAMES' order.\n    " + kind,
+                               flavour=flavour) + "\n\n"
+        out += function_source("pair_unlike_dtheta" + suffix, [th_i, th_j, mu, al],
+                               {**{f"di_{k}": sp.diff(v, th_i) for k, v in unlike.items()},
+                                **{f"dj_{k}": sp.diff(v, th_j) for k, v in unlike.items()}},
+                               "d/d theta_i, then d/d theta_j, of pair_unlike's coefficients, each in\n"
+                               "    UNLIKE_NAMES' order. " + kind, flavour=flavour) + "\n\n"
     m, sm = sonine.MIXTURE_SYMBOLS, sonine.SMALL_SYMBOLS
     base = [m["theta_1"], m["theta_2"], m["x_1"], sm["x_2"], m["s_11"], m["s_22"], *cl.ZETA_SYMBOLS]
     coeffs = []
     for i in (1, 2):
         coeffs += list(cl.pair_coefficient_symbols(True, f"L{i}").values())
         coeffs += list(cl.pair_coefficient_symbols(False, f"X{i}").values())
+    # log gamma moves theta_1, theta_2 (explicitly and through every pair
+    # coefficient) and zeta_1, zeta_2: the solver gives their derivatives in
+    # it (d-prefixed), and the chain rule is written out here, so the column
+    # of the Jacobian in log gamma is exact like the others.
+    along = [*(sp.Symbol("d" + str(v), real=True) for v in (m["theta_1"], m["theta_2"], *cl.ZETA_SYMBOLS))]
+    dcoeffs = [sp.Symbol("d" + str(c), real=True) for c in coeffs]
+    moved = [m["theta_1"], m["theta_2"], *cl.ZETA_SYMBOLS, *coeffs]
     for name, system in systems.items():
         unknowns = cl.unknowns(name)
         outputs = dict(system)
         for r_name, r in system.items():
             for u in unknowns:
                 outputs[f"d{r_name}_d{u}"] = sp.diff(r, u)
+        for r_name, r in system.items():
+            outputs[f"d{r_name}_dlog_gamma"] = sp.Add(*(d * sp.diff(r, v) for d, v in zip(along + dcoeffs, moved)))
         fname = "shear_" + name.replace("-", "_")
-        doc = (f"Residuals of the steady shear equations of {name} (RESIDUALS[{name!r}]) and their\n"
-               f"    derivatives in UNKNOWNS[{name!r}], row by row; L1, X1 (L2, X2): species 1's (2's) like\n"
-               "    and unlike pair coefficients, zeta_i the first-Sonine cooling rates. ")
+        doc = (f"Residuals of the steady shear equations of {name} (RESIDUALS[{name!r}]), their\n"
+               f"    derivatives in UNKNOWNS[{name!r}] row by row, then in log gamma; L1, X1 (L2, X2):\n"
+               "    species 1's (2's) like and unlike pair coefficients, zeta_i the first-Sonine cooling rates,\n"
+               "    and d<x> the derivative of <x> in log gamma. ")
         for flavour, suffix in (("numpy", ""), ("math", "_scalar")):
             kind = "(NumPy, broadcasting)" if flavour == "numpy" else "(Python floats)"
-            out += function_source(fname + suffix, base + coeffs + list(unknowns), outputs, doc + kind,
-                                   flavour=flavour) + "\n\n"
+            out += function_source(fname + suffix, base + coeffs + list(unknowns) + along + dcoeffs, outputs,
+                                   doc + kind, flavour=flavour) + "\n\n"
     cool = cl.cooling_system()
     for flavour, suffix in (("numpy", ""), ("math", "_scalar")):
         kind = "(NumPy, broadcasting)" if flavour == "numpy" else "(Python floats)"

@@ -18,9 +18,10 @@ scale-mixture-a2
 
 The generated closures' shear equations are 8 (10) polynomial equations in C_1, C_2 (xx, yy,
 xy), a2_1, a2_2, a* and log gamma, solved by Newton's method from the
-first-Sonine state, with the derived Jacobian in every unknown but log gamma
-(a forward difference there: the Jacobian's accuracy sets only the speed of
-convergence, never the root). A state is returned only when Newton has
+first-Sonine state, with the derived Jacobian in every unknown (log gamma's
+column the chain through theta_i, zeta_i and the pair coefficients, written
+out by the generator; scale-mixture-a2's Jacobian is batched differences of
+its pair integrals). A state is returned only when Newton has
 converged to the last bits and the pressure tensors are positive definite;
 otherwise InputError says which.
 """
@@ -130,8 +131,8 @@ class Closure:
 class SonineClosure(Closure):
     """A closure of the Sonine family (quadratic, quadratic-a2,
     quadratic-a2-strict): generated code for R and its derived Jacobian in
-    every unknown but log gamma (a forward difference there: the Jacobian's
-    accuracy sets only the speed of convergence, never the root)."""
+    every unknown, log gamma included (the chain through theta_i, zeta_i
+    and the pair coefficients, written out by the generator)."""
 
     def __init__(self, name: str):
         self.name = name
@@ -140,42 +141,47 @@ class SonineClosure(Closure):
         suffix = name.replace("-", "_")
         self._shear = getattr(_closures, "shear_" + suffix), getattr(_closures, "shear_" + suffix + "_scalar")
 
-    def evaluate(self, lane: Lane, z, scalar: bool, jacobian: bool = True):
+    def _outputs(self, lane: Lane, z, scalar: bool):
+        """The generated function's outputs at z: R (n), dR/d(unknowns but
+        log gamma) row by row (n x n-1), then dR/d log gamma (n)."""
         m = lane.m
         unknown_values, lg = _named(z)
-        _, _, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
+        g1, g2, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
+        small = (th1, th2, *lane.small_args, d1, d2)
         rates = _sonine.cooling_rates_small_scalar if scalar else _sonine.cooling_rates_small
-        z1, z2, _ = rates(th1, th2, *lane.small_args, d1, d2)
+        z1, z2, _ = rates(*small)
+        # along log gamma: d ln gamma_1 = x_2 gamma_2, d ln gamma_2 = -x_1 gamma_1 (Eq. 2.25),
+        # theta_i = 1/(gamma_i mu_ji), d_1 = 1 - 1/gamma, d_2 = 1 - gamma
+        xp = math if scalar else np
+        dth1, dth2 = -th1 * m.x2 * g2, th2 * m.x1 * g1
+        dd1, dd2 = xp.exp(-lg), -xp.exp(lg)
+        drates = _sonine.cooling_rates_small_dlog_gamma_scalar if scalar else _sonine.cooling_rates_small_dlog_gamma
+        dz1, dz2 = drates(*small, dth1, dth2, dd1, dd2)
         out = self._shear[scalar](th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12,
-                                  z1, z2, *_pairs(lane, th1, th2, scalar), *unknown_values)
+                                  z1, z2, *_pairs(lane, th1, th2, scalar), *unknown_values,
+                                  dth1, dth2, dz1, dz2, *_pair_derivatives(lane, th1, th2, dth1, dth2, scalar))
+        return out
+
+    def evaluate(self, lane: Lane, z, scalar: bool, jacobian: bool = True):
+        out = self._outputs(lane, z, scalar)
         n = len(self.residuals)
-        return out[:n], (out[n:] if jacobian else None)
+        return out[:n], (out[n:n * n] if jacobian else None)
 
     def jacobian(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        out = np.array(self._outputs(lane, z, True))
         n = z.size
-        R, J = self.evaluate(lane, z, True)
-        R = np.array(R)
-        h = 1e-7 * (1.0 + abs(z[-1]))
-        zp = z.copy()
-        zp[-1] += h
-        Rp = np.array(self.evaluate(lane, zp, True, jacobian=False)[0])
         jac = np.empty((n, n))
-        jac[:, :-1] = np.reshape(J, (n, n - 1))
-        jac[:, -1] = (Rp - R) / h
-        return R, jac
+        jac[:, :-1] = out[n:n * n].reshape(n, n - 1)
+        jac[:, -1] = out[n * n:]
+        return out[:n], jac
 
     def jacobian_batch(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         n, points = z.shape
-        R, J = self.evaluate(lane, z, False)
-        R = np.array([np.broadcast_to(r, (points,)) for r in R])
+        out = np.array([np.broadcast_to(v, (points,)) for v in self._outputs(lane, z, False)])
         jac = np.empty((points, n, n))
-        jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
-        h = 1e-7 * (1.0 + np.abs(z[-1]))
-        zp = z.copy()
-        zp[-1] += h
-        Rp = np.array([np.broadcast_to(r, (points,)) for r in self.evaluate(lane, zp, False, jacobian=False)[0]])
-        jac[:, :, -1] = ((Rp - R) / h).T
-        return R, jac
+        jac[:, :, :-1] = np.moveaxis(out[n:n * n].reshape(n, n - 1, points), -1, 0)
+        jac[:, :, -1] = out[n * n:].T
+        return out[:n], jac
 
     def fourth_moment(self, theta, cxx, cyy, cxy, a2):
         """The anisotropic Gaussian's (tr M)^2 + 2 tr(M.M), M = (I + C)/(2 theta),
@@ -297,6 +303,22 @@ def _pairs(lane: Lane, th1, th2, scalar: bool):
     like = _closures.pair_like_scalar if scalar else _closures.pair_like
     unlike = _closures.pair_unlike_scalar if scalar else _closures.pair_unlike
     return (*like(th1, a11), *unlike(th1, th2, m.mu21, a12), *like(th2, a22), *unlike(th2, th1, m.mu12, a12))
+
+
+def _pair_derivatives(lane: Lane, th1, th2, dth1, dth2, scalar: bool) -> list:
+    """d/d log gamma of _pairs' coefficients, from the generated d/d theta
+    and dtheta_i = d theta_i / d log gamma."""
+    m = lane.m
+    a11, a22, a12 = lane.coefficient_args[6:]
+    like = _closures.pair_like_dtheta_scalar if scalar else _closures.pair_like_dtheta
+    unlike = _closures.pair_unlike_dtheta_scalar if scalar else _closures.pair_unlike_dtheta
+    n = len(_closures.UNLIKE_NAMES)
+    out: list = []
+    for th_i, th_j, d_i, d_j, mu, a_ii in ((th1, th2, dth1, dth2, m.mu21, a11), (th2, th1, dth2, dth1, m.mu12, a22)):
+        out += [d * d_i for d in like(th_i, a_ii)]
+        both = unlike(th_i, th_j, mu, a12)
+        out += [di * d_i + dj * d_j for di, dj in zip(both[:n], both[n:])]
+    return out
 
 
 def _evaluate(lane: Lane, name: str, z, scalar: bool, jacobian: bool = True):
