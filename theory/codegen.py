@@ -189,7 +189,8 @@ def render_closures() -> str:
     cl = closures
     th_i, th_j, mu, al = cl.theta_i, cl.theta_j, cl.mu_ji, cl.alpha
     like, unlike = _pair_outputs(True), _pair_outputs(False)
-    shear_names = [f"shear_{n.replace('-', '_')}{suffix}" for n in cl.CLOSURES for suffix in ("", "_scalar")]
+    shear_names = [f"shear_{n.replace('-', '_')}{part}{suffix}" for n in cl.CLOSURES for part in ("", "_dlog_gamma")
+                   for suffix in ("", "_scalar")]
     names = ["LIKE_NAMES", "UNLIKE_NAMES", "UNKNOWNS", "RESIDUALS", "pair_like", "pair_like_scalar", "pair_unlike",
              "pair_unlike_scalar", "pair_like_dtheta", "pair_like_dtheta_scalar", "pair_unlike_dtheta",
              "pair_unlike_dtheta_scalar", *shear_names, "cooling_a2", "cooling_a2_scalar"]
@@ -241,17 +242,21 @@ def render_closures() -> str:
         for r_name, r in system.items():
             for u in unknowns:
                 outputs[f"d{r_name}_d{u}"] = sp.diff(r, u)
-        for r_name, r in system.items():
-            outputs[f"d{r_name}_dlog_gamma"] = sp.Add(*(d * sp.diff(r, v) for d, v in zip(along + dcoeffs, moved)))
+        # a function of its own: the scan at fixed gamma needs only the rest
+        column = {f"d{r_name}_dlog_gamma": sp.Add(*(d * sp.diff(r, v) for d, v in zip(along + dcoeffs, moved)))
+                  for r_name, r in system.items()}
         fname = "shear_" + name.replace("-", "_")
-        doc = (f"Residuals of the steady shear equations of {name} (RESIDUALS[{name!r}]), their\n"
-               f"    derivatives in UNKNOWNS[{name!r}] row by row, then in log gamma; L1, X1 (L2, X2):\n"
-               "    species 1's (2's) like and unlike pair coefficients, zeta_i the first-Sonine cooling rates,\n"
-               "    and d<x> the derivative of <x> in log gamma. ")
+        doc = (f"Residuals of the steady shear equations of {name} (RESIDUALS[{name!r}]) and their\n"
+               f"    derivatives in UNKNOWNS[{name!r}], row by row; L1, X1 (L2, X2): species 1's (2's) like\n"
+               "    and unlike pair coefficients, zeta_i the first-Sonine cooling rates. ")
+        cdoc = (f"d/d log gamma of the residuals of {name} (RESIDUALS[{name!r}]): {fname}'s arguments,\n"
+                "    then d<x>, the derivative in log gamma of theta_i, zeta_i and each pair coefficient. ")
         for flavour, suffix in (("numpy", ""), ("math", "_scalar")):
             kind = "(NumPy, broadcasting)" if flavour == "numpy" else "(Python floats)"
-            out += function_source(fname + suffix, base + coeffs + list(unknowns) + along + dcoeffs, outputs,
-                                   doc + kind, flavour=flavour) + "\n\n"
+            out += function_source(fname + suffix, base + coeffs + list(unknowns), outputs, doc + kind,
+                                   flavour=flavour) + "\n\n"
+            out += function_source(fname + "_dlog_gamma" + suffix, base + coeffs + list(unknowns) + along + dcoeffs,
+                                   column, cdoc + kind, flavour=flavour) + "\n\n"
     cool = cl.cooling_system()
     for flavour, suffix in (("numpy", ""), ("math", "_scalar")):
         kind = "(NumPy, broadcasting)" if flavour == "numpy" else "(Python floats)"

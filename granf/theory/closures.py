@@ -140,47 +140,58 @@ class SonineClosure(Closure):
         self.residuals = _closures.RESIDUALS[name]
         suffix = name.replace("-", "_")
         self._shear = getattr(_closures, "shear_" + suffix), getattr(_closures, "shear_" + suffix + "_scalar")
+        self._column = (getattr(_closures, "shear_" + suffix + "_dlog_gamma"),
+                        getattr(_closures, "shear_" + suffix + "_dlog_gamma_scalar"))
 
-    def _outputs(self, lane: Lane, z, scalar: bool):
-        """The generated function's outputs at z: R (n), dR/d(unknowns but
-        log gamma) row by row (n x n-1), then dR/d log gamma (n)."""
+    def _arguments(self, lane: Lane, z, scalar: bool):
+        """The generated shear function's arguments at z, and log gamma's kinematics."""
         m = lane.m
         unknown_values, lg = _named(z)
         g1, g2, th1, th2, d1, d2 = kinematics(lane, lg, scalar)
         small = (th1, th2, *lane.small_args, d1, d2)
         rates = _sonine.cooling_rates_small_scalar if scalar else _sonine.cooling_rates_small
         z1, z2, _ = rates(*small)
-        # along log gamma: d ln gamma_1 = x_2 gamma_2, d ln gamma_2 = -x_1 gamma_1 (Eq. 2.25),
-        # theta_i = 1/(gamma_i mu_ji), d_1 = 1 - 1/gamma, d_2 = 1 - gamma
-        xp = math if scalar else np
-        dth1, dth2 = -th1 * m.x2 * g2, th2 * m.x1 * g1
-        dd1, dd2 = xp.exp(-lg), -xp.exp(lg)
-        drates = _sonine.cooling_rates_small_dlog_gamma_scalar if scalar else _sonine.cooling_rates_small_dlog_gamma
-        dz1, dz2 = drates(*small, dth1, dth2, dd1, dd2)
-        out = self._shear[scalar](th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12,
-                                  z1, z2, *_pairs(lane, th1, th2, scalar), *unknown_values,
-                                  dth1, dth2, dz1, dz2, *_pair_derivatives(lane, th1, th2, dth1, dth2, scalar))
-        return out
+        args = (th1, th2, m.x1, m.x2, m.sigma11_over_sigma12, m.sigma22_over_sigma12, z1, z2,
+                *_pairs(lane, th1, th2, scalar), *unknown_values)
+        return args, (lg, g1, g2, small)
 
     def evaluate(self, lane: Lane, z, scalar: bool, jacobian: bool = True):
-        out = self._outputs(lane, z, scalar)
+        out = self._shear[scalar](*self._arguments(lane, z, scalar)[0])
         n = len(self.residuals)
-        return out[:n], (out[n:n * n] if jacobian else None)
+        return out[:n], (out[n:] if jacobian else None)
+
+    def _log_gamma_column(self, lane: Lane, args, kinematic, scalar: bool):
+        """dR/d log gamma (n), exact: the generated chain, given the
+        derivatives in log gamma of theta_i, zeta_i and the pair coefficients."""
+        m = lane.m
+        lg, g1, g2, small = kinematic
+        th1, th2 = small[0], small[1]
+        xp = math if scalar else np
+        # d ln gamma_1 = x_2 gamma_2, d ln gamma_2 = -x_1 gamma_1 (Eq. 2.25), theta_i = 1/(gamma_i mu_ji),
+        # d_1 = 1 - 1/gamma, d_2 = 1 - gamma
+        dth1, dth2 = -th1 * m.x2 * g2, th2 * m.x1 * g1
+        drates = _sonine.cooling_rates_small_dlog_gamma_scalar if scalar else _sonine.cooling_rates_small_dlog_gamma
+        dz1, dz2 = drates(*small, dth1, dth2, xp.exp(-lg), -xp.exp(lg))
+        return self._column[scalar](*args, dth1, dth2, dz1, dz2,
+                                    *_pair_derivatives(lane, th1, th2, dth1, dth2, scalar))
 
     def jacobian(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        out = np.array(self._outputs(lane, z, True))
         n = z.size
+        args, kinematic = self._arguments(lane, z, True)
+        out = self._shear[True](*args)
         jac = np.empty((n, n))
-        jac[:, :-1] = out[n:n * n].reshape(n, n - 1)
-        jac[:, -1] = out[n * n:]
-        return out[:n], jac
+        jac[:, :-1] = np.reshape(out[n:], (n, n - 1))
+        jac[:, -1] = self._log_gamma_column(lane, args, kinematic, True)
+        return np.array(out[:n]), jac
 
     def jacobian_batch(self, lane: Lane, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         n, points = z.shape
-        out = np.array([np.broadcast_to(v, (points,)) for v in self._outputs(lane, z, False)])
+        args, kinematic = self._arguments(lane, z, False)
+        out = np.array([np.broadcast_to(v, (points,)) for v in self._shear[False](*args)])
         jac = np.empty((points, n, n))
-        jac[:, :, :-1] = np.moveaxis(out[n:n * n].reshape(n, n - 1, points), -1, 0)
-        jac[:, :, -1] = out[n * n:].T
+        jac[:, :, :-1] = np.moveaxis(out[n:].reshape(n, n - 1, points), -1, 0)
+        column = self._log_gamma_column(lane, args, kinematic, False)
+        jac[:, :, -1] = np.array([np.broadcast_to(v, (points,)) for v in column]).T
         return out[:n], jac
 
     def fourth_moment(self, theta, cxx, cyy, cxy, a2):
