@@ -171,7 +171,7 @@ class SonineClosure(Closure):
         # d_1 = 1 - 1/gamma, d_2 = 1 - gamma
         dth1, dth2 = -th1 * m.x2 * g2, th2 * m.x1 * g1
         drates = _sonine.cooling_rates_small_dlog_gamma_scalar if scalar else _sonine.cooling_rates_small_dlog_gamma
-        dz1, dz2 = drates(*small, dth1, dth2, xp.exp(-lg), -xp.exp(lg))
+        dz1, dz2 = drates(*(list(small) + [dth1, dth2, xp.exp(-lg), -xp.exp(lg)]))
         return self._column[scalar](*args, dth1, dth2, dz1, dz2,
                                     *_pair_derivatives(lane, th1, th2, dth1, dth2, scalar))
 
