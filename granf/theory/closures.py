@@ -372,41 +372,10 @@ def _jacobian_scalar(lane: Lane, name: str, z: np.ndarray) -> tuple[np.ndarray, 
 
 def _newton_scalar(lane: Lane, name: str, start: list, hold_a2: bool = False,
                    tol: float = _TOL) -> tuple[np.ndarray, bool, np.ndarray]:
-    """Newton on the whole system: (z, converged, the Jacobian of the last
-    step). Converged means a step within _TOL followed by one more, so that
-    Jacobian is at the root to round-off (growth_rate reuses it; for
-    scale-mixture-a2 it is the Jacobian where the steps fell below 1e-3, and
-    the chord steps from there converge as fast, each at one residual). hold_a2:
-    the a2's stay at their start and the <V^4> balances are left out. tol:
-    a looser one where the root is only a start (one step past a relative
-    step of 1e-4 leaves ~1e-8)."""
-    z = np.array(start, dtype=float)
-    c = closure_of(name)
-    u = c.unknowns
-    held = (u.a2(1), u.a2(2)) if hold_a2 else ()
-    rows = [k for k, r in enumerate(c.residuals) if not (hold_a2 and r.endswith("_4"))]
-    cols = [k for k in range(z.size) if k not in held]
-    final = False
-    jac = np.full((z.size, z.size), np.nan)
-    chord = False      # Closure.chord: once the steps are small, the last Jacobian is kept (growth_rate
-    for _ in range(_MAX_ITERATIONS):      # takes its own there), and each step costs one residual
-        if chord:
-            R = np.asarray(c.evaluate(lane, list(z), True, jacobian=False)[0])
-        else:
-            R, jac = c.jacobian(lane, z)
-        step = np.zeros_like(z)
-        try:
-            step[cols] = np.linalg.solve(jac[np.ix_(rows, cols)], -R[rows])
-        except np.linalg.LinAlgError:
-            return z, False, jac
-        z = z + step
-        if not np.all(np.isfinite(z)) or abs(z[-1]) > LOG_GAMMA_LIMIT:     # diverging (exp(log gamma) would overflow)
-            return z, False, jac
-        if final:
-            return z, True, jac
-        final = bool(np.all(np.abs(step) <= tol * _scale(z)))
-        chord = c.chord and bool(np.all(np.abs(step) <= 1e-3 * _scale(z)))
-    return z, False, jac
+    """_newton at one point (the scalar generated code): (z, converged, the
+    Jacobian of the last step, which growth_rate reuses)."""
+    z, ok, jac = _newton(lane, name, np.array(start, dtype=float)[:, None], scalar=True, hold_a2=hold_a2, tol=tol)
+    return z[:, 0], bool(ok[0]), jac[0]
 
 
 def _moments(lane: Lane, name: str, z: np.ndarray, a_star: float) -> np.ndarray:
@@ -490,36 +459,66 @@ def _solve_each(jac: np.ndarray, rhs: np.ndarray) -> np.ndarray:
 
 
 def _newton_vector(lane: Lane, name: str, start: list, drop: int | None = None) -> tuple[np.ndarray, np.ndarray]:
-    """Newton on every point at once. With `drop` (an index of RESIDUALS),
-    log gamma stays fixed and that residual is left out: the reduced system
-    of the scan, whose left-out residual is then R(gamma)."""
-    c = closure_of(name)
+    """_newton at every point of arrays `start` (NumPy): (z, ok), shaped as start."""
     shape = np.shape(start[-1])
     z = np.array([np.broadcast_to(np.asarray(v, dtype=float), shape).ravel() for v in start])  # (n, points)
+    z, ok, _ = _newton(lane, name, z, scalar=False, drop=drop)
+    return z.reshape((z.shape[0], *shape)), ok.reshape(shape)
+
+
+def _newton(lane: Lane, name: str, z: np.ndarray, *, scalar: bool, hold_a2: bool = False, drop: int | None = None,
+            tol: float = _TOL) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Newton's method on the closure's whole system at the points z (n,
+    points), each converged when a step within `tol` is followed by one
+    more, so that the last Jacobian is at the root to round-off; a point
+    whose step is not finite, or whose log gamma leaves LOG_GAMMA_LIMIT,
+    ends not converged. Returns (z, converged per point, the Jacobians of
+    the last step (points, n, n)).
+
+    scalar: one point through the scalar generated code; there a closure
+    with `chord` keeps the Jacobian from where the steps fell below 1e-3 and
+    each further step costs one residual. hold_a2: the a2's stay at their
+    start and the <V^4> balances are left out (a given-a2 state). drop (an
+    index of RESIDUALS): log gamma stays fixed and that residual is left
+    out, the reduced system of the scan, whose left-out residual is then
+    R(gamma). tol: a looser one where the root is only a start (one step
+    past a relative step of 1e-4 leaves ~1e-8)."""
+    c = closure_of(name)
+    u = c.unknowns
     n, points = z.shape
-    keep = [k for k in range(n) if k != drop]
-    done = np.zeros(points, bool)
-    final = np.zeros(points, bool)
+    held = {u.a2(1), u.a2(2)} if hold_a2 else set()
+    rows = [k for k, r in enumerate(c.residuals) if not (hold_a2 and r.endswith("_4")) and k != drop]
+    cols = [k for k in range(n) if k not in held and not (drop is not None and k == u.log_gamma)]
+    done, final, converged = (np.zeros(points, bool) for _ in range(3))
+    jac = np.full((points, n, n), np.nan)
+    chord = False
     for _ in range(_MAX_ITERATIONS):
-        if drop is None:
+        if scalar and chord:        # the last Jacobian kept (growth_rate takes its own there)
+            R = np.asarray(c.evaluate(lane, list(z[:, 0]), True, jacobian=False)[0])[:, None]
+        elif scalar:
+            R1, J1 = c.jacobian(lane, z[:, 0])
+            R, jac = np.asarray(R1)[:, None], J1[None]
+        elif drop is None:
             R, jac = c.jacobian_batch(lane, z)
-            with np.errstate(all="ignore"):
-                step = _solve_each(jac, -R.T).T
-        else:
-            R, J = c.evaluate(lane, z, False)
-            R = np.array([np.broadcast_to(r, (points,)) for r in R])
-            jac = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points), -1, 0)
-            step = np.zeros_like(z)
-            with np.errstate(all="ignore"):
-                step[:-1] = _solve_each(jac[:, keep, :], -R[keep].T).T
+        else:                       # log gamma fixed: the unknowns' columns alone
+            R0, J = c.evaluate(lane, z, False)
+            R = np.array([np.broadcast_to(r, (points,)) for r in R0])
+            jac[:, :, :-1] = np.moveaxis(np.array([np.broadcast_to(j, (points,)) for j in J]).reshape(n, n - 1, points),
+                                         -1, 0)
+        step = np.zeros_like(z)
+        with np.errstate(all="ignore"):
+            step[cols] = _solve_each(jac[:, rows][:, :, cols], -R[rows].T).T
         step[:, done] = 0.0
         z = z + step
-        done |= final | ~np.all(np.isfinite(z), axis=0)      # a diverged point ends there, not ok
-        final = np.all(np.abs(step) <= _TOL * _scale(z), axis=0) & ~done
+        bad = ~np.all(np.isfinite(z), axis=0) | (np.abs(z[u.log_gamma]) > LOG_GAMMA_LIMIT)   # exp(log gamma) overflows
+        converged |= final & ~bad
+        done |= final | bad
         if done.all():
             break
-    ok = done & np.all(np.isfinite(z), axis=0)
-    return z.reshape((n, *shape)), ok.reshape(shape)
+        small = np.abs(step) <= _scale(z) * np.array([[tol]])
+        final = np.all(small, axis=0) & ~done
+        chord = scalar and c.chord and bool(np.all(np.abs(step) <= 1e-3 * _scale(z)))
+    return z, converged, jac
 
 
 def _state(lane: Lane, name: str, z):
