@@ -268,7 +268,6 @@ def render_closures() -> str:
 
 
 @lru_cache(maxsize=None)
-@lru_cache(maxsize=None)
 def horner_integrands() -> dict[str, sp.Expr]:
     """theory/gaussian_pairs.py's integrands in Horner's form in k, the form
     both the NumPy and the Fortran code get: it halves the operations (681 ->
