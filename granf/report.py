@@ -54,7 +54,8 @@ def theory_table(state) -> str:
             ["P_xy*", f(state.P_xy), f(s1.P_xy), f(s2.P_xy)]]
     text = "\n".join(head) + format_table(["", "total", "species 1", "species 2"], rows) + \
         "\n(partial P_i* = P_i/(x_i p), total P* = P/p)"
-    return text + _steady_states_text(state.details["steady_states"], "the one reached from equipartition T1 = T2", "P_xx",
+    branches = state.details.get("steady_states", ())      # a curve's point lists none
+    return text + _steady_states_text(branches, "the one reached from equipartition T1 = T2", "P_xx",
                                       "relaxation")
 
 

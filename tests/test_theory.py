@@ -97,6 +97,7 @@ def test_elastic_limit():
 
 
 def test_vectorised_curve_matches_scalar_solver():
+    from granf.report import theory_table
     m = Mixture.common_alpha(4.0, 1 / 3, 1.0, 0.5)
     alphas = np.linspace(0.2, 0.995, 25)
     curve = theory.solve_curve(m, alphas)
@@ -105,6 +106,7 @@ def test_vectorised_curve_matches_scalar_solver():
         assert curve[k].gamma == pytest.approx(s.gamma, rel=1e-12)
         assert curve[k].P_xy == pytest.approx(s.P_xy, rel=1e-11)
         assert curve[k].P_yy == pytest.approx(s.P_yy, rel=1e-11)
+        assert theory_table(curve[k]) == theory_table(s)      # a curve's point is a whole State
     single = theory.solve_curve(m, alphas, approximation="single-temperature")
     s = theory.solve(Mixture.common_alpha(4.0, 1 / 3, 1.0, alphas[3]), "single-temperature")
     assert single[3].P_xy == pytest.approx(s.P_xy, rel=1e-12)

@@ -201,7 +201,8 @@ def solve_curve(mixture: Mixture, alpha: ArrayLike | None = None, *, alpha_11: A
         _check_physical(q, where)
         raise
     points = points_of(q, shape)
-    return tuple(_shear_state(replace(mixture, alpha_11=x11, alpha_22=x22, alpha_12=x12), approximation, point)
+    return tuple(_shear_state(replace(mixture, alpha_11=x11, alpha_22=x22, alpha_12=x12), approximation, point,
+                              prescribed_a_star=False)
                  for x11, x22, x12, point in zip(a11.ravel().tolist(), a22.ravel().tolist(), a12.ravel().tolist(),
                                                  points))
 
