@@ -65,7 +65,7 @@ def _dynamics(lane: Lane, closure: str, a_star_s: float):
 
     def G(Y):
         z, T, th = z_of(Y)
-        R = np.array(C._evaluate(lane, closure, z, True)[0])
+        R = np.array(C.closure_of(closure).evaluate(lane, z, True)[0])
         scale = [T / (2 * th[i]) for i in range(2) for _ in range(4)] if not a2 else \
             [f for i in range(2) for f in [T / (2 * th[i])] * 4 + [T**2 / th[i] ** 2]]
         return -math.sqrt(T) * np.array(scale) * R

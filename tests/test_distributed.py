@@ -115,7 +115,9 @@ def test_a_killed_worker_does_not_change_the_result(tmp_path, client):
 
 
 def test_an_interrupted_run_resumes_with_only_the_missing_tasks(tmp_path):
-    path = _scene(tmp_path, particles=2000, measure=40)
+    # tasks of about half a second each: the Ctrl-C lands while later ones
+    # still run even when a loaded machine is slow to notice the first
+    path = _scene(tmp_path, particles=2000, measure=1000)
     cache = tmp_path / "out" / ".granf-cache"
     proc = subprocess.Popen([sys.executable, "-m", "granf", "run", str(path), "--quiet"],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)

@@ -150,7 +150,7 @@ def test_scale_mixture_equals_a_50_digit_solve_of_its_equations(integrands, case
     z0 = _unknowns(state)
     ref = Reference(mixture, integrands)
     lane = Lane(mixture, *mixture.alphas)
-    _, jac = C._jacobian_scalar(lane, NAME, z0)      # only to steer Newton: the root is the reference's residual's
+    _, jac = C.closure_of(NAME).jacobian(lane, np.asarray(z0, dtype=float))      # only to steer Newton: the root is the reference's residual's
     z = [mpmath.mpf(float(v)) for v in z0]
     for _ in range(6):            # each step gains the float Jacobian's ~8 digits
         R = ref.residuals(z)

@@ -332,11 +332,6 @@ def _pair_derivatives(lane: Lane, th1, th2, dth1, dth2, scalar: bool) -> list:
     return out
 
 
-def _evaluate(lane: Lane, name: str, z, scalar: bool, jacobian: bool = True):
-    """Closure.evaluate of the closure `name` at z = (unknowns..., log gamma)."""
-    return closure_of(name).evaluate(lane, z, scalar, jacobian)
-
-
 def _start(state: State | Sequence[State], name: str):
     """Unknowns from a first-Sonine State, or (arrays) from a curve of them."""
     curve = not isinstance(state, State)
@@ -363,11 +358,6 @@ def _start_at(lane: Lane, lg: float | np.ndarray, name: str) -> list:
         "c1_xx": 1 - 2 * Pyy1 / g1, "c1_yy": Pyy1 / g1 - 1, "c1_xy": a_star * U1 / g1,
         "c2_xx": 1 - 2 * Pyy2 / g2, "c2_yy": Pyy2 / g2 - 1, "c2_xy": a_star * U2 / g2,
         "a_star": a_star, "log_gamma": lg})
-
-
-def _jacobian_scalar(lane: Lane, name: str, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Residuals and their n x n Jacobian at z (Closure.jacobian)."""
-    return closure_of(name).jacobian(lane, z)
 
 
 def _newton_scalar(lane: Lane, name: str, start: list, hold_a2: bool = False,
