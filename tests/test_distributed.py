@@ -114,13 +114,18 @@ def test_a_killed_worker_does_not_change_the_result(tmp_path, client):
     client.wait_for_workers(2, timeout=60)   # the nanny brings it back for the next test
 
 
+def _interruptible():
+    """A child's Ctrl-C as a terminal's, whatever this process was started
+    with: a background job of a non-interactive shell inherits SIGINT
+    ignored, and Python then leaves it ignored."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def test_an_interrupted_run_resumes_with_only_the_missing_tasks(tmp_path):
-    # tasks of about half a second each: the Ctrl-C lands while later ones
-    # still run even when a loaded machine is slow to notice the first
-    path = _scene(tmp_path, particles=2000, measure=1000)
+    path = _scene(tmp_path, particles=2000, measure=40)
     cache = tmp_path / "out" / ".granf-cache"
     proc = subprocess.Popen([sys.executable, "-m", "granf", "run", str(path), "--quiet"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=_interruptible)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and not (cache.is_dir() and any(cache.glob("*.json"))):
         time.sleep(0.01)
@@ -148,7 +153,8 @@ def test_ctrl_c_with_workers_is_one_line_and_keeps_the_finished_tasks(tmp_path):
     path = _scene(tmp_path, particles=4000, measure=200)
     cache = tmp_path / "out" / ".granf-cache"
     proc = subprocess.Popen([sys.executable, "-m", "granf", "run", str(path), "--workers", "2", "--quiet"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=_interruptible)
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and not (cache.is_dir() and any(cache.glob("*.json"))):
         time.sleep(0.01)
