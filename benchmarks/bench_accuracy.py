@@ -36,6 +36,7 @@ import sys
 import time
 
 from granf import Mixture, dsmc
+from granf.dsmc import error_or_bound
 from granf.accuracy import run_to_tolerance
 from granf.accuracy.cost import fit_power_law
 
@@ -50,7 +51,7 @@ def ladder(repeats):
     for n, T in ((2000, 25), (4000, 50), (8000, 100), (16000, 200), (32000, 400)):
         for seed in range(1, repeats + 1):
             r = dsmc.run(MIXTURE, particles=n, replicas=4, measure_time=T, seed=seed, measure=MEASURE)
-            points.append((r.counters["wall_seconds"], {k: r.errors[k] / abs(r.values[k]) for k in ("P_xy", "gamma")}))
+            points.append((r.details["counters"]["wall_seconds"], {k: error_or_bound(r, k) / abs(r.values[k]) for k in ("P_xy", "gamma")}))
     out = {}
     for k in ("P_xy", "gamma"):
         f = fit_power_law([s for s, _ in points], [e[k] for _, e in points])
@@ -122,7 +123,7 @@ import sys
 from granf import Mixture, dsmc
 r = dsmc.run(Mixture(10, 1, 1, 0.75, 0.75, 0.75), particles=20000, replicas=4, measure_time=100,
              seed=int(sys.argv[2]), threads=int(sys.argv[1]), measure={"tensor": True, "energy": False})
-print(r.counters["wall_seconds"], r.counters["wall_seconds"] - r.counters["kernel_seconds"])
+print(r.details["counters"]["wall_seconds"], r.details["counters"]["wall_seconds"] - r.details["counters"]["kernel_seconds"])
 """
 
 
@@ -236,7 +237,7 @@ def main():
     for seed in range(1, args.repeats + 1):
         t = time.perf_counter()
         r = run_to_tolerance(MIXTURE, 0.001, ("P_xy",), seed=seed)
-        sized.append((time.perf_counter() - t, r.counters["wall_seconds"], r.counters["tolerance"]["achieved"]["P_xy"]))
+        sized.append((time.perf_counter() - t, r.details["counters"]["wall_seconds"], r.details["counters"]["tolerance"]["achieved"]["P_xy"]))
     cli_user, user_json = cli_seconds(["--particles", "5000", "--replicas", "8"], args.repeats)
     cost = {}
     for n in (10_000, 100_000, 1_000_000):

@@ -17,6 +17,7 @@ import statistics
 import time
 
 from granf import Mixture, dsmc
+from granf.dsmc import error_or_bound
 
 from _common import report
 
@@ -44,13 +45,13 @@ def main():
                 t = time.perf_counter()
                 r = dsmc.run(m, particles=10_000, replicas=4, seed=seed, measure_time=measure_time, start=start)
                 walls.append(time.perf_counter() - t)
-                transients.append(r.counters["transient_reduced_time"])
+                transients.append(r.details["counters"]["transient_reduced_time"])
                 runs.append(r)
             per[start] = {"transient": statistics.median(transients), "wall": statistics.median(walls),
                           "T_star": statistics.mean(r.values["T_star"] for r in runs),
-                          "T_star_err": statistics.mean(r.errors["T_star"] for r in runs) / len(runs) ** 0.5,
+                          "T_star_err": statistics.mean(error_or_bound(r, "T_star") for r in runs) / len(runs) ** 0.5,
                           "P_xy": statistics.mean(r.values["P_xy"] for r in runs),
-                          "P_xy_err": statistics.mean(r.errors["P_xy"] for r in runs) / len(runs) ** 0.5}
+                          "P_xy_err": statistics.mean(error_or_bound(r, "P_xy") for r in runs) / len(runs) ** 0.5}
         payload["mixtures"][label] = per
         rows.append((label, ""))
         for start, d in per.items():

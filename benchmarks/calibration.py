@@ -29,6 +29,7 @@ def main() -> None:
     ap.add_argument("--json")
     args = ap.parse_args()
     from granf import Mixture, dsmc
+    from granf.dsmc import error_or_bound
     m = Mixture.common_alpha(10, 1, 1, 0.75)
     out = {}
     for name, (n, r, t) in CASES.items():
@@ -40,8 +41,8 @@ def main() -> None:
         rows = {}
         for k in KEYS:
             v = np.array([x[k] for x in runs])
-            e = np.array([x.errors[k] for x in runs])
-            flagged = float(np.mean([k in x.counters["too_short_for"] for x in runs]))
+            e = np.array([error_or_bound(x, k) for x in runs])
+            flagged = float(np.mean([k in x.details["counters"]["too_short_for"] for x in runs]))
             z = float(np.sqrt(np.mean(((v - v.mean()) / e) ** 2)))
             ratio = float(np.sqrt(np.mean(e ** 2)) / np.std(v, ddof=1))
             rows[k] = {"rms_z": z, "rms_error_over_scatter": ratio, "flagged_lower_bound": flagged}

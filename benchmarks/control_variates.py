@@ -39,9 +39,9 @@ N, R, T = 5000, 4, 200.0
 def series(seed, energy):
     r = dsmc.run(MIXTURE, particles=N, replicas=R, measure_time=T, seed=seed, time_series=True,
                  measure={"tensor": True, "energy": energy})
-    ts = {k: np.asarray(v, dtype=float) for k, v in r.time_series.items()}
-    keep = ts["reduced_time"] >= ts["reduced_time"][-1] - r.counters["measured_reduced_time"]
-    return {k: v[keep] for k, v in ts.items()}, r.counters["kernel_seconds"]
+    ts = {k: np.asarray(v, dtype=float) for k, v in r.details["time_series"].items()}
+    keep = ts["reduced_time"] >= ts["reduced_time"][-1] - r.details["counters"]["measured_reduced_time"]
+    return {k: v[keep] for k, v in ts.items()}, r.details["counters"]["kernel_seconds"]
 
 
 def batches(x, n=20):

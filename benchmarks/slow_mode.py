@@ -40,7 +40,7 @@ def sokal_tau(mixture, seed=11):
     run = dsmc.MeasuredRun.start(mixture, "shear", 2000, 8, seed, settings)
     r = run.measure()
     rec = run.loop.record
-    first = int(np.searchsorted(rec.reduced_times, r.counters["transient_reduced_time"]))
+    first = int(np.searchsorted(rec.reduced_times, r.details["counters"]["transient_reduced_time"]))
     m, e = rec.moments[:, first:], rec.energy[:, first:]
     per = reduced_observables(run.sim.units, m, e / rec.intervals[first:][None, :, None],
                               loss_temperatures("shear", m, e, rec.steps[first:]))
@@ -61,8 +61,8 @@ def sized(seeds):
                 with warnings.catch_warnings():
                     warnings.simplefilter("ignore")
                     r = run_to_tolerance(m, 0.002, obs, seed=seed)
-                c, st = r.counters, r.settings
-                out[f].append((r.values, r.errors, st["particles"] * st["replicas"] *
+                c, st = r.details["counters"], r.details["settings"]
+                out[f].append((r.values, {k: e.value for k, e in r.errors.items()}, st["particles"] * st["replicas"] *
                                (c["transient_reduced_time"] + c["measured_reduced_time"])))
     finally:
         model.SLOW_TAU_FACTOR = factor

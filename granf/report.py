@@ -237,27 +237,37 @@ def _counters_line(c) -> str:
             f"{c['transient_reduced_time']:.1f}, averaged over {c['measured_reduced_time']:.1f}")
 
 
+def _measured(v) -> bool:
+    import math
+    return v is not None and not (isinstance(v, float) and math.isnan(v))
+
+
 def dsmc_table(result) -> str:
-    v, e, st = result.values, result.errors, result.settings
+    """A DSMC run's State as text: each value with its standard error."""
+    from .dsmc import error_or_bound
+    d, st = result.details, result.details["settings"]
+    v = dict(result.values, **{k: x for k, (x, _) in d["diagnostics"].items()})
+    e = {k: x for k, (_, x) in d["diagnostics"].items()}
     head = [f"DSMC, {result.flow} flow: {st['particles']} particles (N1 = {st['N1']}, N2 = {st['N2']}), "
             f"{st['replicas']} replicas, seed {st['seed']}", _mixture_line(result.mixture), ""]
     keys = ["gamma", "a_star", "T_star", "zeta_star", "P_xx", "P_yy", "P_zz", "P_xy", "energy_balance"] \
         if result.flow == "shear" else ["gamma", "zeta_star", "zeta_1", "zeta_2", "P_xx", "P_yy", "P_zz", "P_xy"]
-    c = result.counters
-    short, held = set(c.get("too_short_for", ())), set(c.get("unrelaxed", ()))
-    rows = [[k, "not relaxed" if k in held else with_error(v[k], e[k], k in short)] for k in keys if k in v]
+    c = d["counters"]
+    held, short = d["held"], d["error_lower_bounds"]
+    rows = [[k, "not relaxed" if k in held else with_error(v[k], e.get(k, error_or_bound(result, k)), k in short)]
+            for k in keys if k in held or _measured(v.get(k))]
     s1, s2 = result.species
-    srows = [[k, with_error(s1[k], s1[k + "_err"]), with_error(s2[k], s2[k + "_err"])]
-             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "a2") if k in s1]   # what was measured
+    srows = [[k, with_error(s1[k], result.error(f"species1.{k}")), with_error(s2[k], result.error(f"species2.{k}"))]
+             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "a2") if _measured(s1.values().get(k))]
     out = ("\n".join(head) + format_table(["quantity", "value(error)"], rows) + "\n\n"
            + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(c))
     for line in dsmc_caveats(c):
         out += "\n" + line
-    tol = result.counters.get("tolerance")
+    tol = c.get("tolerance")
     if tol:
         achieved = ", ".join(f"{k} {v:.3%}" for k, v in tol["achieved"].items())
         out += (f"\ntolerance {tol['requested']:g} requested; achieved {achieved} in "
-                f"{result.counters['wall_seconds']:.2f} s (predicted {tol['prediction']['predicted_seconds']:.2g} s, "
+                f"{c['wall_seconds']:.2f} s (predicted {tol['prediction']['predicted_seconds']:.2g} s, "
                 f"{tol['extensions']} extension(s)) "
                 + ("continuing its pilot" if tol["pilot"].get("reused") else
                    f"after a pilot of {tol['pilot']['wall_seconds']:.2f} s"))
@@ -320,7 +330,7 @@ def compare_table(result, two: dict, one: dict, closures: dict | None = None) ->
     """DSMC beside the two theories and the closures beyond first Sonine;
     two, one and each closures[name]: values by --json name."""
     closures = closures or {}
-    v, e, st = result.values, result.errors, result.settings
+    v, st = result.values, result.details["settings"]
     head = ["Steady simple shear flow: DSMC against the first-Sonine theories (the paper's Sec. VI)"
             + (" and the closures beyond them" if closures else ""),
             _mixture_line(result.mixture),
@@ -330,11 +340,11 @@ def compare_table(result, two: dict, one: dict, closures: dict | None = None) ->
     for label, k in (("gamma = T1/T2", "gamma"), ("a*", "a_star"), ("T*", "T_star"), ("-P_xy*", "P_xy"),
                      ("P_xx*", "P_xx"), ("P_yy*", "P_yy"), ("P_zz*", "P_zz")):
         sign = -1 if k == "P_xy" else 1
-        rows.append([label, with_error(sign * v[k], e[k]), num(sign * two[k], 4),
+        rows.append([label, with_error(sign * v[k], result.error(k)), num(sign * two[k], 4),
                      num(sign * one[k], 4) if k in one else "-"]
                     + [num(sign * c[k], 4) for c in closures.values()])
     text = ("\n".join(head) + format_table(["", "DSMC", "two-temperature", "single-temperature", *closures], rows)
-            + "\n" + _counters_line(result.counters))
+            + "\n" + _counters_line(result.details["counters"]))
     if _is_discussion(result.mixture):
         text += "\npaper (Sec. VI): DSMC -P_xy* = 0.498, P_yy* = 0.723; two-T 0.498, 0.743; single-T 0.456, 0.815"
     return text

@@ -128,6 +128,28 @@ class State:
     details: Mapping[str, Any] = field(default_factory=dict, repr=False, compare=False)
     calibrated: bool | None = None
 
+    @classmethod
+    def from_values(cls, method: str, flow: str, mixture: Mixture, values: Mapping[str, float],
+                    errors: Mapping[str, float] | None = None, kind: str = "statistical",
+                    details: Mapping[str, Any] | None = None) -> "State":
+        """The State whose `values` are `values` (flat names; one missing is
+        NaN, a missing a2 None) and whose errors are `errors` (flat names, of
+        `kind`): the inverse of `values`, for results that travel as plain
+        mappings (a scene's task payload)."""
+        nan = math.nan
+
+        def P(prefix: str) -> tuple:
+            return tensor(*(values.get(f"{prefix}P_{c}", nan) for c in ("xx", "yy", "zz", "xy", "xz", "yz")))
+        def species(i: int) -> Species:
+            return Species(values.get(species_key(i, "T_over_T"), nan), values.get(species_key(i, "zeta"), nan),
+                           P(species_key(i, "")), values.get(species_key(i, "a2")))
+        shear = flow == "shear"
+        return cls(method, flow, mixture, values.get("gamma", nan), values.get("zeta_star", nan), P(""),
+                   (species(1), species(2)),
+                   a_star=values.get("a_star", nan) if shear else None,
+                   T_star=values.get("T_star", nan) if shear else None,
+                   errors={k: Error(e, kind) for k, e in (errors or {}).items()}, details=dict(details or {}))
+
     def __getattr__(self, name: str) -> float:
         if name.startswith("P_") and name[2:] in TENSOR_COMPONENTS:
             return _component(self.P, name[2:])
@@ -158,24 +180,42 @@ class State:
 
     def as_dict(self) -> dict:
         """The JSON form: values, `<name>_err` and `<name>_err_kind` beside each
-        value that has an error, and the stability where known."""
+        value that has an error, and the stability where known.
+
+        A value that is NaN is not one: it is left out (a quantity the
+        method did not measure), or written null with a null error where it
+        is listed in details["held"] (a run's starting state held, not
+        measured). An error in details["error_lower_bounds"] is written as
+        `<name>_err_lower_bound` beside a null `<name>_err`. A run's
+        diagnostics (details["diagnostics"]: name -> (value, standard
+        error)) follow the values, and its counters, settings, time series
+        and velocity distribution close the record."""
+        held = set(self.details.get("held", ()))
+        bounds = self.details.get("error_lower_bounds", {})
         out: dict[str, Any] = {"method": self.method, "flow": self.flow, "mixture": self.mixture.as_dict()}
+
+        def put(rec: dict, name: str, key: str, v: float) -> None:
+            if key in held:
+                rec[name], rec[name + "_err"] = None, None
+                return
+            if isinstance(v, float) and math.isnan(v):
+                return
+            rec[name] = v
+            if key in self.errors:
+                rec[name + "_err"] = self.errors[key].value
+                rec[name + "_err_kind"] = self.errors[key].kind
+            elif key in bounds:
+                rec[name + "_err"], rec[name + "_err_lower_bound"] = None, bounds[key]
         for k, v in self.values.items():
-            if k.startswith("species"):
-                continue
-            out[k] = v
-            if k in self.errors:
-                out[k + "_err"] = self.errors[k].value
-                out[k + "_err_kind"] = self.errors[k].kind
+            if not k.startswith("species"):
+                put(out, k, k, v)
+        for k, (v, e) in self.details.get("diagnostics", {}).items():
+            out[k], out[k + "_err"], out[k + "_err_kind"] = v, e, "statistical"
         species = []
         for i, s in enumerate(self.species, 1):
             rec: dict[str, Any] = {}
             for k, v in s.values().items():
-                rec[k] = v
-                e = self.errors.get(species_key(i, k))
-                if e is not None:
-                    rec[k + "_err"] = e.value
-                    rec[k + "_err_kind"] = e.kind
+                put(rec, k, species_key(i, k), v)
             species.append(rec)
         out["species"] = species
         if "N2" in self.errors:      # the normal stress difference P_zz* - P_yy*, with its model error
@@ -188,4 +228,8 @@ class State:
         if self.stability is not None:
             out["growth_rate"] = self.stability.growth_rate
             out["stable"] = self.stability.stable
+        for k in ("counters", "settings", "time_series", "distribution"):
+            if self.details.get(k) is not None:
+                v = self.details[k]
+                out[k] = {n: list(map(float, x)) for n, x in v.items()} if k == "time_series" else v
         return out

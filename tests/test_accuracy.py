@@ -25,8 +25,8 @@ def test_statistical_error_falls_as_the_inverse_square_root_of_work():
         for seed in (1, 2):
             r = dsmc.run(MIXTURE, particles=n, replicas=4, measure_time=T, seed=seed,
                          measure={"tensor": True, "energy": False})
-            work.append(n * 4 * r.counters["measured_reduced_time"])
-            errors.append(r.errors["P_xy"] / abs(r.values["P_xy"]))
+            work.append(n * 4 * r.details["counters"]["measured_reduced_time"])
+            errors.append(r.error("P_xy") / abs(r.values["P_xy"]))
     fit = fit_power_law(work, errors)
     assert fit["exponent_err"] < 0.1                                  # resolved well enough to tell
     assert abs(fit["exponent"] + 0.5) < 2.5 * fit["exponent_err"], fit  # -1/2 within its uncertainty
@@ -44,12 +44,12 @@ def test_runs_sized_to_a_tolerance_meet_it_and_their_predicted_work():
     for seed in (1, 2, 3, 4):
         predictions = []
         r = run_to_tolerance(MIXTURE, tol, ("P_xy", "gamma"), seed=seed, on_prediction=predictions.append)
-        t = r.counters["tolerance"]
+        t = r.details["counters"]["tolerance"]
         worst = max(t["achieved"].values())
         assert tol / 1.5 <= worst <= 1.5 * tol, (seed, t["achieved"])
         (budget,) = predictions                       # announced once, before the long run
-        assert budget.particles == r.settings["particles"] and budget.replicas == r.settings["replicas"]
-        used = r.counters["measured_reduced_time"] + r.counters["transient_reduced_time"]
+        assert budget.particles == r.details["settings"]["particles"] and budget.replicas == r.details["settings"]["replicas"]
+        used = r.details["counters"]["measured_reduced_time"] + r.details["counters"]["transient_reduced_time"]
         ratios.append((budget.measure_time + budget.transient) / used)
     ratios.sort()
     median = (ratios[1] * ratios[2]) ** 0.5
@@ -67,7 +67,7 @@ def test_the_time_step_bias_fit_recovers_a_bias_put_in_on_purpose():
                      shear_step=0.99, measure={"tensor": False, "energy": False})
         steps.append(step)
         values.append(r.values["gamma"])
-        weights.append(1 / r.errors["gamma"] ** 2)
+        weights.append(1 / r.error("gamma") ** 2)
     a, b, sa, sb = fit_linear(steps, values, weights)
     c, c_err = b / a, sb / a
     assert c < 0 and abs(c) > 3 * c_err                         # the sign, resolved
@@ -166,7 +166,7 @@ def test_a_scene_with_a_tolerance_sizes_its_runs(tmp_path):
     text = SCENE.replace("OUT", str(tmp_path)).replace("QUANTITIES", '["P_xy", "gamma"]')
     result = scenes.run_scene(Scene.from_text(text, "sized", "sized.toml"), progress=False)
     (r,) = result.dsmc_results.values()
-    t = r.counters["tolerance"]
+    t = r.details["counters"]["tolerance"]
     assert t["requested"] == 0.004 and set(t["observables"]) == {"P_xy", "gamma"}
     # the budget fits in the pilot's particles, so the pilot is the run: its
     # fixed length for gamma (240 reduced times) may land below the tolerance
@@ -196,18 +196,18 @@ def test_a_budget_within_the_pilots_particles_continues_the_pilot():
     from granf.accuracy.sized import measure_for
     from granf.seeds import derived_seed
     r = run_to_tolerance(MIXTURE, 0.01, ("P_xy",), seed=3)
-    t = r.counters["tolerance"]
-    assert t["pilot"]["reused"] and t["extensions"] == 0 and r.settings["particles"] == 2000
+    t = r.details["counters"]["tolerance"]
+    assert t["pilot"]["reused"] and t["extensions"] == 0 and r.details["settings"]["particles"] == 2000
     pilot = dsmc.run(MIXTURE, particles=2000, replicas=4, seed=derived_seed(3, "pilot"), measure_time=60,
                      collision_step=0.01, measure=measure_for(("P_xy",)))
     assert r.values == pilot.values and r.errors == pilot.errors
     assert t["seconds"] == t["pilot"]["wall_seconds"]
     r = run_to_tolerance(MIXTURE, 0.004, ("P_xy",), seed=3)
-    t = r.counters["tolerance"]
+    t = r.details["counters"]["tolerance"]
     assert t["pilot"]["reused"] and t["extensions"] >= 1 and max(t["achieved"].values()) <= 0.004
     # the transient is not paid again: MSER, reading the longer series, may end it earlier, never later
-    assert r.counters["transient_reduced_time"] <= t["pilot"]["transient_reduced_time"] + 1e-9
-    assert r.counters["measured_reduced_time"] > t["pilot"]["measure_time"]      # extended, not repeated
+    assert r.details["counters"]["transient_reduced_time"] <= t["pilot"]["transient_reduced_time"] + 1e-9
+    assert r.details["counters"]["measured_reduced_time"] > t["pilot"]["measure_time"]      # extended, not repeated
 
 
 def test_a_tolerance_not_met_says_so(monkeypatch):
@@ -220,12 +220,12 @@ def test_a_tolerance_not_met_says_so(monkeypatch):
     monkeypatch.setattr(sized, "_MAX_EXTENSIONS", 0)
     with pytest.warns(ResultCaveat, match="tolerance 0.001 not met after 0 extensions: P_xy 0.1"):
         r = run_to_tolerance(MIXTURE, 0.001, ("P_xy",), seed=2)
-    t = r.counters["tolerance"]
+    t = r.details["counters"]["tolerance"]
     assert t["met"] is False and t["achieved"]["P_xy"] > 0.001
-    assert any(line.startswith("tolerance 0.001 not met") for line in dsmc_caveats(r.counters))
+    assert any(line.startswith("tolerance 0.001 not met") for line in dsmc_caveats(r.details["counters"]))
     monkeypatch.setattr(sized, "_MAX_EXTENSIONS", 6)
     r = run_to_tolerance(MIXTURE, 0.001, ("P_xy",), seed=2)
-    assert r.counters["tolerance"]["met"] is True and not dsmc_caveats(r.counters)
+    assert r.details["counters"]["tolerance"]["met"] is True and not dsmc_caveats(r.details["counters"])
 
 
 def test_pooled_error_constants_scatter_less_than_one_runs():
@@ -253,7 +253,7 @@ def test_a_sized_run_depends_only_on_its_inputs_not_the_core_count():
     (the replica count used to come from the machine's cores)."""
     a = run_to_tolerance(MIXTURE, 0.01, ("P_xy",), seed=3, threads=1)
     b = run_to_tolerance(MIXTURE, 0.01, ("P_xy",), seed=3, threads=3)
-    assert a.settings["replicas"] == b.settings["replicas"] and a.settings["particles"] == b.settings["particles"]
+    assert a.details["settings"]["replicas"] == b.details["settings"]["replicas"] and a.details["settings"]["particles"] == b.details["settings"]["particles"]
     assert a.values == b.values and a.errors == b.errors
 
 

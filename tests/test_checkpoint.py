@@ -297,6 +297,6 @@ def test_a_checkpoint_whose_snapshots_lack_the_second_moments_is_refused(tmp_pat
         np.savez(dst, header=np.frombuffer(json.dumps(header).encode(), dtype=np.uint8), **arrays)
         return dst
 
-    assert dsmc.resume(ck).distribution["snapshots"] > 0
+    assert dsmc.resume(ck).details["distribution"]["snapshots"] > 0
     with pytest.raises(InputError, match="incomplete or inconsistent"):
         dsmc.resume(old_layout(ck, tmp_path / "old.npz"))

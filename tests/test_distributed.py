@@ -73,7 +73,7 @@ def test_replica_blocks_on_the_cluster_merge_into_the_one_process_run(client):
     spread = dsmc.run(m, particles=1500, replicas=5, seed=3, measure_time=15, client=client)
     assert spread.values == one.values and spread.errors == one.errors and spread.species == one.species
     for k in ("steps", "collisions", "candidates", "bound_exceeded", "shear_updates", "accumulations"):
-        assert spread.counters[k] == one.counters[k], k
+        assert spread.details["counters"][k] == one.details["counters"][k], k
     three = dsmc.run(m, particles=1500, replicas=5, seed=3, measure_time=15, client=client, blocks=3)
     assert three.values == one.values and three.errors == one.errors
 
@@ -171,7 +171,7 @@ def test_a_cached_result_is_the_computed_one_and_fresh_recomputes(tmp_path):
     assert second.manifest["cached"] == 6 and second.manifest["computed"] == 0
     assert _table(first) == _table(second)
     for key, r in first.dsmc_results.items():
-        assert second.dsmc_results[key].values == r.values and second.dsmc_results[key].counters == r.counters
+        assert second.dsmc_results[key].values == r.values and second.dsmc_results[key].details["counters"] == r.details["counters"]
     third = scenes.run_scene(scene, progress=False, fresh=True)
     assert third.manifest["computed"] == 6 and _table(third) == _table(first)
     # a damaged entry is computed again, not trusted

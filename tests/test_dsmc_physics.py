@@ -45,10 +45,10 @@ def test_one_component_cooling_rate_is_the_first_sonine_value():
     r = dsmc.run(m, "cooling", particles=20_000, replicas=4, seed=3, measure_time=200)
     z_maxwell = theory.cooling(m).zeta_star
     z_sonine = z_maxwell * (1 + 3 * theory.sonine_a2(alpha) / 16)
-    err = r.errors["zeta_star"]
+    err = r.error("zeta_star")
     assert abs(r["zeta_star"] - z_sonine) < 3 * err, (r["zeta_star"], z_sonine, err)
     assert abs(r["zeta_star"] - z_maxwell) > 4 * err
-    assert abs(r["P_xx"] - 1) < 4 * r.errors["P_xx"] and abs(r["P_xy"]) < 4 * r.errors["P_xy"]
+    assert abs(r["P_xx"] - 1) < 4 * r.error("P_xx") and abs(r["P_xy"]) < 4 * r.error("P_xy")
 
 
 def test_cooling_mixture_temperature_ratio_and_equal_cooling_rates():
@@ -56,10 +56,10 @@ def test_cooling_mixture_temperature_ratio_and_equal_cooling_rates():
     r = dsmc.run(m, "cooling", particles=10_000, replicas=4, seed=4, measure_time=100)
     hcs = theory.cooling(m)
     assert abs(r["gamma"] / hcs.gamma - 1) < 0.03   # the Maxwellian theory: a few percent
-    assert r["gamma"] > 1 + 10 * r.errors["gamma"]              # and equipartition is broken
+    assert r["gamma"] > 1 + 10 * r.error("gamma")              # and equipartition is broken
     # The cooling state has one cooling rate: zeta_1 = zeta_2.
     d = r["zeta_1"] - r["zeta_2"]
-    assert abs(d) < 4 * math.hypot(r.errors["zeta_1"], r.errors["zeta_2"])
+    assert abs(d) < 4 * math.hypot(r.error("zeta_1"), r.error("zeta_2"))
 
 
 @pytest.fixture(scope="module")
@@ -73,9 +73,9 @@ def fig1_runs():
 
 def test_shear_steady_state_does_not_depend_on_the_initial_temperature(fig1_runs):
     cold, hot = fig1_runs
-    assert cold.time_series["T_star"][0] < 0.3 * hot.time_series["T_star"][0]
+    assert cold.details["time_series"]["T_star"][0] < 0.3 * hot.details["time_series"]["T_star"][0]
     for k in ("T_star", "gamma", "P_xy", "P_yy", "P_xx"):
-        d, e = cold[k] - hot[k], math.hypot(cold.errors[k], hot.errors[k])
+        d, e = cold[k] - hot[k], math.hypot(cold.error(k), hot.error(k))
         assert abs(d) < 4 * e, (k, cold[k], hot[k], e)
 
 
@@ -83,9 +83,10 @@ def test_shear_energy_balance_holds(fig1_runs):
     """a P_xy = -(3/2) zeta p (2.14), and per species (2.19), from independent
     measurements (velocity moments; energy lost in collisions)."""
     for r in fig1_runs:
+        balance = r.details["diagnostics"]
         for k in ("energy_balance", "energy_balance_1", "energy_balance_2"):
-            assert abs(r[k]) < 4 * r.errors[k], (k, r[k], r.errors[k])
-        assert r.errors["energy_balance"] < 0.01 * abs(r["a_star"] * r["P_xy"])  # the test has power
+            assert abs(balance[k][0]) < 4 * balance[k][1], (k, balance[k])
+        assert balance["energy_balance"][1] < 0.01 * abs(r["a_star"] * r["P_xy"])  # the test has power
 
 
 def test_papers_simulation_values_for_mu_10():
@@ -96,9 +97,9 @@ def test_papers_simulation_values_for_mu_10():
     errors; and P_zz* > P_yy*, which the theory misses."""
     r = dsmc.run(Mixture.common_alpha(10, 1, 1, 0.75), particles=10_000, replicas=4, seed=10)
     for value, printed in ((-r["P_xy"], 0.498), (r["P_yy"], 0.723)):
-        tolerance = 0.005 * printed + 0.0005 + 3 * r.errors["P_xy" if printed == 0.498 else "P_yy"]
+        tolerance = 0.005 * printed + 0.0005 + 3 * r.error("P_xy" if printed == 0.498 else "P_yy")
         assert abs(value - printed) < tolerance, (value, printed, tolerance)
-    assert r["P_zz"] - r["P_yy"] > 5 * math.hypot(r.errors["P_zz"], r.errors["P_yy"])
+    assert r["P_zz"] - r["P_yy"] > 5 * math.hypot(r.error("P_zz"), r.error("P_yy"))
 
 
 @pytest.mark.slow
@@ -115,7 +116,7 @@ def test_fortran_and_numpy_engines_agree_statistically():
     for k in ("gamma", "a_star", "P_xx", "P_yy", "P_zz", "P_xy", "zeta_star"):
         values = [f[k] for f in fs]
         mean, se = statistics.mean(values), statistics.stdev(values) / math.sqrt(len(values))
-        d, e = mean - n[k], math.hypot(se, n.errors[k])
+        d, e = mean - n[k], math.hypot(se, n.error(k))
         assert abs(d) < 4 * e, (k, mean, n[k], e)
 
 

@@ -97,7 +97,7 @@ def test_a_sized_scene_run_takes_the_scene_s_replicas(tmp_path):
                                            "methods.dsmc.tolerance=0.02", "methods.theory.closures=[\"sonine\"]"])
     result = scenes.run_scene(scene, out=str(tmp_path), progress=False)
     (r,) = result.dsmc_results.values()
-    assert r.settings["replicas"] == 8
+    assert r.details["settings"]["replicas"] == 8
 
 
 def test_a_figure_drawn_again_is_the_same_bytes(tmp_path):
@@ -118,7 +118,7 @@ def test_a_time_series_starts_at_the_starting_state():
     m = Mixture.common_alpha(4, 1, 1, 0.75)
     r = dsmc.run(m, "shear", particles=10_000, replicas=2, seed=5, measure_time=5.0, initial_temperature=0.2,
                  start="maxwellian", time_series=True)
-    ts = r.time_series
+    ts = r.details["time_series"]
     assert ts["reduced_time"][0] == 0.0 and ts["reduced_time"][1] > 0
     assert abs(ts["gamma"][0] - 1) < 0.05                          # noise about 1.2%
     assert ts["T_star"][0] / (0.2 * theory.solve(m).T_star) == pytest.approx(1, abs=0.03)

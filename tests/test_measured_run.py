@@ -22,9 +22,9 @@ def test_an_extended_run_is_the_run_asked_for_the_longer_time():
     short = run.measure()
     longer = run.extend(60)
     fresh = dsmc.run(MIXTURE, "shear", 2000, 2, seed=5, measure_time=60, threads=1)
-    assert short.counters["measured_reduced_time"] < 60 <= longer.counters["measured_reduced_time"]
+    assert short.details["counters"]["measured_reduced_time"] < 60 <= longer.details["counters"]["measured_reduced_time"]
     assert longer.values == fresh.values and longer.errors == fresh.errors
-    assert longer.counters["steps"] == fresh.counters["steps"]
+    assert longer.details["counters"]["steps"] == fresh.details["counters"]["steps"]
 
 
 def test_a_saved_run_taken_up_again_continues_exactly(tmp_path):
@@ -91,12 +91,12 @@ def test_the_series_grown_chunk_by_chunk_is_the_whole_records(flow):
     before, r = 0, run.measure()
     for step in (0, 1):
         if step:
-            r = run.extend(r.counters["measured_reduced_time"] + 15)
+            r = run.extend(r.details["counters"]["measured_reduced_time"] + 15)
         rec = run.loop.record
         whole = reduced_observables(run.sim.units, rec.moments.mean(axis=0),
                                     (rec.energy / rec.intervals[None, :, None]).mean(axis=0),
                                     loss_temperatures(flow, rec.moments, rec.energy, rec.steps).mean(axis=0))
-        got = np.asarray(r.time_series[key])[1:]          # after the t = 0 row, the starting state
+        got = np.asarray(r.details["time_series"][key])[1:]          # after the t = 0 row, the starting state
         assert rec.n > before + 40 and got.shape == (rec.n,) and np.array_equal(got, whole[key])
         before = rec.n
     run.close()

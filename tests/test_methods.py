@@ -52,14 +52,16 @@ def test_every_theory_answers_every_flow_it_supports_as_a_state(name):
 
 
 def test_a_dsmc_state_carries_its_standard_errors():
+    from granf import dsmc
     s = granf.solve(MIXTURE, "dsmc", particles=1500, replicas=2, measure_time=15, seed=3)
     assert s.method == "dsmc" and s.errors["P_xy"].kind == "statistical"
-    r = s.details["result"]
-    assert s.P_xy == r.values["P_xy"] and s.error("P_xy") == r.errors["P_xy"]
-    assert s.species[1].P_xy == r.species[1]["P_xy"]
-    assert s.errors["species2.P_xy"].value == r.species[1]["P_xy_err"]
+    r = dsmc.run(MIXTURE, "shear", particles=1500, replicas=2, measure_time=15, seed=3)    # the run itself
+    assert s.values == r.values and s.errors == r.errors and s.P_xy == r.values["P_xy"]
+    assert 0 < s.error("P_xy") < 0.05 * abs(s.P_xy) and 0 < s.error("species2.P_xy") < 0.05 * abs(s.species[1].P_xy)
     d = s.as_dict()
-    assert d["P_xy_err"] == r.errors["P_xy"] and d["P_xy_err_kind"] == "statistical"
+    assert d["P_xy_err"] == s.error("P_xy") and d["P_xy_err_kind"] == "statistical"
+    assert d["species"][1]["P_xy"] == s.species[1].P_xy and d["species"][1]["P_xy_err"] == s.error("species2.P_xy")
+    assert d["counters"]["steps"] == s.details["counters"]["steps"] > 0
 
 
 def test_flat_names_and_json():
@@ -145,3 +147,15 @@ def test_a_registered_method_is_a_closure_choice_of_granf_theory(capsys, toy):
 def test_names_cannot_be_registered_twice(toy):
     with pytest.raises(ValueError, match="registered already"):
         methods.register(methods.Method("best", ("shear",), "a clash", lambda m, f: None))
+
+
+def test_a_state_is_rebuilt_from_its_flat_values():
+    """State.from_values inverts State.values (a scene's DSMC payload travels
+    as flat mappings): every value, species field and error comes back."""
+    from granf.state import State
+    for flow in ("shear", "cooling"):
+        s = granf.solve(MIXTURE, "quadratic-a2", flow)
+        back = State.from_values(s.method, flow, s.mixture, s.values, {k: e.value for k, e in s.errors.items()},
+                                 kind="model")
+        assert back.values == s.values and back.errors == s.errors and back.P == s.P
+        assert back.species == s.species and (back.a_star is None) == (flow == "cooling")

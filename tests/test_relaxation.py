@@ -2,6 +2,7 @@
 a run reaches the steady state or says that it did not."""
 
 import json
+import math
 import warnings
 
 import numpy as np
@@ -36,10 +37,12 @@ def test_a_window_shorter_than_the_relaxation_time_reports_t_star_as_not_measure
     reported; the fast quantities are."""
     with pytest.warns(ResultCaveat, match="not measured"):
         r = dsmc.run(NEAR_ELASTIC, particles=2000, replicas=2, seed=1)
-    assert r.counters["unrelaxed"] == ["T_star", "a_star"]
+    assert r.details["counters"]["unrelaxed"] == ["T_star", "a_star"]
     d = r.as_dict()
     assert d["T_star"] is None and d["a_star"] is None and d["T_star_err"] is None
     assert d["P_xy"] == r.values["P_xy"] and d["P_xy_err"] > 0
+    # the State says it too: no T* (NaN, no error), and the state it held beside
+    assert math.isnan(r.T_star) and "T_star" not in r.errors and r.details["held"]["T_star"] > 0
 
 
 @pytest.mark.slow
@@ -52,8 +55,8 @@ def test_the_steady_state_does_not_depend_on_where_the_temperature_starts():
     m = Mixture.common_alpha(1, 1, 1, 0.998)
     low, high = (dsmc.run(m, particles=1000, replicas=4, seed=4, initial_temperature=t) for t in (0.2, 5.0))
     diff = abs(low["T_star"] - high["T_star"])
-    assert diff < 3 * np.hypot(low.errors["T_star"], high.errors["T_star"]), (low["T_star"], high["T_star"])
-    assert low.counters["unrelaxed"] == [] == high.counters["unrelaxed"]
+    assert diff < 3 * np.hypot(low.error("T_star"), high.error("T_star")), (low["T_star"], high["T_star"])
+    assert low.details["counters"]["unrelaxed"] == [] == high.details["counters"]["unrelaxed"]
 
 
 def test_granf_dsmc_prints_not_relaxed_instead_of_a_number(capsys):
@@ -110,12 +113,12 @@ def test_a_start_measured_by_a_pilot_waits_for_the_pilots_error_not_the_theorys(
     theory_floor = shortest_transient(m, "shear", 0.866)
     assert theory_floor == pytest.approx(tau * math.log((abs(math.log(0.866)) + 0.125) / RESIDUAL))
     r = run_to_tolerance(m, 0.002, ("P_xy",), seed=2)
-    pilot = r.counters["tolerance"]["pilot"]
+    pilot = r.details["counters"]["tolerance"]["pilot"]
     assert not pilot["reused"]
-    offset = r.settings["start_offset"]
+    offset = r.details["settings"]["start_offset"]
     assert 0.01 < offset < 0.1
-    floor = shortest_transient(m, "shear", r.settings["initial_temperature"], offset)
-    assert floor <= r.counters["transient_reduced_time"] < theory_floor - 5
+    floor = shortest_transient(m, "shear", r.details["settings"]["initial_temperature"], offset)
+    assert floor <= r.details["counters"]["transient_reduced_time"] < theory_floor - 5
 
 
 def test_a_run_starts_from_the_best_closures_state_and_waits_for_its_error():
@@ -134,18 +137,18 @@ def test_a_run_starts_from_the_best_closures_state_and_waits_for_its_error():
     best = closures.steady_shear(m, closures.BEST)
     assert dsmc.RunSettings().start == "closure"
     r = dsmc.run(m, particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True)
-    ts = r.time_series
+    ts = r.details["time_series"]
     assert ts["gamma"][0] == pytest.approx(best.gamma, rel=0.02)        # first Sonine's is 2.39, DSMC's 2.88
     assert ts["T_star"][0] == pytest.approx(best.T_star, rel=0.02)      # first Sonine's is 14% off
     assert ts["P_xy"][0] == pytest.approx(best.P_xy, rel=0.03)
-    assert r.settings["start_offset"] == pytest.approx(dsmc.CLOSURE_START_OFFSET)
+    assert r.details["settings"]["start_offset"] == pytest.approx(dsmc.CLOSURE_START_OFFSET)
     floor = shortest_transient(m, "shear", 1.0, dsmc.CLOSURE_START_OFFSET)
-    assert floor <= r.counters["transient_reduced_time"] < shortest_transient(m, "shear", 1.0) - 5
+    assert floor <= r.details["counters"]["transient_reduced_time"] < shortest_transient(m, "shear", 1.0) - 5
     s = dsmc.run(m, particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True, start="sonine")
-    assert s.settings["start_offset"] is None
-    assert s.time_series["gamma"][0] == pytest.approx(theory.solve(m).gamma, rel=0.02)
-    assert s.counters["transient_reduced_time"] >= shortest_transient(m, "shear", 1.0)
-    assert math.isclose(r.settings["initial_temperature"], 1.0)
+    assert s.details["settings"]["start_offset"] is None
+    assert s.details["time_series"]["gamma"][0] == pytest.approx(theory.solve(m).gamma, rel=0.02)
+    assert s.details["counters"]["transient_reduced_time"] >= shortest_transient(m, "shear", 1.0)
+    assert math.isclose(r.details["settings"]["initial_temperature"], 1.0)
 
 
 def test_a_cooling_run_starts_from_the_closures_temperature_ratio():
@@ -153,10 +156,10 @@ def test_a_cooling_run_starts_from_the_closures_temperature_ratio():
     m = Mixture.common_alpha(10, 1, 1, 0.75)
     best = closures.cooling_state(m, closures.BEST)
     r = dsmc.run(m, "cooling", particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True)
-    assert r.time_series["gamma"][0] == pytest.approx(best.gamma, rel=0.02)
+    assert r.details["time_series"]["gamma"][0] == pytest.approx(best.gamma, rel=0.02)
     m_ = dsmc.run(m, "cooling", particles=10_000, replicas=2, seed=5, measure_time=5.0, time_series=True,
                   start="maxwellian")
-    assert m_.time_series["gamma"][0] == pytest.approx(1.0, abs=0.02)
+    assert m_.details["time_series"]["gamma"][0] == pytest.approx(1.0, abs=0.02)
 
 
 @pytest.mark.parametrize("flow", ["shear", "cooling"])
@@ -171,4 +174,4 @@ def test_the_steady_values_do_not_depend_on_the_start(flow):
     for start in ("closure", "sonine"):
         for k in keys:
             diff = abs(runs[start].values[k] - ref.values[k])
-            assert diff < 3 * np.hypot(runs[start].errors[k], ref.errors[k]), (start, k)
+            assert diff < 3 * np.hypot(runs[start].error(k), ref.error(k)), (start, k)

@@ -55,21 +55,23 @@ def test_measuring_the_tensor_and_zeta_switches_those_accumulations_on():
     m = Mixture.common_alpha(4, 1 / 3, 1, 0.8)
     full = dsmc.run(m, "shear", 1000, 1, measure_time=10, measure={"tensor": True, "energy": True})
     only_gamma = dsmc.run(m, "shear", 1000, 1, measure_time=10, measure={"tensor": False, "energy": False})
-    a, b = full.counters["accumulations"], only_gamma.counters["accumulations"]
+    a, b = full.details["counters"]["accumulations"], only_gamma.details["counters"]["accumulations"]
     assert a["tensor"] == a["temperature"] > 0 and a["energy"] > 0
     assert b["tensor"] == 0 and b["energy"] == 0 and b["temperature"] > 0
-    assert full.counters["shear_updates"] > 0 and full.counters["thermostat_rescales"] == 0
-    assert "P_xy" in full.values and "P_xy" not in only_gamma.values and "zeta_star" not in only_gamma.values
+    assert full.details["counters"]["shear_updates"] > 0 and full.details["counters"]["thermostat_rescales"] == 0
+    full_json, gamma_json = full.as_dict(), only_gamma.as_dict()      # what a run did not measure is not written
+    assert "P_xy" in full_json and "P_xy" not in gamma_json and "zeta_star" not in gamma_json
+    assert math.isnan(only_gamma.P_xy) and math.isnan(only_gamma.zeta_star) and "P_xy" not in only_gamma.errors
     # Every accepted collision of an inelastic pair has its energy accounted, two particles each.
-    assert a["energy"] == 2 * sum(full.counters["collisions"].values())
+    assert a["energy"] == 2 * sum(full.details["counters"]["collisions"].values())
     # The same physics: gamma agrees within the errors.
-    assert abs(full["gamma"] - only_gamma["gamma"]) < 5 * np.hypot(full.errors["gamma"], only_gamma.errors["gamma"])
+    assert abs(full["gamma"] - only_gamma["gamma"]) < 5 * np.hypot(full.error("gamma"), only_gamma.error("gamma"))
 
 
 def test_an_elastic_pair_takes_the_fast_path_without_energy_accounting():
     m = Mixture(4, 1, 1, 0.8, 0.8, 1.0)
     r = dsmc.run(m, "cooling", 1000, 1, measure_time=10, measure={"tensor": False, "energy": True})
-    c = r.counters
+    c = r.details["counters"]
     assert c["collisions"]["12"] > 0
     assert c["accumulations"]["energy"] == 2 * (c["collisions"]["11"] + c["collisions"]["22"])
 
@@ -327,8 +329,8 @@ def test_distribution_reports_histograms_and_a2():
     m = Mixture.common_alpha(1, 1, 1, 0.8)
     r = dsmc.run(m, "cooling", 2000, 1, measure_time=20, measure={"tensor": False, "energy": False,
                                                                    "distribution": True})
-    d = r.distribution
-    assert d["snapshots"] > 0 and r.counters["accumulations"]["histogram"] == 2000 * d["snapshots"]
+    d = r.details["distribution"]
+    assert d["snapshots"] > 0 and r.details["counters"]["accumulations"]["histogram"] == 2000 * d["snapshots"]
     dens = np.array(d["density"])
     assert dens.shape == (2, 3, 80) and np.allclose((dens * np.diff(d["edges"])).sum(-1), 1)
     # alpha = 0.8 one-component-like mixture: a2 small and positive-ish, far from the Maxwellian's
@@ -501,7 +503,7 @@ def test_fig1_starts_from_maxwellians_at_one_temperature_and_writes_only_what_it
     result = scenes.run_scene(scenes.load("fig1"), quick=True, progress=False, out=str(tmp_path))
     assert len(result.time_series) == 3
     (r, *_) = result.dsmc_results.values()
-    n1, n2 = r.settings["N1"], r.settings["N2"]
+    n1, n2 = r.details["settings"]["N1"], r.details["settings"]["N2"]
     sigma = (2 / (3 * n1) + 2 / (3 * n2)) ** 0.5                   # of a sampled gamma: 7.7% at N = 600
     for ts in result.time_series:
         assert ts["reduced_time"][0] == 0.0                         # the first row is the starting state
@@ -509,7 +511,7 @@ def test_fig1_starts_from_maxwellians_at_one_temperature_and_writes_only_what_it
         assert not any(k.startswith("P_") for k in ts) and "zeta_star" not in ts
     header = (tmp_path / "fig1-time-series.csv").read_text().splitlines()[0].split(",")
     assert "T_star" in header and not any(h.startswith("P_") for h in header)
-    assert all(r.settings["start"] == "maxwellian" for r in result.dsmc_results.values())
+    assert all(r.details["settings"]["start"] == "maxwellian" for r in result.dsmc_results.values())
 
 
 def test_a_sized_task_is_predicted_from_its_error_constants():

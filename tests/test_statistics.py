@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from granf import Mixture, dsmc
+from granf.dsmc import error_or_bound
 from granf.dsmc.statistics import batch_means, mser_truncation
 
 
@@ -53,7 +54,7 @@ def seeded_runs():
     m = Mixture.common_alpha(10, 1, 1, 0.75)
     runs = [dsmc.run(m, particles=1000, replicas=4, seed=5000 + s, measure_time=100) for s in range(144)]
     keys = ("P_xy", "P_yy", "gamma", "T_star", "zeta_star")
-    return {k: (np.array([r[k] for r in runs]), np.array([r.errors[k] for r in runs])) for k in keys}
+    return {k: (np.array([r[k] for r in runs]), np.array([error_or_bound(r, k) for r in runs])) for k in keys}
 
 
 def _calibrated(values, errors, scale=1.0):
@@ -158,12 +159,12 @@ def test_one_replica_errors_match_the_scatter_between_seeds(one_replica_runs, ke
     about 1 (48 seeds: its sampling error is about 12%, and a tail of
     underestimates is what remains of a 30-correlation-time series)."""
     values = np.array([r[key] for r in one_replica_runs])
-    errors = np.array([r.errors[key] for r in one_replica_runs])
+    errors = np.array([error_or_bound(r, key) for r in one_replica_runs])
     z = np.sqrt(np.mean(((values - values.mean()) / errors) ** 2))
     assert 0.7 < z < 1.4, z
     assert not 0.7 < np.sqrt(np.mean(((values - values.mean()) / (0.5 * errors)) ** 2)) < 1.4
     for r in one_replica_runs:      # never below what the samples would give uncorrelated
-        assert r.errors[key] >= r.counters["error_estimate"][key]["uncorrelated_error"] * (1 - 1e-12)
+        assert error_or_bound(r, key) >= r.details["counters"]["error_estimate"][key]["uncorrelated_error"] * (1 - 1e-12)
 
 
 def test_a_short_one_replica_run_says_its_t_star_error_is_a_lower_bound():
@@ -173,9 +174,9 @@ def test_a_short_one_replica_run_says_its_t_star_error_is_a_lower_bound():
     from granf.errors import ResultCaveat
     with pytest.warns(ResultCaveat, match="lower bounds"):
         r = dsmc.run(Mixture.common_alpha(10, 1, 1, 0.75), particles=2000, replicas=1, seed=18)
-    assert "T_star" in r.counters["too_short_for"] and "P_xy" not in r.counters["too_short_for"]
+    assert "T_star" in r.details["counters"]["too_short_for"] and "P_xy" not in r.details["counters"]["too_short_for"]
     d = r.as_dict()
-    assert d["T_star_err"] is None and d["T_star_err_lower_bound"] == r.errors["T_star"] and d["P_xy_err"] > 0
+    assert d["T_star_err"] is None and d["T_star_err_lower_bound"] == error_or_bound(r, "T_star") and d["P_xy_err"] > 0
 
 
 # --- the fourth cumulants' standard errors ---------------------------------------------------
@@ -227,7 +228,7 @@ def test_dsmc_a2_errors_match_the_scatter_between_seeds():
     a2, err = [], []
     for seed in range(1, 31):
         r = dsmc.run(m, particles=2000, replicas=2, measure_time=40, seed=seed, distribution=True)
-        a2.append([s["a2"] for s in r.species])
-        err.append([s["a2_err"] for s in r.species])
+        a2.append([s.a2 for s in r.species])
+        err.append([r.error(f"species{i}.a2") for i in (1, 2)])
     ratio = np.median(err, axis=0) / np.std(a2, axis=0, ddof=1)
     assert np.all((0.7 <= ratio) & (ratio <= 1.4)), ratio

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
 
-from granf import InputError, Mixture, theory
+from granf import InputError, Mixture, dsmc, theory
 
 
 @pytest.mark.parametrize("alpha", [0.2, 0.5, 0.75, 0.9, 0.99])
@@ -193,13 +193,15 @@ def test_a_prescribed_a_star_beyond_realizability_is_refused():
 def test_theory_and_dsmc_answer_with_one_state_type():
     """Every method answers with a State under the vocabulary's names:
     r[name], r.values[name], r.errors[name] and r.species[i][field], the
-    theory's first-Sonine solver as much as the registry's DSMC."""
+    theory's first-Sonine solver as much as DSMC, called directly or through
+    the registry."""
     import granf
     from granf.state import State, species_key
     from granf.vocabulary import FLOWS, SPECIES_FIELDS
     m = Mixture.common_alpha(10, 1, 1, 0.75)
     results = [theory.solve(m), theory.cooling(m),
-               granf.solve(m, "dsmc", "shear", particles=1000, replicas=2, measure_time=10, seed=3)]
+               granf.solve(m, "dsmc", "shear", particles=1000, replicas=2, measure_time=10, seed=3),
+               dsmc.run(m, "cooling", particles=1000, replicas=2, measure_time=10, seed=3)]
     for r in results:
         assert type(r) is State
         top = {k for k in r.values if not k.startswith("species")}
@@ -211,6 +213,6 @@ def test_theory_and_dsmc_answer_with_one_state_type():
         for i in (0, 1):
             for f in ("T_over_T", "zeta"):
                 assert r.species[i][f] == getattr(r.species[i], f) > 0
-    shear, _, run = results
+    shear, _, run, _ = results
     assert shear.errors == {} and set(run.errors) >= {"gamma", "T_star", "P_xy"}
     assert shear.species[0]["P_xy"] == shear.species[0].P_xy < 0 and run.species[0]["P_xy"] < 0

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..dsmc.measured import DEFAULT_COLLISION_STEP
+from ..dsmc.measured import DEFAULT_COLLISION_STEP, error_or_bound
 from ..errors import InputError
 from ..mixture import Mixture
 from ..vocabulary import MAX_TIME
@@ -181,10 +181,10 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     for k in obs:
         points = []
         for n, R, T, r in runs:
-            c = r.counters
+            c = r.details["counters"]
             points.append({"particles": n, "replicas": R, "measure_time": T,
                            "work": n * R * c["measured_reduced_time"], "seconds": c["wall_seconds"],
-                           "kernel_seconds": c["kernel_seconds"], "error": r.errors[k] / abs(r.values[k]),
+                           "kernel_seconds": c["kernel_seconds"], "error": error_or_bound(r, k) / abs(r.values[k]),
                            "value": r.values[k]})
         fit_work = fit_power_law([p["work"] for p in points], [p["error"] for p in points])
         # the statistical law, exponent fixed at -1/2: C from the geometric mean of error sqrt(work)
@@ -201,8 +201,8 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
                                            law="error = C * kernel_seconds^p")})
     # Wall seconds as start-up plus cost per unit of work (N R T): the power
     # law against seconds bends where the fixed cost dominates the small rungs.
-    works = [n * R * r.counters["measured_reduced_time"] for n, R, T, r in runs]
-    walls = [r.counters["wall_seconds"] for n, R, T, r in runs]
+    works = [n * R * r.details["counters"]["measured_reduced_time"] for n, R, T, r in runs]
+    walls = [r.details["counters"]["wall_seconds"] for n, R, T, r in runs]
     s0, c1, s0_err, c1_err = fit_linear(works, walls)
     # unweighted: the standard errors scale with the residuals' own spread
     spread = math.sqrt(sum((w - s0 - c1 * x) ** 2 for x, w in zip(works, walls)) / max(len(works) - 2, 1))
@@ -240,17 +240,17 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     for k in obs:
         xs = [1 / n for n, _ in size_runs]
         ys = [r.values[k] for _, r in size_runs]
-        ws = [1 / r.errors[k] ** 2 for _, r in size_runs]
+        ws = [1 / error_or_bound(r, k) ** 2 for _, r in size_runs]
         a2, b2, sa2, sb2 = fit_linear(xs, ys, ws)
         biases[k] = {
-            "time_step": time_step_bias([(s, r.values[k], r.errors[k]) for s, r in step_runs]),
+            "time_step": time_step_bias([(s, r.values[k], error_or_bound(r, k)) for s, r in step_runs]),
             "particles": {"law": "X = X_inf (1 + b / N)", "X_inf": a2, "b": b2 / a2, "b_err": sb2 / abs(a2),
                           "at_N_1e4": b2 / a2 / 1e4,
-                          "points": [{"particles": n, "value": r.values[k], "error": r.errors[k]}
+                          "points": [{"particles": n, "value": r.values[k], "error": error_or_bound(r, k)}
                                      for n, r in size_runs]}}
     # --- the transient ------------------------------------------------------------------------
-    tr = [(r.counters["transient_reduced_time"], r.counters["kernel_seconds"] * r.counters["transient_reduced_time"]
-           / (r.counters["transient_reduced_time"] + r.counters["measured_reduced_time"])) for *_, r in runs]
+    tr = [(r.details["counters"]["transient_reduced_time"], r.details["counters"]["kernel_seconds"] * r.details["counters"]["transient_reduced_time"]
+           / (r.details["counters"]["transient_reduced_time"] + r.details["counters"]["measured_reduced_time"])) for *_, r in runs]
     transient = {"reduced_time_median": statistics.median(t for t, _ in tr),
                  "reduced_time_max": max(t for t, _ in tr),
                  "kernel_seconds_of_largest_rung": statistics.median(
@@ -267,7 +267,7 @@ def measure_cost(mixture: Mixture, observables=("P_xy", "gamma"), *, quick: bool
     t_expand = time.perf_counter() - t0
     e = 1 - mixture.alpha_12 ** 2
     dsmc_best = {k: (statistics.mean(r.values[k] for r in best),
-                     math.sqrt(sum(r.errors[k] ** 2 for r in best)) / len(best)) for k in obs}
+                     math.sqrt(sum(error_or_bound(r, k) ** 2 for r in best)) / len(best)) for k in obs}
     model_error = {}
     from .. import methods as registry
     # every registered theory beyond first Sonine (timed above, with its 50-digit reference)

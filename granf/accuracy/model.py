@@ -38,8 +38,8 @@ from typing import TYPE_CHECKING
 
 from ..theory.relaxation import SLOW_QUANTITIES
 
-if TYPE_CHECKING:                  # the DSMC package loads only where a run is made
-    from ..dsmc import DSMCResult
+if TYPE_CHECKING:
+    from ..state import State
 
 __all__ = ["ErrorModel", "Budget", "prior_variance", "TIME_STEP_BIAS", "time_step_bias_floor"]
 
@@ -63,20 +63,24 @@ def time_step_bias_floor(observable: str, collision_step: float) -> float:
     return TIME_STEP_BIAS.get(observable.split(".")[-1], _DEFAULT_BIAS) * collision_step
 
 
-def prior_variance(observable: str, result: DSMCResult) -> float | None:
+def _or_zero(v: float) -> float:
+    return 0.0 if math.isnan(v) else v
+
+
+def prior_variance(observable: str, result: State) -> float | None:
     """sigma_X^2 / X^2 per particle of the equilibrium-fluctuation estimate
     (Hadjiconstantinou et al. 2003), with each species a Gaussian of its
     own pressure tensor P_i* (the run's); None where it gives none."""
     m = result.mixture
     x = (m.x1, m.x2)
     sp = result.species
-    if not all(k in sp[0] for k in ("P_xx", "P_yy", "P_zz", "P_xy")):
+    if any(math.isnan(sp[0][k]) for k in ("P_xx", "P_yy", "P_zz", "P_xy")):     # the tensor was not measured
         return None
 
     def tensor(i):
         s = sp[i]
-        return {"xx": s["P_xx"], "yy": s["P_yy"], "zz": s["P_zz"], "xy": s["P_xy"], "xz": s.get("P_xz", 0.0),
-                "yz": s.get("P_yz", 0.0)}
+        return {"xx": s.P_xx, "yy": s.P_yy, "zz": s.P_zz, "xy": s.P_xy, "xz": _or_zero(s.P_xz),
+                "yz": _or_zero(s.P_yz)}
 
     def sum_sq(t):   # sum over k, l of P_kl^2 (off-diagonals twice)
         return t["xx"] ** 2 + t["yy"] ** 2 + t["zz"] ** 2 + 2 * (t["xy"] ** 2 + t["xz"] ** 2 + t["yz"] ** 2)
@@ -92,7 +96,7 @@ def prior_variance(observable: str, result: DSMCResult) -> float | None:
         rel_t = sum(x[i] * 2 / 9 * sum_sq(ts[i]) for i in range(2))   # Var(T)/T^2 per particle
         return rel_t if observable == "T_star" else rel_t / 4      # a* ~ T^-1/2
     if observable == "gamma":
-        g = [sp[i]["T_over_T"] for i in range(2)]
+        g = [sp[i].T_over_T for i in range(2)]
         return sum(2 / 9 * sum_sq(ts[i]) / (x[i] * g[i] ** 2) for i in range(2))
     return None
 
@@ -144,15 +148,16 @@ class ErrorModel:
     weight: float = 0.0                    # replicas x averaged reduced time behind K (pooled())
 
     @classmethod
-    def from_run(cls, result: DSMCResult, observables: Iterable[str]) -> "ErrorModel":
-        c, st = result.counters, result.settings
+    def from_run(cls, result: State, observables: Iterable[str]) -> "ErrorModel":
+        from ..dsmc import error_or_bound
+        c, st = result.details["counters"], result.details["settings"]
         N, R = st["particles"], st["replicas"]
         T = c["measured_reduced_time"]
         dt = c["sample_interval"]
         K, tau, var, prior, plateau = {}, {}, {}, {}, {}
         relax = c.get("relaxation_reduced_time")
         for k in observables:
-            x, se = result.values[k], result.errors[k]
+            x, se = result.values[k], error_or_bound(result, k)
             est = c["error_estimate"][k]
             se0 = est["uncorrelated_error"]
             rel = se / abs(x)

@@ -16,7 +16,7 @@ from ..vocabulary import FLOWS, MAX_REPLICAS
 from .model import SIZED_REPLICAS, Budget, ErrorModel, time_step_bias_floor
 
 if TYPE_CHECKING:                  # the DSMC package loads only where a run is made
-    from ..dsmc import DSMCResult
+    from ..state import State
 
 __all__ = ["run_to_tolerance", "OBSERVABLES", "check_observables", "measure_for", "predicted_work"]
 
@@ -62,7 +62,8 @@ def _start_offset(pilot) -> float | None:
     """How far a start at the pilot's T* can be from the steady T: three of
     the pilot's standard errors plus the Gaussian start's own drift; None
     (the theory's error) where the pilot has no error bar on T*."""
-    err = pilot.errors.get("T_star", math.nan) / abs(pilot.values["T_star"])
+    from ..dsmc import error_or_bound
+    err = error_or_bound(pilot, "T_star") / abs(pilot.values["T_star"])
     if not math.isfinite(err) or err <= 0:
         return None
     return 3 * err + _GAUSSIAN_START_OFFSET
@@ -90,10 +91,10 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
                      flow: str = "shear", seed: int = 1, collision_step: float | None = None,
                      threads: int | None = None, on_prediction: Callable[[Budget], None] | None = None,
                      allow_coarse: bool = False, progress: Callable[[float], None] | None = None,
-                     client: Any = None, replicas: int | None = None, distribution: bool = False) -> DSMCResult:
+                     client: Any = None, replicas: int | None = None, distribution: bool = False) -> State:
     """Run DSMC until the relative standard error of every observable is
-    about `tolerance`, and return the DSMCResult with
-    counters["tolerance"]: requested, achieved, the prediction, the pilot.
+    about `tolerance`, and return its State with
+    details["counters"]["tolerance"]: requested, achieved, the prediction, the pilot.
 
     collision_step: None chooses it so that its time-step bias (model.
     TIME_STEP_BIAS) stays below a third of the tolerance; given, a tolerance
@@ -105,7 +106,7 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
     cumulants a2_i (granf.dsmc.run's distribution effect), pilot included,
     so that a run which continues the pilot keeps its snapshots too."""
     from .. import dsmc
-    from ..dsmc import max_threads
+    from ..dsmc import error_or_bound, max_threads
     tol = bounded_positive("tolerance", tolerance, TOLERANCE_RANGE)
     obs = check_observables(observables, flow)
     floors = {k: time_step_bias_floor(k, 1.0) for k in obs}
@@ -137,9 +138,9 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
     pilot_run = dsmc.MeasuredRun.start(mixture, flow, min_n, _PILOT.replicas, derived_seed(seed, "pilot"),
                                        pilot_settings, threads=threads, allow_coarse=allow_coarse)
     pilot = pilot_run.measure()
-    pilot_info = {"particles": min_n, "replicas": pilot.settings["replicas"], "measure_time": pilot_time,
-                  "wall_seconds": pilot.counters["wall_seconds"],
-                  "transient_reduced_time": pilot.counters["transient_reduced_time"]}
+    pilot_info = {"particles": min_n, "replicas": pilot.details["settings"]["replicas"], "measure_time": pilot_time,
+                  "wall_seconds": pilot.details["counters"]["wall_seconds"],
+                  "transient_reduced_time": pilot.details["counters"]["transient_reduced_time"]}
     model = ErrorModel.from_run(pilot, obs)
     budget = model.budget(tol, obs, cores=cores, collision_step=step, min_particles=min_n,
                           transient=_TRANSIENT_AFTER_PILOT, replicas=n_replicas)
@@ -150,10 +151,10 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
     reused = client is None and budget.particles <= min_n and budget.replicas == _PILOT.replicas
     first = round(_FIRST_SHARE * budget.measure_time, 1)
     if reused:
-        measured, result, wall = pilot_run, pilot, float(pilot.counters["wall_seconds"])
-        if pilot.counters["measured_reduced_time"] < first:
+        measured, result, wall = pilot_run, pilot, float(pilot.details["counters"]["wall_seconds"])
+        if pilot.details["counters"]["measured_reduced_time"] < first:
             result = measured.extend(first, progress=progress)
-            wall += result.counters["wall_seconds"]
+            wall += result.details["counters"]["wall_seconds"]
     else:
         start, offset = 1.0, None
         if flow == "shear":   # from the pilot's steady temperature, relative to the start's theory
@@ -173,37 +174,37 @@ def run_to_tolerance(mixture: Mixture, tolerance: float, observables: Iterable[s
     try:
         if not reused:
             result = measured.measure(progress=progress)
-            wall = result.counters["wall_seconds"]
+            wall = result.details["counters"]["wall_seconds"]
         extensions = 0
         while extensions < _MAX_EXTENSIONS:
-            worst_ratio = max(result.errors[k] / abs(result.values[k]) / tol for k in obs)
+            worst_ratio = max(error_or_bound(result, k) / abs(result.values[k]) / tol for k in obs)
             if worst_ratio <= 1.0:
                 break
-            measured_time = result.counters["measured_reduced_time"]
+            measured_time = result.details["counters"]["measured_reduced_time"]
             # the work still needed, from K learned so far: the run's own (its
             # samples include the pilot's when it continues it), else pooled
             # with the pilot's, so that one over-reported error does not
             # quadruple the run (T* at mu = 10: K 3x the pilot's, once in ten seeds)
             current = ErrorModel.from_run(result, obs)
             learned = current if reused else model.pooled(current)
-            needed = learned.measure_time(tol, obs, result.settings["particles"], result.settings["replicas"])
+            needed = learned.measure_time(tol, obs, result.details["settings"]["particles"], result.details["settings"]["replicas"])
             factor = min(max(needed / measured_time, _MIN_EXTENSION), 4.0)
             result = measured.extend(round(measured_time * factor, 1), progress=progress)
-            wall += result.counters["wall_seconds"]
+            wall += result.details["counters"]["wall_seconds"]
             extensions += 1
     finally:
         measured.close()
-    result.counters["wall_seconds"] = wall
-    achieved = {k: result.errors[k] / abs(result.values[k]) for k in obs}
-    result.counters["tolerance"] = {
+    result.details["counters"]["wall_seconds"] = wall
+    achieved = {k: error_or_bound(result, k) / abs(result.values[k]) for k in obs}
+    result.details["counters"]["tolerance"] = {
         "requested": tol, "observables": list(obs), "achieved": achieved,
         "prediction": budget.as_dict(), "model": model.as_dict(),
         "pilot": dict(pilot_info, reused=reused),
         "time_step_bias": {k: floors[k] * step for k in obs}, "extensions": extensions,
         "seconds": wall if reused else wall + pilot_info["wall_seconds"]}
-    result.settings["tolerance"] = tol
+    result.details["settings"]["tolerance"] = tol
     missed = {k: v for k, v in achieved.items() if v > tol}
-    result.counters["tolerance"]["met"] = not missed
+    result.details["counters"]["tolerance"]["met"] = not missed
     if missed:
         import warnings
 
@@ -232,13 +233,6 @@ _PRIOR_K = 25.0         # where the theory gives no prior: K of gamma at mu = 10
 _SCARCE_SHARE, _SCARCE = 0.25, 0.85
 
 
-class _Prior:           # what model.prior_variance reads of a run, from the first-Sonine State
-    def __init__(self, mixture: Mixture, state):
-        self.mixture = mixture
-        self.values = state.values
-        self.species = [{k: sp[k] for k in ("T_over_T", *_TENSOR)} for sp in state.species]
-
-
 _TENSOR = ("P_xx", "P_yy", "P_zz", "P_xy")
 
 
@@ -255,12 +249,12 @@ def predicted_work(mixture: Mixture, flow: str, observables: Iterable[str], tole
     obs = tuple(observables)
     ks = []
     try:
-        prior = _Prior(mixture, theory.solve(mixture) if flow == "shear" else theory.cooling(mixture))
+        prior = theory.solve(mixture) if flow == "shear" else theory.cooling(mixture)
     except InputError:
         prior = None
     slow = relaxation_time(mixture, flow) or 1.0
     for k in obs:
-        var = prior_variance(k, prior) if prior is not None else None     # type: ignore[arg-type]
+        var = prior_variance(k, prior) if prior is not None else None
         if var:
             ks.append(2 * _PRIOR_TAU.get(k, 0.5) * (slow if k in _SLOW else 1.0) * var)
     x_min = min(mixture.x1, mixture.x2)

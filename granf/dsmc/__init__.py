@@ -11,7 +11,7 @@ The rooms of this package:
 * :mod:`.measured`: `RunSettings` (how a run steps, samples and averages),
   `MeasuredRun` (start, measure, extend, save, load) and `run`, the
   measured run in one call (to the steady state, the transient detected,
-  the steady part averaged), and its `DSMCResult`;
+  the steady part averaged), which answers with a :class:`granf.State`;
 * :mod:`.stepping`: stepping in chunks to the steady state;
 * :mod:`.record`: the samples of a run and where its loop stands;
 * :mod:`.reduced`: the reduced observables of the samples and their
@@ -29,12 +29,12 @@ v0 = sqrt(2 T (m1 + m2)/(m1 m2)). "Reduced time" s = integral of nu dt; one
 unit is about two collisions per particle.
 """
 
-from .measured import CLOSURE_START_OFFSET, STARTS, DSMCResult, MeasuredRun, RunSettings, resume, run, start_state
+from .measured import CLOSURE_START_OFFSET, STARTS, MeasuredRun, error_or_bound, RunSettings, resume, run, start_state
 from .state import (ENGINES, FLOW_CODES, MEASURE_ALL, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, GranfWarning, RandomStreams,
                     Simulation, check_composition, max_threads, species_counts)
 from .units import SimulationUnits
 
-__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "DSMCResult", "RunSettings", "MeasuredRun", "run",
+__all__ = ["RandomStreams", "Simulation", "SimulationUnits", "RunSettings", "MeasuredRun", "error_or_bound", "run",
            "resume", "start_state", "STARTS", "CLOSURE_START_OFFSET", "FLOW_CODES", "ENGINES", "PAIRS",
            "MEASURE_TENSOR", "MEASURE_ENERGY", "MEASURE_ALL", "max_threads", "species_counts", "check_composition",
            "GranfWarning"]

@@ -14,7 +14,7 @@ import math
 import os
 import time
 from collections.abc import Callable
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, replace
 from dataclasses import fields as dataclass_fields
 from typing import Any
 
@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import InputError, boolean, fraction, positive_finite, positive_int, writable_file
 from ..mixture import Mixture
+from ..state import Error, Species, State, species_key, tensor
 from ..vocabulary import DSMC_STARTS, MAX_TIME, SPECIES_FIELDS
 from .checkpoint import read as read_checkpoint
 from .checkpoint import write as write_checkpoint
@@ -33,7 +34,7 @@ from .state import EFFECTS, MEASURE_ENERGY, MEASURE_TENSOR, PAIRS, Simulation, c
 from .stepping import run_to_steady
 from .units import SimulationUnits
 
-__all__ = ["DSMCResult", "RunSettings", "MeasuredRun", "run", "resume"]
+__all__ = ["error_or_bound", "RunSettings", "MeasuredRun", "run", "resume"]
 
 # progress: True for a bar on stderr (as run_scene's progress=True), or a
 # callable, progress(reduced_time) after every chunk; None or False: quiet.
@@ -51,45 +52,50 @@ CLOSURE_START_OFFSET = 0.032 + 0.01
 _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star", "zeta_star")
 
 
-@dataclass
-class DSMCResult:
-    """Steady-state averages with standard errors, counters and time series."""
+_COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
+_DIAGNOSTICS = ("energy_balance", "energy_balance_1", "energy_balance_2")
 
-    mixture: Mixture
-    flow: str
-    values: dict[str, float]
-    errors: dict[str, float]
-    species: list[dict[str, float]]
-    counters: dict
-    settings: dict
-    time_series: dict[str, np.ndarray] | None = field(default=None, repr=False)
-    velocities: np.ndarray | None = field(default=None, repr=False)
-    units: SimulationUnits | None = field(default=None, repr=False)
-    distribution: dict | None = field(default=None, repr=False)
 
-    def __getitem__(self, key):
-        return self.values[key]
+def _state(mixture: Mixture, flow: str, values: dict, errors: dict, species: list, counters: dict, settings: dict,
+           time_series: dict | None, velocities: np.ndarray | None, units: SimulationUnits,
+           distribution: dict | None) -> State:
+    """A measured run as a granf.State: each value with its standard error.
 
-    def as_dict(self) -> dict:
-        """The JSON form: every value X with its standard error X_err. What
-        is not what it says is null: X and X_err for the quantities in
-        counters["unrelaxed"] (the starting state held), X_err for those in
-        counters["too_short_for"] (then X_err_lower_bound)."""
-        out: dict[str, object] = {"flow": self.flow, "mixture": self.mixture.as_dict()}
-        held, short = set(self.counters.get("unrelaxed", ())), set(self.counters.get("too_short_for", ()))
-        for k, v in self.values.items():
-            out[k] = None if k in held else v
-            out[k + "_err"] = None if k in held or k in short else self.errors[k]
-            if k in short and k not in held:
-                out[k + "_err_lower_bound"] = self.errors[k]
-        out["species"] = self.species
-        out["counters"] = self.counters
-        out["settings"] = self.settings
-        if self.time_series is not None:
-            out["time_series"] = {k: np.asarray(v).tolist() for k, v in self.time_series.items()}
-        if self.distribution is not None:
-            out["distribution"] = self.distribution
-        return out
+    A value the run did not measure is NaN (and left out of the JSON); one
+    that is its starting state held (counters["unrelaxed"]) is NaN, and
+    details["held"] maps it to the state it held; an error that is only a lower bound
+    (counters["too_short_for"]) is not in `errors` but in
+    details["error_lower_bounds"]. The shear energy balance, a check of the
+    run rather than an observable, is in details["diagnostics"] as
+    name -> (value, standard error). details also holds counters, settings, time_series,
+    velocities (keep_velocities), units and distribution."""
+    held = set(counters.get("unrelaxed", ()))
+    short = set(counters.get("too_short_for", ()))
+    nan = math.nan
+    v = {k: (nan if k in held else x) for k, x in values.items()}
+    errs = {k: Error(e, "statistical") for k, e in errors.items()
+            if k not in held and k not in short and k not in _DIAGNOSTICS}
+    records = []
+    for i, sp in enumerate(species, 1):
+        records.append(Species(sp.get("T_over_T", nan), sp.get("zeta", nan),
+                               tensor(*(sp.get(f"P_{c}", nan) for c in _COMPONENTS)), sp.get("a2")))
+        errs.update({species_key(i, k[:-4]): Error(e, "statistical") for k, e in sp.items() if k.endswith("_err")})
+    shear = flow == "shear"
+    details = {"counters": counters, "settings": settings, "time_series": time_series, "velocities": velocities,
+               "units": units, "distribution": distribution, "held": {k: values[k] for k in sorted(held)},
+               "error_lower_bounds": {k: errors[k] for k in sorted(short) if k not in held},
+               "diagnostics": {k: (values[k], errors[k]) for k in _DIAGNOSTICS if k in values}}
+    return State("dsmc", flow, mixture, v.get("gamma", nan), v.get("zeta_star", nan),
+                 tensor(*(v.get(f"P_{c}", nan) for c in _COMPONENTS)), (records[0], records[1]),
+                 a_star=v.get("a_star", nan) if shear else None, T_star=v.get("T_star", nan) if shear else None,
+                 errors=errs, details=details)
+
+
+def error_or_bound(state: State, name: str) -> float:
+    """A run's standard error of `name`, or, where the run was too short for
+    it (counters["too_short_for"]), its lower bound; NaN if neither."""
+    e = state.errors.get(name)
+    return e.value if e is not None else state.details.get("error_lower_bounds", {}).get(name, math.nan)
 
 
 def _starting_state(mixture: Mixture, flow: str, initial_temperature: float, start: str = "closure"):
@@ -311,7 +317,7 @@ class MeasuredRun:
         return not isinstance(self.sim, Simulation)
 
     def measure(self, *, progress: Progress = None, keep_velocities: bool = False,
-                checkpoint: str | os.PathLike | None = None, checkpoint_every: float = 5.0) -> DSMCResult:
+                checkpoint: str | os.PathLike | None = None, checkpoint_every: float = 5.0) -> State:
         """Step to the steady state, measure it, and return the result
         (counters["wall_seconds"]: since the run was started or last measured)."""
         if checkpoint is not None and (self.distributed or self.sim.engine != "fortran"):
@@ -323,11 +329,11 @@ class MeasuredRun:
         finally:
             if bar is not None:
                 bar.close()
-        result.counters["wall_seconds"] = time.perf_counter() - self._started
+        result.details["counters"]["wall_seconds"] = time.perf_counter() - self._started
         self._started = time.perf_counter()
         return result
 
-    def extend(self, measure_time: float, *, progress: Progress = None) -> DSMCResult:
+    def extend(self, measure_time: float, *, progress: Progress = None) -> State:
         """Continue until `measure_time` reduced times have been averaged after
         the transient, and measure again: the same result as a run asked for
         that measure_time from the start, up to where the transient is detected."""
@@ -366,8 +372,12 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
         *, settings: RunSettings | None = None, engine: str = "fortran", threads: int | None = None,
         keep_velocities: bool = False, progress: Progress = None, measure: dict | None = None,
         allow_coarse: bool = False, checkpoint: str | os.PathLike | None = None, checkpoint_every: float = 5.0,
-        client: Any = None, blocks: int | None = None, **fields: Any) -> DSMCResult:
+        client: Any = None, blocks: int | None = None, **fields: Any) -> State:
     """Run DSMC to its steady (shear) or self-similar (cooling) state and measure it.
+
+    The answer is a granf.State (method "dsmc") whose errors are standard
+    errors; what the run did, its settings, time series and velocities are
+    in its details (see _state), and counters below means details["counters"].
 
     settings: a RunSettings (how the run steps, samples and averages); its
     fields may also be given here as keywords (measure_time=200, ...), and
@@ -436,7 +446,7 @@ def run(mixture: Mixture, flow: str = "shear", particles: int = 10_000, replicas
 
 
 def resume(path: str | os.PathLike, *, progress: Progress = None, checkpoint: str | os.PathLike | None = None,
-           checkpoint_every: float = 5.0, keep_velocities: bool = False) -> DSMCResult:
+           checkpoint_every: float = 5.0, keep_velocities: bool = False) -> State:
     """Continue the measured run saved in `path` (by run(..., checkpoint=path))
     to exactly the values and errors the uninterrupted run gives. It keeps
     checkpointing to `checkpoint` (default: the same file)."""
@@ -564,5 +574,5 @@ def _measure(measured: MeasuredRun, *, progress, keep_velocities, checkpoint, ch
     if dist is not None:             # a2_i beside each species' other fields, with its standard error
         for sp, a2, err in zip(species, dist["a2"], dist["a2_err"]):
             sp["a2"], sp["a2_err"] = a2, err
-    return DSMCResult(mixture, flow, top_values, top_errors, species, counters, settings, ts,
-                      sim.velocities.copy() if keep_velocities else None, units, dist)
+    return _state(mixture, flow, top_values, top_errors, species, counters, settings, ts,
+                  sim.velocities.copy() if keep_velocities else None, units, dist)

@@ -42,35 +42,6 @@ def _closure(name: str):
     return solve
 
 
-def dsmc_state(result) -> State:
-    """A DSMC result as a State: each value with its standard error; a value
-    the run did not measure, or that is its starting state held
-    (counters["unrelaxed"]), is NaN, and an error that is only a lower bound
-    (counters["too_short_for"]) is left out."""
-    import math
-    from dataclasses import replace
-    held = set(result.counters.get("unrelaxed", ()))
-    short = set(result.counters.get("too_short_for", ()))
-    v = {k: (math.nan if k in held else x) for k, x in result.values.items()}
-    nan = math.nan
-    errors = {k: Error(e, "statistical") for k, e in result.errors.items() if k not in held and k not in short}
-    species = []
-    for i, sp in enumerate(result.species, 1):
-        P = tensor(*(sp.get(f"P_{c}", nan) for c in ("xx", "yy", "zz", "xy", "xz", "yz")))
-        species.append(Species(sp.get("T_over_T", nan), sp.get("zeta", nan), P, sp.get("a2")))
-        for k, e in sp.items():
-            if k.endswith("_err"):
-                errors[species_key(i, k[:-4])] = Error(e, "statistical")
-    P = tensor(*(v.get(f"P_{c}", nan) for c in ("xx", "yy", "zz", "xy", "xz", "yz")))
-    shear = result.flow == "shear"
-    state = State("dsmc", result.flow, result.mixture, v.get("gamma", nan), v.get("zeta_star", nan), P,
-                  tuple(species), a_star=v.get("a_star", nan) if shear else None,  # type: ignore[arg-type]
-                  T_star=v.get("T_star", nan) if shear else None,
-                  details={"counters": result.counters, "settings": result.settings, "result": result})
-    # the run's diagnostics (energy_balance) are not a State's values: their errors stay with the result
-    return replace(state, errors={k: e for k, e in errors.items() if k in state.values})
-
-
 def _dsmc_options() -> tuple[str, ...]:
     """granf.dsmc.run's options (its parameters and RunSettings' fields), and
     the two of a run sized to a tolerance."""
@@ -87,10 +58,10 @@ def _dsmc(m: Mixture, flow: str, **options) -> State:
     if tolerance is not None:
         from ..accuracy.sized import run_to_tolerance
         quantities = options.pop("quantities", ("P_xy",) if flow == "shear" else ("gamma",))
-        return dsmc_state(run_to_tolerance(m, tolerance, quantities, flow=flow, **options))
+        return run_to_tolerance(m, tolerance, quantities, flow=flow, **options)
     if "quantities" in options:
         raise InputError("quantities: only with tolerance (the quantities a run is sized for)")
-    return dsmc_state(dsmc.run(m, flow, **options))
+    return dsmc.run(m, flow, **options)
 
 
 register(Method("sonine", ("shear", "cooling"), "first Sonine with two temperatures (the paper's, Sec. III)",

@@ -150,8 +150,7 @@ def choose(mixture: Mixture, flow: str = "shear", tolerance: float = 0.01, quant
 
     state = get("dsmc").solve(mixture, flow, tolerance=tol, quantities=sized, seed=seed, threads=threads,
                               on_prediction=announce)
-    result = state.details["result"]
-    bias = result.counters.get("tolerance", {}).get("time_step_bias", {})
+    bias = state.details["counters"].get("tolerance", {}).get("time_step_bias", {})
     errors = dict(state.errors)
     for q in sized:    # the time-step bias its step was chosen for, added to the statistical error
         if q in errors:

@@ -35,14 +35,19 @@ def task_seed(scene_seed: int, key: str) -> int:
     return derived_seed(scene_seed, key)
 
 
+# The layout of a cached DSMC payload (scenes.tasks._payload): a cache of another layout is not read.
+PAYLOAD_FORMAT = 2
+
+
 def spec_hash(spec: dict) -> str:
     from .. import __version__
-    canonical = dumps({"granf": __version__, **spec}, sort_keys=True, separators=(",", ":"))
+    canonical = dumps({"granf": __version__, "payload": PAYLOAD_FORMAT, **spec}, sort_keys=True, separators=(",", ":"))
     return hashlib.sha256(canonical.encode()).hexdigest()
 
 
 # What every cached payload holds (scenes.tasks builds it).
-PAYLOAD_KEYS = frozenset({"values", "errors", "species", "counters", "settings", "time_series", "distribution"})
+PAYLOAD_KEYS = frozenset({"values", "errors", "error_lower_bounds", "held", "counters", "settings", "time_series",
+                          "distribution"})
 
 
 class TaskCache:

@@ -33,7 +33,7 @@ class SceneResult:
     time_series: list[dict] = field(default_factory=list)
     distributions: list[dict] = field(default_factory=list)
     outputs: list[str] = field(default_factory=list)
-    dsmc_results: dict = field(default_factory=dict, repr=False)   # task key -> granf.dsmc.DSMCResult
+    dsmc_results: dict = field(default_factory=dict, repr=False)   # task key -> the run's granf.State
     manifest: dict = field(default_factory=dict, repr=False)       # where and how long each task ran
 
     @property
@@ -168,20 +168,10 @@ def _dsmc_bar(bar, measure_time: float):
 
 
 def _dsmc_rows_values(payload: dict) -> tuple[dict, dict]:
-    """A task's values and errors as table columns; a value that is the
-    starting state held (counters' unrelaxed) and an error bar that is only
-    a lower bound (too_short_for) are left out, so their cells stay empty."""
-    held = set(payload["counters"].get("unrelaxed", ()))
-    short = set(payload["counters"].get("too_short_for", ()))
-    values = {k: v for k, v in payload["values"].items() if k not in held}
-    errors = {k: v for k, v in payload["errors"].items() if k not in held and k not in short}
-    for i, sp in enumerate(payload["species"], 1):
-        for k, v in sp.items():
-            if k.endswith("_err"):
-                errors[f"species{i}.{k[:-4]}"] = v
-            else:
-                values[f"species{i}.{k}"] = v
-    return values, errors
+    """A task's values and errors as table columns: a value that is the
+    starting state held and an error bar that is only a lower bound are not
+    in the payload's, so their cells stay empty."""
+    return dict(payload["values"]), dict(payload["errors"])
 
 
 def run_scene(scene: Scene, *, quick: bool = False, out: str | None = None, progress: bool = True,

@@ -1,5 +1,5 @@
 """A DSMC task of a plan as data: its specification (what a worker needs),
-the function that computes it anywhere, and its result back as a DSMCResult.
+the function that computes it anywhere, and its result back as a granf.State.
 
 A task travels as its specification (a few numbers) and comes back as its
 averages, errors and counters (and a time series or distribution only when
@@ -8,6 +8,7 @@ the scene asks for them): large arrays never travel.
 
 from __future__ import annotations
 
+import math
 import os
 import socket
 import sys
@@ -99,19 +100,32 @@ def _compute_dsmc(spec: dict, progress, client, threads) -> dict:
 
 
 def _payload(r, t0: float, client) -> dict:
-    ts = None if r.time_series is None else {k: np.asarray(v).tolist() for k, v in r.time_series.items()}
-    return {"values": r.values, "errors": r.errors, "species": r.species, "counters": r.counters,
-            "settings": r.settings, "time_series": ts, "distribution": r.distribution,
+    """A run's State as plain mappings (JSON for the cache and the cluster):
+    its measured values and their errors by flat name, the diagnostics among
+    the values, and the details that say what a number is."""
+    d = r.details
+    ts = None if d["time_series"] is None else {k: np.asarray(v).tolist() for k, v in d["time_series"].items()}
+    values = {k: v for k, v in r.values.items() if not (isinstance(v, float) and math.isnan(v))}
+    errors = {k: e.value for k, e in r.errors.items()}
+    for k, (v, e) in d["diagnostics"].items():
+        values[k], errors[k] = v, e
+    return {"values": values, "errors": errors,
+            "error_lower_bounds": d["error_lower_bounds"], "held": d["held"], "counters": d["counters"],
+            "settings": d["settings"], "time_series": ts, "distribution": d["distribution"],
             "seconds": time.perf_counter() - t0,
             "ran_on": "replica blocks on the cluster" if client is not None else _where()}
 
 
 def dsmc_result(spec: dict, payload: dict):
-    """The payload as a granf.dsmc.DSMCResult."""
-    from ..dsmc import DSMCResult
+    """The payload as the run's granf.State."""
+    from ..state import State
     mixture = mixture_of(spec["mixture"])
     ts = None if payload["time_series"] is None else {k: np.asarray(v) for k, v in payload["time_series"].items()}
     settings = dict(payload["settings"], scene_seed=spec["settings"]["scene_seed"])
-    return DSMCResult(mixture, spec["flow"], dict(payload["values"]), dict(payload["errors"]),
-                      [dict(s) for s in payload["species"]], dict(payload["counters"]), settings,
-                      ts, None, None, payload["distribution"])
+    diagnostics = {k: (v, payload["errors"][k]) for k, v in payload["values"].items()
+                   if k.startswith("energy_balance")}
+    details = {"counters": dict(payload["counters"]), "settings": settings, "time_series": ts, "velocities": None,
+               "units": None, "distribution": payload["distribution"], "held": dict(payload["held"]),
+               "error_lower_bounds": dict(payload["error_lower_bounds"]), "diagnostics": diagnostics}
+    errors = {k: e for k, e in payload["errors"].items() if k not in diagnostics}
+    return State.from_values("dsmc", spec["flow"], mixture, payload["values"], errors, details=details)
