@@ -11,10 +11,19 @@
 !> solvers reject it there.
 module granf_gaussian_pairs
   use granf_kinds, only: dp, pi
-  use granf_pair_integrands, only: tilted_covariance, tilted_integrands, n_keys, n_entries
+  use granf_pair_integrands, only: tilted_covariance, tilted_integrands, n_keys, n_entries, &
+                                   tilted_covariance_derivatives, tilted_integrands_derivatives, &
+                                   n_covariance_derivatives, n_integrand_derivatives, covariance_output, &
+                                   covariance_input, integrand_key, integrand_entry
   implicit none
   private
-  public :: pair_integrals, two_point_rule, scale_mixture_collisions, scale_mixture_residuals
+  public :: pair_integrals, two_point_rule, scale_mixture_collisions, scale_mixture_residuals, &
+            pair_integrals_jacobian, scale_mixture_jacobian
+
+  !> Where a2 is below this the Jacobian is taken at a2 = this: the two-point
+  !> rule's derivatives go as 1/sqrt(a2) and their terms cancel to about
+  !> 1e-16/sqrt(a2) (granf.theory.scale_mixture._A2_SHIFT, the same).
+  real(dp), parameter :: a2_shift = 1e-11_dp
 
 contains
 
@@ -110,5 +119,164 @@ contains
       R(o + 5) = th**2 * (z(9) * stream(5) - coll(5, sp))
     end do
   end subroutine scale_mixture_residuals
+
+  !> I[h] as pair_integrals, and its exact derivatives in the entries of s1
+  !> (d1(:, e)) and of s2 (d2(:, e)): the chain rule through the generated
+  !> derivatives of Lambda_u, det and the integrands at every node, the
+  !> rule's own scale c2 = 3/(2 tr Sg) included (the compiled path of
+  !> granf/theory/gaussian_pairs.py's pair_integrals_jacobian_of_components).
+  pure subroutine pair_integrals_jacobian(s1, s2, k, t, wt, out, d1, d2)
+    real(dp), intent(in) :: s1(4), s2(4), k, t(:), wt(:)
+    real(dp), intent(out) :: out(n_keys), d1(n_keys, 4), d2(n_keys, 4)
+    real(dp) :: c2, sg(4), dx(n_keys, 9)
+    real(dp), dimension(size(t)) :: u2, weight
+    real(dp) :: L(size(t), n_entries + 1), h(size(t), n_keys), D(size(t), n_covariance_derivatives), &
+                dh(size(t), n_integrand_derivatives), dL(size(t), n_entries + 1, 9), g(size(t), n_keys, 9)
+    integer :: c, m, x, e, n
+    n = size(t)
+    sg = s1 + s2
+    c2 = 1.5_dp / (sg(1) + sg(2) + sg(3))
+    u2 = 2 * c2 * t
+    call tilted_covariance(n, s1, sg, u2, L)
+    call tilted_integrands(n, L(:, 1:n_entries), k, h)
+    call tilted_covariance_derivatives(n, s1, sg, u2, D)
+    call tilted_integrands_derivatives(n, L(:, 1:n_entries), k, dh)
+    weight = wt * sqrt(c2 / L(:, n_entries + 1))
+    dL = 0.0_dp
+    do c = 1, n_covariance_derivatives
+      dL(:, covariance_output(c), covariance_input(c)) = D(:, c)
+    end do
+    ! d(h / sqrt(det))/dx * sqrt(det), at fixed c2, for x = s1's entries, sg's and the node 2u^2
+    do x = 1, 9
+      do m = 1, n_keys
+        g(:, m, x) = -0.5_dp * dL(:, n_entries + 1, x) / L(:, n_entries + 1) * h(:, m)
+      end do
+    end do
+    do c = 1, n_integrand_derivatives
+      m = integrand_key(c)
+      e = integrand_entry(c)
+      do x = 1, 9
+        g(:, m, x) = g(:, m, x) + dh(:, c) * dL(:, e, x)
+      end do
+    end do
+    do m = 1, n_keys
+      out(m) = sum(weight * h(:, m))
+      do x = 1, 8
+        dx(m, x) = sum(weight * g(:, m, x))
+      end do
+      dx(m, 9) = sum(weight * g(:, m, 9) * 2 * t) + 0.5_dp / c2 * out(m)   ! d/dc2: u2 = 2 c2 t, weight ~ sqrt(c2)
+    end do
+    do e = 1, 4                        ! sg = s1 + s2; c2 moves with its trace
+      d2(:, e) = dx(:, 4 + e)
+      if (e < 4) d2(:, e) = d2(:, e) - c2**2 / 1.5_dp * dx(:, 9)
+      d1(:, e) = dx(:, e) + d2(:, e)
+    end do
+    out = out * (2 / sqrt(pi))
+    d1 = d1 * (2 / sqrt(pi))
+    d2 = d2 * (2 / sqrt(pi))
+  end subroutine pair_integrals_jacobian
+
+  !> d/d a2 of two_point_rule's w, ea, eb (a2 > 0: singular at 0).
+  elemental subroutine two_point_rule_derivatives(a2, dw, dea, deb)
+    real(dp), intent(in) :: a2
+    real(dp), intent(out) :: dw, dea, deb
+    real(dp) :: r, dr, root, droot, eb
+    r = 4 * a2 / (1 - a2)
+    dr = 4 / (1 - a2)**2
+    root = sqrt(r * r + 4 * a2)
+    droot = (r * dr + 2) / root
+    eb = (r - root) / 2
+    dea = (dr + droot) / 2
+    deb = (dr - droot) / 2
+    dw = (eb * droot - deb * root) / root**2
+  end subroutine two_point_rule_derivatives
+
+  !> R (scale_mixture_residuals) and its exact Jacobian J(:, c) in every
+  !> unknown z(c) (log gamma's column through theta_i, with dtheta_i = its
+  !> derivative): the chain rule through the two-point rule, the populations'
+  !> covariances and pair_integrals_jacobian (the compiled path of
+  !> granf/theory/scale_mixture.py's residuals_and_jacobian; every a2 >= 0).
+  pure subroutine scale_mixture_jacobian(z, theta, dtheta, k, factor, t, wt, R, J)
+    real(dp), intent(in) :: z(10), theta(2), dtheta(2), k(2, 2), factor(2, 2), t(:), wt(:)
+    real(dp), intent(out) :: R(10), J(10, 10)
+    real(dp) :: share(2, 2), dshare(2, 2), e(2, 2), de(2, 2), base(4, 2), s(4, 2, 2), ds(4, 10, 2, 2)
+    real(dp) :: coll(n_keys, 2), dcoll(n_keys, 10, 2), I(n_keys), d1(n_keys, 4), d2(n_keys, 4), dI(n_keys, 10)
+    real(dp) :: wgt, dwgt(10), q, th, dth, mxx, myy, mxy, a2, stream(n_keys), dstream(n_keys, 5), pre(n_keys), &
+                dpre(n_keys)
+    real(dp), parameter :: dbase(4, 3) = reshape([1.0_dp, 0.0_dp, -1.0_dp, 0.0_dp, 0.0_dp, 1.0_dp, -1.0_dp, 0.0_dp, &
+                                                  0.0_dp, 0.0_dp, 0.0_dp, 1.0_dp], [4, 3])
+    integer :: sp, p, jj, qq, o, c, cols(5)
+    call scale_mixture_residuals(z, theta, k, factor, t, wt, R)
+    ds = 0.0_dp
+    do sp = 1, 2
+      a2 = max(z(6 + sp), a2_shift)
+      call two_point_rule(a2, share(1, sp), e(1, sp), e(2, sp))
+      call two_point_rule_derivatives(a2, dshare(1, sp), de(1, sp), de(2, sp))
+      share(2, sp) = 1 - share(1, sp)
+      dshare(2, sp) = -dshare(1, sp)
+      o = 3 * (sp - 1)
+      base(:, sp) = [1 + z(o + 1), 1 + z(o + 2), 1 - z(o + 1) - z(o + 2), z(o + 3)] / (2 * theta(sp))
+      do p = 1, 2
+        s(:, p, sp) = (1 + e(p, sp)) * base(:, sp)
+        do c = 1, 3
+          ds(:, o + c, p, sp) = (1 + e(p, sp)) * dbase(:, c) / (2 * theta(sp))
+        end do
+        ds(:, 6 + sp, p, sp) = de(p, sp) * base(:, sp)
+        ds(:, 10, p, sp) = -s(:, p, sp) * (dtheta(sp) / theta(sp))
+      end do
+    end do
+    coll = 0.0_dp
+    dcoll = 0.0_dp
+    do sp = 1, 2
+      do p = 1, 2
+        do jj = 1, 2
+          do qq = 1, 2
+            call pair_integrals_jacobian(s(:, p, sp), s(:, qq, jj), k(sp, jj), t, wt, I, d1, d2)
+            wgt = share(p, sp) * share(qq, jj) * factor(sp, jj)
+            dwgt = 0.0_dp
+            dwgt(6 + sp) = dwgt(6 + sp) + dshare(p, sp) * share(qq, jj) * factor(sp, jj)
+            dwgt(6 + jj) = dwgt(6 + jj) + share(p, sp) * dshare(qq, jj) * factor(sp, jj)
+            dI = matmul(d1, ds(:, :, p, sp)) + matmul(d2, ds(:, :, qq, jj))
+            coll(:, sp) = coll(:, sp) + wgt * I
+            do c = 1, 10
+              dcoll(:, c, sp) = dcoll(:, c, sp) + dwgt(c) * I + wgt * dI(:, c)
+            end do
+          end do
+        end do
+      end do
+    end do
+    do sp = 1, 2
+      th = theta(sp)
+      dth = dtheta(sp)
+      o = 3 * (sp - 1)
+      a2 = z(6 + sp)
+      q = 1 / (2 * th)
+      mxx = (1 + z(o + 1)) * q
+      myy = (1 + z(o + 2)) * q
+      mxy = z(o + 3) * q
+      stream = [2 * mxy, 0.0_dp, 0.0_dp, myy, 4 * (1 + a2) * mxy * (3 * q + 2 * mxx + 2 * myy)]
+      ! columns C_xx, C_yy, C_xy, a2, log gamma (M ~ 1/theta, <V^2 V_x V_y> ~ 1/theta^2)
+      dstream = 0.0_dp
+      dstream(5, 1) = 4 * (1 + a2) * mxy * 2 * q
+      dstream(4, 2) = q
+      dstream(5, 2) = 4 * (1 + a2) * mxy * 2 * q
+      dstream(1, 3) = 2 * q
+      dstream(5, 3) = 4 * (1 + a2) * q * (3 * q + 2 * mxx + 2 * myy)
+      dstream(5, 4) = stream(5) / (1 + a2)
+      dstream(:, 5) = [-stream(1), 0.0_dp, 0.0_dp, -stream(4), -2 * stream(5)] * (dth / th)
+      pre = [2 * th, 2 * th, 2 * th, 2 * th, th**2]
+      dpre = [2 * dth, 2 * dth, 2 * dth, 2 * dth, 2 * th * dth]
+      o = 5 * (sp - 1)
+      do c = 1, 10
+        J(o + 1:o + 5, c) = -pre * dcoll(:, c, sp)
+      end do
+      cols = [3 * (sp - 1) + 1, 3 * (sp - 1) + 2, 3 * (sp - 1) + 3, 6 + sp, 10]
+      do c = 1, 5
+        J(o + 1:o + 5, cols(c)) = J(o + 1:o + 5, cols(c)) + pre * z(9) * dstream(:, c)
+      end do
+      J(o + 1:o + 5, 10) = J(o + 1:o + 5, 10) + dpre * (z(9) * stream - coll(:, sp))
+      J(o + 1:o + 5, 9) = pre * stream
+    end do
+  end subroutine scale_mixture_jacobian
 
 end module granf_gaussian_pairs

@@ -72,7 +72,7 @@ def test_second_normal_stress_difference_has_the_simulated_sign(closure):
 SONINE_FAMILY = ("quadratic", "quadratic-a2", "quadratic-a2-strict")
 
 
-@pytest.mark.parametrize("closure", SONINE_FAMILY)
+@pytest.mark.parametrize("closure", CLOSURES)
 @pytest.mark.parametrize("mixture", [Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), Mixture(4.0, 0.3, 2.0, 0.6, 0.8, 0.7),
                                      Mixture.common_alpha(0.01, 100.0, 0.5, 0.9)])
 def test_the_generated_jacobian_is_the_derivative_in_every_unknown(closure, mixture):

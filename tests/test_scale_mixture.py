@@ -281,3 +281,89 @@ def test_the_compiled_residuals_are_numpys(curve):
     # a float and arrays mixed broadcast as in NumPy
     z[8] = 0.7
     assert np.max(np.abs(sm.residuals(lane, z) - sm.residuals(lane, z, compiled=False))) < 1e-14 * np.max(np.abs(want))
+
+
+@pytest.mark.parametrize("curve", [False, True])
+def test_the_compiled_jacobian_is_numpys(curve):
+    """residuals_and_jacobian's compiled chain rule (fortran/granf_gaussian_pairs.f90)
+    against its NumPy one at random unknowns with both a2 >= 1e-3 (below, the
+    two take the rule's derivatives at the same shifted a2 but cancel differently)."""
+    rng = np.random.default_rng(7)
+    shape = (2, 5)
+    lo, hi = (-0.4, -0.3, -0.6), (0.6, 0.2, 0.0)
+    z = [rng.uniform(lo[k % 3], hi[k % 3], shape) for k in range(6)]
+    z += [rng.uniform(1e-3, 0.4, shape), rng.uniform(1e-3, 0.4, shape), rng.uniform(0.2, 1.5, shape),
+          rng.uniform(-2, 2, shape)]
+    m = Mixture(4.0, 0.5, 2.0, 0.7, 0.8, 0.9)
+    alphas = np.linspace(0.5, 0.95, shape[-1])
+    lane = Lane(m, alphas, alphas[::-1], 0.6 + 0 * alphas) if curve else Lane(m, *m.alphas)
+    R, J = sm.residuals_and_jacobian(lane, z, log_gamma=True)
+    Rn, Jn = sm.residuals_and_jacobian(lane, z, log_gamma=True, compiled=False)
+    assert J.shape == Jn.shape == (10, 10) + shape
+    assert np.max(np.abs(R - Rn)) < 1e-14 * np.max(np.abs(Rn))
+    assert np.max(np.abs(J - Jn)) < 1e-13 * np.max(np.abs(Jn))
+
+
+def _richardson_columns(f, z):
+    """Every column of df/dz by central differences at h and h/2, extrapolated
+    (their own error about 1e-9 relative here)."""
+    cols = []
+    for k in range(z.size):
+        h = 1e-4 * max(abs(z[k]), 1e-2)
+
+        def at(x):
+            zz = z.copy()
+            zz[k] += x
+            return f(zz)
+        cols.append((4 * (at(h / 2) - at(-h / 2)) / h - (at(h) - at(-h)) / (2 * h)) / 3)
+    return np.array(cols).T
+
+
+@pytest.mark.parametrize("mixture", [Mixture.common_alpha(10, 1, 1, 0.75), Mixture(4.0, 0.3, 2.0, 0.6, 0.8, 0.7),
+                                     Mixture.common_alpha(0.01, 100, 0.5, 0.9)])
+def test_the_jacobian_is_the_derivative_on_both_sides_of_a2_zero(mixture):
+    """Every column of the exact Jacobian, the shear closure's and the cooling
+    state's, against Richardson-extrapolated differences: at the steady state
+    and with the a2's moved to (-, +), (-, -) (NumPy's complex continuation)
+    and to 1e-13 and 0 (the rule's derivatives taken at the shifted a2)."""
+    lane = Lane(mixture, *mixture.alphas)
+    root = np.array([*C._selected(mixture, NAME)[1]])
+    for a2 in (None, (-0.02, 0.01), (-0.01, -0.03), (1e-13, 0.02), (0.0, 0.05)):
+        z = root.copy()
+        if a2 is not None:
+            z[6], z[7] = a2
+        J = sm.residuals_and_jacobian(lane, z, log_gamma=True)[1]
+        want = _richardson_columns(lambda v: sm.residuals(lane, list(v)), z)
+        assert np.max(np.abs(J - want)) < 2e-8 * np.max(np.abs(want)), a2
+    for u in ((0.3, 0.05, 0.02), (0.1, -0.02, 0.03), (-0.2, -0.01, -0.04), (0.2, 0.0, 1e-13)):
+        u = np.array(u)
+        J = sm.cooling_jacobian(lane, *u)[1]
+        want = _richardson_columns(lambda v: np.array(sm.cooling_balances(lane, *v)) @ np.array(
+            [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, 0, 1]]), u)
+        assert np.max(np.abs(J - want)) < 2e-8 * np.max(np.abs(want)), u
+
+
+def test_the_growth_rate_is_the_exact_jacobians(monkeypatch):
+    """At the tracer point of the validity map (mu = 10, x_1 = 0.01, alpha =
+    0.75) the growth rate from the exact Jacobian agrees with one from
+    Richardson-extrapolated differences at a 20-fold smaller step to 1e-10;
+    central differences with steps of 1e-3 were 5e-7 off there."""
+    m = Mixture(10.0, 0.01, 1.0, 0.75, 0.75, 0.75)
+    lane = Lane(m, *m.alphas)
+    z = np.array([*C._selected(m, NAME)[1]])
+    exact = C.growth_rate(lane, NAME, z)
+    steps = 2.5e-4 * np.maximum(np.abs(z), 1e-3)
+    steps[9] = 2.5e-4 * (1 + abs(z[9]))
+
+    def central(scale):
+        J = np.empty((10, 10))
+        for k in range(10):
+            a, b = z.copy(), z.copy()
+            a[k] += scale * steps[k]
+            b[k] -= scale * steps[k]
+            J[:, k] = (sm.residuals(lane, list(a)) - sm.residuals(lane, list(b))) / (2 * scale * steps[k])
+        return J
+    reference = (4 * central(1.0) - central(2.0)) / 3
+    monkeypatch.setattr(sm, "stability_jacobian", lambda lane, z: reference)    # the same eigenvalues of it
+    want = C.growth_rate(lane, NAME, z)
+    assert exact == pytest.approx(want, rel=1e-10) and want < 0

@@ -16,6 +16,7 @@ import hashlib
 import json
 import sys
 import tempfile
+import textwrap
 from collections.abc import Callable, Sequence
 from functools import lru_cache
 from pathlib import Path
@@ -287,8 +288,13 @@ def render_gaussian_pairs() -> str:
     out = _header("theory/gaussian_pairs.py",
                   "Integrands of the exact collision integrals of two anisotropic Gaussians\n"
                   "(Eqs. G1-G2), derived in theory/gaussian_pairs.py.",
-                  "import numpy\n\n__all__ = [\"KEYS\", \"LAMBDA_ENTRIES\", \"tilted_covariance\", \"tilted_integrands\"]\n")
-    out += f"\nKEYS = {gp.KEYS!r}\nLAMBDA_ENTRIES = {gp.LAMBDA_ENTRIES!r}\n\n\n"
+                  "import numpy\n\n__all__ = [\"KEYS\", \"LAMBDA_ENTRIES\", \"COVARIANCE_DERIVATIVES\", "
+                  "\"INTEGRAND_DERIVATIVES\", \"tilted_covariance\", \"tilted_integrands\",\n"
+                  "           \"tilted_covariance_derivatives\", \"tilted_integrands_derivatives\"]\n")
+    out += f"\nKEYS = {gp.KEYS!r}\nLAMBDA_ENTRIES = {gp.LAMBDA_ENTRIES!r}\n"
+    # the (output, input) pairs the derivative functions return, in their order
+    out += f"COVARIANCE_DERIVATIVES = {tuple(gp.tilted_covariance_derivatives())!r}\n"
+    out += f"INTEGRAND_DERIVATIVES = {tuple(integrand_derivatives())!r}\n\n\n"
     out += function_source("tilted_covariance", [*gp.S1, *gp.SG, gp.U2], gp.tilted_covariance(),
                            "The entries L_ab of Lambda_u (Eq. G2) in the order of LAMBDA_ENTRIES, then\n"
                            "    det(I + 2u^2 Sg): S1 = (a_xx, a_yy, a_zz, a_xy), Sg = S1 + S2 likewise, u2 = 2u^2. (NumPy)\n    ",
@@ -296,6 +302,32 @@ def render_gaussian_pairs() -> str:
     out += "\n\n"
     horner = horner_integrands()
     out += function_source("tilted_integrands", args, horner, doc, flavour="numpy")
+    out += "\n\n"
+    out += function_source("tilted_covariance_derivatives", [*gp.S1, *gp.SG, gp.U2],
+                           {f"d_{o}_{x}": e for (o, x), e in gp.tilted_covariance_derivatives().items()},
+                           "tilted_covariance's nonzero partial derivatives, in COVARIANCE_DERIVATIVES'\n"
+                           "    (output, input) order. (NumPy)\n    ", flavour="numpy")
+    out += "\n\n"
+    out += function_source("tilted_integrands_derivatives", args,
+                           {f"d_{o}_{x}": e for (o, x), e in integrand_derivatives().items()},
+                           "tilted_integrands' nonzero partial derivatives in the entries L_ab, in\n"
+                           "    INTEGRAND_DERIVATIVES' (key, entry) order. (NumPy, broadcasting)\n    ", flavour="numpy")
+    return out
+
+
+@lru_cache(maxsize=None)
+def integrand_derivatives() -> dict[tuple[str, str], sp.Expr]:
+    """theory/gaussian_pairs.py's integrand derivatives nested in k,
+    c_0 + k (c_1 + k (c_2 + ...)): as cheap to evaluate after common
+    subexpressions as sympy's horner, which takes seconds more to form them."""
+    gp = gaussian_pairs
+    out = {}
+    for key, v in gp.tilted_integrands_derivatives().items():
+        coeffs = sp.Poly(v, gp.K).all_coeffs()         # highest power first
+        nested = coeffs[0]
+        for c in coeffs[1:]:
+            nested = c + gp.K * nested
+        out[key] = nested
     return out
 
 
@@ -329,6 +361,7 @@ def render_pair_integrands_f90() -> str:
     names = ", ".join(str(a) for a in args)
     covariance = gp.tilted_covariance()
     cov_declarations, cov_statements = fortran_statements(covariance, "L(i, {n})")
+    derivative_tables, derivative_routines = _pair_derivatives_f90(args)
     inputs = ", ".join(str(a) for a in (*gp.S1, *gp.SG))
     lines = [BANNER.format(source="theory/gaussian_pairs.py", version=sp.__version__).replace("#", "!", 1).rstrip(),
              "!> The tilted covariance Lambda_u of Eq. (G2) and the integrands E_u[P] of Eq. (G1),",
@@ -338,10 +371,13 @@ def render_pair_integrands_f90() -> str:
              "  use granf_kinds, only: dp, pi",
              "  implicit none",
              "  private",
-             "  public :: tilted_covariance, tilted_integrands, n_keys, n_entries",
+             "  public :: tilted_covariance, tilted_integrands, n_keys, n_entries, tilted_covariance_derivatives, &",
+             "            tilted_integrands_derivatives, n_covariance_derivatives, n_integrand_derivatives, &",
+             "            covariance_output, covariance_input, integrand_key, integrand_entry",
              "",
              f"  integer, parameter :: n_keys = {len(gp.KEYS)}        ! h = " + ", ".join(gp.KEYS),
              f"  integer, parameter :: n_entries = {len(args)}    ! L_ab of Lambda_u (Eq. G2), in the order of L below",
+             *derivative_tables,
              "",
              "contains",
              "",
@@ -370,8 +406,63 @@ def render_pair_integrands_f90() -> str:
     lines += ["    " + line for line in declarations] + ["    integer :: i", "    do i = 1, n"]
     lines += [f"      {a} = L(i, {n})" for n, a in enumerate(args, start=1)]
     lines += ["      " + line for line in statements] + ["    end do"]
-    lines += ["  end subroutine tilted_integrands", "", "end module granf_pair_integrands", ""]
+    lines += ["  end subroutine tilted_integrands", ""]
+    lines += derivative_routines
+    lines += ["end module granf_pair_integrands", ""]
     return "\n".join(lines)
+
+
+def _pair_derivatives_f90(entries) -> tuple[list[str], list[str]]:
+    """The Fortran of tilted_covariance_derivatives and
+    tilted_integrands_derivatives, with the tables that say which (output,
+    input) each column is: the compiled chain rule of the pair integrals'
+    Jacobian (fortran/granf_gaussian_pairs.f90)."""
+    gp = gaussian_pairs
+    cov = gp.tilted_covariance_derivatives()
+    outputs = list(gp.tilted_covariance())
+    inputs = [str(x) for x in gp.COVARIANCE_INPUTS]
+    integ = integrand_derivatives()
+    names = [str(a) for a in entries]
+
+    def table(name, values):
+        body = ", ".join(str(v) for v in values)
+        wrapped = textwrap.wrap(body, 100)
+        return [f"  integer, parameter :: {name}({len(values)}) = [ &"] + [
+            f"    {w}{' &' if k < len(wrapped) - 1 else ' ]'}" for k, w in enumerate(wrapped)]
+    cov_decl, cov_stmt = fortran_statements({f"d{k}": v for k, v in enumerate(cov.values())}, "D(i, {n})")
+    int_decl, int_stmt = fortran_statements({f"d{k}": v for k, v in enumerate(integ.values())}, "dh(i, {n})")
+    tables = [f"  !> The columns of tilted_covariance_derivatives: output (1-{len(outputs) - 1} the L of",
+              f"  !> tilted_covariance, {len(outputs)} det) and input (1-4 s1, 5-8 sg, 9 the node 2u^2).",
+              f"  integer, parameter :: n_covariance_derivatives = {len(cov)}"]
+    tables += table("covariance_output", [outputs.index(o) + 1 for o, _ in cov])
+    tables += table("covariance_input", [inputs.index(x) + 1 for _, x in cov])
+    tables += ["  !> The columns of tilted_integrands_derivatives: key (1-5) and entry of L (1-13).",
+               f"  integer, parameter :: n_integrand_derivatives = {len(integ)}"]
+    tables += table("integrand_key", [gp.KEYS.index(key) + 1 for key, _ in integ])
+    tables += table("integrand_entry", [names.index(e) + 1 for _, e in integ])
+    lines = ["  !> D(i, c): the c-th nonzero partial derivative of tilted_covariance's outputs at nodes(i)",
+              "  !> (covariance_output, covariance_input).",
+              "  pure subroutine tilted_covariance_derivatives(n, s1, sg, nodes, D)",
+              "    integer, intent(in) :: n",
+              "    real(dp), intent(in) :: s1(4), sg(4), nodes(n)",
+              "    real(dp), intent(out) :: D(n, n_covariance_derivatives)",
+              "    real(dp) :: " + ", ".join(inputs)]
+    lines += ["    " + line for line in cov_decl] + ["    integer :: i"]
+    lines += [f"    {a} = s1({n})" for n, a in enumerate(gp.S1, start=1)]
+    lines += [f"    {a} = sg({n})" for n, a in enumerate(gp.SG, start=1)]
+    lines += ["    do i = 1, n", f"      {gp.U2} = nodes(i)"]
+    lines += ["      " + line for line in cov_stmt] + ["    end do", "  end subroutine tilted_covariance_derivatives", ""]
+    lines += ["  !> dh(i, c): the c-th nonzero partial derivative of tilted_integrands at the point L(i, :)",
+              "  !> (integrand_key, integrand_entry).",
+              "  pure subroutine tilted_integrands_derivatives(n, L, k, dh)",
+              "    integer, intent(in) :: n",
+              "    real(dp), intent(in) :: L(n, n_entries), k",
+              "    real(dp), intent(out) :: dh(n, n_integrand_derivatives)",
+              "    real(dp) :: " + ", ".join(names)]
+    lines += ["    " + line for line in int_decl] + ["    integer :: i", "    do i = 1, n"]
+    lines += [f"      {a} = L(i, {n})" for n, a in enumerate(entries, start=1)]
+    lines += ["      " + line for line in int_stmt] + ["    end do", "  end subroutine tilted_integrands_derivatives", ""]
+    return tables, lines
 
 
 def _latex_sections():

@@ -149,3 +149,38 @@ def tilted_integrands() -> dict[str, sp.Expr]:
             raise ValueError(f"{key}: the collision rule enters through more than mu (1 + alpha)")
         out[key] = isserlis(_polynomial_part(e), Z, LAMBDA)
     return out
+
+
+COVARIANCE_INPUTS = (*S1, *SG, U2)
+
+
+@lru_cache(maxsize=None)
+def tilted_covariance_derivatives() -> dict[tuple[str, str], sp.Expr]:
+    """The nonzero partial derivatives of tilted_covariance()'s outputs (each
+    L_ab, then det) in each of COVARIANCE_INPUTS (S1's entries, Sg's, u2),
+    keyed (output, input), outputs in order and inputs in order within each:
+    the chain rule of the pair integrals' exact Jacobian
+    (granf.theory.gaussian_pairs.pair_integrals_jacobian_of_components)."""
+    out = {}
+    for name, expr in tilted_covariance().items():
+        for x in COVARIANCE_INPUTS:
+            d = sp.diff(expr, x)
+            if d != 0:
+                out[(name, str(x))] = d
+    return out
+
+
+@lru_cache(maxsize=None)
+def tilted_integrands_derivatives() -> dict[tuple[str, str], sp.Expr]:
+    """The nonzero partial derivatives of tilted_integrands() in each entry
+    of Lambda_u, keyed (key, entry) in KEYS' and LAMBDA_ENTRIES' order:
+    polynomials in the entries and k, as the integrands are."""
+    entries = [LAMBDA[a, b] for a, b in LAMBDA_ENTRIES]
+    out = {}
+    for key, expr in tilted_integrands().items():
+        poly = sp.Poly(expr, *entries, K)
+        for entry in entries:
+            d = poly.diff(entry)
+            if not d.is_zero:
+                out[(key, str(entry))] = d.as_expr()
+    return out

@@ -258,7 +258,7 @@ class ScaleMixtureClosure(Closure):
         return R, np.moveaxis(full, -1, 0)
 
     def stability_jacobian(self, lane: Lane, z: np.ndarray, jac: np.ndarray | None) -> np.ndarray:
-        """Central differences: the slow mode is O(1 - alpha)."""
+        """At z itself: Newton's last Jacobian is the chord's, from an earlier iterate."""
         return scale_mixture.stability_jacobian(lane, z)
 
     def fourth_moment(self, theta, cxx, cyy, cxy, a2):

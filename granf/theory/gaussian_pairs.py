@@ -22,9 +22,11 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .._gaussian_pairs import KEYS, LAMBDA_ENTRIES, tilted_covariance, tilted_integrands
+from .._gaussian_pairs import (COVARIANCE_DERIVATIVES, INTEGRAND_DERIVATIVES, KEYS, LAMBDA_ENTRIES, tilted_covariance,
+                               tilted_covariance_derivatives, tilted_integrands, tilted_integrands_derivatives)
 
-__all__ = ["KEYS", "NODES", "pair_integrals", "pair_integrals_of_components", "shear_covariance", "tangent_rule"]
+__all__ = ["KEYS", "NODES", "pair_integrals", "pair_integrals_of_components", "pair_integrals_jacobian_of_components",
+           "shear_covariance", "tangent_rule"]
 
 NODES = 14      # 1.5e-11 relative at C_xx = 0.78, the validity map's largest anisotropy (16: 3e-13)
 
@@ -84,3 +86,58 @@ def pair_integrals_of_components(s1: tuple, s2: tuple, k: ArrayLike, nodes: int 
     vals = tilted_integrands(*entries)
     shape = np.broadcast_shapes(weight.shape, *(np.shape(v) for v in vals))
     return 2 / math.sqrt(math.pi) * np.array([np.sum(np.broadcast_to(v * weight, shape), axis=-1) for v in vals])
+
+
+_ENTRIES = tuple(f"L{a}{b}" for a, b in LAMBDA_ENTRIES)
+_A_INPUTS, _G_INPUTS = ("a_xx", "a_yy", "a_zz", "a_xy"), ("g_xx", "g_yy", "g_zz", "g_xy")
+
+
+def pair_integrals_jacobian_of_components(s1: tuple, s2: tuple, k: ArrayLike,
+                                          nodes: int = NODES) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(I, dI/ds1, dI/ds2): pair_integrals_of_components' I, shape (5, ...),
+    and its exact derivatives in the entries (xx, yy, zz, xy) of S1 and of
+    S2, shape (5, 4, ...) each. The chain rule runs through the generated
+    derivatives of Lambda_u and det (tilted_covariance_derivatives) and of
+    the integrands (tilted_integrands_derivatives), at every node, the
+    rule's own scale c2 = 3/(2 tr Sg) included: the derivative of the
+    quadrature as computed, not of the integral it approximates. Complex
+    entries are taken as in pair_integrals_of_components (c2 then moves
+    with the trace as if it were real: the integral itself does not depend
+    on c2, so this changes the result by the rule's error alone)."""
+    k = np.asarray(k, dtype=float)[..., None]
+    a = [np.asarray(v)[..., None] for v in s1]
+    g = [np.asarray(x)[..., None] + np.asarray(y)[..., None] for x, y in zip(s1, s2)]
+    phi, w = _rule(nodes)
+    c2 = 1.5 / np.real(g[0] + g[1] + g[2])
+    t = np.tan(phi) ** 2
+    u2 = 2 * c2 * t
+    *L, det = tilted_covariance(*a, *g, u2)
+    weight = np.sqrt(c2) * (1 + t) * w / np.sqrt(det)
+    h = dict(zip(KEYS, tilted_integrands(*L, k)))
+    dh: dict[str, list] = {key: [] for key in KEYS}
+    for (key, entry), v in zip(INTEGRAND_DERIVATIVES, tilted_integrands_derivatives(*L, k)):
+        dh[key].append((entry, v))
+    dcov: dict[str, dict] = {}
+    for (out, x), v in zip(COVARIANCE_DERIVATIVES, tilted_covariance_derivatives(*a, *g, u2)):
+        dcov.setdefault(x, {})[out] = v
+    zero = 0.0 * weight
+
+    def along(x: str, scale=1.0):
+        """d(weight h)/dx at fixed c2, for every key, summed over the nodes."""
+        d = dcov.get(x, {})
+        ddet = d.get("det", zero) * scale
+        out = []
+        for key in KEYS:
+            dL = sum((v * d[e] for e, v in dh[key] if e in d), zero) * scale
+            out.append(np.sum(weight * (dL - 0.5 * ddet / det * h[key]), axis=-1))
+        return np.array(out)
+    # c2 enters through u2 = 2 c2 t (each node) and the weight's sqrt(c2)
+    d_c2 = along("u2", 2 * t) + np.array([np.sum(weight * h[key], axis=-1) for key in KEYS]) * (0.5 / c2[..., 0])
+    dc2_dtrace = -c2[..., 0] ** 2 / 1.5
+    d_a = [along(x) for x in _A_INPUTS]
+    d_g = [along(x) + (d_c2 * dc2_dtrace if x != "g_xy" else 0.0) for x in _G_INPUTS]
+    scale = 2 / math.sqrt(math.pi)
+    I = scale * np.array([np.sum(weight * h[key], axis=-1) for key in KEYS])
+    d1 = scale * np.stack([da + dg for da, dg in zip(d_a, d_g)], axis=1)
+    d2 = scale * np.stack(d_g, axis=1)
+    return I, d1, d2

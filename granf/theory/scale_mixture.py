@@ -41,13 +41,13 @@ import numpy as np
 
 from .._theory_kernel import granf_theory_api as _theory_api
 from .equations import Lane, kinematics
-from .gaussian_pairs import pair_integrals_of_components, tangent_rule
+from .gaussian_pairs import pair_integrals_jacobian_of_components, pair_integrals_of_components, tangent_rule
 from .unknowns import unknowns
 
 _U = unknowns("quadratic-a2")      # its unknowns, by name: C_1, C_2 (xx, yy, xy), a2_1, a2_2, a*, log gamma
 
-__all__ = ["NEAR_ELASTIC", "RESIDUALS", "too_near_elastic", "two_point_rule", "residuals", "residuals_and_jacobian", "stability_jacobian",
-           "cooling_balances", "cooling_state"]
+__all__ = ["NEAR_ELASTIC", "RESIDUALS", "too_near_elastic", "two_point_rule", "two_point_rule_derivatives", "residuals",
+           "residuals_and_jacobian", "stability_jacobian", "cooling_balances", "cooling_jacobian", "cooling_state"]
 
 # Within this of elastic (every pair; 1 - 1e-5 is evaluated) the closure is not evaluated. Its pair
 # integrals are O(1) sums whose balance is O(1 - alpha), so in floating point its equations keep
@@ -191,30 +191,146 @@ def residuals(lane: Lane, z, compiled: bool = True) -> np.ndarray:
     return R.reshape((10,) + shape)
 
 
-def residuals_and_jacobian(lane: Lane, z, log_gamma: bool = False) -> tuple[np.ndarray, np.ndarray]:
-    """R and dR/dz in every unknown but log gamma, shape (10, 9, ...), or with
-    `log_gamma` in every unknown, (10, 10, ...): forward differences in C,
-    a2 (and log gamma, the step of granf.theory.closures), batched into one
-    evaluation of the pair integrals; exact in a* (R is linear in it)."""
+def two_point_rule_derivatives(a2):
+    """d/d a2 of two_point_rule's (w, e_a, e_b), from the same closed forms.
+    Each is singular at a2 = 0 (the nodes move as sqrt(a2)); the sums over
+    the two populations they enter are not, so near 0 their terms cancel
+    and keep about 1e-16/sqrt(|a2|) relative (see residuals_and_jacobian)."""
+    a2 = np.asarray(a2)
+    r = 4 * a2 / (1 - a2)
+    dr = 4 / (1 - a2) ** 2
+    root = np.sqrt(r * r + 4 * a2)
+    droot = (r * dr + 2) / root
+    eb = (r - root) / 2
+    deb = (dr - droot) / 2
+    return (eb * droot - deb * root) / root**2, (dr + droot) / 2, deb
+
+
+# Where |a2| is below this, the Jacobian is taken at a2 = +-this: the terms of
+# two_point_rule_derivatives cancel to ~1e-16/sqrt(|a2|), and the Jacobian
+# moves by O(|a2|) across the shift, so both stay near 1e-11 relative.
+_A2_SHIFT = 1e-11
+
+
+def _collisions_jacobian(theta, dtheta, z, k, factor):
+    """coll_i (2, 5, n) as _collisions, and its exact derivatives in the
+    unknowns z (2, 5, 10, n): the chain rule through the two-point rule, the
+    populations' covariances S_ip = (1 + e_p)(I + C_i)/(2 theta_i) (theta_i
+    a function of log gamma, dtheta its derivative) and the pair integrals'
+    exact Jacobian (gaussian_pairs.pair_integrals_jacobian_of_components).
+    NumPy, complex where an a2 < 0 (the real part is returned)."""
+    n = z.shape[1]
+    a2 = np.stack([z[_U.a2(1)], z[_U.a2(2)]]).astype(float)
+    small = np.abs(a2) < _A2_SHIFT
+    a2 = np.where(small, np.where(a2 < 0, -_A2_SHIFT, _A2_SHIFT), a2)
+    if np.any(a2 < 0):
+        a2 = a2.astype(complex)
+    w, ea, eb = two_point_rule(a2)
+    dw, dea, deb = two_point_rule_derivatives(a2)
+    C = np.array([[z[k] for k in _U.c(1)], [z[k] for k in _U.c(2)]])          # (2, 3, n)
+    base = np.stack([1 + C[:, 0], 1 + C[:, 1], 1 - C[:, 0] - C[:, 1], C[:, 2]], axis=1) / (2 * theta[:, None])
+    dbase_dC = np.array([[1, 0, -1, 0], [0, 1, -1, 0], [0, 0, 0, 1]], dtype=float)  # (C_xx, C_yy, C_xy) x entries
+    e = np.stack([ea, eb], axis=1)                                           # (2 species, 2 populations, n)
+    de = np.stack([dea, deb], axis=1)
+    share = np.stack([w, 1 - w], axis=1)
+    dshare = np.stack([dw, -dw], axis=1)
+    S = (1 + e)[:, :, None] * base[:, None]                                  # (2, 2, 4, n)
+    dS = np.zeros((2, 2, 4, 10, n), dtype=S.dtype)
+    for i in (0, 1):
+        for col, d in zip(_U.c(i + 1), dbase_dC):
+            dS[i, :, :, col] = (1 + e[i])[:, None] * (d[:, None] / (2 * theta[i]))[None]
+        dS[i, :, :, _U.a2(i + 1)] = de[i][:, None] * base[i][None]
+        dS[i, :, :, _U.log_gamma] = -S[i] * (dtheta[i] / theta[i])
+    I, d1, d2 = pair_integrals_jacobian_of_components(tuple(S[_I, _P, c] for c in range(4)),
+                                                      tuple(S[_J, _Q, c] for c in range(4)), k[_I, _J])
+    # I (5, 16, n); d1, d2 (5, 4, 16, n); dS[_I, _P] (16, 4, 10, n)
+    dI = np.einsum("mepn,pezn->mzpn", d1, dS[_I, _P]) + np.einsum("mepn,pezn->mzpn", d2, dS[_J, _Q])
+    f = factor[_I, _J][:, None]
+    weight = share[_I, _P] * share[_J, _Q] * f                               # (16, n)
+    dweight = np.zeros((16, 10, n), dtype=weight.dtype)
+    for i in (0, 1):
+        col = _U.a2(i + 1)
+        dweight[:, col] += np.where(_I == i, 1, 0)[:, None] * dshare[_I, _P] * share[_J, _Q] * f
+        dweight[:, col] += np.where(_J == i, 1, 0)[:, None] * share[_I, _P] * dshare[_J, _Q] * f
+    dcoll = dweight[None] * I[:, :, None] + weight[None, :, None] * np.moveaxis(dI, 1, 2)   # (5, 16, 10, n)
+    coll = I * weight
+    return (np.real(np.stack([coll[:, :8].sum(axis=1), coll[:, 8:].sum(axis=1)])),
+            np.real(np.stack([dcoll[:, :8].sum(axis=1), dcoll[:, 8:].sum(axis=1)])))
+
+
+def _streaming_jacobian(theta, dtheta, cxx, cyy, cxy, a2):
+    """_streaming's derivatives in (C_xx, C_yy, C_xy, a2, log gamma) of one
+    species: (5 components, 5, n). M = (I + C)/(2 theta) is linear in C and
+    goes as 1/theta; <V^2 V_x V_y> as 1/theta^2."""
+    s = _streaming(theta, cxx, cyy, cxy, a2)
+    q = 1 / (2 * theta)
+    mxx, myy, mxy = (1 + cxx) * q, (1 + cyy) * q, cxy * q
+    zero = 0.0 * mxx
+    v4 = 4 * (1 + a2)
+    d_cxx = np.stack([zero, zero, zero, zero, v4 * mxy * 2 * q])
+    d_cyy = np.stack([zero, zero, zero, q, v4 * mxy * 2 * q])
+    d_cxy = np.stack([2 * q, zero, zero, zero, v4 * q * (3 * q + 2 * mxx + 2 * myy)])
+    d_a2 = np.stack([zero, zero, zero, zero, s[4] / (1 + a2)])
+    d_lg = np.stack([-s[0], zero, zero, -s[3], -2 * s[4]]) * (dtheta / theta)
+    return s, np.stack([d_cxx, d_cyy, d_cxy, d_a2, d_lg], axis=1)
+
+
+def _compiled_jacobian(z, theta, dtheta, k, factor):
+    """R (10, n) and J (10, 10, n), compiled (fortran/granf_gaussian_pairs.f90;
+    every a2 >= 0): k (2, 2, n) or (2, 2, 1) for all."""
+    t, wt = tangent_rule()
+    return _theory_api.scale_mixture_jacobian(z, np.stack([theta, dtheta], axis=1), k, factor, np.stack([t, wt], axis=1))
+
+
+def _numpy_jacobian(z, theta, dtheta, k, factor):
+    """J (10, 10, n), NumPy's path (the continuation to a2 < 0 included)."""
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):   # a wild iterate: NaN, rejected
+        coll, dcoll = _collisions_jacobian(theta, dtheta, z, k, factor)
+    J = np.zeros((10, 10, z.shape[1]))
+    a_star = z[_U.a_star]
+    for i in (0, 1):
+        th, dth = theta[i], dtheta[i]
+        cols = [*_U.c(i + 1), _U.a2(i + 1), _U.log_gamma]
+        stream, dstream = _streaming_jacobian(th, dth, *(z[c] for c in _U.c(i + 1)), z[_U.a2(i + 1)])
+        pre = np.stack([2 * th] * 4 + [th**2])
+        dpre = np.stack([2 * dth] * 4 + [2 * th * dth])
+        rows = slice(5 * i, 5 * i + 5)
+        J[rows] = -pre[:, None] * dcoll[i]
+        for c, col in enumerate(cols):
+            J[rows, col] += pre * a_star * dstream[:, c]
+        J[rows, _U.log_gamma] += dpre * (a_star * stream - coll[i])
+        J[rows, _U.a_star] = pre * stream
+    return J
+
+
+def residuals_and_jacobian(lane: Lane, z, log_gamma: bool = False,
+                           compiled: bool = True) -> tuple[np.ndarray, np.ndarray]:
+    """R and its exact dR/dz in every unknown but log gamma, shape (10, 9, ...),
+    or with `log_gamma` in every unknown, (10, 10, ...): the chain rule of
+    _collisions_jacobian and _streaming_jacobian, no differences; compiled
+    where both a2 >= 0 (unless `compiled=False`), as residuals is."""
     z = np.array([np.asarray(v, dtype=float) for v in z])            # (10, ...)
-    moved = [*_U.c(1), *_U.c(2), _U.a2(1), _U.a2(2)]                # C and a2; R is linear in a*
-    steps = [1e-7 * np.maximum(np.abs(z[k]), 1e-3) for k in moved]    # a2 >= 0: a forward step stays inside
-    if log_gamma:
-        steps.append(1e-7 * (1.0 + np.abs(z[_U.log_gamma])))
-        moved.append(_U.log_gamma)
-    batch = np.repeat(z[:, None], len(moved) + 1, axis=1)            # (10, 1 + steps, ...): the point, then each step
-    for col, (k, h) in enumerate(zip(moved, steps)):
-        batch[k, col + 1] += h
-    R = residuals(lane, list(batch))
-    jac = np.empty((10, 10 if log_gamma else 9) + z.shape[1:])
-    for col, (k, h) in enumerate(zip(moved, steps)):
-        jac[:, k] = (R[:, col + 1] - R[:, 0]) / h
-    _, _, th1, th2, _, _ = kinematics(lane, z[_U.log_gamma], False)
-    for i, th in ((0, th1), (1, th2)):
-        cxx, cyy, cxy = (z[k] for k in _U.c(i + 1))
-        stream = _streaming(th, cxx, cyy, cxy, z[_U.a2(i + 1)])
-        jac[5 * i:5 * i + 5, _U.a_star] = np.stack([2 * th] * 4 + [th**2]) * stream
-    return R[:, 0], jac
+    shape = z.shape[1:]
+    Z = z.reshape(10, -1)
+    g1, g2, th1, th2, _, _ = kinematics(lane, Z[_U.log_gamma], False)
+    m = lane.m
+    theta = np.array([th1, th2])
+    dtheta = np.array([-th1 * m.x2 * g2, th2 * m.x1 * g1])                # d theta_i / d log gamma
+    k, factor = _constants(lane)
+    k = k.reshape(2, 2, 1) if k.ndim == 2 else _k_at(k, shape).reshape(2, 2, -1)
+    continued = (Z[_U.a2(1)] < 0) | (Z[_U.a2(2)] < 0) if compiled else np.ones(Z.shape[1], bool)
+    R = np.empty_like(Z)
+    J = np.empty((10, 10, Z.shape[1]))
+    if not continued.all():
+        kp = k if k.shape[-1] == 1 else k[..., ~continued]
+        R[:, ~continued], J[..., ~continued] = _compiled_jacobian(Z[:, ~continued], theta[:, ~continued],
+                                                                  dtheta[:, ~continued], kp, factor)
+    if continued.any():
+        kp = np.broadcast_to(k if k.shape[-1] == 1 else k[..., continued], (2, 2, int(continued.sum())))
+        R[:, continued] = _numpy_residuals(Z[:, continued], theta[:, continued], kp, factor)
+        J[..., continued] = _numpy_jacobian(Z[:, continued], theta[:, continued], dtheta[:, continued], kp, factor)
+    J = J.reshape((10, 10) + shape)
+    return R.reshape((10,) + shape), (J if log_gamma else J[:, :9])
 
 
 # --- homogeneous cooling (C = 0) -------------------------------------------------------
@@ -260,12 +376,72 @@ def cooling_balances(lane: Lane, lg: float, a2_1: float, a2_2: float) -> tuple[f
     return out[0][0], out[1][0], out[0][1], out[1][1]
 
 
+def cooling_jacobian(lane: Lane, lg: float, a2_1: float, a2_2: float) -> tuple[np.ndarray, np.ndarray]:
+    """F = (zeta_1* - zeta_2*, R_1,4, R_2,4) of cooling_balances and its exact
+    Jacobian in u = (log gamma, a2_1, a2_2): the chain rule through the
+    two-point rule, the populations' temperatures theta_i/(1 + e_p) and the
+    isotropic pair's generated theta-derivatives (pair_unlike_dtheta).
+    Where |a2_i| < _A2_SHIFT the Jacobian is taken at +-_A2_SHIFT (as in
+    _collisions_jacobian)."""
+    from .._closures import UNLIKE_NAMES, pair_unlike, pair_unlike_dtheta
+    m = lane.m
+    a11, a22, a12 = lane.coefficient_args[6:]
+    g1, g2, th1, th2, _, _ = kinematics(lane, lg, True)
+    theta = (th1, th2)
+    dtheta = (-th1 * m.x2 * g2, th2 * m.x1 * g1)
+    a2 = (a2_1, a2_2)
+    pops, dpops = [], []          # per species: (w, t) of each population; (dw/da2, dt/dlg, dt/da2)
+    for th, dth, x in zip(theta, dtheta, a2):
+        xs = x if abs(x) >= _A2_SHIFT else math.copysign(_A2_SHIFT, x)
+        w, ea, eb = (complex(v) for v in two_point_rule(complex(xs)))
+        dw, dea, deb = (complex(v) for v in two_point_rule_derivatives(complex(xs)))
+        pops.append([(w, th / (1 + ea)), (1 - w, th / (1 + eb))])
+        dpops.append([(dw, dth / (1 + ea), -th * dea / (1 + ea) ** 2),
+                      (-dw, dth / (1 + eb), -th * deb / (1 + eb) ** 2)])
+    i2, i4 = UNLIKE_NAMES.index("I2_one"), UNLIKE_NAMES.index("I4_one")
+    n = len(UNLIKE_NAMES)
+    mu = ((0.5, m.mu21), (m.mu12, 0.5))
+    alpha = ((a11, a12), (a12, a22))
+    size = ((m.sigma11_over_sigma12, 1.0), (1.0, m.sigma22_over_sigma12))
+    zeta, dzeta, r4, dr4 = [], [], [], []
+    for i in (0, 1):
+        e2, e4 = 0j, 0j
+        de2, de4 = np.zeros(3, complex), np.zeros(3, complex)     # d/d (lg, a2_1, a2_2)
+        for j in (0, 1):
+            f = (m.x1, m.x2)[j] * size[i][j] ** 2 / _ROOT_PI
+            for (wp, tp), (dwp, dtp_lg, dtp_a2) in zip(pops[i], dpops[i]):
+                for (wq, tq), (dwq, dtq_lg, dtq_a2) in zip(pops[j], dpops[j]):
+                    c = pair_unlike(np.complex128(tp), np.complex128(tq), mu[i][j], alpha[i][j])
+                    d = pair_unlike_dtheta(np.complex128(tp), np.complex128(tq), mu[i][j], alpha[i][j])
+                    for out, idx in ((0, i2), (1, i4)):
+                        ci, di, dj = c[idx], d[idx], d[n + idx]
+                        grad = np.zeros(3, complex)
+                        grad[0] = wp * wq * (di * dtp_lg + dj * dtq_lg)
+                        grad[1 + i] += dwp * wq * ci + wp * wq * di * dtp_a2
+                        grad[1 + j] += wp * dwq * ci + wp * wq * dj * dtq_a2
+                        if out == 0:
+                            e2 += f * wp * wq * ci
+                            de2 += f * grad
+                        else:
+                            e4 += f * wp * wq * ci
+                            de4 += f * grad
+        th, dth = theta[i], dtheta[i]
+        z_i = -2 * th * e2.real
+        dz_i = -2 * (np.array([dth, 0.0, 0.0]) * e2.real + th * de2.real)
+        r = 7.5 * z_i * (1 + a2[i]) + th**2 * e4.real           # 2 zeta (1 + a2) 15/(4 theta^2) theta^2
+        dr = 7.5 * dz_i * (1 + a2[i]) + np.array([2 * th * dth * e4.real, 0.0, 0.0]) + th**2 * de4.real
+        dr[1 + i] += 7.5 * z_i
+        zeta.append(z_i), dzeta.append(dz_i), r4.append(r), dr4.append(dr)
+    F = np.array([zeta[0] - zeta[1], r4[0], r4[1]])
+    return F, np.array([dzeta[0] - dzeta[1], dr4[0], dr4[1]])
+
+
 def cooling_state(lane: Lane, start: tuple[float, float, float], tol: float = 1e-13,
                   iterations: int = 40) -> tuple[np.ndarray, bool]:
     """The homogeneous cooling state: zeta_1* = zeta_2* and R_1,4 = R_2,4 = 0
-    in u = (log gamma, a2_1, a2_2), by Newton's method with a forward-
-    difference Jacobian from `start` (quadratic-a2's state, the same to first
-    order in a2). Returns (u, converged)."""
+    in u = (log gamma, a2_1, a2_2), by Newton's method with the exact
+    Jacobian (cooling_jacobian) from `start` (quadratic-a2's state, the same
+    to first order in a2). Returns (u, converged)."""
     def F(u):
         z1, z2, r1, r2 = cooling_balances(lane, *u)
         return np.array([z1 - z2, r1, r2])
@@ -273,12 +449,7 @@ def cooling_state(lane: Lane, start: tuple[float, float, float], tol: float = 1e
     final = False
     for _ in range(iterations):
         R = F(u)
-        J = np.empty((3, 3))
-        for k in range(3):
-            v = u.copy()
-            h = 1e-7 * max(abs(u[k]), 1e-3)
-            v[k] += h
-            J[:, k] = (F(v) - R) / h
+        J = cooling_jacobian(lane, *u)[1]
         try:
             step = np.linalg.solve(J, -R)
         except np.linalg.LinAlgError:
@@ -293,19 +464,8 @@ def cooling_state(lane: Lane, start: tuple[float, float, float], tol: float = 1e
     return u, False
 
 
-def stability_jacobian(lane: Lane, z, relative: float = 1e-3) -> np.ndarray:
-    """dR/dz (10 x 10) by central differences, batched, for the linear
-    stability (closures.growth_rate). Newton's forward differences (steps of
-    1e-7) carry the residuals' round-off, 1e-16 absolute, divided by the
-    step: near elastic that is the size of the slow mode itself (-zeta*,
-    O(1 - alpha)). Steps of 1e-3 (relative, with Newton's floors) leave
-    1e-6 of truncation instead: the slow mode to 1% at 1 - alpha = 1e-6."""
-    z = np.asarray(z, dtype=float)
-    steps = relative * np.maximum(np.abs(z), 1e-3)
-    steps[_U.log_gamma] = relative * (1.0 + abs(z[_U.log_gamma]))
-    batch = np.repeat(z[:, None], 20, axis=1)
-    for k in range(10):
-        batch[k, 2 * k] += steps[k]
-        batch[k, 2 * k + 1] -= steps[k]
-    R = residuals(lane, list(batch))
-    return (R[:, 0::2] - R[:, 1::2]) / (2 * steps)
+def stability_jacobian(lane: Lane, z) -> np.ndarray:
+    """dR/dz (10 x 10) at one point, exact (residuals_and_jacobian), for the
+    linear stability (closures.growth_rate): near elastic the slow mode is
+    O(1 - alpha), which differences of R, with its round-off, would blur."""
+    return residuals_and_jacobian(lane, np.asarray(z, dtype=float), log_gamma=True)[1]
