@@ -1,13 +1,13 @@
 """The built-in methods: first Sonine with two temperatures (the paper's) and
-with one, the closures beyond it, and DSMC. Each is a small function from
-the solver's own result to a :class:`granf.state.State`; the solvers are
-imported when first called."""
+with one, the closures beyond it, and DSMC. Each is a small function that
+checks its options and calls its solver, which answers with a
+:class:`granf.state.State`; the solvers are imported when first called."""
 
 from __future__ import annotations
 
 from ..errors import InputError
 from ..mixture import Mixture
-from ..state import Error, Species, State, species_key, tensor
+from ..state import State
 from . import Method, register
 
 __all__ = ["BEST"]
