@@ -105,20 +105,22 @@ def pair_integrals_jacobian_of_components(s1: tuple, s2: tuple, k: ArrayLike,
     with the trace as if it were real: the integral itself does not depend
     on c2, so this changes the result by the rule's error alone)."""
     k = np.asarray(k, dtype=float)[..., None]
-    a = [np.asarray(v)[..., None] for v in s1]
-    g = [np.asarray(x)[..., None] + np.asarray(y)[..., None] for x, y in zip(s1, s2)]
+    axx, ayy, azz, axy = (np.asarray(v)[..., None] for v in s1)
+    gxx, gyy, gzz, gxy = (np.asarray(x)[..., None] + np.asarray(y)[..., None] for x, y in zip(s1, s2))
     phi, w = _rule(nodes)
-    c2 = 1.5 / np.real(g[0] + g[1] + g[2])
+    c2 = 1.5 / np.real(gxx + gyy + gzz)
     t = np.tan(phi) ** 2
     u2 = 2 * c2 * t
-    *L, det = tilted_covariance(*a, *g, u2)
+    *L, det = tilted_covariance(axx, ayy, azz, axy, gxx, gyy, gzz, gxy, u2)
     weight = np.sqrt(c2) * (1 + t) * w / np.sqrt(det)
-    h = dict(zip(KEYS, tilted_integrands(*L, k)))
+    point = [*L, k]
+    h = dict(zip(KEYS, tilted_integrands(*point)))
     dh: dict[str, list] = {key: [] for key in KEYS}
-    for (key, entry), v in zip(INTEGRAND_DERIVATIVES, tilted_integrands_derivatives(*L, k)):
+    for (key, entry), v in zip(INTEGRAND_DERIVATIVES, tilted_integrands_derivatives(*point)):
         dh[key].append((entry, v))
     dcov: dict[str, dict] = {}
-    for (out, x), v in zip(COVARIANCE_DERIVATIVES, tilted_covariance_derivatives(*a, *g, u2)):
+    for (out, x), v in zip(COVARIANCE_DERIVATIVES,
+                           tilted_covariance_derivatives(axx, ayy, azz, axy, gxx, gyy, gzz, gxy, u2)):
         dcov.setdefault(x, {})[out] = v
     zero = 0.0 * weight
 

@@ -431,7 +431,10 @@ def cooling_jacobian(lane: Lane, lg: float, a2_1: float, a2_2: float) -> tuple[n
         r = 7.5 * z_i * (1 + a2[i]) + th**2 * e4.real           # 2 zeta (1 + a2) 15/(4 theta^2) theta^2
         dr = 7.5 * dz_i * (1 + a2[i]) + np.array([2 * th * dth * e4.real, 0.0, 0.0]) + th**2 * de4.real
         dr[1 + i] += 7.5 * z_i
-        zeta.append(z_i), dzeta.append(dz_i), r4.append(r), dr4.append(dr)
+        zeta.append(z_i)
+        dzeta.append(dz_i)
+        r4.append(r)
+        dr4.append(dr)
     F = np.array([zeta[0] - zeta[1], r4[0], r4[1]])
     return F, np.array([dzeta[0] - dzeta[1], dr4[0], dr4[1]])
 
