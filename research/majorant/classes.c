@@ -230,8 +230,14 @@ static inline int class_at(long q) {     /* the class holding slot q */
     return c;
 }
 
+static inline int class_count(double sp2) {   /* the class of sp2, without a branch: edges below it */
+    int c = 0;
+    for (int j = 0; j < K - 1; j++) c += sp2 > edge2[j];
+    return c;
+}
+
 static inline long seg_move(long p, int from, double sp2) {   /* the slot the particle at p moves to */
-    int c = class_of(sp2, from);
+    int c = class_count(sp2);
     if (c == from) return p;
     while (cnt[c] == cap[c]) c++;
     if (c == from) return p;
