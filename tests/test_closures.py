@@ -69,9 +69,6 @@ def test_second_normal_stress_difference_has_the_simulated_sign(closure):
     assert c.P_xx + c.P_yy + c.P_zz == pytest.approx(3.0, rel=1e-13)
 
 
-SONINE_FAMILY = ("quadratic", "quadratic-a2", "quadratic-a2-strict")
-
-
 @pytest.mark.parametrize("closure", CLOSURES)
 @pytest.mark.parametrize("mixture", [Mixture.common_alpha(10.0, 1.0, 1.0, 0.75), Mixture(4.0, 0.3, 2.0, 0.6, 0.8, 0.7),
                                      Mixture.common_alpha(0.01, 100.0, 0.5, 0.9)])
