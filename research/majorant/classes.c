@@ -60,11 +60,12 @@ static inline void scatter(double *a, double *c, double gx, double gy, double gz
 
 enum { B = 64 };
 
-static void pair_scheme(long n, long want, uint64_t sd) {
+static void pair_scheme(long n, long want, uint64_t sd, int raise) {
     seed(sd);
     double *v = malloc(3 * n * sizeof *v);
     maxwellian(v, n);
-    const double gmax = 5 * sqrt(2.0), gmax2 = gmax * gmax;
+    double gmax = 5 * sqrt(2.0), gmax2 = gmax * gmax;
+    double sum_gmax = 0;                 /* with `raise`, the bound moves: time is the sum of 1/rate */
     long pick[2][B], collisions = 0, candidates = 0;
     double g2b[B], t0 = now();
     while (collisions < want) {
@@ -85,15 +86,18 @@ static void pair_scheme(long n, long want, uint64_t sd) {
             double *a = v + 3 * pick[0][b], *c = v + 3 * pick[1][b];
             double gx = a[0] - c[0], gy = a[1] - c[1], gz = a[2] - c[2];
             double g2 = changed ? gx * gx + gy * gy + gz * gz : g2b[b], u = unit();
-            if (u * u * gmax2 >= g2) continue;
+            sum_gmax += 1 / gmax;
+            if (raise && g2 > gmax2) { gmax = sqrt(g2); gmax2 = g2; }   /* the kernel's rule: raised, accepted */
+            else if (u * u * gmax2 >= g2) continue;
             scatter(a, c, gx, gy, gz, g2);
             collisions++;
             changed = 1;
         }
         candidates += B;
     }
-    double sec = now() - t0, time = candidates / (0.5 * n * (n - 1.0) * gmax);
-    printf("pair     acceptance %.3f  %.1f ns/collision  collisions per unit time / (N(N-1)/2 <|g|>) %.5f\n",
+    double sec = now() - t0, time = sum_gmax / (0.5 * n * (n - 1.0));
+    printf(raise ? "kernel   acceptance %.3f  %.1f ns/collision  collisions per unit time / (N(N-1)/2 <|g|>) %.5f  (the largest |g| seen)\n"
+                 : "pair     acceptance %.3f  %.1f ns/collision  collisions per unit time / (N(N-1)/2 <|g|>) %.5f\n",
            (double)collisions / candidates, 1e9 * sec / collisions, collisions / time / (0.5 * n * (n - 1.0) * 4 / sqrt(M_PI)));
     free(v);
 }
@@ -327,14 +331,109 @@ static void segment_scheme(long n, long want, uint64_t sd, double ratio) {
     free(v); free(c0); free(sv);
 }
 
+
+/* Scheme "tail": one bound B for all pairs, as the single-bound loop, but B
+ * below the largest |g| (a few thermal widths) and exact all the same: a
+ * pair with |g| > B needs the extra rate |g| - B, and since |g| <= |V_k| +
+ * |V_l| that is at most (|V_k| - B/2)+ + (|V_l| - B/2)+. The particles faster
+ * than B/2 (a few percent) are kept in a list F as collisions move them; a
+ * second, Poisson stream of candidates (k uniform in F, l uniform) at rate
+ * X |F| (N - 1) per unit time (X a bound on |V| - B/2, here 12 - B/2) is
+ * accepted with (|g| - B)+ / (X [k in F] + X [l in F]), and the main stream
+ * with min(1, |g| / B). Its clock is redrawn whenever |F| changes. */
+static int32_t *fpos; static int32_t *flist; static long fcount;
+
+static inline void f_update(int32_t k, const double *v, double h2, int in) {   /* in: faster than B/2 before */
+    double sp2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    int want = sp2 > h2;
+    if (in == want) return;
+    if (want) { fpos[k] = (int32_t)fcount; flist[fcount++] = k; }
+    else { int32_t m = flist[--fcount]; flist[fpos[k]] = m; fpos[m] = fpos[k]; fpos[k] = -1; }
+}
+
+static void tail_scheme(long n, long want, uint64_t sd, double widths) {
+    seed(sd);
+    double *v = malloc(3 * n * sizeof *v);
+    maxwellian(v, n);
+    const double Bm = widths * sqrt(2.0), B2 = Bm * Bm, h = Bm / 2, h2 = h * h, X = 12.0 - h;
+    fpos = malloc(n * sizeof *fpos); flist = malloc(n * sizeof *flist); fcount = 0;
+    for (long k = 0; k < n; k++) fpos[k] = -1;
+    for (long k = 0; k < n; k++) f_update((int32_t)k, v + 3 * k, h2, 0);
+    const double main_rate = 0.5 * n * (n - 1.0) * Bm;          /* main candidates per unit time */
+    double t = 0, dt_main = 1 / main_rate, next_x;
+    #define XRATE ((double)fcount * X * (n - 1.0))
+    next_x = fcount ? -log(1 - unit()) / XRATE : INFINITY;
+    long pick[2][B], collisions = 0, candidates = 0, extra = 0;
+    double g2b[B], t0 = now();
+    while (collisions < want) {
+        for (int b = 0; b < B; b++) {
+            uint64_t r = next();
+            long k = (long)(((r >> 32) * (uint64_t)n) >> 32), l = (long)(((r & 0xffffffffULL) * (uint64_t)(n - 1)) >> 32);
+            if (l >= k) l++;
+            pick[0][b] = k; pick[1][b] = l;
+            __builtin_prefetch(v + 3 * k); __builtin_prefetch(v + 3 * l);
+        }
+        for (int b = 0; b < B; b++) {
+            double *a = v + 3 * pick[0][b], *c = v + 3 * pick[1][b];
+            double gx = a[0] - c[0], gy = a[1] - c[1], gz = a[2] - c[2];
+            g2b[b] = gx * gx + gy * gy + gz * gz;
+        }
+        int changed = 0;
+        for (int b = 0; b < B; b++) {
+            t += dt_main;
+            while (next_x <= t) {                                 /* the tail's stream, in time order */
+                extra++;
+                long fsz = fcount;
+                int32_t k = flist[(long)(((next() >> 32) * (uint64_t)fsz) >> 32)];
+                long l = (long)(((next() >> 32) * (uint64_t)(n - 1)) >> 32);
+                if (l >= k) l++;
+                double *a = v + 3 * (long)k, *c = v + 3 * l;
+                double gx = a[0] - c[0], gy = a[1] - c[1], gz = a[2] - c[2];
+                double g2 = gx * gx + gy * gy + gz * gz;
+                double Mx = X * (1 + (fpos[l] >= 0));
+                int hit = g2 > B2 && unit() * Mx < sqrt(g2) - Bm;
+                if (hit) {
+                    int in_l = fpos[l] >= 0;
+                    scatter(a, c, gx, gy, gz, g2);
+                    f_update(k, a, h2, 1); f_update((int32_t)l, c, h2, in_l);
+                    collisions++;
+                    changed = 1;
+                }
+                next_x += fcount ? -log(1 - unit()) / XRATE : INFINITY;  /* memoryless: redrawn from here */
+            }
+            double *a = v + 3 * pick[0][b], *c = v + 3 * pick[1][b];
+            double gx = a[0] - c[0], gy = a[1] - c[1], gz = a[2] - c[2];
+            double g2 = changed ? gx * gx + gy * gy + gz * gz : g2b[b], u = unit();
+            if (g2 < B2 && u * u * B2 >= g2) continue;
+            long before = fcount;
+            int in_k = a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > h2, in_l = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] > h2;
+            scatter(a, c, gx, gy, gz, g2);
+            f_update((int32_t)pick[0][b], a, h2, in_k); f_update((int32_t)pick[1][b], c, h2, in_l);
+            if (fcount != before) next_x = fcount ? t - log(1 - unit()) / XRATE : INFINITY;
+            collisions++;
+            changed = 1;
+        }
+        candidates += B;
+    }
+    double sec = now() - t0;
+    printf("tail     acceptance %.3f  %.1f ns/collision  collisions per unit time / (N(N-1)/2 <|g|>) %.5f  (B %.1f widths sqrt 2, |F| %ld, tail stream %.1f%% of candidates)\n",
+           (double)collisions / (candidates + extra), 1e9 * sec / collisions,
+           collisions / t / (0.5 * n * (n - 1.0) * 4 / sqrt(M_PI)), widths, fcount, 100.0 * extra / (candidates + extra));
+    free(v); free(fpos); free(flist);
+}
+
 int main(int argc, char **argv) {
     if (argc != 4) { fprintf(stderr, "usage: classes N COLLISIONS SEED\n"); return 2; }
     long n = atol(argv[1]), want = atol(argv[2]);
     uint64_t sd = strtoull(argv[3], 0, 10);
-    pair_scheme(n, want, sd);
+    pair_scheme(n, want, sd, 0);
+    pair_scheme(n, want, sd, 1);
+    tail_scheme(n, want, sd, 5.0);
+    tail_scheme(n, want, sd, 4.0);
+    tail_scheme(n, want, sd, 3.5);
     class_scheme(n, want, sd, 1.25);
     segment_scheme(n, want, sd, 1.25);
     segment_scheme(n, want, sd, 1.4);
-    pair_scheme(n, want, sd + 1);
+    pair_scheme(n, want, sd + 1, 0);
     return 0;
 }
