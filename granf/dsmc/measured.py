@@ -63,12 +63,12 @@ def _state(mixture: Mixture, flow: str, values: dict, errors: dict, species: lis
 
     A value the run did not measure is NaN (and left out of the JSON); one
     that is its starting state held (counters["unrelaxed"]) is NaN, and
-    details["held"] maps it to the state it held; an error that is only a lower bound
-    (counters["too_short_for"]) is not in `errors` but in
+    details["held"] maps it to the state it held; an error that is only a
+    lower bound (counters["too_short_for"]) is not in `errors` but in
     details["error_lower_bounds"]. The shear energy balance, a check of the
-    run rather than an observable, is in details["diagnostics"] as
-    name -> (value, standard error). details also holds counters, settings, time_series,
-    velocities (keep_velocities), units and distribution."""
+    run rather than an observable, is in details["diagnostics"] as name ->
+    (value, standard error). details also holds counters, settings,
+    time_series, velocities (keep_velocities), units and distribution."""
     held = set(counters.get("unrelaxed", ()))
     short = set(counters.get("too_short_for", ()))
     nan = math.nan

@@ -275,6 +275,15 @@ def _streaming_jacobian(theta, dtheta, cxx, cyy, cxy, a2):
     return s, np.stack([d_cxx, d_cyy, d_cxy, d_a2, d_lg], axis=1)
 
 
+def _theta_and_derivative(lane: Lane, lg, scalar: bool) -> tuple[tuple, tuple]:
+    """(theta_1, theta_2) at log gamma lg and their derivatives in it:
+    theta_i = 1/(gamma_i mu_ji) with gamma_2 = 1/(x_2 + x_1 e^lg) and
+    gamma_1 = e^lg gamma_2, so dtheta_1 = -theta_1 x_2 gamma_2 and
+    dtheta_2 = theta_2 x_1 gamma_1."""
+    g1, g2, th1, th2, _, _ = kinematics(lane, lg, scalar)
+    return (th1, th2), (-th1 * lane.m.x2 * g2, th2 * lane.m.x1 * g1)
+
+
 def _compiled_jacobian(z, theta, dtheta, k, factor):
     """R (10, n) and J (10, 10, n), compiled (fortran/granf_gaussian_pairs.f90;
     every a2 >= 0): k (2, 2, n) or (2, 2, 1) for all."""
@@ -312,10 +321,7 @@ def residuals_and_jacobian(lane: Lane, z, log_gamma: bool = False,
     z = np.array([np.asarray(v, dtype=float) for v in z])            # (10, ...)
     shape = z.shape[1:]
     Z = z.reshape(10, -1)
-    g1, g2, th1, th2, _, _ = kinematics(lane, Z[_U.log_gamma], False)
-    m = lane.m
-    theta = np.array([th1, th2])
-    dtheta = np.array([-th1 * m.x2 * g2, th2 * m.x1 * g1])                # d theta_i / d log gamma
+    theta, dtheta = (np.array(v) for v in _theta_and_derivative(lane, Z[_U.log_gamma], False))
     k, factor = _constants(lane)
     k = k.reshape(2, 2, 1) if k.ndim == 2 else _k_at(k, shape).reshape(2, 2, -1)
     continued = (Z[_U.a2(1)] < 0) | (Z[_U.a2(2)] < 0) if compiled else np.ones(Z.shape[1], bool)
@@ -386,9 +392,7 @@ def cooling_jacobian(lane: Lane, lg: float, a2_1: float, a2_2: float) -> tuple[n
     from .._closures import UNLIKE_NAMES, pair_unlike, pair_unlike_dtheta
     m = lane.m
     a11, a22, a12 = lane.coefficient_args[6:]
-    g1, g2, th1, th2, _, _ = kinematics(lane, lg, True)
-    theta = (th1, th2)
-    dtheta = (-th1 * m.x2 * g2, th2 * m.x1 * g1)
+    theta, dtheta = _theta_and_derivative(lane, lg, True)
     a2 = (a2_1, a2_2)
     pops, dpops = [], []          # per species: (w, t) of each population; (dw/da2, dt/dlg, dt/da2)
     for th, dth, x in zip(theta, dtheta, a2):
