@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from .state import is_value
 from .vocabulary import DISCUSSION_MIXTURE
 
 __all__ = ["theory_table", "precision_table", "dsmc_table", "compare_table", "series_table", "format_table",
@@ -104,7 +105,7 @@ def state_table(state) -> str:
     """Any method's granf.state.State as text: each value with its error
     where it has one (a model error marked ~, a standard error plain)."""
     def cell(name: str, value) -> str:
-        if value is None or (isinstance(value, float) and math.isnan(value)):
+        if not is_value(value):
             return ""
         e = state.errors.get(name)
         if e is None:
@@ -237,11 +238,6 @@ def _counters_line(c) -> str:
             f"{c['transient_reduced_time']:.1f}, averaged over {c['measured_reduced_time']:.1f}")
 
 
-def _measured(v) -> bool:
-    import math
-    return v is not None and not (isinstance(v, float) and math.isnan(v))
-
-
 def dsmc_table(result) -> str:
     """A DSMC run's State as text: each value with its standard error."""
     from .dsmc import error_or_bound
@@ -255,10 +251,10 @@ def dsmc_table(result) -> str:
     c = d["counters"]
     held, short = d["held"], d["error_lower_bounds"]
     rows = [[k, "not relaxed" if k in held else with_error(v[k], e.get(k, error_or_bound(result, k)), k in short)]
-            for k in keys if k in held or _measured(v.get(k))]
+            for k in keys if k in held or is_value(v.get(k))]
     s1, s2 = result.species
     srows = [[k, with_error(s1[k], result.error(f"species1.{k}")), with_error(s2[k], result.error(f"species2.{k}"))]
-             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "a2") if _measured(s1.values().get(k))]
+             for k in ("T_over_T", "zeta", "P_xx", "P_yy", "P_zz", "P_xy", "a2") if is_value(s1.values().get(k))]
     out = ("\n".join(head) + format_table(["quantity", "value(error)"], rows) + "\n\n"
            + format_table(["partial", "species 1", "species 2"], srows) + "\n" + _counters_line(c))
     for line in dsmc_caveats(c):

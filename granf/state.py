@@ -24,7 +24,7 @@ from typing import Any
 from .mixture import Mixture
 from .vocabulary import TENSOR_COMPONENTS
 
-__all__ = ["Error", "Species", "Stability", "State", "ERROR_KINDS", "tensor", "species_key"]
+__all__ = ["Error", "Species", "Stability", "State", "ERROR_KINDS", "tensor", "species_key", "is_value"]
 
 ERROR_KINDS = ("statistical", "model")
 _INDEX = {"x": 0, "y": 1, "z": 2}
@@ -37,6 +37,12 @@ def tensor(xx: float, yy: float, zz: float, xy: float = 0.0, xz: float = 0.0, yz
 
 def _component(P, c: str) -> float:
     return P[_INDEX[c[0]]][_INDEX[c[1]]]
+
+
+def is_value(v) -> bool:
+    """Whether v is a number a method gave: not None (no such field) and not
+    NaN (not measured, or not what it claims)."""
+    return v is not None and not (isinstance(v, float) and math.isnan(v))
 
 
 def species_key(i: int, name: str) -> str:
@@ -198,7 +204,7 @@ class State:
             if key in held:
                 rec[name], rec[name + "_err"] = None, None
                 return
-            if isinstance(v, float) and math.isnan(v):
+            if not is_value(v):
                 return
             rec[name] = v
             if key in self.errors:

@@ -53,7 +53,8 @@ _TIME_SERIES_KEYS = ("T_star", "gamma", "P_xx", "P_yy", "P_zz", "P_xy", "a_star"
 
 
 _COMPONENTS = ("xx", "yy", "zz", "xy", "xz", "yz")
-_DIAGNOSTICS = ("energy_balance", "energy_balance_1", "energy_balance_2")
+# A run's checks that are not State values (details["diagnostics"]).
+DIAGNOSTICS = ("energy_balance", "energy_balance_1", "energy_balance_2")
 
 
 def _state(mixture: Mixture, flow: str, values: dict, errors: dict, species: list, counters: dict, settings: dict,
@@ -74,7 +75,7 @@ def _state(mixture: Mixture, flow: str, values: dict, errors: dict, species: lis
     nan = math.nan
     v = {k: (nan if k in held else x) for k, x in values.items()}
     errs = {k: Error(e, "statistical") for k, e in errors.items()
-            if k not in held and k not in short and k not in _DIAGNOSTICS}
+            if k not in held and k not in short and k not in DIAGNOSTICS}
     records = []
     for i, sp in enumerate(species, 1):
         records.append(Species(sp.get("T_over_T", nan), sp.get("zeta", nan),
@@ -84,7 +85,7 @@ def _state(mixture: Mixture, flow: str, values: dict, errors: dict, species: lis
     details = {"counters": counters, "settings": settings, "time_series": time_series, "velocities": velocities,
                "units": units, "distribution": distribution, "held": {k: values[k] for k in sorted(held)},
                "error_lower_bounds": {k: errors[k] for k in sorted(short) if k not in held},
-               "diagnostics": {k: (values[k], errors[k]) for k in _DIAGNOSTICS if k in values}}
+               "diagnostics": {k: (values[k], errors[k]) for k in DIAGNOSTICS if k in values}}
     return State("dsmc", flow, mixture, v.get("gamma", nan), v.get("zeta_star", nan),
                  tensor(*(v.get(f"P_{c}", nan) for c in _COMPONENTS)), (records[0], records[1]),
                  a_star=v.get("a_star", nan) if shear else None, T_star=v.get("T_star", nan) if shear else None,

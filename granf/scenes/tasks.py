@@ -8,7 +8,6 @@ the scene asks for them): large arrays never travel.
 
 from __future__ import annotations
 
-import math
 import os
 import socket
 import sys
@@ -17,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from ..state import is_value
 from .planner import Task, resolve_point, mixture_of
 
 __all__ = ["dsmc_spec", "compute_dsmc", "dsmc_result"]
@@ -105,7 +105,7 @@ def _payload(r, t0: float, client) -> dict:
     the values, and the details that say what a number is."""
     d = r.details
     ts = None if d["time_series"] is None else {k: np.asarray(v).tolist() for k, v in d["time_series"].items()}
-    values = {k: v for k, v in r.values.items() if not (isinstance(v, float) and math.isnan(v))}
+    values = {k: v for k, v in r.values.items() if is_value(v)}
     errors = {k: e.value for k, e in r.errors.items()}
     for k, (v, e) in d["diagnostics"].items():
         values[k], errors[k] = v, e
@@ -118,12 +118,12 @@ def _payload(r, t0: float, client) -> dict:
 
 def dsmc_result(spec: dict, payload: dict):
     """The payload as the run's granf.State."""
+    from ..dsmc.measured import DIAGNOSTICS
     from ..state import State
     mixture = mixture_of(spec["mixture"])
     ts = None if payload["time_series"] is None else {k: np.asarray(v) for k, v in payload["time_series"].items()}
     settings = dict(payload["settings"], scene_seed=spec["settings"]["scene_seed"])
-    diagnostics = {k: (v, payload["errors"][k]) for k, v in payload["values"].items()
-                   if k.startswith("energy_balance")}
+    diagnostics = {k: (v, payload["errors"][k]) for k, v in payload["values"].items() if k in DIAGNOSTICS}
     details = {"counters": dict(payload["counters"]), "settings": settings, "time_series": ts, "velocities": None,
                "units": None, "distribution": payload["distribution"], "held": dict(payload["held"]),
                "error_lower_bounds": dict(payload["error_lower_bounds"]), "diagnostics": diagnostics}
